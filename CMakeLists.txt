@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.18)
+project(draco_iwavelet VERSION 0.1.0 LANGUAGES CXX)
+
+# Progressive, lossless-capable mesh codec on an irregular wavelet hierarchy, built on Draco 1.5.5.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(IWAVELET_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(IWAVELET_BUILD_TOOLS "Build the command-line tools" ON)
+option(IWAVELET_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" OFF)
+
+include(third_party/dependencies.cmake)
+
+set(IWAVELET_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+
+add_library(iwavelet
+  src/draco_iwavelet/mesh/corner_table.cc
+  src/draco_iwavelet/mesh/draco_conversion.cc
+  src/draco_iwavelet/hierarchy/subdivision_cases.cc
+  src/draco_iwavelet/hierarchy/forward_subdivision.cc
+  src/draco_iwavelet/hierarchy/inverse_subdivision.cc
+  src/draco_iwavelet/hierarchy/hierarchy.cc
+)
+add_library(iwavelet::iwavelet ALIAS iwavelet)
+target_include_directories(iwavelet PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(iwavelet PUBLIC iwavelet_third_party::draco)
+target_compile_options(iwavelet PRIVATE ${IWAVELET_WARNINGS})
+
+# Mesh generators shared by tests, benchmarks and tools (icosphere, torus, genus-n, marching cubes).
+add_library(iwavelet_testdata testdata/generators.cc)
+target_include_directories(iwavelet_testdata PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(iwavelet_testdata PUBLIC iwavelet)
+target_compile_options(iwavelet_testdata PRIVATE ${IWAVELET_WARNINGS})
+
+if(IWAVELET_BUILD_TOOLS)
+  add_executable(iwavelet_hierarchy tools/iwavelet_hierarchy.cc)
+  target_link_libraries(iwavelet_hierarchy PRIVATE iwavelet iwavelet_testdata nlohmann_json::nlohmann_json)
+  target_compile_options(iwavelet_hierarchy PRIVATE ${IWAVELET_WARNINGS})
+endif()
+
+if(IWAVELET_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_executable(iwavelet_tests
+    src/draco_iwavelet/mesh/corner_table_test.cc
+    src/draco_iwavelet/mesh/draco_conversion_test.cc
+    src/draco_iwavelet/hierarchy/subdivision_cases_test.cc
+    src/draco_iwavelet/hierarchy/inverse_subdivision_test.cc
+    src/draco_iwavelet/hierarchy/hierarchy_test.cc
+    testdata/generators_test.cc
+  )
+  target_link_libraries(iwavelet_tests PRIVATE iwavelet iwavelet_testdata GTest::gtest_main)
+  target_compile_options(iwavelet_tests PRIVATE ${IWAVELET_WARNINGS})
+  target_compile_definitions(iwavelet_tests PRIVATE
+    IWAVELET_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/corpus")
+  include(GoogleTest)
+  gtest_discover_tests(iwavelet_tests DISCOVERY_TIMEOUT 60)
+  if(IWAVELET_BUILD_TOOLS)
+    add_test(NAME tool_iwavelet_hierarchy_json
+      COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:iwavelet_hierarchy>
+              -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tool_test
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_iwavelet_hierarchy.cmake)
+  endif()
+endif()
+
+if(IWAVELET_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(iwavelet_bench bench/hierarchy_bench.cc)
+  target_link_libraries(iwavelet_bench PRIVATE iwavelet iwavelet_testdata benchmark::benchmark_main)
+endif()

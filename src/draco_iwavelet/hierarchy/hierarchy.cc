@@ -1,0 +1,206 @@
+#include "draco_iwavelet/hierarchy/hierarchy.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "draco_iwavelet/hierarchy/forward_subdivision.h"
+#include "draco_iwavelet/hierarchy/subdivision_cases.h"
+
+namespace draco_iwavelet {
+namespace {
+
+draco::Status Error(const std::string &message) {
+  return draco::Status(draco::Status::DRACO_ERROR, message);
+}
+
+// Rotation r that brings the smallest index of t first: t[r] is the smallest.
+int SmallestFirst(const Face &t) {
+  if (t[0] < t[1] && t[0] < t[2]) return 0;
+  return t[1] < t[2] ? 1 : 2;
+}
+Face Rotated(const Face &t, int r) { return {t[r], t[(r + 1) % 3], t[(r + 2) % 3]}; }
+bool Less(const Face &a, const Face &b) {
+  return a[0] != b[0] ? a[0] < b[0] : a[1] != b[1] ? a[1] < b[1] : a[2] < b[2];
+}
+
+double BinaryEntropyBits(uint64_t ones, uint64_t total) {
+  if (ones == 0 || ones == total) return 0;
+  const double p = static_cast<double>(ones) / total;
+  return total * (-p * std::log2(p) - (1 - p) * std::log2(1 - p));
+}
+
+}  // namespace
+
+Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &options) {
+  Hierarchy h;
+  h.num_vertices = input.num_vertices();
+  CornerTable current = input;
+  std::vector<LevelCode> fine_to_coarse;
+  while (options.max_levels <= 0 || static_cast<int>(fine_to_coarse.size()) < options.max_levels) {
+    CornerTable fine = current;
+    auto code = InverseSubdivide(&fine, options.level);
+    if (!code.ok()) {
+      h.stop_reason = code.status().error_msg_string();
+      break;
+    }
+    if (code.value().faces.size() >= current.num_faces()) {
+      h.stop_reason = "no face can be merged";
+      break;
+    }
+    std::vector<Face> coarse_faces(code.value().faces.size());
+    for (size_t k = 0; k < coarse_faces.size(); ++k) coarse_faces[k] = code.value().faces[k].corner;
+    auto coarse = CornerTable::Create(h.num_vertices, coarse_faces);
+    draco::Status valid = coarse.ok() ? coarse.value().Validate() : coarse.status();
+    if (!valid.ok()) {
+      h.stop_reason = "coarse level rejected: " + valid.error_msg_string();
+      break;
+    }
+    fine_to_coarse.push_back(std::move(code).value());
+    current = std::move(coarse).value();
+  }
+  if (h.stop_reason.empty()) h.stop_reason = "level limit reached";
+  h.base_faces = current.Faces();
+  h.levels.assign(std::make_move_iterator(fine_to_coarse.rbegin()), std::make_move_iterator(fine_to_coarse.rend()));
+  return h;
+}
+
+draco::Status RebuildLevels(const Hierarchy &h, const std::function<void(const RebuiltLevel &)> &visit) {
+  // Base: compact its vertices in order of first use.
+  std::vector<uint32_t> to_rebuilt(h.num_vertices, UINT32_MAX);
+  RebuiltLevel level;
+  std::vector<Face> faces = h.base_faces;
+  for (Face &t : faces) {
+    for (VertexIndex &v : t) {
+      if (v.value() >= h.num_vertices) return Error("base face refers to a vertex out of range");
+      if (to_rebuilt[v.value()] == UINT32_MAX) {
+        to_rebuilt[v.value()] = static_cast<uint32_t>(level.input_vertex.size());
+        level.input_vertex.push_back(v);
+      }
+      v = VertexIndex(to_rebuilt[v.value()]);
+    }
+  }
+  auto base = CornerTable::Create(static_cast<uint32_t>(level.input_vertex.size()), faces);
+  if (!base.ok()) return base.status();
+  level.mesh = std::move(base).value();
+
+  std::vector<uint32_t> order;
+  std::vector<Face> keys;
+  for (size_t j = 0; j <= h.levels.size(); ++j) {
+    level.level = static_cast<int>(j);
+    level.codes.clear();
+    if (j == h.levels.size()) {
+      visit(level);
+      break;
+    }
+    const LevelCode &code = h.levels[j];
+    if (code.faces.size() != level.mesh.num_faces()) return Error("level " + std::to_string(j) + ": face count differs");
+    // The level's faces sorted by their corners (smallest first) for lookup from the rebuilt faces.
+    keys.resize(code.faces.size());
+    order.resize(code.faces.size());
+    for (uint32_t k = 0; k < code.faces.size(); ++k) {
+      keys[k] = Rotated(code.faces[k].corner, SmallestFirst(code.faces[k].corner));
+      order[k] = k;
+    }
+    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return Less(keys[a], keys[b]); });
+    level.codes.resize(level.mesh.num_faces());
+    std::vector<std::array<int, 2>> face_frame(level.mesh.num_faces());  // (code face, rotation)
+    for (uint32_t f = 0; f < level.mesh.num_faces(); ++f) {
+      Face t = level.mesh.FaceVertices(FaceIndex(f));
+      for (VertexIndex &v : t) v = level.input_vertex[v.value()];
+      const int r = SmallestFirst(t);
+      const Face key = Rotated(t, r);
+      auto it = std::lower_bound(order.begin(), order.end(), key,
+                                 [&](uint32_t a, const Face &b) { return Less(keys[a], b); });
+      if (it == order.end() || keys[*it] != key) {
+        return Error("level " + std::to_string(j) + ": rebuilt face " + std::to_string(f) + " is not in the code");
+      }
+      const CoarseFace &cf = code.faces[*it];
+      // The rebuilt face is the code face rotated by s: rebuilt corner 0 is code corner s.
+      int s = 0;
+      while (s < 3 && cf.corner[s] != t[0]) ++s;
+      face_frame[f] = {static_cast<int>(*it), s};
+      level.codes[f] = RotateCase(cf.code, s);
+    }
+    visit(level);
+
+    auto sub = Subdivide(level.mesh, level.codes);
+    if (!sub.ok()) return sub.status();
+    SubdivisionResult result = std::move(sub).value();
+    level.input_vertex.resize(result.mesh.num_vertices(), kInvalidVertexIndex);
+    for (uint32_t f = 0; f < level.mesh.num_faces(); ++f) {
+      const CoarseFace &cf = code.faces[face_frame[f][0]];
+      for (int i = 0; i < 3; ++i) {
+        const VertexIndex nv = result.edge_vertex[3 * f + i];
+        if (nv == kInvalidVertexIndex) continue;
+        const VertexIndex input_v = cf.midpoint[(i + face_frame[f][1]) % 3];
+        if (input_v.value() >= h.num_vertices) return Error("level " + std::to_string(j) + ": bad midpoint");
+        level.input_vertex[nv.value()] = input_v;
+        to_rebuilt[input_v.value()] = nv.value();
+      }
+    }
+    for (const auto &swap : code.swaps) {
+      const uint32_t a = to_rebuilt[swap[0].value()], b = to_rebuilt[swap[1].value()];
+      if (a == UINT32_MAX || b == UINT32_MAX) return Error("level " + std::to_string(j) + ": swap of unknown vertex");
+      CornerIndex c = result.mesh.FindHalfEdge(VertexIndex(a), VertexIndex(b));
+      // Only the structure is checked: the swaps of a level share no face, so undoing them in any order
+      // ends at the same mesh, though a vertex may pass through a low valence on the way.
+      if (c == kInvalidCornerIndex || !result.mesh.CanSwap(Previous(c))) {
+        return Error("level " + std::to_string(j) + ": swapped edge not found or not swappable");
+      }
+      result.mesh.Swap(Previous(c));
+    }
+    level.mesh = std::move(result.mesh);
+  }
+  return draco::OkStatus();
+}
+
+std::vector<LevelStats> ComputeLevelStats(const Hierarchy &h) {
+  const size_t n = h.levels.size();
+  std::vector<LevelStats> stats(n + 1);
+  std::vector<uint8_t> used(h.num_vertices, 0);
+  auto count_vertices = [&](const std::vector<Face> &faces) {
+    std::fill(used.begin(), used.end(), 0);
+    uint32_t count = 0;
+    for (const Face &t : faces) {
+      for (VertexIndex v : t) count += used[v.value()] ? 0 : (used[v.value()] = 1);
+    }
+    return count;
+  };
+  stats[0].faces = static_cast<uint32_t>(h.base_faces.size());
+  stats[0].vertices = count_vertices(h.base_faces);
+  for (size_t j = 0; j < n; ++j) {
+    const LevelCode &code = h.levels[j];
+    LevelStats &s = stats[j];
+    uint32_t fine_faces = 0, new_vertices = 0;
+    for (const CoarseFace &cf : code.faces) {
+      ++s.cases[cf.code];
+      fine_faces += NumFineFaces(cf.code);
+      const uint8_t mask = SplitMask(cf.code);
+      new_vertices += (mask & 1u) + (mask >> 1 & 1u) + (mask >> 2 & 1u);
+    }
+    new_vertices /= 2;  // every split edge of a closed surface is counted by its two faces
+    s.swaps = static_cast<uint32_t>(code.swaps.size());
+    double bits = 0;
+    for (uint32_t c : s.cases) {
+      if (c) bits -= c * std::log2(static_cast<double>(c) / code.faces.size());
+    }
+    bits += BinaryEntropyBits(s.swaps, uint64_t{3} * fine_faces / 2);
+    s.code_bits = bits;
+    s.code_bits_per_fine_face = fine_faces ? bits / fine_faces : 0;
+    s.ratio = s.faces ? static_cast<double>(fine_faces) / s.faces : 0;
+    stats[j + 1].faces = fine_faces;
+    stats[j + 1].vertices = s.vertices + new_vertices;
+  }
+  return stats;
+}
+
+bool SameOrientedTriangles(std::vector<Face> a, std::vector<Face> b) {
+  if (a.size() != b.size()) return false;
+  for (auto *list : {&a, &b}) {
+    for (Face &t : *list) t = Rotated(t, SmallestFirst(t));
+    std::sort(list->begin(), list->end(), Less);
+  }
+  return a == b;
+}
+
+}  // namespace draco_iwavelet

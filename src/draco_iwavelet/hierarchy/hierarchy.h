@@ -1,0 +1,69 @@
+// The irregular subdivision hierarchy M^0 (base) ... M^J (input): repeated inverse subdivision down to a
+// base mesh, and its inverse, the rebuild from the base by forward subdivision in the order a decoder
+// sees the levels.
+#ifndef DRACO_IWAVELET_HIERARCHY_HIERARCHY_H_
+#define DRACO_IWAVELET_HIERARCHY_HIERARCHY_H_
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "draco/core/status_or.h"
+#include "draco_iwavelet/hierarchy/inverse_subdivision.h"
+#include "draco_iwavelet/mesh/corner_table.h"
+
+namespace draco_iwavelet {
+
+struct HierarchyOptions {
+  InverseSubdivisionOptions level;
+  // Stop after this many levels (0: no limit but the mesh's own).
+  int max_levels = 0;
+};
+
+struct Hierarchy {
+  uint32_t num_vertices = 0;     // of the input; every level uses the input's vertex indices
+  std::vector<Face> base_faces;  // M^0
+  // levels[j] takes M^j to M^{j+1}; the last one gives the input.
+  std::vector<LevelCode> levels;
+  std::string stop_reason;  // why no coarser level was built
+};
+
+// Builds the hierarchy of a mesh. Stops when a level no longer removes a face, when options.max_levels
+// is reached, or when a level cannot be built (the reason is kept in stop_reason; the levels built so far
+// stay valid).
+Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &options);
+
+// One level as a decoder rebuilds it: vertices numbered as forward subdivision numbers them.
+struct RebuiltLevel {
+  int level = 0;                        // 0 is the base
+  CornerTable mesh;
+  std::vector<VertexIndex> input_vertex;  // input vertex of each vertex of mesh
+  std::vector<uint8_t> codes;           // S^level in mesh's face order (empty for the finest level)
+};
+
+// Rebuilds every level from the base, coarse to fine, by forward subdivision with the codes put into
+// decoder face order, then undoing the swaps; calls visit(level) for each, base first. Fails when the
+// hierarchy is inconsistent (a face or swap of a level that the rebuilt mesh does not have).
+draco::Status RebuildLevels(const Hierarchy &hierarchy, const std::function<void(const RebuiltLevel &)> &visit);
+
+// Per-level statistics of a hierarchy, level 0 (base) first.
+struct LevelStats {
+  uint32_t vertices = 0;
+  uint32_t faces = 0;
+  double ratio = 0;  // faces of the next finer level over faces of this one (r^j, eq. 6); 0 for the finest
+  std::array<uint32_t, 11> cases{};  // case counts of S^j
+  uint32_t swaps = 0;
+  // Order-0 entropy of S^j (case codes, plus a swap flag per fine edge) per face of level j+1.
+  double code_bits_per_fine_face = 0;
+  double code_bits = 0;
+};
+std::vector<LevelStats> ComputeLevelStats(const Hierarchy &hierarchy);
+
+// True when the two face lists hold the same oriented triangles (each up to rotation of its corners).
+bool SameOrientedTriangles(std::vector<Face> a, std::vector<Face> b);
+
+}  // namespace draco_iwavelet
+
+#endif  // DRACO_IWAVELET_HIERARCHY_HIERARCHY_H_

@@ -1,0 +1,458 @@
+#include "draco_iwavelet/hierarchy/inverse_subdivision.h"
+
+#include <algorithm>
+#include <string>
+#include <unordered_set>
+
+namespace draco_iwavelet {
+namespace {
+
+enum Label : uint8_t { kFree = 0, kEven = 1, kOdd = 2 };
+constexpr uint32_t kNoGroup = UINT32_MAX;
+// An odd vertex whose open side holds more fine faces than this is not worth swapping down.
+constexpr int kMaxOpenFaces = 6;
+
+// The fan of an odd vertex v on the side of its coarse edge (p, q) that no coarse face covers yet:
+// fine faces (v, p, x_1), (v, x_1, x_2), ..., (v, x_{k-1}, q), counter-clockwise about v. The coarse face
+// that will cover it is (q, p, c) with the edge q->p split at v.
+uint64_t EdgeKey(VertexIndex a, VertexIndex b) {
+  if (b < a) std::swap(a, b);
+  return uint64_t{a.value()} << 32 | b.value();
+}
+
+struct OpenSide {
+  VertexIndex p, q;
+  std::array<CornerIndex, kMaxOpenFaces> corner;  // corner at v of each face
+  int num_faces = 0;
+};
+
+class LevelBuilder {
+ public:
+  LevelBuilder(CornerTable *mesh, const InverseSubdivisionOptions &options)
+      : m_(*mesh), options_(options) {
+    const uint32_t nv = m_.num_vertices(), nf = m_.num_faces();
+    label_.assign(nv, kFree);
+    removable_.assign(nv, 0);
+    parents_.assign(nv, {kInvalidVertexIndex, kInvalidVertexIndex});
+    mid_refs_.assign(nv, 0);
+    corner_refs_.assign(nv, 0);
+    face_group_.assign(nf, kNoGroup);
+    face_swapped_.assign(nf, 0);
+    face_releases_.assign(nf, 0);
+    for (uint32_t v = 0; v < nv; ++v) {
+      const VertexIndex vi(v);
+      removable_[vi] = !m_.IsIsolated(vi) && !m_.IsBoundaryVertex(vi);
+    }
+  }
+
+  draco::StatusOr<LevelCode> Run();
+
+ private:
+  struct Group {
+    CoarseFace face;
+    std::array<FaceIndex, 4> fine;
+    uint8_t num_fine;
+    bool alive;
+  };
+
+  bool IsOddWithParents(VertexIndex w, VertexIndex a, VertexIndex b) const {
+    return label_[w] == kOdd && ((parents_[w][0] == a && parents_[w][1] == b) ||
+                                 (parents_[w][0] == b && parents_[w][1] == a));
+  }
+  // True when some odd vertex already splits the coarse edge (a, b). Such a vertex is a neighbour of a.
+  bool IsSplitPair(VertexIndex a, VertexIndex b) const {
+    bool found = false;
+    m_.ForEachNeighbor(a, [&](VertexIndex w) { found |= IsOddWithParents(w, a, b); });
+    return found;
+  }
+  FaceIndex FindFace(const Face &t) const {
+    const CornerIndex c = m_.FindHalfEdge(t[0], t[1]);
+    if (c == kInvalidCornerIndex || m_.Vertex(Previous(c)) != t[2]) return kInvalidFaceIndex;
+    return FaceOf(c);
+  }
+  bool Usable(FaceIndex f, bool final_pass) const {
+    return face_group_[f] == kNoGroup &&
+           (final_pass || face_releases_[f] < options_.max_releases_per_face);
+  }
+
+  bool TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass = false);
+  void Commit(const CoarseFace &face, const std::array<FaceIndex, 4> &fine, int num_fine);
+  void Release(uint32_t group);
+  bool FindOpenSide(VertexIndex v, OpenSide *side) const;
+  bool OtherSideFree(VertexIndex m, const std::array<FaceIndex, 4> &fine, int num_fine) const;
+  bool TryQuadAt(FaceIndex center);
+  bool TryCloseWithoutSwaps(VertexIndex v, const OpenSide &side);
+  bool TrySwapOnOpenSide(VertexIndex v, const OpenSide &side);
+  bool SwapAllowed(CornerIndex c) const;
+  void DoSwap(CornerIndex c);
+  void Close(VertexIndex v);
+  void GrowQuads();
+  void CloseAll();
+  void RemoveLeftoverVertex(VertexIndex v);
+
+  CornerTable &m_;
+  const InverseSubdivisionOptions options_;
+  template <class T>
+  using PerVertex = draco::IndexTypeVector<VertexIndex, T>;
+  template <class T>
+  using PerFace = draco::IndexTypeVector<FaceIndex, T>;
+  PerVertex<uint8_t> label_;
+  PerVertex<uint8_t> removable_;          // interior vertices: only they can split a coarse edge
+  PerVertex<std::array<VertexIndex, 2>> parents_;
+  PerVertex<uint8_t> mid_refs_;           // live coarse faces that split an edge at the vertex (0, 1, 2)
+  PerVertex<uint32_t> corner_refs_;       // live coarse faces with the vertex as a corner
+  PerFace<uint32_t> face_group_;
+  PerFace<uint8_t> face_swapped_;
+  PerFace<uint8_t> face_releases_;
+  std::vector<Group> groups_;
+  std::vector<VertexIndex> queue_;  // odd vertices to look at, read from queue_head_
+  size_t queue_head_ = 0;
+  std::vector<std::array<VertexIndex, 2>> swaps_;
+  std::unordered_set<uint64_t> removed_edges_;  // swaps are rare: a set is cheaper than a per-vertex array
+};
+
+bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass) {
+  // Every vertex of the patch is distinct; corners are not odd; midpoints are removable and either new or
+  // already odd with the same parents and still open.
+  std::array<VertexIndex, 6> all;
+  int n = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (corner[i] == kInvalidVertexIndex || label_[corner[i]] == kOdd) return false;
+    all[n++] = corner[i];
+  }
+  for (int i = 0; i < 3; ++i) {
+    const VertexIndex a = corner[i], b = corner[(i + 1) % 3];
+    if (!(mask >> i & 1u)) {
+      if (IsSplitPair(a, b)) return false;  // the coarse edge a-b would exist twice
+      continue;
+    }
+    const VertexIndex m = mid[i];
+    if (m == kInvalidVertexIndex || !removable_[m] || label_[m] == kEven) return false;
+    if (label_[m] == kOdd) {
+      if (!IsOddWithParents(m, a, b) || mid_refs_[m] != 1) return false;
+    } else if (m_.HasEdge(a, b) || IsSplitPair(a, b)) {
+      return false;
+    }
+    all[n++] = m;
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      if (all[i] == all[j]) return false;
+    }
+  }
+  // The fine faces of the case must all be present and free; a 3:1 case tries both diagonals.
+  const bool two_split = mask == 3 || mask == 5 || mask == 6;
+  for (uint8_t diagonal = 0; diagonal < (two_split ? 2 : 1); ++diagonal) {
+    const uint8_t code = CaseCode(mask, diagonal);
+    std::array<Face, 4> fine_faces;
+    const int num_fine = FineFaces(code, corner, mid, &fine_faces);
+    std::array<FaceIndex, 4> fine;
+    bool present = true;
+    for (int k = 0; k < num_fine && present; ++k) {
+      fine[k] = FindFace(fine_faces[k]);
+      present = fine[k] != kInvalidFaceIndex && Usable(fine[k], final_pass);
+    }
+    if (!present) continue;
+    // A new odd vertex must be closable later: the rest of its fan is free and not too large.
+    bool closable = true;
+    for (int i = 0; i < 3 && closable; ++i) {
+      if ((mask >> i & 1u) && label_[mid[i]] == kFree) {
+        closable = OtherSideFree(mid[i], fine, num_fine);
+      }
+    }
+    if (!closable) continue;
+    Commit(CoarseFace{corner, mid, code}, fine, num_fine);
+    return true;
+  }
+  return false;
+}
+
+bool LevelBuilder::OtherSideFree(VertexIndex m, const std::array<FaceIndex, 4> &fine, int num_fine) const {
+  // The faces of m outside the patch are the other side of the coarse edge m splits.
+  int outside = 0;
+  bool ok = true;
+  m_.ForEachCorner(m, [&](CornerIndex c) {
+    const FaceIndex f = FaceOf(c);
+    if (std::find(fine.begin(), fine.begin() + num_fine, f) != fine.begin() + num_fine) return;
+    ++outside;
+    ok &= face_group_[f] == kNoGroup;
+  });
+  return ok && outside >= 2 && outside <= kMaxOpenFaces;
+}
+
+void LevelBuilder::Commit(const CoarseFace &face, const std::array<FaceIndex, 4> &fine, int num_fine) {
+  const uint32_t g = static_cast<uint32_t>(groups_.size());
+  groups_.push_back(Group{face, fine, static_cast<uint8_t>(num_fine), true});
+  for (int k = 0; k < num_fine; ++k) face_group_[fine[k]] = g;
+  for (int i = 0; i < 3; ++i) {
+    const VertexIndex c = face.corner[i];
+    label_[c] = kEven;
+    ++corner_refs_[c];
+    if (!(SplitMask(face.code) >> i & 1u)) continue;
+    const VertexIndex m = face.midpoint[i];
+    if (label_[m] == kFree) {
+      label_[m] = kOdd;
+      parents_[m] = {c, face.corner[(i + 1) % 3]};
+      mid_refs_[m] = 1;
+      queue_.push_back(m);
+    } else {
+      mid_refs_[m] = 2;
+    }
+  }
+}
+
+void LevelBuilder::Release(uint32_t g) {
+  Group &group = groups_[g];
+  group.alive = false;
+  for (int k = 0; k < group.num_fine; ++k) {
+    face_group_[group.fine[k]] = kNoGroup;
+    ++face_releases_[group.fine[k]];
+  }
+  const uint8_t mask = SplitMask(group.face.code);
+  for (int i = 0; i < 3; ++i) {
+    const VertexIndex c = group.face.corner[i];
+    if (--corner_refs_[c] == 0) label_[c] = kFree;
+    if (!(mask >> i & 1u)) continue;
+    const VertexIndex m = group.face.midpoint[i];
+    if (--mid_refs_[m] == 0) {
+      label_[m] = kFree;
+      parents_[m] = {kInvalidVertexIndex, kInvalidVertexIndex};
+    } else {
+      queue_.push_back(m);
+    }
+  }
+}
+
+bool LevelBuilder::FindOpenSide(VertexIndex v, OpenSide *side) const {
+  if (label_[v] != kOdd || mid_refs_[v] != 1) return false;
+  // The live coarse face holding v has the directed coarse edge p->q split at v.
+  uint32_t g = kNoGroup;
+  m_.ForEachCorner(v, [&](CornerIndex c) {
+    if (face_group_[FaceOf(c)] != kNoGroup) g = face_group_[FaceOf(c)];
+  });
+  if (g == kNoGroup) return false;
+  const CoarseFace &face = groups_[g].face;
+  int edge = 0;
+  while (edge < 3 && face.midpoint[edge] != v) ++edge;
+  if (edge == 3) return false;
+  side->p = face.corner[edge];
+  side->q = face.corner[(edge + 1) % 3];
+  CornerIndex c = m_.FindHalfEdge(v, side->p);
+  side->num_faces = 0;
+  while (c != kInvalidCornerIndex) {
+    if (side->num_faces == kMaxOpenFaces || face_group_[FaceOf(c)] != kNoGroup) return false;
+    side->corner[side->num_faces++] = c;
+    if (m_.Vertex(Previous(c)) == side->q) return true;
+    c = m_.SwingCcw(c);
+  }
+  return false;
+}
+
+bool LevelBuilder::TryQuadAt(FaceIndex t) {
+  if (face_group_[t] != kNoGroup) return false;
+  const Face m = m_.FaceVertices(t);
+  Face corner;
+  // Corner b of coarse face (a, b, c) lies across the fine edge (m0, m1), which is opposite corner 2.
+  for (int i = 0; i < 3; ++i) {
+    if (!removable_[m[i]] || label_[m[i]] == kEven) return false;
+    const CornerIndex o = m_.Opposite(CornerIndex(3 * t.value() + (i + 2) % 3));
+    if (o == kInvalidCornerIndex) return false;
+    corner[(i + 1) % 3] = m_.Vertex(o);
+  }
+  return TryGroup(corner, m, 7);
+}
+
+bool LevelBuilder::TryCloseWithoutSwaps(VertexIndex v, const OpenSide &s) {
+  const VertexIndex p = s.p, q = s.q;
+  if (s.num_faces == 2) {
+    const VertexIndex x = m_.Vertex(Previous(s.corner[0]));
+    if (label_[x] != kOdd) return TryGroup({q, p, x}, {v, kInvalidVertexIndex, kInvalidVertexIndex}, 1);
+    // x already splits an edge: of (p, c) or of (c, q); the patch is then 3:1.
+    for (int e = 0; e < 2; ++e) {
+      const VertexIndex a = parents_[x][e], c = parents_[x][1 - e];
+      if (a == p && TryGroup({q, p, c}, {v, x, kInvalidVertexIndex}, 3)) return true;
+      if (a == q && TryGroup({q, p, c}, {v, kInvalidVertexIndex, x}, 5)) return true;
+    }
+    return false;
+  }
+  if (s.num_faces == 3) {
+    const VertexIndex x = m_.Vertex(Previous(s.corner[0]));
+    const VertexIndex y = m_.Vertex(Previous(s.corner[1]));
+    const CornerIndex across = m_.Opposite(s.corner[1]);
+    if (across != kInvalidCornerIndex && TryGroup({q, p, m_.Vertex(across)}, {v, x, y}, 7)) return true;
+    if (label_[x] != kOdd && TryGroup({q, p, x}, {v, kInvalidVertexIndex, y}, 5)) return true;
+    if (label_[y] != kOdd && TryGroup({q, p, y}, {v, x, kInvalidVertexIndex}, 3)) return true;
+  }
+  return false;
+}
+
+bool LevelBuilder::SwapAllowed(CornerIndex c) const {
+  // Swapping the edge opposite c: faces free and not yet swapped at this level, the edge not half of a
+  // split coarse edge (neither end odd), the new edge not an existing or a split coarse edge.
+  const CornerIndex o = m_.Opposite(c);
+  if (o == kInvalidCornerIndex) return false;
+  const FaceIndex f = FaceOf(c), g = FaceOf(o);
+  if (face_group_[f] != kNoGroup || face_group_[g] != kNoGroup || face_swapped_[f] || face_swapped_[g]) {
+    return false;
+  }
+  if (!m_.CanSwap(c) || !m_.SwapKeepsValence(c)) return false;
+  const VertexIndex a = m_.Vertex(c), d = m_.Vertex(o);
+  // An edge removed by an earlier swap of this level must not come back: undoing both would then
+  // make it twice.
+  return !IsSplitPair(a, d) && removed_edges_.count(EdgeKey(a, d)) == 0;
+}
+
+void LevelBuilder::DoSwap(CornerIndex c) {
+  const CornerIndex o = m_.Opposite(c);
+  face_swapped_[FaceOf(c)] = 1;
+  face_swapped_[FaceOf(o)] = 1;
+  swaps_.push_back({m_.Vertex(c), m_.Vertex(o)});
+  removed_edges_.insert(EdgeKey(m_.Vertex(Next(c)), m_.Vertex(Previous(c))));
+  m_.Swap(c);
+}
+
+bool LevelBuilder::TrySwapOnOpenSide(VertexIndex v, const OpenSide &s) {
+  // The chain edge v-x_i is shared by faces i-1 and i; swapping it takes one face off v's open side.
+  for (int i = 1; i < s.num_faces; ++i) {
+    const VertexIndex x = m_.Vertex(Next(s.corner[i]));
+    if (label_[x] == kOdd) continue;
+    // In face i-1 = (v, x_{i-1}, x_i) the edge x_i-v is opposite the corner at x_{i-1}.
+    const CornerIndex c = Next(s.corner[i - 1]);
+    if (!SwapAllowed(c)) continue;
+    DoSwap(c);
+    return true;
+  }
+  return false;
+}
+
+void LevelBuilder::Close(VertexIndex v) {
+  OpenSide side;
+  while (FindOpenSide(v, &side)) {
+    if (TryCloseWithoutSwaps(v, side)) return;
+    if (!options_.allow_swaps || side.num_faces <= 2 || !TrySwapOnOpenSide(v, side)) break;
+  }
+  if (label_[v] != kOdd || mid_refs_[v] != 1) return;
+  // No patch fits the open side: undo the coarse face that made v odd.
+  m_.ForEachCorner(v, [&](CornerIndex c) {
+    const uint32_t g = face_group_[FaceOf(c)];
+    if (g != kNoGroup && groups_[g].alive) Release(g);
+  });
+}
+
+void LevelBuilder::GrowQuads() {
+  // Grow 4:1 patches across the split edges of the patches made so far (figure 6); what cannot grow is
+  // left for closing.
+  while (queue_head_ < queue_.size()) {
+    const VertexIndex v = queue_[queue_head_++];
+    OpenSide side;
+    if (!FindOpenSide(v, &side) || side.num_faces != 3) continue;
+    TryQuadAt(FaceOf(side.corner[1]));
+  }
+}
+
+void LevelBuilder::CloseAll() {
+  while (queue_head_ < queue_.size()) {
+    const VertexIndex v = queue_[queue_head_++];
+    if (label_[v] == kOdd && mid_refs_[v] == 1) Close(v);
+  }
+}
+
+void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
+  if (label_[v] != kFree || !removable_[v]) return;
+  bool free_fan = true;
+  int valence = 0;
+  m_.ForEachCorner(v, [&](CornerIndex c) {
+    free_fan &= Usable(FaceOf(c), false);
+    ++valence;
+  });
+  if (!free_fan) return;
+  if (valence == 3) {
+    // Give v a fourth edge: swap the edge opposite v in one of its faces.
+    if (!options_.allow_swaps) return;
+    CornerIndex chosen = kInvalidCornerIndex;
+    m_.ForEachCorner(v, [&](CornerIndex c) {
+      if (chosen == kInvalidCornerIndex && label_[m_.Vertex(Next(c))] != kOdd &&
+          label_[m_.Vertex(Previous(c))] != kOdd && SwapAllowed(c)) {
+        chosen = c;
+      }
+    });
+    if (chosen == kInvalidCornerIndex) return;
+    DoSwap(chosen);
+    valence = 4;
+  }
+  if (valence < 4) return;
+  // A 2:1 patch on faces (v, n_i, n_{i+1}), (v, n_{i+1}, n_{i+2}): the coarse face (n_{i+2}, n_i, n_{i+1})
+  // with its edge n_{i+2}->n_i split at v; then v's other side is closed as usual.
+  // Closing may swap edges of v, so the fan is read again before every attempt.
+  constexpr int kMaxFan = 16;
+  for (int start = 0, attempts = 0; start < valence && attempts < 2 && label_[v] == kFree; ++start) {
+    std::array<CornerIndex, kMaxFan> fan;
+    int k = 0;
+    m_.ForEachCorner(v, [&](CornerIndex c) {
+      if (k < kMaxFan) fan[k] = c;
+      ++k;
+    });
+    if (k != valence || k > kMaxFan) return;
+    const CornerIndex c = fan[start], c2 = fan[(start + 1) % k];
+    const VertexIndex ni = m_.Vertex(Next(c)), ni1 = m_.Vertex(Previous(c)), ni2 = m_.Vertex(Previous(c2));
+    if (!TryGroup({ni2, ni, ni1}, {v, kInvalidVertexIndex, kInvalidVertexIndex}, 1)) continue;
+    ++attempts;
+    CloseAll();
+  }
+}
+
+draco::StatusOr<LevelCode> LevelBuilder::Run() {
+  const uint32_t nv = m_.num_vertices(), nf = m_.num_faces();
+  // 1. 4:1 seeds around irregular vertices, then anywhere.
+  for (uint32_t v = 0; v < nv; ++v) {
+    const VertexIndex vi(v);
+    if (m_.IsIsolated(vi) || m_.Valence(vi) == 6) continue;
+    m_.ForEachCorner(vi, [&](CornerIndex c) {
+      const CornerIndex o = m_.Opposite(c);
+      if (o != kInvalidCornerIndex && TryQuadAt(FaceOf(o))) GrowQuads();
+    });
+  }
+  for (uint32_t f = 0; f < nf; ++f) {
+    if (TryQuadAt(FaceIndex(f))) GrowQuads();
+  }
+  // 2. Close every odd vertex left open.
+  queue_head_ = 0;
+  CloseAll();
+  // 3. Remove leftover vertices, those easiest to remove first.
+  for (int pass = 0; pass < 4; ++pass) {
+    for (uint32_t v = 0; v < nv; ++v) {
+      const VertexIndex vi(v);
+      if (label_[vi] != kFree || !removable_[vi]) continue;
+      const int valence = m_.Valence(vi);
+      const bool take = pass == 0 ? valence == 4 : pass == 1 ? valence == 5 : pass == 2 ? valence >= 6
+                                                                                       : valence == 3;
+      if (take) RemoveLeftoverVertex(vi);
+    }
+  }
+  // 4. Every fine face still free has no odd vertex and stays as it is.
+  for (uint32_t f = 0; f < nf; ++f) {
+    const FaceIndex fi(f);
+    if (face_group_[fi] != kNoGroup) continue;
+    const Face t = m_.FaceVertices(fi);
+    if (!TryGroup(t, {kInvalidVertexIndex, kInvalidVertexIndex, kInvalidVertexIndex}, 0, true)) {
+      return draco::Status(draco::Status::DRACO_ERROR,
+                           "inverse subdivision: fine face " + std::to_string(f) + " cannot be kept 1:1");
+    }
+  }
+  LevelCode code;
+  code.swaps = std::move(swaps_);
+  code.faces.reserve(groups_.size());
+  for (const Group &g : groups_) {
+    if (g.alive) code.faces.push_back(g.face);
+  }
+  return code;
+}
+
+}  // namespace
+
+draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options) {
+  LevelBuilder builder(fine, options);
+  return builder.Run();
+}
+
+}  // namespace draco_iwavelet

@@ -1,0 +1,58 @@
+// Inverse irregular subdivision, one level (Valette, Kim and Prost, section 3.B, "the inverse problem",
+// eq. 8): given M^{j+1}, find a coarser M^j and a subdivision S^j, one of the 11 cases per coarse face
+// (subdivision_cases.h) plus recorded edge swaps (figure 7), such that subdividing M^j by S^j and undoing
+// the swaps gives back M^{j+1} exactly, orientation included.
+//
+// The fine faces are grouped into coarse faces greedily, in time linear in the mesh:
+//  1. 4:1 seeds, first around irregular vertices (they are the natural coarse vertices), then anywhere,
+//     each grown across its split edges as in figure 6 while the neighbouring patch is a 4:1 patch.
+//  2. Closing: every new (odd) vertex splits a coarse edge and must be matched on the other side of that
+//     edge by a 4:1, 3:1 or 2:1 patch; where the other side has too many faces, edges there are swapped;
+//     a vertex that cannot be matched undoes the patch that made it odd (each fine face can be undone only
+//     a bounded number of times, which bounds the work).
+//  3. Leftover vertices are removed by 2:1 merges (a valence-3 vertex first gains an edge by a swap),
+//     closed as in 2.
+//  4. What remains stays 1:1.
+// Boundary vertices are never removed (boundary edges are never split); they take part as coarse corners.
+#ifndef DRACO_IWAVELET_HIERARCHY_INVERSE_SUBDIVISION_H_
+#define DRACO_IWAVELET_HIERARCHY_INVERSE_SUBDIVISION_H_
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "draco/core/status_or.h"
+#include "draco_iwavelet/hierarchy/subdivision_cases.h"
+#include "draco_iwavelet/mesh/corner_table.h"
+
+namespace draco_iwavelet {
+
+// One face of M^j, in the vertex indices of M^{j+1} (coarse vertices keep their fine indices).
+struct CoarseFace {
+  Face corner;    // counter-clockwise
+  Face midpoint;  // midpoint[i]: the fine vertex on edge (corner[i], corner[i+1]); invalid when unsplit
+  uint8_t code;   // subdivision case in this corner frame
+};
+
+// S^j and M^j for one level.
+struct LevelCode {
+  std::vector<CoarseFace> faces;
+  // Edges (fine vertex pairs) of S^j(M^j) that are swapped to give M^{j+1}. No two share a face, so they
+  // can be undone in any order.
+  std::vector<std::array<VertexIndex, 2>> swaps;
+};
+
+struct InverseSubdivisionOptions {
+  bool allow_swaps = true;
+  // How often a fine face may be released from a coarse face that had to be undone.
+  int max_releases_per_face = 2;
+};
+
+// Coarsens `fine` by one level. The swaps are applied to *fine in place, which afterwards is exactly the
+// subdivision of the returned coarse faces (up to the numbering of faces). Fails only on an internal
+// inconsistency (the coarse mesh not being valid), which callers treat as "stop here".
+draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options);
+
+}  // namespace draco_iwavelet
+
+#endif  // DRACO_IWAVELET_HIERARCHY_INVERSE_SUBDIVISION_H_

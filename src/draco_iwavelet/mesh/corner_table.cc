@@ -1,0 +1,216 @@
+#include "draco_iwavelet/mesh/corner_table.h"
+
+#include <string>
+
+namespace draco_iwavelet {
+namespace {
+
+draco::Status Error(const std::string &message) {
+  return draco::Status(draco::Status::DRACO_ERROR, message);
+}
+
+}  // namespace
+
+draco::StatusOr<CornerTable> CornerTable::Create(uint32_t num_vertices,
+                                                 const std::vector<Face> &faces) {
+  if (faces.size() > (uint64_t{1} << 31) / 3) return Error("too many faces");
+  CornerTable t;
+  const uint32_t num_corners = static_cast<uint32_t>(3 * faces.size());
+  t.corner_vertex_.resize(num_corners);
+  t.opposite_.assign(num_corners, kInvalidCornerIndex);
+  t.vertex_corner_.assign(num_vertices, kInvalidCornerIndex);
+
+  for (uint32_t f = 0; f < faces.size(); ++f) {
+    const Face &face = faces[f];
+    for (int i = 0; i < 3; ++i) {
+      if (face[i].value() >= num_vertices) {
+        return Error("face " + std::to_string(f) + " refers to vertex " +
+                     std::to_string(face[i].value()) + " of " + std::to_string(num_vertices));
+      }
+      t.corner_vertex_[CornerIndex(3 * f + i)] = face[i];
+    }
+    if (face[0] == face[1] || face[1] == face[2] || face[2] == face[0]) {
+      return Error("face " + std::to_string(f) + " repeats a vertex");
+    }
+  }
+
+  // Outgoing half-edges per vertex in CSR form: the corner c at v stands for the edge v -> Vertex(Next(c)).
+  std::vector<uint32_t> start(num_vertices + 1, 0);
+  for (uint32_t c = 0; c < num_corners; ++c) ++start[t.corner_vertex_[CornerIndex(c)].value() + 1];
+  for (uint32_t v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
+  std::vector<uint32_t> out(num_corners);
+  {
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (uint32_t c = 0; c < num_corners; ++c) out[fill[t.corner_vertex_[CornerIndex(c)].value()]++] = c;
+  }
+  for (uint32_t c = 0; c < num_corners; ++c) {
+    const CornerIndex ci(c);
+    const VertexIndex a = t.corner_vertex_[ci];
+    const VertexIndex b = t.corner_vertex_[Next(ci)];
+    // The edge a->b is opposite Previous(ci); its twin b->a is held by a corner at b whose next vertex is a.
+    uint32_t twins = 0;
+    CornerIndex twin = kInvalidCornerIndex;
+    for (uint32_t k = start[b.value()]; k < start[b.value() + 1]; ++k) {
+      const CornerIndex cb(out[k]);
+      if (t.corner_vertex_[Next(cb)] == a) {
+        ++twins;
+        twin = cb;
+      }
+    }
+    for (uint32_t k = start[a.value()]; k < start[a.value() + 1]; ++k) {
+      const CornerIndex ca(out[k]);
+      if (ca != ci && t.corner_vertex_[Next(ca)] == b) {
+        return Error("edge " + std::to_string(a.value()) + "-" + std::to_string(b.value()) +
+                     " is used twice in the same direction (faces " + std::to_string(c / 3) + " and " +
+                     std::to_string(ca.value() / 3) + "): inconsistent orientation or a non-manifold edge");
+      }
+    }
+    if (twins > 1) {
+      return Error("edge " + std::to_string(a.value()) + "-" + std::to_string(b.value()) +
+                   " is shared by more than two faces (non-manifold edge)");
+    }
+    if (twins == 1) t.opposite_[Previous(ci)] = Previous(twin);
+  }
+
+  // Vertex corners: the first corner of the fan counter-clockwise (found by swinging clockwise to a
+  // boundary), and a check that the fan holds every corner of the vertex.
+  std::vector<uint32_t> fan_size(num_vertices, 0);
+  for (uint32_t v = 0; v < num_vertices; ++v) {
+    if (start[v] == start[v + 1]) continue;
+    CornerIndex c(out[start[v]]);
+    const CornerIndex first = c;
+    while (true) {
+      const CornerIndex cw = t.SwingCw(c);
+      if (cw == kInvalidCornerIndex || cw == first) break;
+      c = cw;
+    }
+    t.vertex_corner_[VertexIndex(v)] = c;
+    uint32_t count = 0;
+    t.ForEachCorner(VertexIndex(v), [&](CornerIndex) { ++count; });
+    if (count != start[v + 1] - start[v]) {
+      return Error("vertex " + std::to_string(v) + " is non-manifold: its " +
+                   std::to_string(start[v + 1] - start[v]) + " faces form more than one fan");
+    }
+  }
+  return t;
+}
+
+bool CornerTable::IsBoundaryVertex(VertexIndex v) const {
+  const CornerIndex c = vertex_corner_[v];
+  return c != kInvalidCornerIndex && SwingCw(c) == kInvalidCornerIndex;
+}
+
+int CornerTable::Valence(VertexIndex v) const {
+  int faces = 0;
+  ForEachCorner(v, [&](CornerIndex) { ++faces; });
+  return faces + (IsBoundaryVertex(v) ? 1 : 0);
+}
+
+CornerIndex CornerTable::FindHalfEdge(VertexIndex from, VertexIndex to) const {
+  CornerIndex found = kInvalidCornerIndex;
+  ForEachCorner(from, [&](CornerIndex c) {
+    if (corner_vertex_[Next(c)] == to) found = c;
+  });
+  return found;
+}
+
+bool CornerTable::CanSwap(CornerIndex c) const {
+  const CornerIndex o = opposite_[c];
+  if (o == kInvalidCornerIndex) return false;
+  const VertexIndex a = corner_vertex_[c];
+  const VertexIndex d = corner_vertex_[o];
+  return a != d && !HasEdge(a, d);
+}
+
+bool CornerTable::SwapKeepsValence(CornerIndex c) const {
+  // b and x each lose one face; an interior vertex must keep three, a boundary vertex one.
+  for (const VertexIndex &v : {corner_vertex_[Next(c)], corner_vertex_[Previous(c)]}) {
+    int faces = 0;
+    ForEachCorner(v, [&](CornerIndex) { ++faces; });
+    if (faces - 1 < (IsBoundaryVertex(v) ? 1 : 3)) return false;
+  }
+  return true;
+}
+
+void CornerTable::Swap(CornerIndex c) {
+  const CornerIndex o = opposite_[c];
+  const CornerIndex cn = Next(c), cp = Previous(c), on = Next(o), op = Previous(o);
+  const VertexIndex a = corner_vertex_[c];
+  const VertexIndex b = corner_vertex_[cn];
+  const VertexIndex x = corner_vertex_[cp];
+  const VertexIndex d = corner_vertex_[o];
+  const CornerIndex across_xa = opposite_[cn];  // neighbour across x->a
+  const CornerIndex across_bd = opposite_[on];  // neighbour across b->d
+  // Face f = (a, b, x) becomes (a, b, d); face g = (d, x, b) becomes (d, x, a).
+  corner_vertex_[cp] = d;
+  corner_vertex_[op] = a;
+  opposite_[c] = across_bd;
+  if (across_bd != kInvalidCornerIndex) opposite_[across_bd] = c;
+  opposite_[o] = across_xa;
+  if (across_xa != kInvalidCornerIndex) opposite_[across_xa] = o;
+  opposite_[cn] = on;
+  opposite_[on] = cn;
+  if (vertex_corner_[b] == op) vertex_corner_[b] = cn;
+  if (vertex_corner_[x] == cp) vertex_corner_[x] = on;
+}
+
+draco::Status CornerTable::Validate() const {
+  const uint32_t nv = num_vertices();
+  std::vector<uint32_t> corners_at(nv, 0);
+  for (uint32_t ci = 0; ci < num_corners(); ++ci) {
+    const CornerIndex c(ci);
+    const VertexIndex v = corner_vertex_[c];
+    if (v.value() >= nv) return Error("corner " + std::to_string(ci) + " has no valid vertex");
+    ++corners_at[v.value()];
+    if (v == corner_vertex_[Next(c)]) return Error("face " + std::to_string(ci / 3) + " repeats a vertex");
+    const CornerIndex o = opposite_[c];
+    if (o == kInvalidCornerIndex) continue;
+    if (o.value() >= num_corners() || FaceOf(o) == FaceOf(c) || opposite_[o] != c) {
+      return Error("corner " + std::to_string(ci) + " has an inconsistent opposite");
+    }
+    if (corner_vertex_[Next(c)] != corner_vertex_[Previous(o)] ||
+        corner_vertex_[Previous(c)] != corner_vertex_[Next(o)]) {
+      return Error("corner " + std::to_string(ci) + " and its opposite do not share a reversed edge");
+    }
+  }
+  for (uint32_t vi = 0; vi < nv; ++vi) {
+    const VertexIndex v(vi);
+    const CornerIndex c = vertex_corner_[v];
+    if (c == kInvalidCornerIndex) {
+      if (corners_at[vi] != 0) return Error("vertex " + std::to_string(vi) + " has faces but no corner");
+      continue;
+    }
+    if (c.value() >= num_corners() || corner_vertex_[c] != v) {
+      return Error("vertex " + std::to_string(vi) + " has a wrong vertex corner");
+    }
+    if (IsBoundaryVertex(v) && SwingCw(c) != kInvalidCornerIndex) {
+      return Error("boundary vertex " + std::to_string(vi) + " does not start at its fan's first corner");
+    }
+    uint32_t count = 0;
+    bool repeated = false;
+    ForEachCorner(v, [&](CornerIndex cc) {
+      ++count;
+      // Distinct neighbours: the next vertex of every corner of the fan appears once.
+      const VertexIndex n = corner_vertex_[Next(cc)];
+      uint32_t seen = 0;
+      ForEachCorner(v, [&](CornerIndex dd) { seen += corner_vertex_[Next(dd)] == n; });
+      repeated |= seen > 1;
+    });
+    if (count != corners_at[vi]) {
+      return Error("vertex " + std::to_string(vi) + " is non-manifold (more than one fan)");
+    }
+    if (repeated) return Error("vertex " + std::to_string(vi) + " has a repeated edge");
+    if (!IsBoundaryVertex(v) && count < 3) {
+      return Error("interior vertex " + std::to_string(vi) + " has valence " + std::to_string(count));
+    }
+  }
+  return draco::OkStatus();
+}
+
+std::vector<Face> CornerTable::Faces() const {
+  std::vector<Face> faces(num_faces());
+  for (uint32_t f = 0; f < num_faces(); ++f) faces[f] = FaceVertices(FaceIndex(f));
+  return faces;
+}
+
+}  // namespace draco_iwavelet

@@ -1,0 +1,182 @@
+#include "testdata/generators.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "draco_iwavelet/hierarchy/forward_subdivision.h"
+
+namespace draco_iwavelet {
+namespace testdata {
+namespace {
+
+Face F(uint32_t a, uint32_t b, uint32_t c) { return {VertexIndex(a), VertexIndex(b), VertexIndex(c)}; }
+
+}  // namespace
+
+IndexedMesh Icosahedron() {
+  const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
+  const float s = 1.0f / std::sqrt(1.0f + t * t);
+  IndexedMesh m;
+  m.positions = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                 {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  for (Position &p : m.positions) {
+    for (float &x : p) x *= s;
+  }
+  const int faces[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                            {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                            {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                            {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for (const auto &f : faces) m.faces.push_back(F(f[0], f[1], f[2]));
+  return m;
+}
+
+IndexedMesh SubdivideUniformly(const IndexedMesh &mesh, int times, bool to_sphere) {
+  IndexedMesh m = mesh;
+  for (int k = 0; k < times; ++k) {
+    auto table = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces);
+    auto sub = Subdivide(table.value(), std::vector<uint8_t>(m.faces.size(), 10));
+    const SubdivisionResult &r = sub.value();
+    for (const auto &parents : r.parents) {
+      const Position &a = m.positions[parents[0].value()], &b = m.positions[parents[1].value()];
+      Position p = {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2};
+      if (to_sphere) {
+        const float len = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+        for (float &x : p) x /= len;
+      }
+      m.positions.push_back(p);
+    }
+    m.faces = r.mesh.Faces();
+  }
+  return m;
+}
+
+IndexedMesh Torus(int nu, int nv, float major_radius, float minor_radius) {
+  IndexedMesh m;
+  const float pi = 3.14159265358979f;
+  for (int i = 0; i < nu; ++i) {
+    for (int j = 0; j < nv; ++j) {
+      const float u = 2 * pi * i / nu, v = 2 * pi * j / nv;
+      m.positions.push_back({(major_radius + minor_radius * std::cos(v)) * std::cos(u),
+                             (major_radius + minor_radius * std::cos(v)) * std::sin(u),
+                             minor_radius * std::sin(v)});
+    }
+  }
+  auto id = [&](int i, int j) { return static_cast<uint32_t>(((i + nu) % nu) * nv + (j + nv) % nv); };
+  for (int i = 0; i < nu; ++i) {
+    for (int j = 0; j < nv; ++j) {
+      m.faces.push_back(F(id(i, j), id(i + 1, j), id(i + 1, j + 1)));
+      m.faces.push_back(F(id(i, j), id(i + 1, j + 1), id(i, j + 1)));
+    }
+  }
+  return m;
+}
+
+IndexedMesh MarchingTetrahedra(const std::function<float(float, float, float)> &field, float extent,
+                               int cells) {
+  const int n = cells + 1;
+  const float step = 2 * extent / cells;
+  std::vector<float> value(static_cast<size_t>(n) * n * n);
+  auto grid = [&](int x, int y, int z) { return (static_cast<size_t>(z) * n + y) * n + x; };
+  auto point = [&](size_t g) {
+    const int x = static_cast<int>(g % n), y = static_cast<int>(g / n % n), z = static_cast<int>(g / n / n);
+    return Position{-extent + x * step, -extent + y * step, -extent + z * step};
+  };
+  for (int z = 0; z < n; ++z) {
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; ++x) {
+        const Position p = point(grid(x, y, z));
+        float f = field(p[0], p[1], p[2]);
+        if (f == 0) f = 1e-7f;  // no vertex exactly on the surface
+        value[grid(x, y, z)] = f;
+      }
+    }
+  }
+  IndexedMesh m;
+  std::unordered_map<uint64_t, uint32_t> edge_vertex;
+  auto vertex_on = [&](size_t a, size_t b) {
+    if (a > b) std::swap(a, b);
+    const uint64_t key = static_cast<uint64_t>(a) * value.size() + b;
+    auto it = edge_vertex.find(key);
+    if (it != edge_vertex.end()) return it->second;
+    const float t = value[a] / (value[a] - value[b]);
+    const Position pa = point(a), pb = point(b);
+    m.positions.push_back({pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1]), pa[2] + t * (pb[2] - pa[2])});
+    const uint32_t id = static_cast<uint32_t>(m.positions.size() - 1);
+    edge_vertex.emplace(key, id);
+    return id;
+  };
+  auto emit = [&](uint32_t a, uint32_t b, uint32_t c, size_t outside) {
+    // Orient so that the normal points towards the outside grid point.
+    const Position &pa = m.positions[a], &pb = m.positions[b], &pc = m.positions[c];
+    const float u[3] = {pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]};
+    const float v[3] = {pc[0] - pa[0], pc[1] - pa[1], pc[2] - pa[2]};
+    const float nrm[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const Position po = point(outside);
+    const float d = nrm[0] * (po[0] - pa[0]) + nrm[1] * (po[1] - pa[1]) + nrm[2] * (po[2] - pa[2]);
+    m.faces.push_back(d >= 0 ? F(a, b, c) : F(a, c, b));
+  };
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int z = 0; z < cells; ++z) {
+    for (int y = 0; y < cells; ++y) {
+      for (int x = 0; x < cells; ++x) {
+        for (const auto &perm : perms) {
+          int c[3] = {x, y, z};
+          size_t tet[4];
+          tet[0] = grid(c[0], c[1], c[2]);
+          for (int k = 0; k < 3; ++k) {
+            ++c[perm[k]];
+            tet[k + 1] = grid(c[0], c[1], c[2]);
+          }
+          size_t in[4], out[4];
+          int ni = 0, no = 0;
+          for (size_t g : tet) (value[g] < 0 ? in[ni++] : out[no++]) = g;
+          if (ni == 0 || no == 0) continue;
+          if (ni == 1 || no == 1) {
+            const bool lone_inside = ni == 1;
+            const size_t lone = lone_inside ? in[0] : out[0];
+            const size_t *rest = lone_inside ? out : in;
+            const size_t outside = lone_inside ? rest[0] : lone;
+            emit(vertex_on(lone, rest[0]), vertex_on(lone, rest[1]), vertex_on(lone, rest[2]), outside);
+          } else {
+            const uint32_t a = vertex_on(in[0], out[0]), b = vertex_on(in[0], out[1]);
+            const uint32_t c2 = vertex_on(in[1], out[1]), d = vertex_on(in[1], out[0]);
+            emit(a, b, c2, out[0]);
+            emit(a, c2, d, out[0]);
+          }
+        }
+      }
+    }
+  }
+  return m;
+}
+
+IndexedMesh Blob(int cells) {
+  auto field = [](float x, float y, float z) {
+    auto ball = [&](float cx, float cy, float cz, float r) {
+      const float d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz);
+      return r * r / (d2 + 1e-6f);
+    };
+    return 1.0f - (ball(-0.35f, 0, 0, 0.45f) + ball(0.4f, 0.1f, 0, 0.4f) + ball(0, 0.45f, 0.2f, 0.35f));
+  };
+  return MarchingTetrahedra(field, 1.2f, cells);
+}
+
+IndexedMesh GenusSurface(int genus, int cells) {
+  // Tori of radii 0.55 and 0.3 whose centres are 1.3 apart: neighbours overlap, holes stay open.
+  const float spacing = 1.3f, major = 0.55f, minor = 0.3f;
+  const float extent = (genus - 1) / 2.0f * spacing + major + minor + 0.1f;
+  auto field = [=](float x, float y, float z) {
+    float best = 1e9f;
+    for (int k = 0; k < genus; ++k) {
+      const float cx = (k - (genus - 1) / 2.0f) * spacing;
+      const float q = std::sqrt((x - cx) * (x - cx) + y * y) - major;
+      best = std::min(best, std::sqrt(q * q + z * z) - minor);
+    }
+    return best;
+  };
+  return MarchingTetrahedra(field, extent, cells);
+}
+
+}  // namespace testdata
+}  // namespace draco_iwavelet

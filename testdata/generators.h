@@ -1,0 +1,36 @@
+// Generated test meshes with known structure: exact counts for tests, no files to commit.
+#ifndef DRACO_IWAVELET_TESTDATA_GENERATORS_H_
+#define DRACO_IWAVELET_TESTDATA_GENERATORS_H_
+
+#include <functional>
+
+#include "draco_iwavelet/mesh/draco_conversion.h"
+
+namespace draco_iwavelet {
+namespace testdata {
+
+// The regular icosahedron: 12 vertices of valence 5, 20 faces, on the unit sphere.
+IndexedMesh Icosahedron();
+
+// `times` rounds of 1:4 subdivision (every edge split at its midpoint, projected on the unit sphere when
+// `to_sphere`), by the project's own forward subdivision: 20 * 4^times faces from the icosahedron.
+IndexedMesh SubdivideUniformly(const IndexedMesh &mesh, int times, bool to_sphere);
+
+// A torus as a regular grid of nu x nv quads, each cut along the same diagonal: every vertex valence 6.
+IndexedMesh Torus(int nu, int nv, float major_radius, float minor_radius);
+
+// Marching tetrahedra (the cube grid cut into 6 tetrahedra along its main diagonal, Kuhn's
+// triangulation) on the zero set of `field` over the cube [-extent, extent]^3 with `cells` cells per
+// axis; faces oriented with the field increasing outwards. Irregular connectivity, as marching cubes.
+IndexedMesh MarchingTetrahedra(const std::function<float(float, float, float)> &field, float extent,
+                               int cells);
+
+// A genus-0 metaball blob (three merged balls), irregular.
+IndexedMesh Blob(int cells);
+// A closed surface of the given genus (a row of `genus` merged tori), irregular.
+IndexedMesh GenusSurface(int genus, int cells);
+
+}  // namespace testdata
+}  // namespace draco_iwavelet
+
+#endif  // DRACO_IWAVELET_TESTDATA_GENERATORS_H_

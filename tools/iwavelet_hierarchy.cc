@@ -1,0 +1,196 @@
+// iwavelet_hierarchy: builds the irregular subdivision hierarchy of a mesh and prints its levels.
+//
+//   iwavelet_hierarchy -i IN [-o PREFIX] [--json] [--max-levels N] [--no-swaps]
+//   iwavelet_hierarchy --generate NAME [...]     (icosphere5, torus, genus3, blob instead of -i)
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "draco_iwavelet/hierarchy/hierarchy.h"
+#include "draco_iwavelet/mesh/corner_table.h"
+#include "draco_iwavelet/mesh/draco_conversion.h"
+#include "nlohmann/json.hpp"
+#include "testdata/generators.h"
+
+namespace {
+
+using namespace draco_iwavelet;
+
+void Usage(FILE *out) {
+  std::fprintf(out,
+               "Usage: iwavelet_hierarchy -i IN [-o PREFIX] [--json] [--max-levels N] [--no-swaps]\n"
+               "       iwavelet_hierarchy --generate icosphere5|torus|genus3|blob [options]\n"
+               "\n"
+               "Builds the irregular subdivision hierarchy of a triangle mesh (any file Draco reads:\n"
+               "PLY, OBJ, STL, glTF, GLB) down to a base mesh and prints, per level K (0 = base), its\n"
+               "vertices and faces, and for the subdivision S^K that takes it to level K+1: the ratio r,\n"
+               "the count of each of the 11 cases (0 = 1:1, 1-3 = 2:1, 4-9 = 3:1, 10 = 4:1), the edge\n"
+               "swaps, and the order-0 entropy of the code in bits per face of level K+1.\n"
+               "\n"
+               "  -i IN            input mesh\n"
+               "  -o PREFIX        write every level, rebuilt from the base by forward subdivision, as\n"
+               "                   PREFIX_level<K>.ply (positions of the input's vertices)\n"
+               "  --json           print one JSON object instead of the table\n"
+               "  --max-levels N   build at most N levels\n"
+               "  --no-swaps       do not swap edges while merging\n"
+               "  --generate NAME  use a generated mesh instead of -i\n"
+               "  -h, --help       this help\n");
+}
+
+int Fail(const std::string &message) {
+  std::fprintf(stderr, "iwavelet_hierarchy: %s\n", message.c_str());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  std::string input, prefix, generate;
+  bool json = false;
+  HierarchyOptions options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](const char *name) -> const char * {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "iwavelet_hierarchy: %s needs a value\n", name);
+        std::exit(1);
+      }
+      return argv[++i];
+    };
+    if (arg == "-h" || arg == "--help") {
+      Usage(stdout);
+      return 0;
+    } else if (arg == "-i") {
+      input = value("-i");
+    } else if (arg == "-o") {
+      prefix = value("-o");
+    } else if (arg == "--json") {
+      json = true;
+    } else if (arg == "--no-swaps") {
+      options.level.allow_swaps = false;
+    } else if (arg == "--max-levels") {
+      const char *v = value("--max-levels");
+      char *end = nullptr;
+      const long n = std::strtol(v, &end, 10);
+      if (*end != '\0' || n < 0 || n > 1000) return Fail(std::string("bad --max-levels '") + v + "'");
+      options.max_levels = static_cast<int>(n);
+    } else if (arg == "--generate") {
+      generate = value("--generate");
+    } else {
+      Usage(stderr);
+      return Fail("unknown argument '" + arg + "'");
+    }
+  }
+  if (input.empty() == generate.empty()) {
+    Usage(stderr);
+    return Fail("give exactly one of -i IN and --generate NAME");
+  }
+
+  IndexedMesh mesh;
+  if (!generate.empty()) {
+    if (generate == "icosphere5") {
+      mesh = testdata::SubdivideUniformly(testdata::Icosahedron(), 5, true);
+    } else if (generate == "torus") {
+      mesh = testdata::Torus(48, 24, 1.0f, 0.35f);
+    } else if (generate == "genus3") {
+      mesh = testdata::GenusSurface(3, 72);
+    } else if (generate == "blob") {
+      mesh = testdata::Blob(48);
+    } else {
+      return Fail("unknown generated mesh '" + generate + "'");
+    }
+    input = "generated:" + generate;
+  } else {
+    auto read = ReadIndexedMesh(input);
+    if (!read.ok()) return Fail(read.status().error_msg_string());
+    mesh = std::move(read).value();
+  }
+  auto table = CornerTable::Create(static_cast<uint32_t>(mesh.positions.size()), mesh.faces);
+  if (!table.ok()) {
+    return Fail("'" + input + "' is not supported yet: " + table.status().error_msg_string());
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const Hierarchy hierarchy = BuildHierarchy(table.value(), options);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::vector<LevelStats> stats = ComputeLevelStats(hierarchy);
+
+  // Rebuild from the base (as a decoder would), check the finest level against the input, write levels.
+  bool exact = false;
+  std::string write_error;
+  const draco::Status rebuilt = RebuildLevels(hierarchy, [&](const RebuiltLevel &level) {
+    std::vector<Face> faces = level.mesh.Faces();
+    if (level.level == static_cast<int>(hierarchy.levels.size())) {
+      std::vector<Face> as_input = faces;
+      for (Face &t : as_input) {
+        for (VertexIndex &v : t) v = level.input_vertex[v.value()];
+      }
+      exact = SameOrientedTriangles(as_input, mesh.faces);
+    }
+    if (prefix.empty() || !write_error.empty()) return;
+    std::vector<Position> positions(level.input_vertex.size());
+    for (size_t v = 0; v < positions.size(); ++v) positions[v] = mesh.positions[level.input_vertex[v].value()];
+    const std::string path = prefix + "_level" + std::to_string(level.level) + ".ply";
+    const draco::Status s = WriteIndexedMesh(path, positions, faces);
+    if (!s.ok()) write_error = s.error_msg_string();
+  });
+  if (!rebuilt.ok()) return Fail("rebuilding the levels failed: " + rebuilt.error_msg_string());
+  if (!write_error.empty()) return Fail(write_error);
+
+  const double total_code_bits = [&] {
+    double bits = 0;
+    for (const LevelStats &s : stats) bits += s.code_bits;
+    return bits;
+  }();
+  if (json) {
+    nlohmann::json out;
+    out["input"] = input;
+    out["input_vertices"] = mesh.positions.size();
+    out["input_faces"] = mesh.faces.size();
+    out["seconds"] = seconds;
+    out["exact"] = exact;
+    out["stop_reason"] = hierarchy.stop_reason;
+    out["code_bits"] = total_code_bits;
+    nlohmann::json levels = nlohmann::json::array();
+    for (size_t k = 0; k < stats.size(); ++k) {
+      const LevelStats &s = stats[k];
+      nlohmann::json l;
+      l["level"] = k;
+      l["vertices"] = s.vertices;
+      l["faces"] = s.faces;
+      l["swaps"] = s.swaps;
+      if (k + 1 < stats.size()) {
+        l["ratio"] = s.ratio;
+        l["cases"] = s.cases;
+        l["code_bits_per_fine_face"] = s.code_bits_per_fine_face;
+      }
+      levels.push_back(l);
+    }
+    out["levels"] = levels;
+    std::printf("%s\n", out.dump(2).c_str());
+  } else {
+    std::printf("%s: %zu vertices, %zu faces\n", input.c_str(), mesh.positions.size(), mesh.faces.size());
+    std::printf("%5s %9s %9s %6s %6s  %-62s %8s\n", "level", "vertices", "faces", "r", "swaps",
+                "cases 0..10 (1:1 | 2:1 x3 | 3:1 x6 | 4:1)", "bits/f");
+    for (size_t k = 0; k < stats.size(); ++k) {
+      const LevelStats &s = stats[k];
+      std::printf("%5zu %9u %9u", k, s.vertices, s.faces);
+      if (k + 1 < stats.size()) {
+        std::string cases;
+        for (uint32_t c : s.cases) cases += std::to_string(c) + " ";
+        std::printf(" %6.3f %6u  %-62s %8.4f\n", s.ratio, s.swaps, cases.c_str(), s.code_bits_per_fine_face);
+      } else {
+        std::printf("\n");
+      }
+    }
+    std::printf("levels: %zu, base faces: %zu, code: %.0f bits (%.3f bits per input vertex), %.3f s\n",
+                hierarchy.levels.size(), hierarchy.base_faces.size(), total_code_bits,
+                total_code_bits / mesh.positions.size(), seconds);
+    std::printf("stopped: %s\n", hierarchy.stop_reason.c_str());
+    std::printf("finest level rebuilt from the base equals the input: %s\n", exact ? "yes" : "NO");
+    if (!prefix.empty()) std::printf("levels written to %s_level<K>.ply\n", prefix.c_str());
+  }
+  return exact ? 0 : 2;
+}
