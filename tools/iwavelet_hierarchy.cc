@@ -107,10 +107,14 @@ int main(int argc, char **argv) {
     if (!read.ok()) return Fail(read.status().error_msg_string());
     mesh = std::move(read).value();
   }
-  auto table = CornerTable::Create(static_cast<uint32_t>(mesh.positions.size()), mesh.faces);
+  // Non-manifold vertices are split as Draco's corner table splits them; the copies share a position.
+  std::vector<VertexIndex> split_origin;
+  auto table = CornerTable::Create(static_cast<uint32_t>(mesh.positions.size()), mesh.faces, &split_origin);
   if (!table.ok()) {
     return Fail("'" + input + "' is not supported yet: " + table.status().error_msg_string());
   }
+  for (const VertexIndex &v : split_origin) mesh.positions.push_back(mesh.positions[v.value()]);
+  mesh.faces = table.value().Faces();
 
   const auto t0 = std::chrono::steady_clock::now();
   const Hierarchy hierarchy = BuildHierarchy(table.value(), options);
@@ -149,6 +153,7 @@ int main(int argc, char **argv) {
     out["input"] = input;
     out["input_vertices"] = mesh.positions.size();
     out["input_faces"] = mesh.faces.size();
+    out["split_vertices"] = split_origin.size();
     out["seconds"] = seconds;
     out["exact"] = exact;
     out["stop_reason"] = hierarchy.stop_reason;
@@ -171,7 +176,9 @@ int main(int argc, char **argv) {
     out["levels"] = levels;
     std::printf("%s\n", out.dump(2).c_str());
   } else {
-    std::printf("%s: %zu vertices, %zu faces\n", input.c_str(), mesh.positions.size(), mesh.faces.size());
+    std::printf("%s: %zu vertices, %zu faces", input.c_str(), mesh.positions.size(), mesh.faces.size());
+    if (!split_origin.empty()) std::printf(" (%zu non-manifold vertex copies added)", split_origin.size());
+    std::printf("\n");
     std::printf("%5s %9s %9s %6s %6s  %-62s %8s\n", "level", "vertices", "faces", "r", "swaps",
                 "cases 0..10 (1:1 | 2:1 x3 | 3:1 x6 | 4:1)", "bits/f");
     for (size_t k = 0; k < stats.size(); ++k) {

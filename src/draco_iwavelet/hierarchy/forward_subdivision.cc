@@ -28,6 +28,8 @@ draco::StatusOr<SubdivisionResult> Subdivide(const CornerTable &coarse, const st
       return Error("subdivision: face " + std::to_string(f) + " has case code " + std::to_string(codes[f]));
     }
     num_fine += NumFineFaces(codes[f]);
+  }
+  for (uint32_t f = 0; f < nf; ++f) {
     const uint8_t mask = SplitMask(codes[f]);
     for (int i = 0; i < 3; ++i) {
       const bool split = mask >> i & 1u;
@@ -35,7 +37,7 @@ draco::StatusOr<SubdivisionResult> Subdivide(const CornerTable &coarse, const st
       const CornerIndex o = coarse.Opposite(CornerIndex(3 * f + (i + 2) % 3));
       const uint32_t g = o == kInvalidCornerIndex ? nf : o.value() / 3;
       const int j = o == kInvalidCornerIndex ? 0 : (o.value() % 3 + 1) % 3;
-      if (o != kInvalidCornerIndex && (SplitMask(codes[g] < kNumSubdivisionCases ? codes[g] : 0) >> j & 1u) != split) {
+      if (o != kInvalidCornerIndex && (SplitMask(codes[g]) >> j & 1u) != split) {
         return Error("subdivision: edge " + std::to_string(i) + " of face " + std::to_string(f) +
                      " is split on one side only");
       }

@@ -1,6 +1,8 @@
 #include "draco_iwavelet/hierarchy/inverse_subdivision.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <unordered_set>
 
@@ -79,12 +81,14 @@ class LevelBuilder {
   void Commit(const CoarseFace &face, const std::array<FaceIndex, 4> &fine, int num_fine);
   void Release(uint32_t group);
   bool FindOpenSide(VertexIndex v, OpenSide *side) const;
-  bool OtherSideFree(VertexIndex m, const std::array<FaceIndex, 4> &fine, int num_fine) const;
+  bool CanClose(VertexIndex m, VertexIndex p, VertexIndex q) const;
+  bool WalkOpenSide(VertexIndex v, VertexIndex p, VertexIndex q, OpenSide *side) const;
   bool TryQuadAt(FaceIndex center);
   bool TryCloseWithoutSwaps(VertexIndex v, const OpenSide &side);
   bool TrySwapOnOpenSide(VertexIndex v, const OpenSide &side);
   bool SwapAllowed(CornerIndex c) const;
   void DoSwap(CornerIndex c);
+  void UndoSwapsSince(size_t first);
   void Close(VertexIndex v);
   void GrowQuads();
   void CloseAll();
@@ -107,6 +111,10 @@ class LevelBuilder {
   std::vector<Group> groups_;
   std::vector<VertexIndex> queue_;  // odd vertices to look at, read from queue_head_
   size_t queue_head_ = 0;
+  uint32_t releases_ = 0;
+  // Largest open side a new odd vertex may have: 3 closes without swaps, more needs swaps.
+  int max_open_faces_ = 3;
+  std::array<uint32_t, 100> fail_hist_{};
   std::vector<std::array<VertexIndex, 2>> swaps_;
   std::unordered_set<uint64_t> removed_edges_;  // swaps are rare: a set is cheaper than a per-vertex array
 };
@@ -157,7 +165,7 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
     bool closable = true;
     for (int i = 0; i < 3 && closable; ++i) {
       if ((mask >> i & 1u) && label_[mid[i]] == kFree) {
-        closable = OtherSideFree(mid[i], fine, num_fine);
+        closable = CanClose(mid[i], corner[i], corner[(i + 1) % 3]);
       }
     }
     if (!closable) continue;
@@ -167,17 +175,40 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
   return false;
 }
 
-bool LevelBuilder::OtherSideFree(VertexIndex m, const std::array<FaceIndex, 4> &fine, int num_fine) const {
-  // The faces of m outside the patch are the other side of the coarse edge m splits.
-  int outside = 0;
-  bool ok = true;
-  m_.ForEachCorner(m, [&](CornerIndex c) {
-    const FaceIndex f = FaceOf(c);
-    if (std::find(fine.begin(), fine.begin() + num_fine, f) != fine.begin() + num_fine) return;
-    ++outside;
-    ok &= face_group_[f] == kNoGroup;
-  });
-  return ok && outside >= 2 && outside <= kMaxOpenFaces;
+bool LevelBuilder::CanClose(VertexIndex m, VertexIndex p, VertexIndex q) const {
+  // m would split the coarse edge p->q of a new patch; its other side must admit one of the patches
+  // that TryCloseWithoutSwaps tries, or be small enough to be swapped down to one.
+  OpenSide s;
+  if (!WalkOpenSide(m, p, q, &s) || s.num_faces < 2) return false;
+  if (s.num_faces > 3) return s.num_faces <= max_open_faces_;
+  auto is = [&](VertexIndex w, uint8_t l) { return label_[w] == l; };
+  const VertexIndex x = m_.Vertex(Previous(s.corner[0]));
+  if (s.num_faces == 2) {
+    return !is(x, kOdd) || parents_[x][0] == p || parents_[x][1] == p || parents_[x][0] == q ||
+           parents_[x][1] == q;
+  }
+  const VertexIndex y = m_.Vertex(Previous(s.corner[1]));
+  const CornerIndex across = m_.Opposite(s.corner[1]);
+  if (across != kInvalidCornerIndex && !is(x, kEven) && !is(y, kEven)) {
+    const VertexIndex c = m_.Vertex(across);
+    if ((!is(x, kOdd) || IsOddWithParents(x, p, c)) && (!is(y, kOdd) || IsOddWithParents(y, c, q))) return true;
+  }
+  if (!is(x, kOdd) && !is(y, kEven) && (!is(y, kOdd) || IsOddWithParents(y, x, q))) return true;
+  return !is(y, kOdd) && !is(x, kEven) && (!is(x, kOdd) || IsOddWithParents(x, p, y));
+}
+
+bool LevelBuilder::WalkOpenSide(VertexIndex v, VertexIndex p, VertexIndex q, OpenSide *side) const {
+  side->p = p;
+  side->q = q;
+  side->num_faces = 0;
+  CornerIndex c = m_.FindHalfEdge(v, p);
+  while (c != kInvalidCornerIndex) {
+    if (side->num_faces == kMaxOpenFaces || face_group_[FaceOf(c)] != kNoGroup) return false;
+    side->corner[side->num_faces++] = c;
+    if (m_.Vertex(Previous(c)) == q) return true;
+    c = m_.SwingCcw(c);
+  }
+  return false;
 }
 
 void LevelBuilder::Commit(const CoarseFace &face, const std::array<FaceIndex, 4> &fine, int num_fine) {
@@ -204,6 +235,7 @@ void LevelBuilder::Commit(const CoarseFace &face, const std::array<FaceIndex, 4>
 void LevelBuilder::Release(uint32_t g) {
   Group &group = groups_[g];
   group.alive = false;
+  ++releases_;
   for (int k = 0; k < group.num_fine; ++k) {
     face_group_[group.fine[k]] = kNoGroup;
     ++face_releases_[group.fine[k]];
@@ -235,17 +267,7 @@ bool LevelBuilder::FindOpenSide(VertexIndex v, OpenSide *side) const {
   int edge = 0;
   while (edge < 3 && face.midpoint[edge] != v) ++edge;
   if (edge == 3) return false;
-  side->p = face.corner[edge];
-  side->q = face.corner[(edge + 1) % 3];
-  CornerIndex c = m_.FindHalfEdge(v, side->p);
-  side->num_faces = 0;
-  while (c != kInvalidCornerIndex) {
-    if (side->num_faces == kMaxOpenFaces || face_group_[FaceOf(c)] != kNoGroup) return false;
-    side->corner[side->num_faces++] = c;
-    if (m_.Vertex(Previous(c)) == side->q) return true;
-    c = m_.SwingCcw(c);
-  }
-  return false;
+  return WalkOpenSide(v, face.corner[edge], face.corner[(edge + 1) % 3], side);
 }
 
 bool LevelBuilder::TryQuadAt(FaceIndex t) {
@@ -325,13 +347,39 @@ bool LevelBuilder::TrySwapOnOpenSide(VertexIndex v, const OpenSide &s) {
   return false;
 }
 
+void LevelBuilder::UndoSwapsSince(size_t first) {
+  while (swaps_.size() > first) {
+    const std::array<VertexIndex, 2> e = swaps_.back();
+    swaps_.pop_back();
+    const CornerIndex c = Previous(m_.FindHalfEdge(e[0], e[1]));
+    const CornerIndex o = m_.Opposite(c);
+    removed_edges_.erase(EdgeKey(m_.Vertex(c), m_.Vertex(o)));
+    face_swapped_[FaceOf(c)] = 0;
+    face_swapped_[FaceOf(o)] = 0;
+    m_.Swap(c);
+  }
+}
+
 void LevelBuilder::Close(VertexIndex v) {
   OpenSide side;
+  const size_t first_swap = swaps_.size();
   while (FindOpenSide(v, &side)) {
     if (TryCloseWithoutSwaps(v, side)) return;
     if (!options_.allow_swaps || side.num_faces <= 2 || !TrySwapOnOpenSide(v, side)) break;
   }
   if (label_[v] != kOdd || mid_refs_[v] != 1) return;
+  if (std::getenv("IWAVELET_DEBUG")) {
+    OpenSide s2;
+    const bool found = FindOpenSide(v, &s2);
+    int key = found ? s2.num_faces * 10 : 0;
+    if (found && s2.num_faces >= 2) key += label_[m_.Vertex(Previous(s2.corner[0]))];
+    if (found && s2.num_faces >= 3) key += 3 * label_[m_.Vertex(Previous(s2.corner[1]))];
+    bool fresh = found;
+    for (int i = 0; found && i < s2.num_faces; ++i) fresh &= face_releases_[FaceOf(s2.corner[i])] == 0;
+    if (fresh) ++fail_hist_[std::min(key, 99)];
+  }
+  // Swaps that did not lead to a patch are undone: they would cost bits for nothing.
+  UndoSwapsSince(first_swap);
   // No patch fits the open side: undo the coarse face that made v odd.
   m_.ForEachCorner(v, [&](CornerIndex c) {
     const uint32_t g = face_group_[FaceOf(c)];
@@ -340,13 +388,15 @@ void LevelBuilder::Close(VertexIndex v) {
 }
 
 void LevelBuilder::GrowQuads() {
-  // Grow 4:1 patches across the split edges of the patches made so far (figure 6); what cannot grow is
-  // left for closing.
+  // Grow patches across the split edges of the patches made so far (figure 6), 4:1 first; what cannot
+  // be matched without swaps is left for closing.
   while (queue_head_ < queue_.size()) {
     const VertexIndex v = queue_[queue_head_++];
     OpenSide side;
-    if (!FindOpenSide(v, &side) || side.num_faces != 3) continue;
-    TryQuadAt(FaceOf(side.corner[1]));
+    if (!FindOpenSide(v, &side)) continue;
+    // 4:1 where the other side allows it, else the best smaller patch while the neighbourhood is free.
+    if (side.num_faces == 3 && TryQuadAt(FaceOf(side.corner[1]))) continue;
+    TryCloseWithoutSwaps(v, side);
   }
 }
 
@@ -366,6 +416,7 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
     ++valence;
   });
   if (!free_fan) return;
+  const bool raised = valence == 3;
   if (valence == 3) {
     // Give v a fourth edge: swap the edge opposite v in one of its faces.
     if (!options_.allow_swaps) return;
@@ -380,6 +431,7 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
     DoSwap(chosen);
     valence = 4;
   }
+  const size_t first_swap = swaps_.size() - (valence == 4 && raised ? 1 : 0);
   if (valence < 4) return;
   // A 2:1 patch on faces (v, n_i, n_{i+1}), (v, n_{i+1}, n_{i+2}): the coarse face (n_{i+2}, n_i, n_{i+1})
   // with its edge n_{i+2}->n_i split at v; then v's other side is closed as usual.
@@ -399,6 +451,7 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
     ++attempts;
     CloseAll();
   }
+  if (raised && label_[v] == kFree && swaps_.size() == first_swap + 1) UndoSwapsSince(first_swap);
 }
 
 draco::StatusOr<LevelCode> LevelBuilder::Run() {
@@ -415,10 +468,21 @@ draco::StatusOr<LevelCode> LevelBuilder::Run() {
   for (uint32_t f = 0; f < nf; ++f) {
     if (TryQuadAt(FaceIndex(f))) GrowQuads();
   }
+  auto report = [&](const char *phase) {
+    if (!std::getenv("IWAVELET_DEBUG")) return;
+    uint32_t alive = 0, grouped = 0;
+    for (const Group &g : groups_) alive += g.alive, grouped += g.alive ? g.num_fine : 0;
+    std::fprintf(stderr, "%s: groups %u covering %u of %u faces, swaps %zu, releases %u\n", phase, alive, grouped, nf, swaps_.size(), releases_);
+  };
+  report("quads");
   // 2. Close every odd vertex left open.
   queue_head_ = 0;
   CloseAll();
-  // 3. Remove leftover vertices, those easiest to remove first.
+  report("closed");
+  // 3. Remove leftover vertices, those easiest to remove first; their open sides may need swaps. Faces
+  // released while closing get a fresh budget: these attempts are local, one vertex at a time.
+  if (options_.allow_swaps) max_open_faces_ = kMaxOpenFaces;
+  std::fill(face_releases_.begin(), face_releases_.end(), 0);
   for (int pass = 0; pass < 4; ++pass) {
     for (uint32_t v = 0; v < nv; ++v) {
       const VertexIndex vi(v);
@@ -428,6 +492,10 @@ draco::StatusOr<LevelCode> LevelBuilder::Run() {
                                                                                        : valence == 3;
       if (take) RemoveLeftoverVertex(vi);
     }
+  }
+  report("leftover");
+  if (std::getenv("IWAVELET_DEBUG")) {
+    for (int k = 0; k < 100; ++k) if (fail_hist_[k]) std::fprintf(stderr, "fail k=%d labels=%d: %u\n", k / 10, k % 10, fail_hist_[k]);
   }
   // 4. Every fine face still free has no odd vertex and stays as it is.
   for (uint32_t f = 0; f < nf; ++f) {

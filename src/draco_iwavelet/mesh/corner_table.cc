@@ -11,8 +11,9 @@ draco::Status Error(const std::string &message) {
 
 }  // namespace
 
-draco::StatusOr<CornerTable> CornerTable::Create(uint32_t num_vertices,
-                                                 const std::vector<Face> &faces) {
+draco::StatusOr<CornerTable> CornerTable::Create(uint32_t num_vertices, const std::vector<Face> &faces,
+                                                 std::vector<VertexIndex> *split_origin) {
+  if (split_origin != nullptr) split_origin->clear();
   if (faces.size() > (uint64_t{1} << 31) / 3) return Error("too many faces");
   CornerTable t;
   const uint32_t num_corners = static_cast<uint32_t>(3 * faces.size());
@@ -72,24 +73,36 @@ draco::StatusOr<CornerTable> CornerTable::Create(uint32_t num_vertices,
     if (twins == 1) t.opposite_[Previous(ci)] = Previous(twin);
   }
 
-  // Vertex corners: the first corner of the fan counter-clockwise (found by swinging clockwise to a
-  // boundary), and a check that the fan holds every corner of the vertex.
-  std::vector<uint32_t> fan_size(num_vertices, 0);
+  // Vertex corners: the first corner of each fan counter-clockwise (found by swinging clockwise to a
+  // boundary). A vertex with corners outside its first fan is non-manifold.
+  std::vector<uint8_t> visited(num_corners, 0);
   for (uint32_t v = 0; v < num_vertices; ++v) {
-    if (start[v] == start[v + 1]) continue;
-    CornerIndex c(out[start[v]]);
-    const CornerIndex first = c;
-    while (true) {
-      const CornerIndex cw = t.SwingCw(c);
-      if (cw == kInvalidCornerIndex || cw == first) break;
-      c = cw;
-    }
-    t.vertex_corner_[VertexIndex(v)] = c;
-    uint32_t count = 0;
-    t.ForEachCorner(VertexIndex(v), [&](CornerIndex) { ++count; });
-    if (count != start[v + 1] - start[v]) {
-      return Error("vertex " + std::to_string(v) + " is non-manifold: its " +
-                   std::to_string(start[v + 1] - start[v]) + " faces form more than one fan");
+    for (uint32_t k = start[v]; k < start[v + 1]; ++k) {
+      if (visited[out[k]]) continue;
+      CornerIndex c(out[k]);
+      const CornerIndex first = c;
+      while (true) {
+        const CornerIndex cw = t.SwingCw(c);
+        if (cw == kInvalidCornerIndex || cw == first) break;
+        c = cw;
+      }
+      VertexIndex fan_vertex(v);
+      if (t.vertex_corner_[fan_vertex] != kInvalidCornerIndex) {
+        if (split_origin == nullptr) {
+          return Error("vertex " + std::to_string(v) + " is non-manifold: its " +
+                       std::to_string(start[v + 1] - start[v]) + " faces form more than one fan");
+        }
+        fan_vertex = VertexIndex(static_cast<uint32_t>(t.vertex_corner_.size()));
+        t.vertex_corner_.push_back(kInvalidCornerIndex);
+        split_origin->push_back(VertexIndex(v));
+      }
+      t.vertex_corner_[fan_vertex] = c;
+      const CornerIndex fan_start = c;
+      do {
+        visited[c.value()] = 1;
+        t.corner_vertex_[c] = fan_vertex;
+        c = t.SwingCcw(c);
+      } while (c != kInvalidCornerIndex && c != fan_start);
     }
   }
   return t;

@@ -50,7 +50,14 @@ class CornerTable {
   // Builds the table of `faces` over vertices [0, num_vertices). Fails, naming the face or edge, on an
   // index out of range, a face with a repeated vertex, an edge used twice in one direction or by more than
   // two faces, or a vertex whose faces form more than one fan. Time and memory linear in the input.
-  static draco::StatusOr<CornerTable> Create(uint32_t num_vertices, const std::vector<Face> &faces);
+  static draco::StatusOr<CornerTable> Create(uint32_t num_vertices, const std::vector<Face> &faces) {
+    return Create(num_vertices, faces, nullptr);
+  }
+  // As above, but a vertex whose faces form several fans is split as Draco's corner table splits it:
+  // the fan of its first corner keeps the vertex, every other fan gets a new vertex numbered from
+  // num_vertices on; (*split_origin)[k] is the input vertex of new vertex num_vertices + k.
+  static draco::StatusOr<CornerTable> Create(uint32_t num_vertices, const std::vector<Face> &faces,
+                                             std::vector<VertexIndex> *split_origin);
 
   uint32_t num_vertices() const { return static_cast<uint32_t>(vertex_corner_.size()); }
   uint32_t num_faces() const { return static_cast<uint32_t>(corner_vertex_.size() / 3); }

@@ -1,0 +1,162 @@
+#include "draco_iwavelet/hierarchy/hierarchy.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "draco_iwavelet/mesh/draco_conversion.h"
+#include "gtest/gtest.h"
+#include "testdata/generators.h"
+
+namespace draco_iwavelet {
+namespace {
+
+CornerTable Table(const IndexedMesh &m) {
+  return CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
+}
+
+// Fewest faces of a closed surface of genus g: 2 (v + 2g - 2) with v = ceil((7 + sqrt(1 + 48 g)) / 2).
+uint32_t FewestFaces(int genus) {
+  const int v = static_cast<int>(std::ceil((7 + std::sqrt(1.0 + 48.0 * genus)) / 2));
+  return static_cast<uint32_t>(2 * (v + 2 * genus - 2));
+}
+
+// Rebuilds every level from the base; checks each is a valid mesh of the input's Euler characteristic
+// and the finest equals the input, oriented triangle for oriented triangle.
+void ExpectExactRebuild(const Hierarchy &h, const CornerTable &input) {
+  const int euler = [&] {
+    uint32_t used = 0;
+    for (uint32_t v = 0; v < input.num_vertices(); ++v) used += !input.IsIsolated(VertexIndex(v));
+    return static_cast<int>(used) - static_cast<int>(input.num_faces()) / 2;
+  }();
+  bool exact = false;
+  int visited = 0;
+  const draco::Status s = RebuildLevels(h, [&](const RebuiltLevel &level) {
+    ++visited;
+    ASSERT_TRUE(level.mesh.Validate().ok()) << "level " << level.level << ": " << level.mesh.Validate().error_msg_string();
+    EXPECT_EQ(static_cast<int>(level.mesh.num_vertices()) - static_cast<int>(level.mesh.num_faces()) / 2, euler)
+        << "level " << level.level;
+    if (level.level != static_cast<int>(h.levels.size())) return;
+    std::vector<Face> faces = level.mesh.Faces();
+    for (Face &t : faces) {
+      for (VertexIndex &v : t) v = level.input_vertex[v.value()];
+    }
+    exact = SameOrientedTriangles(faces, input.Faces());
+  });
+  ASSERT_TRUE(s.ok()) << s.error_msg_string();
+  EXPECT_EQ(visited, static_cast<int>(h.levels.size()) + 1);
+  EXPECT_TRUE(exact) << "the finest rebuilt level differs from the input";
+}
+
+TEST(HierarchyTest, IcosphereCollapsesToTheIcosahedronInFiveLevels) {
+  const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 5, true);
+  const CornerTable input = Table(m);
+  HierarchyOptions options;
+  options.max_levels = 5;
+  const Hierarchy h = BuildHierarchy(input, options);
+  ASSERT_EQ(h.levels.size(), 5u);
+  ASSERT_EQ(h.base_faces.size(), 20u);
+  const CornerTable base = CornerTable::Create(input.num_vertices(), h.base_faces).value();
+  uint32_t base_vertices = 0;
+  for (uint32_t v = 0; v < base.num_vertices(); ++v) {
+    if (base.IsIsolated(VertexIndex(v))) continue;
+    ++base_vertices;
+    EXPECT_EQ(base.Valence(VertexIndex(v)), 5);
+  }
+  EXPECT_EQ(base_vertices, 12u);
+  const std::vector<LevelStats> stats = ComputeLevelStats(h);
+  for (int j = 0; j < 5; ++j) {
+    EXPECT_EQ(stats[j].faces, 20u << (2 * j));
+    EXPECT_EQ(stats[j].cases[10], stats[j].faces) << "level " << j << " is not all 4:1";
+    EXPECT_DOUBLE_EQ(stats[j].ratio, 4.0);
+    EXPECT_EQ(stats[j].swaps, 0u);
+  }
+  ExpectExactRebuild(h, input);
+  // Without a level limit the same five 4:1 levels sit on top of whatever the icosahedron becomes.
+  const Hierarchy deep = BuildHierarchy(input, HierarchyOptions());
+  ASSERT_GE(deep.levels.size(), 5u);
+  for (size_t j = deep.levels.size() - 5; j < deep.levels.size(); ++j) {
+    for (const CoarseFace &cf : deep.levels[j].faces) ASSERT_EQ(cf.code, 10);
+  }
+  ExpectExactRebuild(deep, input);
+}
+
+TEST(HierarchyTest, RegularTorus) {
+  const CornerTable input = Table(testdata::Torus(48, 24, 1.0f, 0.35f));
+  const Hierarchy h = BuildHierarchy(input, HierarchyOptions());
+  ASSERT_GE(h.levels.size(), 3u);
+  const std::vector<LevelStats> stats = ComputeLevelStats(h);
+  for (size_t j = h.levels.size() - 3; j < h.levels.size(); ++j) EXPECT_DOUBLE_EQ(stats[j].ratio, 4.0);
+  ExpectExactRebuild(h, input);
+}
+
+TEST(HierarchyTest, IrregularGenusThreeSurface) {
+  const CornerTable input = Table(testdata::GenusSurface(3, 56));
+  const Hierarchy h = BuildHierarchy(input, HierarchyOptions());
+  ExpectExactRebuild(h, input);
+  EXPECT_LE(h.base_faces.size(), std::max<size_t>(input.num_faces() / 100, 2 * FewestFaces(3)));
+}
+
+TEST(HierarchyTest, IrregularMarchingTetrahedraBlob) {
+  const CornerTable input = Table(testdata::Blob(40));
+  const Hierarchy h = BuildHierarchy(input, HierarchyOptions());
+  ExpectExactRebuild(h, input);
+  EXPECT_LE(h.base_faces.size(), std::max<size_t>(input.num_faces() / 100, 2 * FewestFaces(0)));
+}
+
+TEST(HierarchyTest, NoSwapsStillExact) {
+  const CornerTable input = Table(testdata::Blob(24));
+  HierarchyOptions options;
+  options.level.allow_swaps = false;
+  const Hierarchy h = BuildHierarchy(input, options);
+  for (const LevelCode &level : h.levels) EXPECT_TRUE(level.swaps.empty());
+  ExpectExactRebuild(h, input);
+}
+
+TEST(HierarchyTest, CorruptHierarchiesFailCleanly) {
+  const CornerTable input = Table(testdata::GenusSurface(3, 40));
+  const Hierarchy good = BuildHierarchy(input, HierarchyOptions());
+  ASSERT_GE(good.levels.size(), 2u);
+  auto fails = [](const Hierarchy &h) { return !RebuildLevels(h, [](const RebuiltLevel &) {}).ok(); };
+  Hierarchy h = good;
+  h.levels[0].faces.pop_back();
+  EXPECT_TRUE(fails(h));
+  h = good;
+  h.levels.back().faces[0].code = 10;  // split edges the neighbours do not split
+  EXPECT_TRUE(fails(h));
+  h = good;
+  h.base_faces[0][0] = VertexIndex(input.num_vertices() + 5);
+  EXPECT_TRUE(fails(h));
+  h = good;
+  size_t j = 0;
+  while (j < h.levels.size() && h.levels[j].swaps.empty()) ++j;
+  ASSERT_LT(j, h.levels.size());
+  h.levels[j].swaps[0] = {h.base_faces[0][0], h.base_faces[0][0]};
+  EXPECT_TRUE(fails(h));
+}
+
+// Every closed single-component mesh of ../shared/corpus, when it is there.
+class CorpusHierarchyTest : public ::testing::TestWithParam<const char *> {};
+
+TEST_P(CorpusHierarchyTest, FinestLevelRebuiltFromTheBaseEqualsTheInput) {
+  const char *env = std::getenv("IWAVELET_CORPUS_DIR");
+  const std::string dir = env ? env : IWAVELET_CORPUS_DIR;
+  const std::string path = dir + "/" + GetParam() + ".ply";
+  if (!std::ifstream(path).good()) GTEST_SKIP() << path << " not found";
+  auto read = ReadIndexedMesh(path);
+  ASSERT_TRUE(read.ok()) << read.status().error_msg_string();
+  std::vector<VertexIndex> split;
+  auto table = CornerTable::Create(static_cast<uint32_t>(read.value().positions.size()), read.value().faces, &split);
+  ASSERT_TRUE(table.ok()) << table.status().error_msg_string();
+  const Hierarchy h = BuildHierarchy(table.value(), HierarchyOptions());
+  EXPECT_GE(h.levels.size(), 3u);
+  EXPECT_LT(h.base_faces.size(), table.value().num_faces() / 4);
+  ExpectExactRebuild(h, table.value());
+}
+
+INSTANTIATE_TEST_SUITE_P(ClosedSingleComponent, CorpusHierarchyTest,
+                         ::testing::Values("bunny_closed", "armadillo", "camel", "elephant", "fandisk", "cow",
+                                           "homer", "man", "femur", "blobby", "knot1", "rotor", "anchor",
+                                           "cheese"));
+
+}  // namespace
+}  // namespace draco_iwavelet

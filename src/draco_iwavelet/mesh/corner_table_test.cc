@@ -1,0 +1,136 @@
+#include "draco_iwavelet/mesh/corner_table.h"
+
+#include "draco_iwavelet/hierarchy/hierarchy.h"
+#include "gtest/gtest.h"
+#include "testdata/generators.h"
+
+namespace draco_iwavelet {
+namespace {
+
+Face F(uint32_t a, uint32_t b, uint32_t c) { return {VertexIndex(a), VertexIndex(b), VertexIndex(c)}; }
+
+TEST(CornerTableTest, OppositesAndFansOfAnIcosahedron) {
+  const IndexedMesh m = testdata::Icosahedron();
+  auto t_or = CornerTable::Create(12, m.faces);
+  ASSERT_TRUE(t_or.ok());
+  const CornerTable &t = t_or.value();
+  EXPECT_EQ(t.num_faces(), 20u);
+  EXPECT_EQ(t.num_corners(), 60u);
+  ASSERT_TRUE(t.Validate().ok());
+  for (uint32_t c = 0; c < 60; ++c) {
+    const CornerIndex ci(c);
+    const CornerIndex o = t.Opposite(ci);
+    ASSERT_NE(o, kInvalidCornerIndex);
+    EXPECT_EQ(t.Opposite(o), ci);
+    // The shared edge is reversed in the neighbour.
+    EXPECT_EQ(t.Vertex(Next(ci)), t.Vertex(Previous(o)));
+    EXPECT_EQ(t.Vertex(Previous(ci)), t.Vertex(Next(o)));
+  }
+  for (uint32_t v = 0; v < 12; ++v) {
+    EXPECT_EQ(t.Valence(VertexIndex(v)), 5);
+    EXPECT_FALSE(t.IsBoundaryVertex(VertexIndex(v)));
+    int neighbours = 0;
+    t.ForEachNeighbor(VertexIndex(v), [&](VertexIndex n) {
+      ++neighbours;
+      EXPECT_TRUE(t.HasEdge(VertexIndex(v), n));
+    });
+    EXPECT_EQ(neighbours, 5);
+  }
+  // Swinging counter-clockwise: the next face holds v -> Previous vertex.
+  const CornerIndex c(0);
+  const CornerIndex ccw = t.SwingCcw(c);
+  EXPECT_EQ(t.Vertex(ccw), t.Vertex(c));
+  EXPECT_EQ(t.Vertex(Next(ccw)), t.Vertex(Previous(c)));
+  EXPECT_EQ(t.SwingCw(ccw), c);
+}
+
+TEST(CornerTableTest, BoundaryFan) {
+  // A fan of three triangles around vertex 0, open between 1 and 4.
+  auto t_or = CornerTable::Create(5, {F(0, 1, 2), F(0, 2, 3), F(0, 3, 4)});
+  ASSERT_TRUE(t_or.ok());
+  const CornerTable &t = t_or.value();
+  ASSERT_TRUE(t.Validate().ok()) << t.Validate().error_msg_string();
+  EXPECT_TRUE(t.IsBoundaryVertex(VertexIndex(0)));
+  EXPECT_EQ(t.Valence(VertexIndex(0)), 4);
+  EXPECT_EQ(t.Valence(VertexIndex(1)), 2);
+  EXPECT_EQ(t.Valence(VertexIndex(2)), 3);
+  int n = 0;
+  t.ForEachNeighbor(VertexIndex(0), [&](VertexIndex) { ++n; });
+  EXPECT_EQ(n, 4);
+  EXPECT_EQ(t.Vertex(t.VertexCorner(VertexIndex(0))), VertexIndex(0));
+  EXPECT_EQ(t.SwingCw(t.VertexCorner(VertexIndex(0))), kInvalidCornerIndex);
+}
+
+TEST(CornerTableTest, IsolatedVerticesAreAllowed) {
+  auto t = CornerTable::Create(6, {F(0, 1, 2)});
+  ASSERT_TRUE(t.ok());
+  EXPECT_TRUE(t.value().IsIsolated(VertexIndex(5)));
+  EXPECT_EQ(t.value().Valence(VertexIndex(5)), 0);
+  EXPECT_TRUE(t.value().Validate().ok());
+}
+
+TEST(CornerTableTest, RefusesBadInputWithAReason) {
+  auto out_of_range = CornerTable::Create(3, {F(0, 1, 3)});
+  ASSERT_FALSE(out_of_range.ok());
+  EXPECT_NE(out_of_range.status().error_msg_string().find("face 0"), std::string::npos);
+  EXPECT_FALSE(CornerTable::Create(3, {F(0, 1, 1)}).ok());
+  // The same directed edge twice: inconsistent orientation.
+  auto flipped = CornerTable::Create(4, {F(0, 1, 2), F(0, 1, 3)});
+  ASSERT_FALSE(flipped.ok());
+  EXPECT_NE(flipped.status().error_msg_string().find("same direction"), std::string::npos);
+  // Three faces on one edge.
+  auto three = CornerTable::Create(5, {F(0, 1, 2), F(1, 0, 3), F(1, 0, 4)});
+  EXPECT_FALSE(three.ok());
+}
+
+TEST(CornerTableTest, SplitsNonManifoldVerticesAsDraco) {
+  // Two triangles touching only at vertex 0: a bow tie.
+  const std::vector<Face> faces = {F(0, 1, 2), F(0, 3, 4)};
+  EXPECT_FALSE(CornerTable::Create(5, faces).ok());
+  std::vector<VertexIndex> origin;
+  auto t = CornerTable::Create(5, faces, &origin);
+  ASSERT_TRUE(t.ok()) << t.status().error_msg_string();
+  ASSERT_EQ(origin.size(), 1u);
+  EXPECT_EQ(origin[0], VertexIndex(0));
+  EXPECT_EQ(t.value().num_vertices(), 6u);
+  EXPECT_TRUE(t.value().Validate().ok());
+  EXPECT_EQ(t.value().FaceVertices(FaceIndex(1))[0], VertexIndex(5));
+}
+
+TEST(CornerTableTest, SwapChangesValencesAndSwapsBack) {
+  const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 1, true);
+  auto t_or = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces);
+  CornerTable t = t_or.value();
+  const CornerIndex c(7);
+  const VertexIndex a = t.Vertex(c), b = t.Vertex(Next(c)), x = t.Vertex(Previous(c));
+  const VertexIndex d = t.Vertex(t.Opposite(c));
+  const int va = t.Valence(a), vb = t.Valence(b), vx = t.Valence(x), vd = t.Valence(d);
+  ASSERT_TRUE(t.CanSwap(c));
+  ASSERT_TRUE(t.SwapKeepsValence(c));
+  t.Swap(c);
+  ASSERT_TRUE(t.Validate().ok()) << t.Validate().error_msg_string();
+  EXPECT_TRUE(t.HasEdge(a, d));
+  EXPECT_FALSE(t.HasEdge(b, x));
+  EXPECT_EQ(t.Valence(a), va + 1);
+  EXPECT_EQ(t.Valence(d), vd + 1);
+  EXPECT_EQ(t.Valence(b), vb - 1);
+  EXPECT_EQ(t.Valence(x), vx - 1);
+  // The new edge a-d cannot be swapped onto an existing edge, and swapping it again restores the mesh.
+  const CornerIndex back = Previous(t.FindHalfEdge(a, d));
+  ASSERT_TRUE(t.CanSwap(back));
+  t.Swap(back);
+  ASSERT_TRUE(t.Validate().ok());
+  EXPECT_TRUE(SameOrientedTriangles(t.Faces(), m.faces));
+}
+
+TEST(CornerTableTest, CannotSwapIntoAnExistingEdgeOrOnABoundary) {
+  // In a tetrahedron the swapped edge always exists already.
+  auto tet = CornerTable::Create(4, {F(0, 1, 2), F(0, 2, 3), F(0, 3, 1), F(1, 3, 2)});
+  ASSERT_TRUE(tet.ok());
+  for (uint32_t c = 0; c < 12; ++c) EXPECT_FALSE(tet.value().CanSwap(CornerIndex(c)));
+  auto open = CornerTable::Create(3, {F(0, 1, 2)});
+  EXPECT_FALSE(open.value().CanSwap(CornerIndex(0)));
+}
+
+}  // namespace
+}  // namespace draco_iwavelet

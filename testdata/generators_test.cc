@@ -1,0 +1,73 @@
+#include "testdata/generators.h"
+
+#include <set>
+#include <utility>
+
+#include "draco_iwavelet/mesh/corner_table.h"
+#include "gtest/gtest.h"
+
+namespace draco_iwavelet {
+namespace testdata {
+namespace {
+
+// Euler characteristic V - E + F of a closed mesh (E = 3F / 2), counting only vertices with faces.
+int EulerCharacteristic(const IndexedMesh &m) {
+  std::set<uint32_t> used;
+  for (const Face &t : m.faces) {
+    for (const VertexIndex &v : t) used.insert(v.value());
+  }
+  return static_cast<int>(used.size()) - static_cast<int>(3 * m.faces.size() / 2) +
+         static_cast<int>(m.faces.size());
+}
+
+void ExpectClosedValid(const IndexedMesh &m) {
+  auto t = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces);
+  ASSERT_TRUE(t.ok()) << t.status().error_msg_string();
+  ASSERT_TRUE(t.value().Validate().ok()) << t.value().Validate().error_msg_string();
+  for (uint32_t v = 0; v < t.value().num_vertices(); ++v) {
+    EXPECT_FALSE(t.value().IsBoundaryVertex(VertexIndex(v))) << "vertex " << v;
+  }
+}
+
+TEST(GeneratorsTest, IcosahedronHasTwelveVerticesOfValenceFive) {
+  const IndexedMesh m = Icosahedron();
+  EXPECT_EQ(m.positions.size(), 12u);
+  EXPECT_EQ(m.faces.size(), 20u);
+  ExpectClosedValid(m);
+  auto t = CornerTable::Create(12, m.faces);
+  for (uint32_t v = 0; v < 12; ++v) EXPECT_EQ(t.value().Valence(VertexIndex(v)), 5);
+}
+
+TEST(GeneratorsTest, UniformSubdivisionCounts) {
+  for (int k = 1; k <= 3; ++k) {
+    const IndexedMesh m = SubdivideUniformly(Icosahedron(), k, true);
+    EXPECT_EQ(m.faces.size(), 20u << (2 * k));
+    EXPECT_EQ(m.positions.size(), 10u * (1u << (2 * k)) + 2);
+    EXPECT_EQ(EulerCharacteristic(m), 2);
+    ExpectClosedValid(m);
+  }
+}
+
+TEST(GeneratorsTest, TorusIsRegularGenusOne) {
+  const IndexedMesh m = Torus(12, 8, 1.0f, 0.3f);
+  EXPECT_EQ(m.positions.size(), 96u);
+  EXPECT_EQ(m.faces.size(), 192u);
+  EXPECT_EQ(EulerCharacteristic(m), 0);
+  ExpectClosedValid(m);
+  auto t = CornerTable::Create(96, m.faces);
+  for (uint32_t v = 0; v < 96; ++v) EXPECT_EQ(t.value().Valence(VertexIndex(v)), 6);
+}
+
+TEST(GeneratorsTest, MarchingTetrahedraSurfacesAreClosedWithTheirGenus) {
+  const IndexedMesh blob = Blob(24);
+  EXPECT_GT(blob.faces.size(), 1000u);
+  EXPECT_EQ(EulerCharacteristic(blob), 2);
+  ExpectClosedValid(blob);
+  const IndexedMesh genus3 = GenusSurface(3, 48);
+  EXPECT_EQ(EulerCharacteristic(genus3), 2 - 2 * 3);
+  ExpectClosedValid(genus3);
+}
+
+}  // namespace
+}  // namespace testdata
+}  // namespace draco_iwavelet
