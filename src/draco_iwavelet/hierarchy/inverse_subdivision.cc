@@ -12,7 +12,7 @@ namespace {
 enum Label : uint8_t { kFree = 0, kEven = 1, kOdd = 2 };
 constexpr uint32_t kNoGroup = UINT32_MAX;
 // An odd vertex whose open side holds more fine faces than this is not worth swapping down.
-constexpr int kMaxOpenFaces = 6;
+constexpr int kMaxOpenFaces = 10;
 
 // The fan of an odd vertex v on the side of its coarse edge (p, q) that no coarse face covers yet:
 // fine faces (v, p, x_1), (v, x_1, x_2), ..., (v, x_{k-1}, q), counter-clockwise about v. The coarse face
@@ -93,6 +93,10 @@ class LevelBuilder {
   void GrowQuads();
   void CloseAll();
   void RemoveLeftoverVertex(VertexIndex v);
+  static constexpr int kMaxFan = 16;
+  int ReadRing(VertexIndex v, std::array<CornerIndex, kMaxFan> *fan) const;
+  bool ReduceToFour(VertexIndex v, VertexIndex p, VertexIndex q);
+  bool RemoveBySwaps(VertexIndex v);
 
   CornerTable &m_;
   const InverseSubdivisionOptions options_;
@@ -409,12 +413,15 @@ void LevelBuilder::CloseAll() {
 
 void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
   if (label_[v] != kFree || !removable_[v]) return;
+  // The attempts at v are bounded here, so v's own faces start with a fresh release budget; the budget
+  // still bounds the closing cascades beyond them.
   bool free_fan = true;
   int valence = 0;
   m_.ForEachCorner(v, [&](CornerIndex c) {
-    free_fan &= Usable(FaceOf(c), false);
+    free_fan &= face_group_[FaceOf(c)] == kNoGroup;
     ++valence;
   });
+  if (free_fan) m_.ForEachCorner(v, [&](CornerIndex c) { face_releases_[FaceOf(c)] = 0; });
   if (!free_fan) return;
   const bool raised = valence == 3;
   if (valence == 3) {
@@ -436,7 +443,6 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
   // A 2:1 patch on faces (v, n_i, n_{i+1}), (v, n_{i+1}, n_{i+2}): the coarse face (n_{i+2}, n_i, n_{i+1})
   // with its edge n_{i+2}->n_i split at v; then v's other side is closed as usual.
   // Closing may swap edges of v, so the fan is read again before every attempt.
-  constexpr int kMaxFan = 16;
   for (int start = 0, attempts = 0; start < valence && attempts < 2 && label_[v] == kFree; ++start) {
     std::array<CornerIndex, kMaxFan> fan;
     int k = 0;
@@ -451,7 +457,82 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
     ++attempts;
     CloseAll();
   }
+  if (label_[v] == kFree && options_.allow_swaps && RemoveBySwaps(v)) return;
   if (raised && label_[v] == kFree && swaps_.size() == first_swap + 1) UndoSwapsSince(first_swap);
+}
+
+int LevelBuilder::ReadRing(VertexIndex v, std::array<CornerIndex, kMaxFan> *fan) const {
+  int n = 0;
+  m_.ForEachCorner(v, [&](CornerIndex c) {
+    if (n < kMaxFan) (*fan)[n] = c;
+    ++n;
+  });
+  return n;
+}
+
+bool LevelBuilder::ReduceToFour(VertexIndex v, VertexIndex p, VertexIndex q) {
+  for (int guard = 0; guard < kMaxFan; ++guard) {
+    std::array<CornerIndex, kMaxFan> fan;
+    const int n = ReadRing(v, &fan);
+    if (n > kMaxFan) return false;
+    int ip = -1, iq = -1;
+    for (int k = 0; k < n; ++k) {
+      const VertexIndex r = m_.Vertex(Next(fan[k]));
+      if (r == p) ip = k;
+      if (r == q) iq = k;
+    }
+    if (ip < 0 || iq < 0) return false;
+    const int side_a = (iq - ip + n) % n, side_b = n - side_a;  // faces on each side
+    if (side_a == 2 && side_b == 2) return true;
+    // Swap away one edge v-x_u inside a side of more than two faces: in face u-1 = (v, r_{u-1}, r_u)
+    // the edge r_u -> v is opposite the corner at r_{u-1}.
+    bool swapped = false;
+    for (int side = 0; side < 2 && !swapped; ++side) {
+      const int from = side == 0 ? ip : iq, len = side == 0 ? side_a : side_b;
+      for (int t = 1; t < len && len > 2 && !swapped; ++t) {
+        const int u = (from + t) % n;
+        if (label_[m_.Vertex(Next(fan[u]))] == kOdd) continue;
+        const CornerIndex c = Next(fan[(u + n - 1) % n]);
+        if (SwapAllowed(c)) {
+          DoSwap(c);
+          swapped = true;
+        }
+      }
+    }
+    if (!swapped) return false;
+  }
+  return false;
+}
+
+bool LevelBuilder::RemoveBySwaps(VertexIndex v) {
+  // Fallback for a vertex the patches above could not remove: two non-adjacent neighbours p and q become
+  // its parents and v's other edges are swapped away until it has valence 4 (p, c, q, d); then two 2:1
+  // patches. Swaps of one level share no face, which limits this to small fans.
+  std::array<CornerIndex, kMaxFan> fan;
+  const int n = ReadRing(v, &fan);
+  if (n < 5 || n > kMaxFan) return false;
+  std::array<VertexIndex, kMaxFan> ring;
+  for (int k = 0; k < n; ++k) ring[k] = m_.Vertex(Next(fan[k]));
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 2; j < n; ++j) {
+      if (j - i > n - 2) continue;
+      const VertexIndex p = ring[i], q = ring[j];
+      if (label_[p] == kOdd || label_[q] == kOdd || m_.HasEdge(p, q) || IsSplitPair(p, q)) continue;
+      const size_t first = swaps_.size();
+      if (ReduceToFour(v, p, q)) {
+        // The face (v, p, c) and the next one (v, c, q) form the 2:1 patch (q, p, c) split at v.
+        const CornerIndex cp = m_.FindHalfEdge(v, p);
+        const VertexIndex c = m_.Vertex(Previous(cp));
+        if (TryGroup({q, p, c}, {v, kInvalidVertexIndex, kInvalidVertexIndex}, 1)) {
+          CloseAll();
+          if (label_[v] == kOdd && mid_refs_[v] == 2) return true;
+        }
+      }
+      if (label_[v] != kFree) return false;
+      UndoSwapsSince(first);
+    }
+  }
+  return false;
 }
 
 draco::StatusOr<LevelCode> LevelBuilder::Run() {

@@ -45,7 +45,7 @@ struct LevelCode {
 struct InverseSubdivisionOptions {
   bool allow_swaps = true;
   // How often a fine face may be released from a coarse face that had to be undone.
-  int max_releases_per_face = 2;
+  int max_releases_per_face = 8;
 };
 
 // Coarsens `fine` by one level. The swaps are applied to *fine in place, which afterwards is exactly the
