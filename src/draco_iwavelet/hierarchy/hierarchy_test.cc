@@ -1,5 +1,6 @@
 #include "draco_iwavelet/hierarchy/hierarchy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -121,8 +122,14 @@ TEST(HierarchyTest, CorruptHierarchiesFailCleanly) {
   h.levels[0].faces.pop_back();
   EXPECT_TRUE(fails(h));
   h = good;
-  h.levels.back().faces[0].code = 10;  // split edges the neighbours do not split
-  EXPECT_TRUE(fails(h));
+  {
+    // A 1:1 face made 4:1 splits edges its neighbours do not split.
+    auto &faces = h.levels.back().faces;
+    auto it = std::find_if(faces.begin(), faces.end(), [](const CoarseFace &cf) { return cf.code == 0; });
+    ASSERT_NE(it, faces.end());
+    it->code = 10;
+    EXPECT_TRUE(fails(h));
+  }
   h = good;
   h.base_faces[0][0] = VertexIndex(input.num_vertices() + 5);
   EXPECT_TRUE(fails(h));
