@@ -31,35 +31,87 @@ double BinaryEntropyBits(uint64_t ones, uint64_t total) {
 
 }  // namespace
 
+namespace {
+
+constexpr uint32_t kStallRetries = 4;
+
+// Undoes the swaps InverseSubdivide applied to `mesh`, last first.
+void UndoSwaps(const LevelCode &code, CornerTable *mesh) {
+  for (auto it = code.swaps.rbegin(); it != code.swaps.rend(); ++it) {
+    mesh->Swap(Previous(mesh->FindHalfEdge((*it)[0], (*it)[1])));
+  }
+}
+
+}  // namespace
+
 Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &options) {
   Hierarchy h;
   h.num_vertices = input.num_vertices();
+  // Each level is compacted to its own vertices, so that coarse levels cost what their size costs;
+  // to_input maps them back to the input's indices, which the level codes use.
   CornerTable current = input;
+  std::vector<VertexIndex> to_input(input.num_vertices());
+  for (uint32_t v = 0; v < input.num_vertices(); ++v) to_input[v] = VertexIndex(v);
   std::vector<LevelCode> fine_to_coarse;
+  std::vector<uint32_t> compact;
   while (options.max_levels <= 0 || static_cast<int>(fine_to_coarse.size()) < options.max_levels) {
-    CornerTable fine = current;
-    auto code = InverseSubdivide(&fine, options.level);
-    if (!code.ok()) {
-      h.stop_reason = code.status().error_msg_string();
+    // The greedy merge depends on the order it visits the mesh in; where it merges nothing, a few other
+    // orders are tried before the hierarchy stops.
+    LevelCode code;
+    bool merged = false;
+    for (uint32_t attempt = 0; attempt <= kStallRetries && !merged; ++attempt) {
+      InverseSubdivisionOptions level_options = options.level;
+      level_options.order_salt = options.level.order_salt + attempt * 977;
+      auto code_or = InverseSubdivide(&current, level_options);
+      if (!code_or.ok()) {
+        h.stop_reason = code_or.status().error_msg_string();
+        break;
+      }
+      code = std::move(code_or).value();
+      merged = code.faces.size() < current.num_faces();
+      if (!merged) UndoSwaps(code, &current);
+    }
+    if (!merged) {
+      if (h.stop_reason.empty()) h.stop_reason = "no face can be merged";
       break;
     }
-    if (code.value().faces.size() >= current.num_faces()) {
-      h.stop_reason = "no face can be merged";
-      break;
+    compact.assign(current.num_vertices(), UINT32_MAX);
+    std::vector<VertexIndex> coarse_to_input;
+    std::vector<Face> coarse_faces(code.faces.size());
+    for (size_t k = 0; k < code.faces.size(); ++k) {
+      for (int i = 0; i < 3; ++i) {
+        const uint32_t v = code.faces[k].corner[i].value();
+        if (compact[v] == UINT32_MAX) {
+          compact[v] = static_cast<uint32_t>(coarse_to_input.size());
+          coarse_to_input.push_back(to_input[v]);
+        }
+        coarse_faces[k][i] = VertexIndex(compact[v]);
+      }
     }
-    std::vector<Face> coarse_faces(code.value().faces.size());
-    for (size_t k = 0; k < coarse_faces.size(); ++k) coarse_faces[k] = code.value().faces[k].corner;
-    auto coarse = CornerTable::Create(h.num_vertices, coarse_faces);
-    draco::Status valid = coarse.ok() ? coarse.value().Validate() : coarse.status();
+    auto coarse = CornerTable::Create(static_cast<uint32_t>(coarse_to_input.size()), coarse_faces);
+    const draco::Status valid = coarse.ok() ? coarse.value().Validate() : coarse.status();
     if (!valid.ok()) {
+      UndoSwaps(code, &current);
       h.stop_reason = "coarse level rejected: " + valid.error_msg_string();
       break;
     }
-    fine_to_coarse.push_back(std::move(code).value());
+    // The code in the input's vertex indices.
+    for (CoarseFace &cf : code.faces) {
+      for (int i = 0; i < 3; ++i) {
+        cf.corner[i] = to_input[cf.corner[i].value()];
+        if (cf.midpoint[i] != kInvalidVertexIndex) cf.midpoint[i] = to_input[cf.midpoint[i].value()];
+      }
+    }
+    for (auto &swap : code.swaps) swap = {to_input[swap[0].value()], to_input[swap[1].value()]};
+    fine_to_coarse.push_back(std::move(code));
     current = std::move(coarse).value();
+    to_input = std::move(coarse_to_input);
   }
   if (h.stop_reason.empty()) h.stop_reason = "level limit reached";
   h.base_faces = current.Faces();
+  for (Face &t : h.base_faces) {
+    for (VertexIndex &v : t) v = to_input[v.value()];
+  }
   h.levels.assign(std::make_move_iterator(fine_to_coarse.rbegin()), std::make_move_iterator(fine_to_coarse.rend()));
   return h;
 }
@@ -138,12 +190,12 @@ draco::Status RebuildLevels(const Hierarchy &h, const std::function<void(const R
         to_rebuilt[input_v.value()] = nv.value();
       }
     }
-    for (const auto &swap : code.swaps) {
+    for (auto it = code.swaps.rbegin(); it != code.swaps.rend(); ++it) {
+      const auto &swap = *it;
       const uint32_t a = to_rebuilt[swap[0].value()], b = to_rebuilt[swap[1].value()];
       if (a == UINT32_MAX || b == UINT32_MAX) return Error("level " + std::to_string(j) + ": swap of unknown vertex");
       CornerIndex c = result.mesh.FindHalfEdge(VertexIndex(a), VertexIndex(b));
-      // Only the structure is checked: the swaps of a level share no face, so undoing them in any order
-      // ends at the same mesh, though a vertex may pass through a low valence on the way.
+      // Undone last first, each swap meets exactly the mesh it made.
       if (c == kInvalidCornerIndex || !result.mesh.CanSwap(Previous(c))) {
         return Error("level " + std::to_string(j) + ": swapped edge not found or not swappable");
       }

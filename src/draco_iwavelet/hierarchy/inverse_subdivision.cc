@@ -1,10 +1,9 @@
 #include "draco_iwavelet/hierarchy/inverse_subdivision.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
-#include <unordered_set>
+
+#include "draco_iwavelet/hierarchy/edge_set.h"
 
 namespace draco_iwavelet {
 namespace {
@@ -17,10 +16,28 @@ constexpr int kMaxOpenFaces = 10;
 // The fan of an odd vertex v on the side of its coarse edge (p, q) that no coarse face covers yet:
 // fine faces (v, p, x_1), (v, x_1, x_2), ..., (v, x_{k-1}, q), counter-clockwise about v. The coarse face
 // that will cover it is (q, p, c) with the edge q->p split at v.
-uint64_t EdgeKey(VertexIndex a, VertexIndex b) {
-  if (b < a) std::swap(a, b);
-  return uint64_t{a.value()} << 32 | b.value();
-}
+// The order in which vertices or faces are visited: identity for salt 0, otherwise i -> (i * step + salt)
+// mod n with step coprime to n, a cheap deterministic permutation.
+class VisitOrder {
+ public:
+  VisitOrder(uint32_t n, uint32_t salt) : n_(n), salt_(n ? salt % n : 0) {
+    if (salt == 0 || n < 3) return;
+    for (const uint64_t prime : {7919u, 104729u, 1299709u, 15485863u}) {
+      if (n % prime != 0) {
+        step_ = prime % n;
+        break;
+      }
+    }
+  }
+  uint32_t operator()(uint32_t i) const {
+    return step_ == 1 && salt_ == 0 ? i : static_cast<uint32_t>((uint64_t{i} * step_ + salt_) % n_);
+  }
+
+ private:
+  uint32_t n_;
+  uint32_t salt_;
+  uint64_t step_ = 1;
+};
 
 struct OpenSide {
   VertexIndex p, q;
@@ -31,7 +48,7 @@ struct OpenSide {
 class LevelBuilder {
  public:
   LevelBuilder(CornerTable *mesh, const InverseSubdivisionOptions &options)
-      : m_(*mesh), options_(options) {
+      : m_(*mesh), options_(options), split_pairs_(mesh->num_faces() / 2) {
     const uint32_t nv = m_.num_vertices(), nf = m_.num_faces();
     label_.assign(nv, kFree);
     removable_.assign(nv, 0);
@@ -39,7 +56,6 @@ class LevelBuilder {
     mid_refs_.assign(nv, 0);
     corner_refs_.assign(nv, 0);
     face_group_.assign(nf, kNoGroup);
-    face_swapped_.assign(nf, 0);
     face_releases_.assign(nf, 0);
     for (uint32_t v = 0; v < nv; ++v) {
       const VertexIndex vi(v);
@@ -61,12 +77,8 @@ class LevelBuilder {
     return label_[w] == kOdd && ((parents_[w][0] == a && parents_[w][1] == b) ||
                                  (parents_[w][0] == b && parents_[w][1] == a));
   }
-  // True when some odd vertex already splits the coarse edge (a, b). Such a vertex is a neighbour of a.
-  bool IsSplitPair(VertexIndex a, VertexIndex b) const {
-    bool found = false;
-    m_.ForEachNeighbor(a, [&](VertexIndex w) { found |= IsOddWithParents(w, a, b); });
-    return found;
-  }
+  // True when some odd vertex already splits the coarse edge (a, b).
+  bool IsSplitPair(VertexIndex a, VertexIndex b) const { return split_pairs_.Contains(a, b); }
   FaceIndex FindFace(const Face &t) const {
     const CornerIndex c = m_.FindHalfEdge(t[0], t[1]);
     if (c == kInvalidCornerIndex || m_.Vertex(Previous(c)) != t[2]) return kInvalidFaceIndex;
@@ -110,7 +122,6 @@ class LevelBuilder {
   PerVertex<uint8_t> mid_refs_;           // live coarse faces that split an edge at the vertex (0, 1, 2)
   PerVertex<uint32_t> corner_refs_;       // live coarse faces with the vertex as a corner
   PerFace<uint32_t> face_group_;
-  PerFace<uint8_t> face_swapped_;
   PerFace<uint8_t> face_releases_;
   std::vector<Group> groups_;
   std::vector<VertexIndex> queue_;  // odd vertices to look at, read from queue_head_
@@ -120,7 +131,7 @@ class LevelBuilder {
   int max_open_faces_ = 3;
   std::array<uint32_t, 100> fail_hist_{};
   std::vector<std::array<VertexIndex, 2>> swaps_;
-  std::unordered_set<uint64_t> removed_edges_;  // swaps are rare: a set is cheaper than a per-vertex array
+  EdgeSet split_pairs_;  // parents of every odd vertex
 };
 
 bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass) {
@@ -228,6 +239,7 @@ void LevelBuilder::Commit(const CoarseFace &face, const std::array<FaceIndex, 4>
     if (label_[m] == kFree) {
       label_[m] = kOdd;
       parents_[m] = {c, face.corner[(i + 1) % 3]};
+      split_pairs_.Insert(parents_[m][0], parents_[m][1]);
       mid_refs_[m] = 1;
       queue_.push_back(m);
     } else {
@@ -239,7 +251,6 @@ void LevelBuilder::Commit(const CoarseFace &face, const std::array<FaceIndex, 4>
 void LevelBuilder::Release(uint32_t g) {
   Group &group = groups_[g];
   group.alive = false;
-  ++releases_;
   for (int k = 0; k < group.num_fine; ++k) {
     face_group_[group.fine[k]] = kNoGroup;
     ++face_releases_[group.fine[k]];
@@ -252,6 +263,7 @@ void LevelBuilder::Release(uint32_t g) {
     const VertexIndex m = group.face.midpoint[i];
     if (--mid_refs_[m] == 0) {
       label_[m] = kFree;
+      split_pairs_.Erase(parents_[m][0], parents_[m][1]);
       parents_[m] = {kInvalidVertexIndex, kInvalidVertexIndex};
     } else {
       queue_.push_back(m);
@@ -313,27 +325,18 @@ bool LevelBuilder::TryCloseWithoutSwaps(VertexIndex v, const OpenSide &s) {
 }
 
 bool LevelBuilder::SwapAllowed(CornerIndex c) const {
-  // Swapping the edge opposite c: faces free and not yet swapped at this level, the edge not half of a
-  // split coarse edge (neither end odd), the new edge not an existing or a split coarse edge.
+  // Swapping the edge opposite c: both faces free, the result valid, the new edge not a split coarse
+  // edge. Swaps are undone last first, so they may follow one another on the same faces.
   const CornerIndex o = m_.Opposite(c);
   if (o == kInvalidCornerIndex) return false;
-  const FaceIndex f = FaceOf(c), g = FaceOf(o);
-  if (face_group_[f] != kNoGroup || face_group_[g] != kNoGroup || face_swapped_[f] || face_swapped_[g]) {
-    return false;
-  }
+  if (face_group_[FaceOf(c)] != kNoGroup || face_group_[FaceOf(o)] != kNoGroup) return false;
   if (!m_.CanSwap(c) || !m_.SwapKeepsValence(c)) return false;
-  const VertexIndex a = m_.Vertex(c), d = m_.Vertex(o);
-  // An edge removed by an earlier swap of this level must not come back: undoing both would then
-  // make it twice.
-  return !IsSplitPair(a, d) && removed_edges_.count(EdgeKey(a, d)) == 0;
+  return !IsSplitPair(m_.Vertex(c), m_.Vertex(o));
 }
 
 void LevelBuilder::DoSwap(CornerIndex c) {
   const CornerIndex o = m_.Opposite(c);
-  face_swapped_[FaceOf(c)] = 1;
-  face_swapped_[FaceOf(o)] = 1;
   swaps_.push_back({m_.Vertex(c), m_.Vertex(o)});
-  removed_edges_.insert(EdgeKey(m_.Vertex(Next(c)), m_.Vertex(Previous(c))));
   m_.Swap(c);
 }
 
@@ -356,10 +359,6 @@ void LevelBuilder::UndoSwapsSince(size_t first) {
     const std::array<VertexIndex, 2> e = swaps_.back();
     swaps_.pop_back();
     const CornerIndex c = Previous(m_.FindHalfEdge(e[0], e[1]));
-    const CornerIndex o = m_.Opposite(c);
-    removed_edges_.erase(EdgeKey(m_.Vertex(c), m_.Vertex(o)));
-    face_swapped_[FaceOf(c)] = 0;
-    face_swapped_[FaceOf(o)] = 0;
     m_.Swap(c);
   }
 }
@@ -372,16 +371,6 @@ void LevelBuilder::Close(VertexIndex v) {
     if (!options_.allow_swaps || side.num_faces <= 2 || !TrySwapOnOpenSide(v, side)) break;
   }
   if (label_[v] != kOdd || mid_refs_[v] != 1) return;
-  if (std::getenv("IWAVELET_DEBUG")) {
-    OpenSide s2;
-    const bool found = FindOpenSide(v, &s2);
-    int key = found ? s2.num_faces * 10 : 0;
-    if (found && s2.num_faces >= 2) key += label_[m_.Vertex(Previous(s2.corner[0]))];
-    if (found && s2.num_faces >= 3) key += 3 * label_[m_.Vertex(Previous(s2.corner[1]))];
-    bool fresh = found;
-    for (int i = 0; found && i < s2.num_faces; ++i) fresh &= face_releases_[FaceOf(s2.corner[i])] == 0;
-    if (fresh) ++fail_hist_[std::min(key, 99)];
-  }
   // Swaps that did not lead to a patch are undone: they would cost bits for nothing.
   UndoSwapsSince(first_swap);
   // No patch fits the open side: undo the coarse face that made v odd.
@@ -507,7 +496,7 @@ bool LevelBuilder::ReduceToFour(VertexIndex v, VertexIndex p, VertexIndex q) {
 bool LevelBuilder::RemoveBySwaps(VertexIndex v) {
   // Fallback for a vertex the patches above could not remove: two non-adjacent neighbours p and q become
   // its parents and v's other edges are swapped away until it has valence 4 (p, c, q, d); then two 2:1
-  // patches. Swaps of one level share no face, which limits this to small fans.
+  // patches.
   std::array<CornerIndex, kMaxFan> fan;
   const int n = ReadRing(v, &fan);
   if (n < 5 || n > kMaxFan) return false;
@@ -537,46 +526,35 @@ bool LevelBuilder::RemoveBySwaps(VertexIndex v) {
 
 draco::StatusOr<LevelCode> LevelBuilder::Run() {
   const uint32_t nv = m_.num_vertices(), nf = m_.num_faces();
+  const VisitOrder vertex_order(nv, options_.order_salt), face_order(nf, options_.order_salt);
   // 1. 4:1 seeds around irregular vertices, then anywhere.
-  for (uint32_t v = 0; v < nv; ++v) {
-    const VertexIndex vi(v);
+  for (uint32_t i = 0; i < nv; ++i) {
+    const VertexIndex vi(vertex_order(i));
     if (m_.IsIsolated(vi) || m_.Valence(vi) == 6) continue;
     m_.ForEachCorner(vi, [&](CornerIndex c) {
       const CornerIndex o = m_.Opposite(c);
       if (o != kInvalidCornerIndex && TryQuadAt(FaceOf(o))) GrowQuads();
     });
   }
-  for (uint32_t f = 0; f < nf; ++f) {
-    if (TryQuadAt(FaceIndex(f))) GrowQuads();
+  for (uint32_t i = 0; i < nf; ++i) {
+    if (TryQuadAt(FaceIndex(face_order(i)))) GrowQuads();
   }
-  auto report = [&](const char *phase) {
-    if (!std::getenv("IWAVELET_DEBUG")) return;
-    uint32_t alive = 0, grouped = 0;
-    for (const Group &g : groups_) alive += g.alive, grouped += g.alive ? g.num_fine : 0;
-    std::fprintf(stderr, "%s: groups %u covering %u of %u faces, swaps %zu, releases %u\n", phase, alive, grouped, nf, swaps_.size(), releases_);
-  };
-  report("quads");
   // 2. Close every odd vertex left open.
   queue_head_ = 0;
   CloseAll();
-  report("closed");
   // 3. Remove leftover vertices, those easiest to remove first; their open sides may need swaps. Faces
   // released while closing get a fresh budget: these attempts are local, one vertex at a time.
   if (options_.allow_swaps) max_open_faces_ = kMaxOpenFaces;
   std::fill(face_releases_.begin(), face_releases_.end(), 0);
   for (int pass = 0; pass < 4; ++pass) {
-    for (uint32_t v = 0; v < nv; ++v) {
-      const VertexIndex vi(v);
+    for (uint32_t i = 0; i < nv; ++i) {
+      const VertexIndex vi(vertex_order(i));
       if (label_[vi] != kFree || !removable_[vi]) continue;
       const int valence = m_.Valence(vi);
       const bool take = pass == 0 ? valence == 4 : pass == 1 ? valence == 5 : pass == 2 ? valence >= 6
                                                                                        : valence == 3;
       if (take) RemoveLeftoverVertex(vi);
     }
-  }
-  report("leftover");
-  if (std::getenv("IWAVELET_DEBUG")) {
-    for (int k = 0; k < 100; ++k) if (fail_hist_[k]) std::fprintf(stderr, "fail k=%d labels=%d: %u\n", k / 10, k % 10, fail_hist_[k]);
   }
   // 4. Every fine face still free has no odd vertex and stays as it is.
   for (uint32_t f = 0; f < nf; ++f) {

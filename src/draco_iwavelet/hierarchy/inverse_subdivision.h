@@ -37,8 +37,9 @@ struct CoarseFace {
 // S^j and M^j for one level.
 struct LevelCode {
   std::vector<CoarseFace> faces;
-  // Edges (fine vertex pairs) of S^j(M^j) that are swapped to give M^{j+1}. No two share a face, so they
-  // can be undone in any order.
+  // The edge swaps applied to M^{j+1}, in order, each as the edge it created (fine vertex pairs).
+  // Undoing them last first on S^j(M^j) gives back M^{j+1}; a later swap may use the faces of an
+  // earlier one, so the order matters.
   std::vector<std::array<VertexIndex, 2>> swaps;
 };
 
@@ -46,6 +47,9 @@ struct InverseSubdivisionOptions {
   bool allow_swaps = true;
   // How often a fine face may be released from a coarse face that had to be undone.
   int max_releases_per_face = 8;
+  // 0 visits vertices and faces in index order; other values in another fixed order (a level that
+  // stalls is tried again in a few other orders).
+  uint32_t order_salt = 0;
 };
 
 // Coarsens `fine` by one level. The swaps are applied to *fine in place, which afterwards is exactly the

@@ -44,33 +44,31 @@ draco::StatusOr<CornerTable> CornerTable::Create(uint32_t num_vertices, const st
     std::vector<uint32_t> fill(start.begin(), start.end() - 1);
     for (uint32_t c = 0; c < num_corners; ++c) out[fill[t.corner_vertex_[CornerIndex(c)].value()]++] = c;
   }
-  for (uint32_t c = 0; c < num_corners; ++c) {
-    const CornerIndex ci(c);
-    const VertexIndex a = t.corner_vertex_[ci];
-    const VertexIndex b = t.corner_vertex_[Next(ci)];
-    // The edge a->b is opposite Previous(ci); its twin b->a is held by a corner at b whose next vertex is a.
-    uint32_t twins = 0;
-    CornerIndex twin = kInvalidCornerIndex;
-    for (uint32_t k = start[b.value()]; k < start[b.value() + 1]; ++k) {
-      const CornerIndex cb(out[k]);
-      if (t.corner_vertex_[Next(cb)] == a) {
-        ++twins;
-        twin = cb;
-      }
-    }
-    for (uint32_t k = start[a.value()]; k < start[a.value() + 1]; ++k) {
+  // Per vertex a: stamp the targets of its outgoing edges (a repeated target is an edge used twice in
+  // one direction, which also catches an edge in more than two faces); then every face (a, b, x) at a
+  // holds the incoming edge x->a, whose twin a->x is the stamped outgoing edge to x.
+  std::vector<uint32_t> stamp(num_vertices, UINT32_MAX);
+  std::vector<uint32_t> slot(num_vertices);
+  for (uint32_t a = 0; a < num_vertices; ++a) {
+    for (uint32_t k = start[a]; k < start[a + 1]; ++k) {
       const CornerIndex ca(out[k]);
-      if (ca != ci && t.corner_vertex_[Next(ca)] == b) {
-        return Error("edge " + std::to_string(a.value()) + "-" + std::to_string(b.value()) +
-                     " is used twice in the same direction (faces " + std::to_string(c / 3) + " and " +
-                     std::to_string(ca.value() / 3) + "): inconsistent orientation or a non-manifold edge");
+      const uint32_t b = t.corner_vertex_[Next(ca)].value();
+      if (stamp[b] == a) {
+        return Error("edge " + std::to_string(a) + "-" + std::to_string(b) +
+                     " is used twice in the same direction (faces " + std::to_string(ca.value() / 3) + " and " +
+                     std::to_string(slot[b] / 3) +
+                     "): inconsistent orientation, or a non-manifold edge shared by more than two faces");
       }
+      stamp[b] = a;
+      slot[b] = ca.value();
     }
-    if (twins > 1) {
-      return Error("edge " + std::to_string(a.value()) + "-" + std::to_string(b.value()) +
-                   " is shared by more than two faces (non-manifold edge)");
+    for (uint32_t k = start[a]; k < start[a + 1]; ++k) {
+      const CornerIndex ca(out[k]);
+      const uint32_t x = t.corner_vertex_[Previous(ca)].value();
+      if (stamp[x] != a) continue;  // x->a has no twin: a boundary edge
+      // x->a is opposite Next(ca); a->x is opposite Previous(slot[x]).
+      t.opposite_[Next(ca)] = Previous(CornerIndex(slot[x]));
     }
-    if (twins == 1) t.opposite_[Previous(ci)] = Previous(twin);
   }
 
   // Vertex corners: the first corner of each fan counter-clockwise (found by swinging clockwise to a
