@@ -27,7 +27,7 @@ void Usage(FILE *out) {
                "PLY, OBJ, STL, glTF, GLB) down to a base mesh and prints, per level K (0 = base), its\n"
                "vertices and faces, and for the subdivision S^K that takes it to level K+1: the ratio r,\n"
                "the count of each of the 11 cases (0 = 1:1, 1-3 = 2:1, 4-9 = 3:1, 10 = 4:1), the edge\n"
-               "swaps, and the order-0 entropy of the code in bits per face of level K+1.\n"
+               "swaps, and the order-0 entropy of the code (cases and swaps) in bits per face of level K+1.\n"
                "\n"
                "  -i IN            input mesh\n"
                "  -o PREFIX        write every level, rebuilt from the base by forward subdivision, as\n"
@@ -143,11 +143,11 @@ int main(int argc, char **argv) {
   if (!rebuilt.ok()) return Fail("rebuilding the levels failed: " + rebuilt.error_msg_string());
   if (!write_error.empty()) return Fail(write_error);
 
-  const double total_code_bits = [&] {
-    double bits = 0;
-    for (const LevelStats &s : stats) bits += s.code_bits;
-    return bits;
-  }();
+  double total_code_bits = 0, total_swap_bits = 0;
+  for (const LevelStats &s : stats) {
+    total_code_bits += s.code_bits;
+    total_swap_bits += s.swap_bits;
+  }
   if (json) {
     nlohmann::json out;
     out["input"] = input;
@@ -158,6 +158,7 @@ int main(int argc, char **argv) {
     out["exact"] = exact;
     out["stop_reason"] = hierarchy.stop_reason;
     out["code_bits"] = total_code_bits;
+    out["swap_bits"] = total_swap_bits;
     nlohmann::json levels = nlohmann::json::array();
     for (size_t k = 0; k < stats.size(); ++k) {
       const LevelStats &s = stats[k];
@@ -170,6 +171,9 @@ int main(int argc, char **argv) {
         l["ratio"] = s.ratio;
         l["cases"] = s.cases;
         l["code_bits_per_fine_face"] = s.code_bits_per_fine_face;
+        l["case_bits"] = s.case_bits;
+        l["swap_bits"] = s.swap_bits;
+        l["swap_rounds"] = s.swap_rounds;
       }
       levels.push_back(l);
     }
@@ -192,9 +196,11 @@ int main(int argc, char **argv) {
         std::printf("\n");
       }
     }
-    std::printf("levels: %zu, base faces: %zu, code: %.0f bits (%.3f bits per input vertex), %.3f s\n",
+    std::printf("levels: %zu, base faces: %zu, code: %.0f bits (%.3f bits per input vertex, %.0f%% of them for "
+                "swaps), %.3f s\n",
                 hierarchy.levels.size(), hierarchy.base_faces.size(), total_code_bits,
-                total_code_bits / mesh.positions.size(), seconds);
+                total_code_bits / mesh.positions.size(), total_code_bits > 0 ? 100 * total_swap_bits / total_code_bits : 0.0,
+                seconds);
     std::printf("stopped: %s\n", hierarchy.stop_reason.c_str());
     std::printf("finest level rebuilt from the base equals the input: %s\n", exact ? "yes" : "NO");
     if (!prefix.empty()) std::printf("levels written to %s_level<K>.ply\n", prefix.c_str());

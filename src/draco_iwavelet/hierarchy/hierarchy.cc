@@ -38,7 +38,7 @@ constexpr uint32_t kStallRetries = 4;
 // Undoes the swaps InverseSubdivide applied to `mesh`, last first.
 void UndoSwaps(const LevelCode &code, CornerTable *mesh) {
   for (auto it = code.swaps.rbegin(); it != code.swaps.rend(); ++it) {
-    mesh->Swap(Previous(mesh->FindHalfEdge((*it)[0], (*it)[1])));
+    mesh->Swap(Previous(mesh->FindHalfEdge(it->edge[0], it->edge[1])));
   }
 }
 
@@ -102,7 +102,7 @@ Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &optio
         if (cf.midpoint[i] != kInvalidVertexIndex) cf.midpoint[i] = to_input[cf.midpoint[i].value()];
       }
     }
-    for (auto &swap : code.swaps) swap = {to_input[swap[0].value()], to_input[swap[1].value()]};
+    for (EdgeSwap &swap : code.swaps) swap.edge = {to_input[swap.edge[0].value()], to_input[swap.edge[1].value()]};
     fine_to_coarse.push_back(std::move(code));
     current = std::move(coarse).value();
     to_input = std::move(coarse_to_input);
@@ -191,8 +191,11 @@ draco::Status RebuildLevels(const Hierarchy &h, const std::function<void(const R
       }
     }
     for (auto it = code.swaps.rbegin(); it != code.swaps.rend(); ++it) {
-      const auto &swap = *it;
-      const uint32_t a = to_rebuilt[swap[0].value()], b = to_rebuilt[swap[1].value()];
+      const std::array<VertexIndex, 2> &edge = it->edge;
+      if (edge[0].value() >= h.num_vertices || edge[1].value() >= h.num_vertices) {
+        return Error("level " + std::to_string(j) + ": swap of a vertex out of range");
+      }
+      const uint32_t a = to_rebuilt[edge[0].value()], b = to_rebuilt[edge[1].value()];
       if (a == UINT32_MAX || b == UINT32_MAX) return Error("level " + std::to_string(j) + ": swap of unknown vertex");
       CornerIndex c = result.mesh.FindHalfEdge(VertexIndex(a), VertexIndex(b));
       // Undone last first, each swap meets exactly the mesh it made.
@@ -232,11 +235,30 @@ std::vector<LevelStats> ComputeLevelStats(const Hierarchy &h) {
     }
     new_vertices /= 2;  // every split edge of a closed surface is counted by its two faces
     s.swaps = static_cast<uint32_t>(code.swaps.size());
-    double bits = 0;
+    // The cases either as one symbol per coarse face, or as one split flag per coarse edge plus a
+    // diagonal flag per 3:1 face; a coder takes the cheaper.
+    double case_bits = 0;
     for (uint32_t c : s.cases) {
-      if (c) bits -= c * std::log2(static_cast<double>(c) / code.faces.size());
+      if (c) case_bits -= c * std::log2(static_cast<double>(c) / code.faces.size());
     }
-    bits += BinaryEntropyBits(s.swaps, uint64_t{3} * fine_faces / 2);
+    uint32_t three_to_one = 0, diagonal_ones = 0;
+    for (uint8_t c = 4; c <= 9; ++c) {
+      three_to_one += s.cases[c];
+      diagonal_ones += Diagonal(c) ? s.cases[c] : 0;
+    }
+    const double edge_bits = BinaryEntropyBits(new_vertices, uint64_t{3} * s.faces / 2) +
+                             BinaryEntropyBits(diagonal_ones, three_to_one);
+    s.case_bits = std::min(case_bits, edge_bits);
+    // Swaps as one flag per fine edge and round (the rounds undone last first).
+    std::vector<uint64_t> per_round;
+    for (const EdgeSwap &swap : code.swaps) {
+      if (swap.round >= per_round.size()) per_round.resize(swap.round + 1, 0);
+      ++per_round[swap.round];
+    }
+    s.swap_bits = 0;
+    for (const uint64_t n_round : per_round) s.swap_bits += BinaryEntropyBits(n_round, uint64_t{3} * fine_faces / 2);
+    s.swap_rounds = static_cast<uint32_t>(per_round.size());
+    const double bits = s.case_bits + s.swap_bits;
     s.code_bits = bits;
     s.code_bits_per_fine_face = fine_faces ? bits / fine_faces : 0;
     s.ratio = s.faces ? static_cast<double>(fine_faces) / s.faces : 0;

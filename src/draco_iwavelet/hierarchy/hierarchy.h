@@ -55,9 +55,14 @@ struct LevelStats {
   double ratio = 0;  // faces of the next finer level over faces of this one (r^j, eq. 6); 0 for the finest
   std::array<uint32_t, 11> cases{};  // case counts of S^j
   uint32_t swaps = 0;
-  // Order-0 entropy of S^j (case codes, plus a swap flag per fine edge) per face of level j+1.
-  double code_bits_per_fine_face = 0;
+  uint32_t swap_rounds = 0;
+  // Order-0 entropy estimates of S^j: the cases (the cheaper of one symbol per coarse face and one split
+  // flag per coarse edge plus a diagonal flag per 3:1 face) and the swaps (one flag per fine edge and
+  // round); their sum in all and per face of level j+1.
+  double case_bits = 0;
+  double swap_bits = 0;
   double code_bits = 0;
+  double code_bits_per_fine_face = 0;
 };
 std::vector<LevelStats> ComputeLevelStats(const Hierarchy &hierarchy);
 

@@ -137,7 +137,7 @@ TEST(HierarchyTest, CorruptHierarchiesFailCleanly) {
   size_t j = 0;
   while (j < h.levels.size() && h.levels[j].swaps.empty()) ++j;
   ASSERT_LT(j, h.levels.size());
-  h.levels[j].swaps[0] = {h.base_faces[0][0], h.base_faces[0][0]};
+  h.levels[j].swaps[0].edge = {h.base_faces[0][0], h.base_faces[0][0]};
   EXPECT_TRUE(fails(h));
 }
 

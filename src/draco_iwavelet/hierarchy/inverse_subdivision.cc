@@ -57,6 +57,7 @@ class LevelBuilder {
     corner_refs_.assign(nv, 0);
     face_group_.assign(nf, kNoGroup);
     face_releases_.assign(nf, 0);
+    face_rounds_.assign(nf, 0);
     for (uint32_t v = 0; v < nv; ++v) {
       const VertexIndex vi(v);
       removable_[vi] = !m_.IsIsolated(vi) && !m_.IsBoundaryVertex(vi);
@@ -130,7 +131,13 @@ class LevelBuilder {
   // Largest open side a new odd vertex may have: 3 closes without swaps, more needs swaps.
   int max_open_faces_ = 3;
   std::array<uint32_t, 100> fail_hist_{};
-  std::vector<std::array<VertexIndex, 2>> swaps_;
+  std::vector<EdgeSwap> swaps_;
+  struct SwapUndo {
+    FaceIndex f, g;
+    uint32_t f_rounds, g_rounds;
+  };
+  std::vector<SwapUndo> swap_undo_;
+  PerFace<uint32_t> face_rounds_;  // 1 + the round of the last swap on the face, 0 for none
   EdgeSet split_pairs_;  // parents of every odd vertex
 };
 
@@ -318,8 +325,16 @@ bool LevelBuilder::TryCloseWithoutSwaps(VertexIndex v, const OpenSide &s) {
     const VertexIndex y = m_.Vertex(Previous(s.corner[1]));
     const CornerIndex across = m_.Opposite(s.corner[1]);
     if (across != kInvalidCornerIndex && TryGroup({q, p, m_.Vertex(across)}, {v, x, y}, 7)) return true;
-    if (label_[x] != kOdd && TryGroup({q, p, x}, {v, kInvalidVertexIndex, y}, 5)) return true;
-    if (label_[y] != kOdd && TryGroup({q, p, y}, {v, x, kInvalidVertexIndex}, 3)) return true;
+    // 3:1: one of x, y is the coarse corner, the other splits its edge; the vertex of higher valence
+    // is the likelier corner (coarse vertices gain edges under subdivision, new ones have 4 to 6).
+    const bool x_first = m_.Valence(x) >= m_.Valence(y);
+    for (int k = 0; k < 2; ++k) {
+      if ((k == 0) == x_first) {
+        if (label_[x] != kOdd && TryGroup({q, p, x}, {v, kInvalidVertexIndex, y}, 5)) return true;
+      } else {
+        if (label_[y] != kOdd && TryGroup({q, p, y}, {v, x, kInvalidVertexIndex}, 3)) return true;
+      }
+    }
   }
   return false;
 }
@@ -336,7 +351,12 @@ bool LevelBuilder::SwapAllowed(CornerIndex c) const {
 
 void LevelBuilder::DoSwap(CornerIndex c) {
   const CornerIndex o = m_.Opposite(c);
-  swaps_.push_back({m_.Vertex(c), m_.Vertex(o)});
+  const FaceIndex f = FaceOf(c), g = FaceOf(o);
+  // A swap on a face an earlier swap touched must be undone before it: it goes in a later round.
+  const uint32_t round = std::max(face_rounds_[f], face_rounds_[g]);
+  swaps_.push_back({{m_.Vertex(c), m_.Vertex(o)}, round});
+  swap_undo_.push_back({f, g, face_rounds_[f], face_rounds_[g]});
+  face_rounds_[f] = face_rounds_[g] = round + 1;
   m_.Swap(c);
 }
 
@@ -356,10 +376,13 @@ bool LevelBuilder::TrySwapOnOpenSide(VertexIndex v, const OpenSide &s) {
 
 void LevelBuilder::UndoSwapsSince(size_t first) {
   while (swaps_.size() > first) {
-    const std::array<VertexIndex, 2> e = swaps_.back();
+    const std::array<VertexIndex, 2> e = swaps_.back().edge;
+    const SwapUndo &undo = swap_undo_.back();
+    face_rounds_[undo.f] = undo.f_rounds;
+    face_rounds_[undo.g] = undo.g_rounds;
     swaps_.pop_back();
-    const CornerIndex c = Previous(m_.FindHalfEdge(e[0], e[1]));
-    m_.Swap(c);
+    swap_undo_.pop_back();
+    m_.Swap(Previous(m_.FindHalfEdge(e[0], e[1])));
   }
 }
 
@@ -429,20 +452,34 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
   }
   const size_t first_swap = swaps_.size() - (valence == 4 && raised ? 1 : 0);
   if (valence < 4) return;
-  // A 2:1 patch on faces (v, n_i, n_{i+1}), (v, n_{i+1}, n_{i+2}): the coarse face (n_{i+2}, n_i, n_{i+1})
-  // with its edge n_{i+2}->n_i split at v; then v's other side is closed as usual.
-  // Closing may swap edges of v, so the fan is read again before every attempt.
-  for (int start = 0, attempts = 0; start < valence && attempts < 2 && label_[v] == kFree; ++start) {
+  // Start a patch on one side of v: parents r_i and r_{i+s} around a side of s = 3 faces (4:1 or 3:1)
+  // or s = 2 (2:1), bigger patches and higher-valence parents first; then v's other side is closed as
+  // usual. Closing may swap edges of v, so each start is checked against the fan as it is then.
+  struct Start {
+    int size, score;
+    VertexIndex p, q;
+  };
+  std::array<Start, 2 * kMaxFan> starts;
+  int num_starts = 0;
+  {
     std::array<CornerIndex, kMaxFan> fan;
-    int k = 0;
-    m_.ForEachCorner(v, [&](CornerIndex c) {
-      if (k < kMaxFan) fan[k] = c;
-      ++k;
-    });
-    if (k != valence || k > kMaxFan) return;
-    const CornerIndex c = fan[start], c2 = fan[(start + 1) % k];
-    const VertexIndex ni = m_.Vertex(Next(c)), ni1 = m_.Vertex(Previous(c)), ni2 = m_.Vertex(Previous(c2));
-    if (!TryGroup({ni2, ni, ni1}, {v, kInvalidVertexIndex, kInvalidVertexIndex}, 1)) continue;
+    const int n = ReadRing(v, &fan);
+    if (n != valence || n > kMaxFan) return;
+    for (int size = 3; size >= 2; --size) {
+      if (n - size < 2) continue;
+      for (int i = 0; i < n; ++i) {
+        const VertexIndex p = m_.Vertex(Next(fan[i])), q = m_.Vertex(Next(fan[(i + size) % n]));
+        starts[num_starts++] = {size, m_.Valence(p) + m_.Valence(q), p, q};
+      }
+    }
+  }
+  std::stable_sort(starts.begin(), starts.begin() + num_starts, [](const Start &a, const Start &b) {
+    return a.size != b.size ? a.size > b.size : a.score > b.score;
+  });
+  for (int k = 0, attempts = 0; k < num_starts && attempts < 3 && label_[v] == kFree; ++k) {
+    OpenSide side;
+    if (!WalkOpenSide(v, starts[k].p, starts[k].q, &side) || side.num_faces != starts[k].size) continue;
+    if (!TryCloseWithoutSwaps(v, side)) continue;
     ++attempts;
     CloseAll();
   }

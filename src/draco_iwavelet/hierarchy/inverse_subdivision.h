@@ -34,13 +34,19 @@ struct CoarseFace {
   uint8_t code;   // subdivision case in this corner frame
 };
 
+// An edge swap made while coarsening M^{j+1}, recorded as the edge it created (fine vertex pairs).
+struct EdgeSwap {
+  std::array<VertexIndex, 2> edge;
+  // Swaps of one round share no face. A swap that shares a face with an earlier one is in a later
+  // round, so undoing the rounds last first (in any order within a round) undoes the swaps exactly.
+  uint32_t round;
+};
+
 // S^j and M^j for one level.
 struct LevelCode {
   std::vector<CoarseFace> faces;
-  // The edge swaps applied to M^{j+1}, in order, each as the edge it created (fine vertex pairs).
-  // Undoing them last first on S^j(M^j) gives back M^{j+1}; a later swap may use the faces of an
-  // earlier one, so the order matters.
-  std::vector<std::array<VertexIndex, 2>> swaps;
+  // In the order made; undoing them last first on S^j(M^j) gives back M^{j+1}.
+  std::vector<EdgeSwap> swaps;
 };
 
 struct InverseSubdivisionOptions {
