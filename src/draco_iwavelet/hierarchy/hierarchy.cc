@@ -33,7 +33,10 @@ double BinaryEntropyBits(uint64_t ones, uint64_t total) {
 
 namespace {
 
+// Stalls that other visiting orders get past happen on the small, irregular coarse levels; on large
+// levels a retry would cost more than it could win.
 constexpr uint32_t kStallRetries = 4;
+constexpr uint32_t kStallRetryMaxFaces = 4096;
 
 // Undoes the swaps InverseSubdivide applied to `mesh`, last first.
 void UndoSwaps(const LevelCode &code, CornerTable *mesh) {
@@ -55,11 +58,12 @@ Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &optio
   std::vector<LevelCode> fine_to_coarse;
   std::vector<uint32_t> compact;
   while (options.max_levels <= 0 || static_cast<int>(fine_to_coarse.size()) < options.max_levels) {
-    // The greedy merge depends on the order it visits the mesh in; where it merges nothing, a few other
-    // orders are tried before the hierarchy stops.
+    // The greedy merge depends on the order it visits the mesh in; where it merges too little on a small
+    // level, a few other orders are tried before the hierarchy stops.
     LevelCode code;
     bool merged = false;
-    for (uint32_t attempt = 0; attempt <= kStallRetries && !merged; ++attempt) {
+    const uint32_t retries = current.num_faces() <= kStallRetryMaxFaces ? kStallRetries : 0;
+    for (uint32_t attempt = 0; attempt <= retries && !merged; ++attempt) {
       InverseSubdivisionOptions level_options = options.level;
       level_options.order_salt = options.level.order_salt + attempt * 977;
       auto code_or = InverseSubdivide(&current, level_options);
@@ -68,11 +72,12 @@ Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &optio
         break;
       }
       code = std::move(code_or).value();
-      merged = code.faces.size() < current.num_faces();
+      const double removed = static_cast<double>(current.num_faces()) - code.faces.size();
+      merged = removed > 0 && removed >= options.min_merged_fraction * current.num_faces();
       if (!merged) UndoSwaps(code, &current);
     }
     if (!merged) {
-      if (h.stop_reason.empty()) h.stop_reason = "no face can be merged";
+      if (h.stop_reason.empty()) h.stop_reason = "too few faces can be merged";
       break;
     }
     compact.assign(current.num_vertices(), UINT32_MAX);

@@ -20,6 +20,9 @@ struct HierarchyOptions {
   InverseSubdivisionOptions level;
   // Stop after this many levels (0: no limit but the mesh's own).
   int max_levels = 0;
+  // Stop at a level that would remove fewer than this fraction of the faces (and always at one that
+  // removes none): such a level costs a full code for almost no coarsening.
+  double min_merged_fraction = 0.005;
 };
 
 struct Hierarchy {
@@ -30,7 +33,7 @@ struct Hierarchy {
   std::string stop_reason;  // why no coarser level was built
 };
 
-// Builds the hierarchy of a mesh. Stops when a level no longer removes a face, when options.max_levels
+// Builds the hierarchy of a mesh. Stops when a level would remove too few faces, when options.max_levels
 // is reached, or when a level cannot be built (the reason is kept in stop_reason; the levels built so far
 // stay valid).
 Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &options);

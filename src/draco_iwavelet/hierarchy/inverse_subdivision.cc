@@ -1,6 +1,7 @@
 #include "draco_iwavelet/hierarchy/inverse_subdivision.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <string>
 
 #include "draco_iwavelet/hierarchy/edge_set.h"
@@ -128,6 +129,10 @@ class LevelBuilder {
   std::vector<VertexIndex> queue_;  // odd vertices to look at, read from queue_head_
   size_t queue_head_ = 0;
   uint32_t releases_ = 0;
+  // Patches a single removal attempt may still make (its closing may chain through 3:1 patches); the
+  // bound keeps a failing chain from running through the whole mesh again and again.
+  int64_t commit_budget_ = INT64_MAX;
+  static constexpr int64_t kCommitsPerAttempt = 16;
   // Largest open side a new odd vertex may have: 3 closes without swaps, more needs swaps.
   int max_open_faces_ = 3;
   std::array<uint32_t, 100> fail_hist_{};
@@ -142,6 +147,7 @@ class LevelBuilder {
 };
 
 bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass) {
+  if (commit_budget_ <= 0 && !final_pass) return false;
   // Every vertex of the patch is distinct; corners are not odd; midpoints are removable and either new or
   // already odd with the same parents and still open.
   std::array<VertexIndex, 6> all;
@@ -234,6 +240,7 @@ bool LevelBuilder::WalkOpenSide(VertexIndex v, VertexIndex p, VertexIndex q, Ope
 }
 
 void LevelBuilder::Commit(const CoarseFace &face, const std::array<FaceIndex, 4> &fine, int num_fine) {
+  --commit_budget_;
   const uint32_t g = static_cast<uint32_t>(groups_.size());
   groups_.push_back(Group{face, fine, static_cast<uint8_t>(num_fine), true});
   for (int k = 0; k < num_fine; ++k) face_group_[fine[k]] = g;
@@ -434,6 +441,7 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
     ++valence;
   });
   if (free_fan) m_.ForEachCorner(v, [&](CornerIndex c) { face_releases_[FaceOf(c)] = 0; });
+  commit_budget_ = kCommitsPerAttempt;
   if (!free_fan) return;
   const bool raised = valence == 3;
   if (valence == 3) {
@@ -545,6 +553,7 @@ bool LevelBuilder::RemoveBySwaps(VertexIndex v) {
       const VertexIndex p = ring[i], q = ring[j];
       if (label_[p] == kOdd || label_[q] == kOdd || m_.HasEdge(p, q) || IsSplitPair(p, q)) continue;
       const size_t first = swaps_.size();
+      commit_budget_ = kCommitsPerAttempt;
       if (ReduceToFour(v, p, q)) {
         // The face (v, p, c) and the next one (v, c, q) form the 2:1 patch (q, p, c) split at v.
         const CornerIndex cp = m_.FindHalfEdge(v, p);
