@@ -12,7 +12,7 @@ endif()
 
 option(IWAVELET_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(IWAVELET_BUILD_TOOLS "Build the command-line tools" ON)
-option(IWAVELET_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" OFF)
+option(IWAVELET_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 
 include(third_party/dependencies.cmake)
 
@@ -74,4 +74,7 @@ if(IWAVELET_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(iwavelet_bench bench/hierarchy_bench.cc)
   target_link_libraries(iwavelet_bench PRIVATE iwavelet iwavelet_testdata benchmark::benchmark_main)
+  target_compile_options(iwavelet_bench PRIVATE ${IWAVELET_WARNINGS})
+  target_compile_definitions(iwavelet_bench PRIVATE
+    IWAVELET_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/corpus")
 endif()

@@ -1,0 +1,99 @@
+// Micro-benchmarks of the hierarchy's hot paths, with Draco's edgebreaker encoder on the same mesh in the
+// same run for scale. Run: tools/bench.sh [--benchmark_filter=...]
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "benchmark/benchmark.h"
+#include "draco/compression/encode.h"
+#include "draco_iwavelet/hierarchy/forward_subdivision.h"
+#include "draco_iwavelet/hierarchy/hierarchy.h"
+#include "draco_iwavelet/mesh/draco_conversion.h"
+#include "testdata/generators.h"
+
+namespace draco_iwavelet {
+namespace {
+
+// The bench meshes: generated ones always, bunny_closed from the corpus when it is there.
+const IndexedMesh &Mesh(int which) {
+  static const IndexedMesh blob = testdata::Blob(48);
+  static const IndexedMesh icosphere = testdata::SubdivideUniformly(testdata::Icosahedron(), 6, true);
+  static const IndexedMesh bunny = [] {
+    const char *env = std::getenv("IWAVELET_CORPUS_DIR");
+    const std::string path = std::string(env ? env : IWAVELET_CORPUS_DIR) + "/bunny_closed.ply";
+    auto read = ReadIndexedMesh(path);
+    return read.ok() ? read.value() : testdata::Blob(64);
+  }();
+  return which == 0 ? blob : which == 1 ? icosphere : bunny;
+}
+const char *kNames[] = {"blob48", "icosphere6", "bunny_closed"};
+
+CornerTable Table(const IndexedMesh &m) {
+  return CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
+}
+
+void BM_CornerTableCreate(benchmark::State &state) {
+  const IndexedMesh &m = Mesh(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces));
+  state.SetLabel(kNames[state.range(0)]);
+  state.SetItemsProcessed(state.iterations() * m.faces.size());
+}
+BENCHMARK(BM_CornerTableCreate)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+void BM_InverseSubdivideOneLevel(benchmark::State &state) {
+  const CornerTable input = Table(Mesh(static_cast<int>(state.range(0))));
+  for (auto _ : state) {
+    state.PauseTiming();
+    CornerTable fine = input;
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(InverseSubdivide(&fine, InverseSubdivisionOptions()));
+  }
+  state.SetLabel(kNames[state.range(0)]);
+  state.SetItemsProcessed(state.iterations() * input.num_faces());
+}
+BENCHMARK(BM_InverseSubdivideOneLevel)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+void BM_BuildHierarchy(benchmark::State &state) {
+  const CornerTable input = Table(Mesh(static_cast<int>(state.range(0))));
+  for (auto _ : state) benchmark::DoNotOptimize(BuildHierarchy(input, HierarchyOptions()));
+  state.SetLabel(kNames[state.range(0)]);
+  state.SetItemsProcessed(state.iterations() * input.num_faces());
+}
+BENCHMARK(BM_BuildHierarchy)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+// Forward subdivision and swap undo of every level, as a decoder does it.
+void BM_RebuildLevels(benchmark::State &state) {
+  const CornerTable input = Table(Mesh(static_cast<int>(state.range(0))));
+  const Hierarchy h = BuildHierarchy(input, HierarchyOptions());
+  for (auto _ : state) benchmark::DoNotOptimize(RebuildLevels(h, [](const RebuiltLevel &) {}));
+  state.SetLabel(kNames[state.range(0)]);
+  state.SetItemsProcessed(state.iterations() * input.num_faces());
+}
+BENCHMARK(BM_RebuildLevels)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+void BM_SubdivideUniform(benchmark::State &state) {
+  const CornerTable coarse = Table(testdata::SubdivideUniformly(testdata::Icosahedron(), 5, true));
+  const std::vector<uint8_t> codes(coarse.num_faces(), 10);
+  for (auto _ : state) benchmark::DoNotOptimize(Subdivide(coarse, codes));
+  state.SetItemsProcessed(state.iterations() * coarse.num_faces() * 4);
+}
+BENCHMARK(BM_SubdivideUniform)->Unit(benchmark::kMillisecond);
+
+// Draco 1.5.5 edgebreaker (positions at 11 bits, compression level 10) on the same meshes, for scale.
+void BM_DracoEdgebreakerEncode(benchmark::State &state) {
+  const IndexedMesh &m = Mesh(static_cast<int>(state.range(0)));
+  const std::unique_ptr<draco::Mesh> mesh = ToDracoMesh(m.positions, m.faces);
+  draco::Encoder encoder;
+  encoder.SetSpeedOptions(0, 0);
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, 11);
+  for (auto _ : state) {
+    draco::EncoderBuffer buffer;
+    benchmark::DoNotOptimize(encoder.EncodeMeshToBuffer(*mesh, &buffer));
+  }
+  state.SetLabel(kNames[state.range(0)]);
+  state.SetItemsProcessed(state.iterations() * m.faces.size());
+}
+BENCHMARK(BM_DracoEdgebreakerEncode)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace draco_iwavelet
