@@ -8,6 +8,7 @@
 #include <cstring>
 #include <string>
 
+#include "draco/compression/encode.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
 #include "draco_iwavelet/mesh/corner_table.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
@@ -143,6 +144,29 @@ int main(int argc, char **argv) {
   if (!rebuilt.ok()) return Fail("rebuilding the levels failed: " + rebuilt.error_msg_string());
   if (!write_error.empty()) return Fail(write_error);
 
+  // The base mesh goes into the stream as Draco edgebreaker; its size with 1-bit positions bounds what
+  // its connectivity costs.
+  size_t base_bytes = 0;
+  {
+    std::vector<Face> base_faces = hierarchy.base_faces;
+    std::vector<uint32_t> compact(mesh.positions.size(), UINT32_MAX);
+    std::vector<Position> base_positions;
+    for (Face &t : base_faces) {
+      for (VertexIndex &v : t) {
+        if (compact[v.value()] == UINT32_MAX) {
+          compact[v.value()] = static_cast<uint32_t>(base_positions.size());
+          base_positions.push_back(mesh.positions[v.value()]);
+        }
+        v = VertexIndex(compact[v.value()]);
+      }
+    }
+    const std::unique_ptr<draco::Mesh> base = ToDracoMesh(base_positions, base_faces);
+    draco::Encoder encoder;
+    encoder.SetSpeedOptions(0, 0);
+    encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, 1);
+    draco::EncoderBuffer buffer;
+    if (encoder.EncodeMeshToBuffer(*base, &buffer).ok()) base_bytes = buffer.size();
+  }
   double total_code_bits = 0, total_swap_bits = 0;
   for (const LevelStats &s : stats) {
     total_code_bits += s.code_bits;
@@ -159,6 +183,8 @@ int main(int argc, char **argv) {
     out["stop_reason"] = hierarchy.stop_reason;
     out["code_bits"] = total_code_bits;
     out["swap_bits"] = total_swap_bits;
+    out["base_edgebreaker_bytes"] = base_bytes;
+    out["connectivity_bits_per_vertex"] = (total_code_bits + 8.0 * base_bytes) / mesh.positions.size();
     nlohmann::json levels = nlohmann::json::array();
     for (size_t k = 0; k < stats.size(); ++k) {
       const LevelStats &s = stats[k];
@@ -201,6 +227,9 @@ int main(int argc, char **argv) {
                 hierarchy.levels.size(), hierarchy.base_faces.size(), total_code_bits,
                 total_code_bits / mesh.positions.size(), total_code_bits > 0 ? 100 * total_swap_bits / total_code_bits : 0.0,
                 seconds);
+    std::printf("base mesh as Draco edgebreaker (1-bit positions): %zu bytes; connectivity in all: %.3f bits per "
+                "input vertex\n",
+                base_bytes, (total_code_bits + 8.0 * base_bytes) / mesh.positions.size());
     std::printf("stopped: %s\n", hierarchy.stop_reason.c_str());
     std::printf("finest level rebuilt from the base equals the input: %s\n", exact ? "yes" : "NO");
     if (!prefix.empty()) std::printf("levels written to %s_level<K>.ply\n", prefix.c_str());
