@@ -242,14 +242,18 @@ std::vector<LevelStats> ComputeLevelStats(const Hierarchy &h) {
     s.swaps = static_cast<uint32_t>(code.swaps.size());
     // The cases either as one symbol per coarse face, or as one split flag per coarse edge plus a
     // diagonal flag per 3:1 face; a coder takes the cheaper.
-    double case_bits = 0;
-    for (uint32_t c : s.cases) {
-      if (c) case_bits -= c * std::log2(static_cast<double>(c) / code.faces.size());
-    }
+    // A case's rotation depends on the face's corner order, which only the decoder's numbering fixes:
+    // the case symbol is estimated as its kind (1:1, 2:1, 3:1, 4:1), plus log2(3) bits of rotation for
+    // 2:1 and 3:1, plus the diagonal flag of 3:1.
     uint32_t three_to_one = 0, diagonal_ones = 0;
     for (uint8_t c = 4; c <= 9; ++c) {
       three_to_one += s.cases[c];
       diagonal_ones += Diagonal(c) ? s.cases[c] : 0;
+    }
+    const uint32_t two_to_one = s.cases[1] + s.cases[2] + s.cases[3];
+    double case_bits = (two_to_one + three_to_one) * std::log2(3.0) + BinaryEntropyBits(diagonal_ones, three_to_one);
+    for (const uint32_t kind : {s.cases[0], two_to_one, three_to_one, s.cases[10]}) {
+      if (kind) case_bits -= kind * std::log2(static_cast<double>(kind) / code.faces.size());
     }
     const double edge_bits = BinaryEntropyBits(new_vertices, uint64_t{3} * s.faces / 2) +
                              BinaryEntropyBits(diagonal_ones, three_to_one);
