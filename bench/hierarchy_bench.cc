@@ -1,6 +1,7 @@
 // Micro-benchmarks of the hierarchy's hot paths, with Draco's edgebreaker encoder on the same mesh in the
 // same run for scale. Run: tools/bench.sh [--benchmark_filter=...]
 #include <cstdlib>
+#include <random>
 #include <fstream>
 #include <string>
 
@@ -78,6 +79,50 @@ void BM_SubdivideUniform(benchmark::State &state) {
   state.SetItemsProcessed(state.iterations() * coarse.num_faces() * 4);
 }
 BENCHMARK(BM_SubdivideUniform)->Unit(benchmark::kMillisecond);
+
+// Quality, not speed: a subdivided icosahedron (1280 faces) subdivided once more by random cases (each
+// edge split with probability 2/3, random diagonals), then one level of inverse subdivision. r_true is
+// the ratio of the known answer, r_found what the greedy finds; odd_found the share of the true new
+// vertices it finds as new vertices.
+void BM_InverseOfRandomSubdivision(benchmark::State &state) {
+  const CornerTable coarse = Table(testdata::SubdivideUniformly(testdata::Icosahedron(), 3, true));
+  std::mt19937 rng(12345);
+  double fine_faces = 0, found_faces = 0, odd_true = 0, odd_found = 0, swaps = 0;
+  int trials = 0;
+  for (auto _ : state) {
+    std::vector<uint8_t> split(coarse.num_corners(), 0);
+    for (uint32_t c = 0; c < coarse.num_corners(); ++c) {
+      const CornerIndex o = coarse.Opposite(CornerIndex(c));
+      if (o.value() > c) split[c] = split[o.value()] = rng() % 3 != 0;
+    }
+    std::vector<uint8_t> codes(coarse.num_faces());
+    for (uint32_t f = 0; f < coarse.num_faces(); ++f) {
+      uint8_t mask = 0;
+      for (int i = 0; i < 3; ++i) mask |= static_cast<uint8_t>(split[3 * f + (i + 2) % 3] << i);
+      codes[f] = CaseCode(mask, static_cast<uint8_t>(rng() & 1));
+    }
+    CornerTable fine = Subdivide(coarse, codes).value().mesh;
+    const uint32_t fine_count = fine.num_faces(), vertices = fine.num_vertices();
+    const LevelCode code = InverseSubdivide(&fine, InverseSubdivisionOptions()).value();
+    std::vector<uint8_t> odd(vertices, 0);
+    for (const CoarseFace &cf : code.faces) {
+      for (const VertexIndex &m : cf.midpoint) {
+        if (m != kInvalidVertexIndex) odd[m.value()] = 1;
+      }
+    }
+    for (uint32_t v = coarse.num_vertices(); v < vertices; ++v) odd_found += odd[v];
+    odd_true += vertices - coarse.num_vertices();
+    fine_faces += fine_count;
+    found_faces += code.faces.size();
+    swaps += code.swaps.size();
+    ++trials;
+  }
+  state.counters["r_true"] = fine_faces / (trials * coarse.num_faces());
+  state.counters["r_found"] = fine_faces / found_faces;
+  state.counters["odd_found"] = odd_found / odd_true;
+  state.counters["swaps"] = swaps / trials;
+}
+BENCHMARK(BM_InverseOfRandomSubdivision)->Iterations(20)->Unit(benchmark::kMillisecond);
 
 // Draco 1.5.5 edgebreaker (positions at 11 bits, compression level 10) on the same meshes, for scale.
 void BM_DracoEdgebreakerEncode(benchmark::State &state) {
