@@ -1,7 +1,6 @@
 // Micro-benchmarks of the hierarchy's hot paths, with Draco's edgebreaker encoder on the same mesh in the
 // same run for scale. Run: tools/bench.sh [--benchmark_filter=...]
 #include <cstdlib>
-#include <random>
 #include <fstream>
 #include <string>
 
@@ -86,21 +85,11 @@ BENCHMARK(BM_SubdivideUniform)->Unit(benchmark::kMillisecond);
 // vertices it finds as new vertices.
 void BM_InverseOfRandomSubdivision(benchmark::State &state) {
   const CornerTable coarse = Table(testdata::SubdivideUniformly(testdata::Icosahedron(), 3, true));
-  std::mt19937 rng(12345);
+  uint32_t seed = 12345;
   double fine_faces = 0, found_faces = 0, odd_true = 0, odd_found = 0, swaps = 0;
   int trials = 0;
   for (auto _ : state) {
-    std::vector<uint8_t> split(coarse.num_corners(), 0);
-    for (uint32_t c = 0; c < coarse.num_corners(); ++c) {
-      const CornerIndex o = coarse.Opposite(CornerIndex(c));
-      if (o.value() > c) split[c] = split[o.value()] = rng() % 3 != 0;
-    }
-    std::vector<uint8_t> codes(coarse.num_faces());
-    for (uint32_t f = 0; f < coarse.num_faces(); ++f) {
-      uint8_t mask = 0;
-      for (int i = 0; i < 3; ++i) mask |= static_cast<uint8_t>(split[3 * f + (i + 2) % 3] << i);
-      codes[f] = CaseCode(mask, static_cast<uint8_t>(rng() & 1));
-    }
+    const std::vector<uint8_t> codes = testdata::RandomSubdivisionCodes(coarse, 2.0 / 3.0, seed++);
     CornerTable fine = Subdivide(coarse, codes).value().mesh;
     const uint32_t fine_count = fine.num_faces(), vertices = fine.num_vertices();
     const LevelCode code = InverseSubdivide(&fine, InverseSubdivisionOptions()).value();

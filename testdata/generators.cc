@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <unordered_map>
 
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
+#include "draco_iwavelet/hierarchy/subdivision_cases.h"
 
 namespace draco_iwavelet {
 namespace testdata {
@@ -149,6 +151,24 @@ IndexedMesh MarchingTetrahedra(const std::function<float(float, float, float)> &
     }
   }
   return m;
+}
+
+std::vector<uint8_t> RandomSubdivisionCodes(const CornerTable &coarse, double split_probability, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution split_edge(split_probability);
+  // One flag per edge, stored at both of its opposite corners.
+  std::vector<uint8_t> split(coarse.num_corners(), 0);
+  for (uint32_t c = 0; c < coarse.num_corners(); ++c) {
+    const CornerIndex o = coarse.Opposite(CornerIndex(c));
+    if (o != kInvalidCornerIndex && o.value() > c) split[c] = split[o.value()] = split_edge(rng);
+  }
+  std::vector<uint8_t> codes(coarse.num_faces());
+  for (uint32_t f = 0; f < coarse.num_faces(); ++f) {
+    uint8_t mask = 0;
+    for (int i = 0; i < 3; ++i) mask |= static_cast<uint8_t>(split[3 * f + (i + 2) % 3] << i);  // e_i is opposite corner i + 2
+    codes[f] = CaseCode(mask, static_cast<uint8_t>(rng() & 1u));
+  }
+  return codes;
 }
 
 IndexedMesh Blob(int cells) {

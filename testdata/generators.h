@@ -2,7 +2,9 @@
 #ifndef DRACO_IWAVELET_TESTDATA_GENERATORS_H_
 #define DRACO_IWAVELET_TESTDATA_GENERATORS_H_
 
+#include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "draco_iwavelet/mesh/draco_conversion.h"
 
@@ -24,6 +26,11 @@ IndexedMesh Torus(int nu, int nv, float major_radius, float minor_radius);
 // axis; faces oriented with the field increasing outwards. Irregular connectivity, as marching cubes.
 IndexedMesh MarchingTetrahedra(const std::function<float(float, float, float)> &field, float extent,
                                int cells);
+
+// Random consistent subdivision codes for `coarse`: each interior edge split with probability
+// `split_probability`, each 3:1 face's diagonal at random, from a deterministic generator seeded by
+// `seed`. Subdividing by them gives an irregular mesh whose inverse is known.
+std::vector<uint8_t> RandomSubdivisionCodes(const CornerTable &coarse, double split_probability, uint32_t seed);
 
 // A genus-0 metaball blob (three merged balls), irregular.
 IndexedMesh Blob(int cells);

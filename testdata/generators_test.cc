@@ -3,6 +3,8 @@
 #include <set>
 #include <utility>
 
+#include "draco_iwavelet/hierarchy/forward_subdivision.h"
+#include "draco_iwavelet/hierarchy/subdivision_cases.h"
 #include "draco_iwavelet/mesh/corner_table.h"
 #include "gtest/gtest.h"
 
@@ -66,6 +68,25 @@ TEST(GeneratorsTest, MarchingTetrahedraSurfacesAreClosedWithTheirGenus) {
   const IndexedMesh genus3 = GenusSurface(3, 48);
   EXPECT_EQ(EulerCharacteristic(genus3), 2 - 2 * 3);
   ExpectClosedValid(genus3);
+}
+
+TEST(GeneratorsTest, RandomSubdivisionCodesAreConsistentAndDeterministic) {
+  const IndexedMesh m = SubdivideUniformly(Icosahedron(), 2, true);
+  const CornerTable coarse = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
+  const std::vector<uint8_t> codes = RandomSubdivisionCodes(coarse, 0.5, 7);
+  EXPECT_EQ(codes, RandomSubdivisionCodes(coarse, 0.5, 7));
+  EXPECT_NE(codes, RandomSubdivisionCodes(coarse, 0.5, 8));
+  auto sub = Subdivide(coarse, codes);
+  ASSERT_TRUE(sub.ok()) << sub.status().error_msg_string();
+  size_t fine_faces = 0, splits = 0;
+  for (const uint8_t code : codes) {
+    fine_faces += NumFineFaces(code);
+    splits += NumFineFaces(code) - 1;
+  }
+  EXPECT_EQ(sub.value().mesh.num_faces(), fine_faces);
+  EXPECT_EQ(sub.value().parents.size(), splits / 2);  // each split edge counted from both faces
+  EXPECT_GT(splits, 0u);
+  EXPECT_LT(splits, 3 * codes.size());
 }
 
 }  // namespace

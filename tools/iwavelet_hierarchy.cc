@@ -126,19 +126,14 @@ int main(int argc, char **argv) {
   bool exact = false;
   std::string write_error;
   const draco::Status rebuilt = RebuildLevels(hierarchy, [&](const RebuiltLevel &level) {
-    std::vector<Face> faces = level.mesh.Faces();
     if (level.level == static_cast<int>(hierarchy.levels.size())) {
-      std::vector<Face> as_input = faces;
-      for (Face &t : as_input) {
-        for (VertexIndex &v : t) v = level.input_vertex[v.value()];
-      }
-      exact = SameOrientedTriangles(as_input, mesh.faces);
+      exact = SameOrientedTriangles(InputFaces(level), mesh.faces);
     }
     if (prefix.empty() || !write_error.empty()) return;
     std::vector<Position> positions(level.input_vertex.size());
     for (size_t v = 0; v < positions.size(); ++v) positions[v] = mesh.positions[level.input_vertex[v].value()];
     const std::string path = prefix + "_level" + std::to_string(level.level) + ".ply";
-    const draco::Status s = WriteIndexedMesh(path, positions, faces);
+    const draco::Status s = WriteIndexedMesh(path, positions, level.mesh.Faces());
     if (!s.ok()) write_error = s.error_msg_string();
   });
   if (!rebuilt.ok()) return Fail("rebuilding the levels failed: " + rebuilt.error_msg_string());

@@ -277,6 +277,14 @@ std::vector<LevelStats> ComputeLevelStats(const Hierarchy &h) {
   return stats;
 }
 
+std::vector<Face> InputFaces(const RebuiltLevel &level) {
+  std::vector<Face> faces = level.mesh.Faces();
+  for (Face &t : faces) {
+    for (VertexIndex &v : t) v = level.input_vertex[v.value()];
+  }
+  return faces;
+}
+
 bool SameOrientedTriangles(std::vector<Face> a, std::vector<Face> b) {
   if (a.size() != b.size()) return false;
   for (auto *list : {&a, &b}) {

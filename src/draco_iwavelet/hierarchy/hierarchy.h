@@ -46,6 +46,9 @@ struct RebuiltLevel {
   std::vector<uint8_t> codes;           // S^level in mesh's face order (empty for the finest level)
 };
 
+// The faces of a rebuilt level in the input's vertex indices.
+std::vector<Face> InputFaces(const RebuiltLevel &level);
+
 // Rebuilds every level from the base, coarse to fine, by forward subdivision with the codes put into
 // decoder face order, then undoing the swaps; calls visit(level) for each, base first. Fails when the
 // hierarchy is inconsistent (a face or swap of a level that the rebuilt mesh does not have).

@@ -37,11 +37,7 @@ void ExpectExactRebuild(const Hierarchy &h, const CornerTable &input) {
     EXPECT_EQ(static_cast<int>(level.mesh.num_vertices()) - static_cast<int>(level.mesh.num_faces()) / 2, euler)
         << "level " << level.level;
     if (level.level != static_cast<int>(h.levels.size())) return;
-    std::vector<Face> faces = level.mesh.Faces();
-    for (Face &t : faces) {
-      for (VertexIndex &v : t) v = level.input_vertex[v.value()];
-    }
-    exact = SameOrientedTriangles(faces, input.Faces());
+    exact = SameOrientedTriangles(InputFaces(level), input.Faces());
   });
   ASSERT_TRUE(s.ok()) << s.error_msg_string();
   EXPECT_EQ(visited, static_cast<int>(h.levels.size()) + 1);

@@ -1,6 +1,5 @@
 #include "draco_iwavelet/hierarchy/inverse_subdivision.h"
 
-#include <random>
 
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
@@ -34,11 +33,7 @@ Hierarchy OneLevel(const CornerTable &fine, bool allow_swaps) {
   const draco::Status s = RebuildLevels(h, [&](const RebuiltLevel &level) {
     EXPECT_TRUE(level.mesh.Validate().ok()) << level.mesh.Validate().error_msg_string();
     if (level.level != static_cast<int>(h.levels.size())) return;
-    std::vector<Face> faces = level.mesh.Faces();
-    for (Face &t : faces) {
-      for (VertexIndex &v : t) v = level.input_vertex[v.value()];
-    }
-    exact = SameOrientedTriangles(faces, fine.Faces());
+    exact = SameOrientedTriangles(InputFaces(level), fine.Faces());
   });
   EXPECT_TRUE(s.ok()) << s.error_msg_string();
   EXPECT_TRUE(exact);
@@ -63,20 +58,9 @@ TEST(InverseSubdivisionTest, RandomIrregularSubdivisionsAreInvertedWithEveryMerg
   // Random consistent subdivisions of a subdivided icosahedron: random split edges, random diagonals.
   const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 1, true);
   const CornerTable coarse = CornerTable::Create(42, m.faces).value();
-  std::mt19937 rng(12345);
   std::array<int, 5> merges{};
-  for (int trial = 0; trial < 40; ++trial) {
-    std::vector<uint8_t> split(coarse.num_corners(), 0);  // per edge, indexed by its lower corner
-    for (uint32_t c = 0; c < coarse.num_corners(); ++c) {
-      const CornerIndex o = coarse.Opposite(CornerIndex(c));
-      if (o.value() > c) split[c] = split[o.value()] = rng() % 3 != 0;
-    }
-    std::vector<uint8_t> codes(coarse.num_faces());
-    for (uint32_t f = 0; f < coarse.num_faces(); ++f) {
-      uint8_t mask = 0;
-      for (int i = 0; i < 3; ++i) mask |= static_cast<uint8_t>(split[3 * f + (i + 2) % 3] << i);
-      codes[f] = CaseCode(mask, static_cast<uint8_t>(rng() & 1));
-    }
+  for (uint32_t trial = 0; trial < 40; ++trial) {
+    const std::vector<uint8_t> codes = testdata::RandomSubdivisionCodes(coarse, 2.0 / 3.0, 12345 + trial);
     auto sub = Subdivide(coarse, codes);
     ASSERT_TRUE(sub.ok()) << sub.status().error_msg_string();
     const Hierarchy h = OneLevel(sub.value().mesh, true);
@@ -108,11 +92,7 @@ TEST(InverseSubdivisionTest, SwapsAreRecordedAndNeededForTheRebuild) {
   bool exact = true;
   draco::Status s = RebuildLevels(h, [&](const RebuiltLevel &level) {
     if (level.level != 1) return;
-    std::vector<Face> faces = level.mesh.Faces();
-    for (Face &t : faces) {
-      for (VertexIndex &v : t) v = level.input_vertex[v.value()];
-    }
-    exact = SameOrientedTriangles(faces, fine.Faces());
+    exact = SameOrientedTriangles(InputFaces(level), fine.Faces());
   });
   EXPECT_TRUE(s.ok());
   EXPECT_FALSE(exact);
