@@ -14,9 +14,6 @@ constexpr uint32_t kNoGroup = UINT32_MAX;
 // An odd vertex whose open side holds more fine faces than this is not worth swapping down.
 constexpr int kMaxOpenFaces = 10;
 
-// The fan of an odd vertex v on the side of its coarse edge (p, q) that no coarse face covers yet:
-// fine faces (v, p, x_1), (v, x_1, x_2), ..., (v, x_{k-1}, q), counter-clockwise about v. The coarse face
-// that will cover it is (q, p, c) with the edge q->p split at v.
 // The order in which vertices or faces are visited: identity for salt 0, otherwise i -> (i * step + salt)
 // mod n with step coprime to n, a cheap deterministic permutation.
 class VisitOrder {
@@ -40,6 +37,9 @@ class VisitOrder {
   uint64_t step_ = 1;
 };
 
+// The fan of an odd vertex v on the side of its coarse edge (p, q) that no coarse face covers yet:
+// fine faces (v, p, x_1), (v, x_1, x_2), ..., (v, x_{k-1}, q), counter-clockwise about v. The coarse face
+// that will cover it is (q, p, c) with the edge q->p split at v.
 struct OpenSide {
   VertexIndex p, q;
   std::array<CornerIndex, kMaxOpenFaces> corner;  // corner at v of each face
@@ -128,14 +128,12 @@ class LevelBuilder {
   std::vector<Group> groups_;
   std::vector<VertexIndex> queue_;  // odd vertices to look at, read from queue_head_
   size_t queue_head_ = 0;
-  uint32_t releases_ = 0;
   // Patches a single removal attempt may still make (its closing may chain through 3:1 patches); the
   // bound keeps a failing chain from running through the whole mesh again and again.
   int64_t commit_budget_ = INT64_MAX;
   static constexpr int64_t kCommitsPerAttempt = 16;
   // Largest open side a new odd vertex may have: 3 closes without swaps, more needs swaps.
   int max_open_faces_ = 3;
-  std::array<uint32_t, 100> fail_hist_{};
   std::vector<EdgeSwap> swaps_;
   struct SwapUndo {
     FaceIndex f, g;
@@ -443,8 +441,9 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
   if (free_fan) m_.ForEachCorner(v, [&](CornerIndex c) { face_releases_[FaceOf(c)] = 0; });
   commit_budget_ = kCommitsPerAttempt;
   if (!free_fan) return;
+  const size_t first_swap = swaps_.size();
   const bool raised = valence == 3;
-  if (valence == 3) {
+  if (raised) {
     // Give v a fourth edge: swap the edge opposite v in one of its faces.
     if (!options_.allow_swaps) return;
     CornerIndex chosen = kInvalidCornerIndex;
@@ -458,7 +457,6 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
     DoSwap(chosen);
     valence = 4;
   }
-  const size_t first_swap = swaps_.size() - (valence == 4 && raised ? 1 : 0);
   if (valence < 4) return;
   // Start a patch on one side of v: parents r_i and r_{i+s} around a side of s = 3 faces (4:1 or 3:1)
   // or s = 2 (2:1), bigger patches and higher-valence parents first; then v's other side is closed as
@@ -492,6 +490,7 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
     CloseAll();
   }
   if (label_[v] == kFree && options_.allow_swaps && RemoveBySwaps(v)) return;
+  // The swap that gave v its fourth edge is undone when v stayed and nothing was built on it since.
   if (raised && label_[v] == kFree && swaps_.size() == first_swap + 1) UndoSwapsSince(first_swap);
 }
 
