@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include "draco_iwavelet/mesh/draco_conversion.h"
@@ -137,13 +139,48 @@ TEST(HierarchyTest, CorruptHierarchiesFailCleanly) {
   EXPECT_TRUE(fails(h));
 }
 
+std::string CorpusDir() {
+  const char *env = std::getenv("IWAVELET_CORPUS_DIR");
+  return env ? env : IWAVELET_CORPUS_DIR;
+}
+
+// Every mesh of the corpus manifest either gets an exact hierarchy or is refused with a message that
+// names the problem (what cannot be refused yet: inconsistent orientation, non-manifold edges, faces
+// with a repeated vertex); none crashes.
+TEST(CorpusTest, EveryMeshIsExactOrRefusedWithAReason) {
+  std::ifstream manifest(CorpusDir() + "/manifest.tsv");
+  if (!manifest.good()) GTEST_SKIP() << "no corpus manifest";
+  std::string line;
+  std::getline(manifest, line);  // header
+  int exact = 0, refused = 0;
+  while (std::getline(manifest, line)) {
+    const size_t a = line.find('\t'), b = line.find('\t', a + 1);
+    const std::string file = line.substr(a + 1, b - a - 1);
+    SCOPED_TRACE(file);
+    auto read = ReadIndexedMesh(CorpusDir() + "/" + file);
+    ASSERT_TRUE(read.ok()) << read.status().error_msg_string();
+    std::vector<VertexIndex> split;
+    auto table = CornerTable::Create(static_cast<uint32_t>(read.value().positions.size()), read.value().faces, &split);
+    if (!table.ok()) {
+      const std::string why = table.status().error_msg_string();
+      EXPECT_TRUE(why.find("repeats a vertex") != std::string::npos ||
+                  why.find("same direction") != std::string::npos) << why;
+      ++refused;
+      continue;
+    }
+    const Hierarchy h = BuildHierarchy(table.value(), HierarchyOptions());
+    ExpectExactRebuild(h, table.value());
+    ++exact;
+  }
+  EXPECT_GT(exact, 0);
+  std::printf("corpus: %d exact, %d refused\n", exact, refused);
+}
+
 // Every closed single-component mesh of ../shared/corpus, when it is there.
 class CorpusHierarchyTest : public ::testing::TestWithParam<const char *> {};
 
 TEST_P(CorpusHierarchyTest, FinestLevelRebuiltFromTheBaseEqualsTheInput) {
-  const char *env = std::getenv("IWAVELET_CORPUS_DIR");
-  const std::string dir = env ? env : IWAVELET_CORPUS_DIR;
-  const std::string path = dir + "/" + GetParam() + ".ply";
+  const std::string path = CorpusDir() + "/" + GetParam() + ".ply";
   if (!std::ifstream(path).good()) GTEST_SKIP() << path << " not found";
   auto read = ReadIndexedMesh(path);
   ASSERT_TRUE(read.ok()) << read.status().error_msg_string();
