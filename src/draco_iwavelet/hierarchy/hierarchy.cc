@@ -121,25 +121,44 @@ Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &optio
   return h;
 }
 
-draco::Status RebuildLevels(const Hierarchy &h, const std::function<void(const RebuiltLevel &)> &visit) {
-  // Base: compact its vertices in order of first use.
-  std::vector<uint32_t> to_rebuilt(h.num_vertices, UINT32_MAX);
-  RebuiltLevel level;
+RebuiltLevel BaseInFirstUseOrder(const Hierarchy &h) {
+  RebuiltLevel base;
+  std::vector<uint32_t> compact(h.num_vertices, UINT32_MAX);
   std::vector<Face> faces = h.base_faces;
   for (Face &t : faces) {
     for (VertexIndex &v : t) {
-      if (v.value() >= h.num_vertices) return Error("base face refers to a vertex out of range");
-      if (to_rebuilt[v.value()] == UINT32_MAX) {
-        to_rebuilt[v.value()] = static_cast<uint32_t>(level.input_vertex.size());
-        level.input_vertex.push_back(v);
+      if (v.value() >= h.num_vertices) return base;  // RebuildLevels reports it
+      if (compact[v.value()] == UINT32_MAX) {
+        compact[v.value()] = static_cast<uint32_t>(base.input_vertex.size());
+        base.input_vertex.push_back(v);
       }
-      v = VertexIndex(to_rebuilt[v.value()]);
+      v = VertexIndex(compact[v.value()]);
     }
   }
-  auto base = CornerTable::Create(static_cast<uint32_t>(level.input_vertex.size()), faces);
-  if (!base.ok()) return base.status();
-  level.mesh = std::move(base).value();
+  auto table = CornerTable::Create(static_cast<uint32_t>(base.input_vertex.size()), faces);
+  if (table.ok()) base.mesh = std::move(table).value();
+  return base;
+}
 
+draco::Status RebuildLevels(const Hierarchy &h, const std::function<void(const RebuiltLevel &)> &visit) {
+  for (const Face &t : h.base_faces) {
+    for (const VertexIndex &v : t) {
+      if (v.value() >= h.num_vertices) return Error("base face refers to a vertex out of range");
+    }
+  }
+  RebuiltLevel base = BaseInFirstUseOrder(h);
+  if (base.mesh.num_faces() != h.base_faces.size()) return Error("the base mesh is not a valid mesh");
+  return RebuildLevels(h, std::move(base), visit);
+}
+
+draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
+                            const std::function<void(const RebuiltLevel &)> &visit) {
+  std::vector<uint32_t> to_rebuilt(h.num_vertices, UINT32_MAX);
+  for (uint32_t v = 0; v < level.input_vertex.size(); ++v) {
+    const VertexIndex input_v = level.input_vertex[v];
+    if (input_v.value() >= h.num_vertices) return Error("base vertex out of range");
+    to_rebuilt[input_v.value()] = v;
+  }
   std::vector<uint32_t> order;
   std::vector<Face> keys;
   for (size_t j = 0; j <= h.levels.size(); ++j) {
@@ -183,6 +202,7 @@ draco::Status RebuildLevels(const Hierarchy &h, const std::function<void(const R
     auto sub = Subdivide(level.mesh, level.codes);
     if (!sub.ok()) return sub.status();
     SubdivisionResult result = std::move(sub).value();
+    level.first_new_vertex = level.mesh.num_vertices();
     level.input_vertex.resize(result.mesh.num_vertices(), kInvalidVertexIndex);
     for (uint32_t f = 0; f < level.mesh.num_faces(); ++f) {
       const CoarseFace &cf = code.faces[face_frame[f][0]];
@@ -195,21 +215,42 @@ draco::Status RebuildLevels(const Hierarchy &h, const std::function<void(const R
         to_rebuilt[input_v.value()] = nv.value();
       }
     }
-    for (auto it = code.swaps.rbegin(); it != code.swaps.rend(); ++it) {
-      const std::array<VertexIndex, 2> &edge = it->edge;
-      if (edge[0].value() >= h.num_vertices || edge[1].value() >= h.num_vertices) {
-        return Error("level " + std::to_string(j) + ": swap of a vertex out of range");
+    level.parents = std::move(result.parents);
+    // The swaps by round, in this numbering; undone from the last round to the first.
+    level.swap_rounds.clear();
+    for (const EdgeSwap &swap : code.swaps) {
+      const std::array<VertexIndex, 2> &edge = swap.edge;
+      if (edge[0].value() >= h.num_vertices || edge[1].value() >= h.num_vertices ||
+          to_rebuilt[edge[0].value()] == UINT32_MAX || to_rebuilt[edge[1].value()] == UINT32_MAX) {
+        return Error("level " + std::to_string(j) + ": swap of an unknown vertex");
       }
-      const uint32_t a = to_rebuilt[edge[0].value()], b = to_rebuilt[edge[1].value()];
-      if (a == UINT32_MAX || b == UINT32_MAX) return Error("level " + std::to_string(j) + ": swap of unknown vertex");
-      CornerIndex c = result.mesh.FindHalfEdge(VertexIndex(a), VertexIndex(b));
-      // Undone last first, each swap meets exactly the mesh it made.
-      if (c == kInvalidCornerIndex || !result.mesh.CanSwap(Previous(c))) {
-        return Error("level " + std::to_string(j) + ": swapped edge not found or not swappable");
-      }
-      result.mesh.Swap(Previous(c));
+      if (swap.round > code.swaps.size()) return Error("level " + std::to_string(j) + ": bad swap round");
+      if (swap.round >= level.swap_rounds.size()) level.swap_rounds.resize(swap.round + 1);
+      level.swap_rounds[swap.round].push_back(
+          {VertexIndex(to_rebuilt[edge[0].value()]), VertexIndex(to_rebuilt[edge[1].value()])});
+    }
+    level.subdivided = result.mesh;
+    for (size_t r = level.swap_rounds.size(); r-- > 0;) {
+      DRACO_RETURN_IF_ERROR(UndoSwapRound(level.swap_rounds[r], &result.mesh));
     }
     level.mesh = std::move(result.mesh);
+  }
+  return draco::OkStatus();
+}
+
+draco::Status UndoSwapRound(const std::vector<std::array<VertexIndex, 2>> &edges, CornerTable *mesh) {
+  // The swaps of a round share no face; each is checked against the mesh as it is (edge there, interior,
+  // the other diagonal not an edge yet).
+  for (const auto &edge : edges) {
+    if (edge[0].value() >= mesh->num_vertices() || edge[1].value() >= mesh->num_vertices()) {
+      return Error("swapped edge out of range");
+    }
+    const CornerIndex c = mesh->FindHalfEdge(edge[0], edge[1]);
+    if (c == kInvalidCornerIndex || !mesh->CanSwap(Previous(c))) {
+      return Error("swapped edge " + std::to_string(edge[0].value()) + "-" + std::to_string(edge[1].value()) +
+                   " not found or not swappable");
+    }
+    mesh->Swap(Previous(c));
   }
   return draco::OkStatus();
 }

@@ -40,11 +40,25 @@ Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &optio
 
 // One level as a decoder rebuilds it: vertices numbered as forward subdivision numbers them.
 struct RebuiltLevel {
-  int level = 0;                        // 0 is the base
+  int level = 0;                          // 0 is the base
   CornerTable mesh;
   std::vector<VertexIndex> input_vertex;  // input vertex of each vertex of mesh
-  std::vector<uint8_t> codes;           // S^level in mesh's face order (empty for the finest level)
+  std::vector<uint8_t> codes;             // S^level in mesh's face order (empty for the finest level)
+  // How this level came from the one below (empty for the base): its new vertices, numbered from
+  // first_new_vertex, and their parents; the mesh as subdivision made it, and the swaps undone on it,
+  // by round (round r as vertex pairs of this numbering; the last round is undone first).
+  uint32_t first_new_vertex = 0;
+  std::vector<std::array<VertexIndex, 2>> parents;
+  CornerTable subdivided;
+  std::vector<std::vector<std::array<VertexIndex, 2>>> swap_rounds;
 };
+
+// The base in the numbering RebuildLevels uses by default: vertices in order of first use.
+RebuiltLevel BaseInFirstUseOrder(const Hierarchy &hierarchy);
+
+// Undoes one round of swaps: each edge (vertex pair) is swapped back; they share no face. Fails on an
+// edge that is not there or cannot be swapped.
+draco::Status UndoSwapRound(const std::vector<std::array<VertexIndex, 2>> &edges, CornerTable *mesh);
 
 // The faces of a rebuilt level in the input's vertex indices.
 std::vector<Face> InputFaces(const RebuiltLevel &level);
@@ -53,6 +67,10 @@ std::vector<Face> InputFaces(const RebuiltLevel &level);
 // decoder face order, then undoing the swaps; calls visit(level) for each, base first. Fails when the
 // hierarchy is inconsistent (a face or swap of a level that the rebuilt mesh does not have).
 draco::Status RebuildLevels(const Hierarchy &hierarchy, const std::function<void(const RebuiltLevel &)> &visit);
+// The same from a base in any numbering (base.mesh and base.input_vertex set), as an encoder does from
+// the base its embedded Draco stream decodes to.
+draco::Status RebuildLevels(const Hierarchy &hierarchy, RebuiltLevel base,
+                            const std::function<void(const RebuiltLevel &)> &visit);
 
 // Per-level statistics of a hierarchy, level 0 (base) first.
 struct LevelStats {

@@ -49,7 +49,7 @@ struct OpenSide {
 class LevelBuilder {
  public:
   LevelBuilder(CornerTable *mesh, const InverseSubdivisionOptions &options)
-      : m_(*mesh), options_(options), split_pairs_(mesh->num_faces() / 2) {
+      : m_(*mesh), options_(options), split_pairs_(mesh->num_faces() / 2), removed_edges_(1024) {
     const uint32_t nv = m_.num_vertices(), nf = m_.num_faces();
     label_.assign(nv, kFree);
     removable_.assign(nv, 0);
@@ -136,12 +136,14 @@ class LevelBuilder {
   int max_open_faces_ = 3;
   std::vector<EdgeSwap> swaps_;
   struct SwapUndo {
+    CornerIndex corner;  // what Swap was called with
     FaceIndex f, g;
     uint32_t f_rounds, g_rounds;
   };
   std::vector<SwapUndo> swap_undo_;
   PerFace<uint32_t> face_rounds_;  // 1 + the round of the last swap on the face, 0 for none
-  EdgeSet split_pairs_;  // parents of every odd vertex
+  EdgeSet split_pairs_;    // parents of every odd vertex
+  EdgeSet removed_edges_;  // edges swapped away at this level
 };
 
 bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass) {
@@ -351,7 +353,10 @@ bool LevelBuilder::SwapAllowed(CornerIndex c) const {
   if (o == kInvalidCornerIndex) return false;
   if (face_group_[FaceOf(c)] != kNoGroup || face_group_[FaceOf(o)] != kNoGroup) return false;
   if (!m_.CanSwap(c) || !m_.SwapKeepsValence(c)) return false;
-  return !IsSplitPair(m_.Vertex(c), m_.Vertex(o));
+  // No swap may bring back an edge an earlier swap of this level removed: then undoing the rounds last
+  // first, in any order within a round, never meets an edge that exists twice.
+  const VertexIndex a = m_.Vertex(c), d = m_.Vertex(o);
+  return !IsSplitPair(a, d) && !removed_edges_.Contains(a, d);
 }
 
 void LevelBuilder::DoSwap(CornerIndex c) {
@@ -360,7 +365,8 @@ void LevelBuilder::DoSwap(CornerIndex c) {
   // A swap on a face an earlier swap touched must be undone before it: it goes in a later round.
   const uint32_t round = std::max(face_rounds_[f], face_rounds_[g]);
   swaps_.push_back({{m_.Vertex(c), m_.Vertex(o)}, round});
-  swap_undo_.push_back({f, g, face_rounds_[f], face_rounds_[g]});
+  swap_undo_.push_back({c, f, g, face_rounds_[f], face_rounds_[g]});
+  removed_edges_.Insert(m_.Vertex(Next(c)), m_.Vertex(Previous(c)));
   face_rounds_[f] = face_rounds_[g] = round + 1;
   m_.Swap(c);
 }
@@ -381,13 +387,15 @@ bool LevelBuilder::TrySwapOnOpenSide(VertexIndex v, const OpenSide &s) {
 
 void LevelBuilder::UndoSwapsSince(size_t first) {
   while (swaps_.size() > first) {
-    const std::array<VertexIndex, 2> e = swaps_.back().edge;
-    const SwapUndo &undo = swap_undo_.back();
+    const SwapUndo undo = swap_undo_.back();
     face_rounds_[undo.f] = undo.f_rounds;
     face_rounds_[undo.g] = undo.g_rounds;
     swaps_.pop_back();
     swap_undo_.pop_back();
-    m_.Swap(Previous(m_.FindHalfEdge(e[0], e[1])));
+    // Exactly undone, so that each face keeps its triangle: the rounds are kept per face.
+    m_.Unswap(undo.corner);
+    const CornerIndex c = undo.corner;
+    removed_edges_.Erase(m_.Vertex(Next(c)), m_.Vertex(Previous(c)));  // the edge it brought back
   }
 }
 

@@ -163,6 +163,36 @@ void CornerTable::Swap(CornerIndex c) {
   opposite_[on] = cn;
   if (vertex_corner_[b] == op) vertex_corner_[b] = cn;
   if (vertex_corner_[x] == cp) vertex_corner_[x] = on;
+  for (const VertexIndex &v : {a, b, x, d}) RewindToFirstCorner(v);
+}
+
+void CornerTable::RewindToFirstCorner(VertexIndex v) {
+  // A boundary vertex's corner must be the first of its fan counter-clockwise.
+  const CornerIndex start = vertex_corner_[v];
+  CornerIndex c = start;
+  for (CornerIndex cw = SwingCw(c); cw != kInvalidCornerIndex && cw != start; cw = SwingCw(c)) c = cw;
+  if (SwingCw(c) == kInvalidCornerIndex) vertex_corner_[v] = c;
+}
+
+void CornerTable::Unswap(CornerIndex c) {
+  // After Swap(c): f = (a, b, d) with c at a, g = (d, x, a) with o at d, and the diagonal a-d opposite
+  // Next(c) in f and Next(o) in g.
+  const CornerIndex cn = Next(c), cp = Previous(c);
+  const CornerIndex o = Previous(opposite_[cn]);
+  const CornerIndex on = Next(o), op = Previous(o);
+  const VertexIndex a = corner_vertex_[c], b = corner_vertex_[cn], d = corner_vertex_[o], x = corner_vertex_[on];
+  const CornerIndex across_bd = opposite_[c], across_xa = opposite_[o];
+  corner_vertex_[cp] = x;
+  corner_vertex_[op] = b;
+  opposite_[c] = o;
+  opposite_[o] = c;
+  opposite_[cn] = across_xa;
+  if (across_xa != kInvalidCornerIndex) opposite_[across_xa] = cn;
+  opposite_[on] = across_bd;
+  if (across_bd != kInvalidCornerIndex) opposite_[across_bd] = on;
+  if (vertex_corner_[a] == op) vertex_corner_[a] = c;
+  if (vertex_corner_[d] == cp) vertex_corner_[d] = o;
+  for (const VertexIndex &v : {a, b, x, d}) RewindToFirstCorner(v);
 }
 
 draco::Status CornerTable::Validate() const {

@@ -130,6 +130,9 @@ class CornerTable {
   bool CanSwap(CornerIndex c) const;
   bool SwapKeepsValence(CornerIndex c) const;
   void Swap(CornerIndex c);
+  // The exact inverse of Swap(c) right after it: the same faces get back the same corners. (Swapping the
+  // new edge back restores the triangles but may trade them between the two faces.)
+  void Unswap(CornerIndex c);
 
   // Full consistency check (opposites symmetric and matching, vertex corners, single fans, no repeated
   // edge, interior valence at least 3). Tests run it after every level.
@@ -138,6 +141,8 @@ class CornerTable {
   std::vector<Face> Faces() const;
 
  private:
+  void RewindToFirstCorner(VertexIndex v);
+
   draco::IndexTypeVector<CornerIndex, VertexIndex> corner_vertex_;
   draco::IndexTypeVector<CornerIndex, CornerIndex> opposite_;
   draco::IndexTypeVector<VertexIndex, CornerIndex> vertex_corner_;

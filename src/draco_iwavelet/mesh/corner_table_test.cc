@@ -123,6 +123,34 @@ TEST(CornerTableTest, SwapChangesValencesAndSwapsBack) {
   EXPECT_TRUE(SameOrientedTriangles(t.Faces(), m.faces));
 }
 
+TEST(CornerTableTest, UnswapRestoresEveryFaceExactly) {
+  // On a closed mesh and next to a boundary (an icosphere with a hole).
+  const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 1, true);
+  for (const size_t cut : {size_t{0}, size_t{4}}) {  // 4: the faces of one coarse face, a clean hole
+    const std::vector<Face> faces(m.faces.begin() + cut, m.faces.end());
+    auto created = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), faces);
+    ASSERT_TRUE(created.ok()) << created.status().error_msg_string();
+    const CornerTable original = created.value();
+    int swapped = 0;
+    for (uint32_t c = 0; c < original.num_corners(); ++c) {
+      CornerTable t = original;
+      if (!t.CanSwap(CornerIndex(c))) continue;
+      t.Swap(CornerIndex(c));
+      ASSERT_TRUE(t.Validate().ok()) << t.Validate().error_msg_string();
+      t.Unswap(CornerIndex(c));
+      ASSERT_TRUE(t.Validate().ok()) << t.Validate().error_msg_string();
+      for (uint32_t f = 0; f < t.num_faces(); ++f) {
+        ASSERT_EQ(t.FaceVertices(FaceIndex(f)), original.FaceVertices(FaceIndex(f))) << "corner " << c;
+      }
+      for (uint32_t k = 0; k < t.num_corners(); ++k) {
+        ASSERT_EQ(t.Opposite(CornerIndex(k)), original.Opposite(CornerIndex(k)));
+      }
+      ++swapped;
+    }
+    EXPECT_GT(swapped, 100);
+  }
+}
+
 TEST(CornerTableTest, CannotSwapIntoAnExistingEdgeOrOnABoundary) {
   // In a tetrahedron the swapped edge always exists already.
   auto tet = CornerTable::Create(4, {F(0, 1, 2), F(0, 2, 3), F(0, 3, 1), F(1, 3, 2)});
