@@ -25,6 +25,11 @@ add_library(iwavelet
   src/draco_iwavelet/hierarchy/forward_subdivision.cc
   src/draco_iwavelet/hierarchy/inverse_subdivision.cc
   src/draco_iwavelet/hierarchy/hierarchy.cc
+  src/draco_iwavelet/wavelet/quantization.cc
+  src/draco_iwavelet/wavelet/lifting.cc
+  src/draco_iwavelet/codec/codec_shared.cc
+  src/draco_iwavelet/codec/encoder.cc
+  src/draco_iwavelet/codec/decoder.cc
 )
 add_library(iwavelet::iwavelet ALIAS iwavelet)
 target_include_directories(iwavelet PUBLIC
@@ -43,6 +48,12 @@ if(IWAVELET_BUILD_TOOLS)
   add_executable(iwavelet_hierarchy tools/iwavelet_hierarchy.cc)
   target_link_libraries(iwavelet_hierarchy PRIVATE iwavelet iwavelet_testdata nlohmann_json::nlohmann_json)
   target_compile_options(iwavelet_hierarchy PRIVATE ${IWAVELET_WARNINGS})
+  foreach(tool iwavelet_encoder iwavelet_decoder)
+    add_executable(${tool} tools/${tool}.cc)
+    target_include_directories(${tool} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${tool} PRIVATE iwavelet nlohmann_json::nlohmann_json)
+    target_compile_options(${tool} PRIVATE ${IWAVELET_WARNINGS})
+  endforeach()
 endif()
 
 if(IWAVELET_BUILD_TESTS)

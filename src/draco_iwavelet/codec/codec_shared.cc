@@ -1,0 +1,128 @@
+#include "draco_iwavelet/codec/codec_shared.h"
+
+#include <string>
+
+#include "draco/compression/bit_coders/rans_bit_decoder.h"
+#include "draco/compression/bit_coders/rans_bit_encoder.h"
+#include "draco/compression/entropy/symbol_decoding.h"
+#include "draco/compression/entropy/symbol_encoding.h"
+#include "draco/core/bit_utils.h"
+#include "draco/core/varint_decoding.h"
+#include "draco/core/varint_encoding.h"
+#include "draco_iwavelet/hierarchy/hierarchy.h"
+#include "draco_iwavelet/hierarchy/subdivision_cases.h"
+
+namespace draco_iwavelet {
+namespace {
+
+draco::Status Error(const std::string &message) {
+  return draco::Status(draco::Status::DRACO_ERROR, message);
+}
+
+// One flag per interior edge of `mesh` (canonical order): set for the edges of `edges` (vertex pairs).
+draco::Status MarkEdges(const CornerTable &mesh, const std::vector<std::array<VertexIndex, 2>> &edges,
+                        std::vector<uint8_t> *marked_corner) {
+  marked_corner->assign(mesh.num_corners(), 0);
+  for (const auto &e : edges) {
+    const CornerIndex c = mesh.FindHalfEdge(e[0], e[1]);
+    if (c == kInvalidCornerIndex) return Error("swapped edge not in the mesh");
+    const CornerIndex p = Previous(c);  // opposite the edge
+    (*marked_corner)[p.value()] = 1;
+    if (mesh.Opposite(p) != kInvalidCornerIndex) (*marked_corner)[mesh.Opposite(p).value()] = 1;
+  }
+  return draco::OkStatus();
+}
+
+}  // namespace
+
+draco::Status EncodeLevelConnectivity(const CornerTable &coarse, const CornerTable &subdivided,
+                                      const LevelConnectivity &level, draco::EncoderBuffer *out) {
+  if (level.codes.size() != coarse.num_faces()) return Error("one case code per coarse face expected");
+  draco::RAnsBitEncoder splits, diagonals, swaps;
+  splits.StartEncoding();
+  ForEachInteriorEdge(coarse, [&](uint32_t f, int i, CornerIndex) {
+    splits.EncodeBit((SplitMask(level.codes[f]) >> i & 1u) != 0);
+  });
+  splits.EndEncoding(out);
+  diagonals.StartEncoding();
+  for (const uint8_t code : level.codes) {
+    if (NumFineFaces(code) == 3) diagonals.EncodeBit(Diagonal(code) != 0);
+  }
+  diagonals.EndEncoding(out);
+  draco::EncodeVarint<uint32_t>(static_cast<uint32_t>(level.swap_rounds.size()), out);
+  CornerTable mesh = subdivided;
+  std::vector<uint8_t> marked;
+  for (size_t r = level.swap_rounds.size(); r-- > 0;) {
+    DRACO_RETURN_IF_ERROR(MarkEdges(mesh, level.swap_rounds[r], &marked));
+    swaps.StartEncoding();
+    ForEachInteriorEdge(mesh, [&](uint32_t, int, CornerIndex c) { swaps.EncodeBit(marked[c.value()] != 0); });
+    swaps.EndEncoding(out);
+    DRACO_RETURN_IF_ERROR(UndoSwapRound(level.swap_rounds[r], &mesh));
+  }
+  return draco::OkStatus();
+}
+
+draco::Status DecodeCodes(const CornerTable &coarse, draco::DecoderBuffer *in, std::vector<uint8_t> *codes) {
+  codes->assign(coarse.num_faces(), 0);
+  std::vector<uint8_t> mask(coarse.num_faces(), 0);
+  draco::RAnsBitDecoder splits, diagonals;
+  if (!splits.StartDecoding(in)) return Error("split flags: truncated or corrupt");
+  ForEachInteriorEdge(coarse, [&](uint32_t f, int i, CornerIndex c) {
+    if (!splits.DecodeNextBit()) return;
+    mask[f] |= static_cast<uint8_t>(1u << i);
+    const CornerIndex o = coarse.Opposite(c);
+    const uint32_t g = o.value() / 3;
+    const int j = (o.value() % 3 + 1) % 3;  // the same edge in the other face
+    mask[g] |= static_cast<uint8_t>(1u << j);
+  });
+  splits.EndDecoding();
+  if (!diagonals.StartDecoding(in)) return Error("diagonal flags: truncated or corrupt");
+  for (uint32_t f = 0; f < coarse.num_faces(); ++f) {
+    const uint8_t m = mask[f];
+    const bool two = m == 3 || m == 5 || m == 6;
+    (*codes)[f] = CaseCode(m, two && diagonals.DecodeNextBit() ? 1 : 0);
+  }
+  diagonals.EndDecoding();
+  return draco::OkStatus();
+}
+
+draco::Status DecodeAndUndoSwaps(draco::DecoderBuffer *in, CornerTable *mesh) {
+  uint32_t rounds = 0;
+  if (!draco::DecodeVarint<uint32_t>(&rounds, in)) return Error("swap rounds: truncated");
+  if (rounds > mesh->num_faces()) return Error("swap rounds: more rounds than faces");
+  std::vector<std::array<VertexIndex, 2>> edges;
+  for (uint32_t r = 0; r < rounds; ++r) {
+    draco::RAnsBitDecoder flags;
+    if (!flags.StartDecoding(in)) return Error("swap flags: truncated or corrupt");
+    edges.clear();
+    ForEachInteriorEdge(*mesh, [&](uint32_t, int, CornerIndex c) {
+      if (flags.DecodeNextBit()) edges.push_back({mesh->Vertex(Next(c)), mesh->Vertex(Previous(c))});
+    });
+    flags.EndDecoding();
+    DRACO_RETURN_IF_ERROR(UndoSwapRound(edges, mesh));
+  }
+  return draco::OkStatus();
+}
+
+draco::Status EncodeDetails(const std::vector<IntPosition> &details, draco::EncoderBuffer *out) {
+  if (details.empty()) return draco::OkStatus();
+  std::vector<uint32_t> symbols(3 * details.size());
+  draco::ConvertSignedIntsToSymbols(details[0].data(), static_cast<int>(symbols.size()), symbols.data());
+  if (!draco::EncodeSymbols(symbols.data(), static_cast<int>(symbols.size()), 3, nullptr, out)) {
+    return Error("detail coding failed");
+  }
+  return draco::OkStatus();
+}
+
+draco::Status DecodeDetails(size_t count, draco::DecoderBuffer *in, std::vector<IntPosition> *details) {
+  details->assign(count, IntPosition{});
+  if (count == 0) return draco::OkStatus();
+  std::vector<uint32_t> symbols(3 * count);
+  if (!draco::DecodeSymbols(static_cast<uint32_t>(symbols.size()), 3, in, symbols.data())) {
+    return Error("details: truncated or corrupt");
+  }
+  draco::ConvertSymbolsToSignedInts(symbols.data(), static_cast<int>(symbols.size()), (*details)[0].data());
+  return draco::OkStatus();
+}
+
+}  // namespace draco_iwavelet

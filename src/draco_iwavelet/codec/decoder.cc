@@ -1,0 +1,146 @@
+#include "draco_iwavelet/codec/decoder.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "draco/compression/config/compression_shared.h"
+#include "draco/compression/decode.h"
+#include "draco_iwavelet/bitstream/byte_io.h"
+#include "draco_iwavelet/codec/codec_shared.h"
+#include "draco_iwavelet/hierarchy/forward_subdivision.h"
+#include "draco_iwavelet/hierarchy/subdivision_cases.h"
+#include "draco_iwavelet/wavelet/lifting.h"
+#include "draco_iwavelet/wavelet/quantization.h"
+
+namespace draco_iwavelet {
+namespace {
+
+draco::Status Error(const std::string &message) {
+  return draco::Status(draco::Status::DRACO_ERROR, "iwavelet stream: " + message);
+}
+
+struct Header {
+  QuantizationParams quantization;
+  uint64_t num_vertices = 0, num_faces = 0, num_levels = 0;
+};
+
+draco::StatusOr<Header> ReadHeader(ByteReader *in) {
+  char magic[4];
+  for (char &c : magic) {
+    uint8_t b;
+    if (!in->GetU8(&b)) return Error("truncated header");
+    c = static_cast<char>(b);
+  }
+  if (std::memcmp(magic, kMagic, 4) != 0) return Error("not an iwavelet stream (wrong magic)");
+  uint8_t major, minor, bits;
+  if (!in->GetU8(&major) || !in->GetU8(&minor)) return Error("truncated header");
+  if (major != kVersionMajor || minor != kVersionMinor) {
+    return Error("unsupported version " + std::to_string(major) + "." + std::to_string(minor));
+  }
+  Header h;
+  if (!in->GetU8(&bits)) return Error("truncated header");
+  if (bits < 1 || bits > 30) return Error("quantization bits " + std::to_string(bits) + " out of range");
+  h.quantization.bits = bits;
+  for (float &o : h.quantization.origin) {
+    if (!in->GetF32(&o)) return Error("truncated header");
+  }
+  if (!in->GetF32(&h.quantization.range)) return Error("truncated header");
+  for (const float v : {h.quantization.origin[0], h.quantization.origin[1], h.quantization.origin[2],
+                        h.quantization.range}) {
+    if (!std::isfinite(v)) return Error("quantization parameters are not finite");
+  }
+  if (!in->GetVarint(&h.num_vertices) || !in->GetVarint(&h.num_faces) || !in->GetVarint(&h.num_levels)) {
+    return Error("truncated header");
+  }
+  if (h.num_levels > kMaxLevels) return Error("declares " + std::to_string(h.num_levels) + " levels");
+  return h;
+}
+
+draco::DecoderBuffer ChunkBuffer(const uint8_t *data, size_t size) {
+  draco::DecoderBuffer buffer;
+  buffer.Init(reinterpret_cast<const char *>(data), size, draco::kDracoMeshBitstreamVersion);
+  return buffer;
+}
+
+}  // namespace
+
+draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const DecoderOptions &options) {
+  ByteReader in(data, size);
+  DRACO_ASSIGN_OR_RETURN(const Header header, ReadHeader(&in));
+  if (header.num_faces > options.max_faces) {
+    return Error("declares " + std::to_string(header.num_faces) + " faces, more than the limit of " +
+                 std::to_string(options.max_faces));
+  }
+  if (header.num_vertices > 3 * header.num_faces + 3) return Error("declares more vertices than its faces use");
+
+  // The base: an embedded Draco stream with integer positions.
+  const uint8_t *chunk;
+  size_t chunk_size;
+  if (!in.GetChunk(&chunk, &chunk_size)) return Error("truncated base mesh chunk");
+  draco::DecoderBuffer base_buffer;
+  base_buffer.Init(reinterpret_cast<const char *>(chunk), chunk_size);
+  draco::Decoder draco_decoder;
+  auto base_or = draco_decoder.DecodeMeshFromBuffer(&base_buffer);
+  if (!base_or.ok()) return Error("base mesh: " + base_or.status().error_msg_string());
+  const draco::Mesh &base = *base_or.value();
+  const draco::PointAttribute *pos = base.GetNamedAttribute(draco::GeometryAttribute::POSITION);
+  if (pos == nullptr || pos->data_type() != draco::DT_INT32 || pos->num_components() != 3) {
+    return Error("base mesh has no integer positions");
+  }
+  if (base.num_faces() > header.num_faces || base.num_points() > header.num_vertices) {
+    return Error("base mesh is larger than the mesh");
+  }
+  std::vector<IntPosition> values(base.num_points());
+  for (uint32_t p = 0; p < base.num_points(); ++p) pos->GetMappedValue(draco::PointIndex(p), values[p].data());
+  std::vector<Face> faces(base.num_faces());
+  for (uint32_t f = 0; f < base.num_faces(); ++f) {
+    const auto &face = base.face(draco::FaceIndex(f));
+    faces[f] = {VertexIndex(face[0].value()), VertexIndex(face[1].value()), VertexIndex(face[2].value())};
+  }
+  auto mesh_or = CornerTable::Create(base.num_points(), faces);
+  if (!mesh_or.ok()) return Error("base mesh: " + mesh_or.status().error_msg_string());
+  CornerTable mesh = std::move(mesh_or).value();
+
+  DecodedMesh out;
+  out.num_levels = static_cast<int>(header.num_levels);
+  const int last = options.max_level < 0 ? out.num_levels : std::min(options.max_level, out.num_levels);
+  std::vector<uint8_t> codes;
+  std::vector<IntPosition> details;
+  for (int j = 0; j < last; ++j) {
+    const std::string where = "level " + std::to_string(j + 1) + ": ";
+    if (!in.GetChunk(&chunk, &chunk_size)) return Error(where + "truncated connectivity chunk");
+    draco::DecoderBuffer connectivity = ChunkBuffer(chunk, chunk_size);
+    if (!in.GetChunk(&chunk, &chunk_size)) return Error(where + "truncated geometry chunk");
+    draco::DecoderBuffer geometry = ChunkBuffer(chunk, chunk_size);
+    DRACO_RETURN_IF_ERROR(DecodeCodes(mesh, &connectivity, &codes));
+    uint64_t fine_faces = 0;
+    for (const uint8_t code : codes) fine_faces += NumFineFaces(code);
+    if (fine_faces > header.num_faces) return Error(where + "grows beyond the declared " + std::to_string(header.num_faces) + " faces");
+    auto sub_or = Subdivide(mesh, codes);
+    if (!sub_or.ok()) return Error(where + sub_or.status().error_msg_string());
+    SubdivisionResult sub = std::move(sub_or).value();
+    if (sub.mesh.num_vertices() > header.num_vertices) return Error(where + "more vertices than declared");
+    const draco::Status swaps = DecodeAndUndoSwaps(&connectivity, &sub.mesh);
+    if (!swaps.ok()) return Error(where + swaps.error_msg_string());
+    const draco::Status detail_status = DecodeDetails(sub.parents.size(), &geometry, &details);
+    if (!detail_status.ok()) return Error(where + detail_status.error_msg_string());
+    values.resize(sub.mesh.num_vertices());
+    if (!SynthesizeLevel(sub.parents, mesh.num_vertices(), details, &values)) {
+      return Error(where + "a detail leaves the 32-bit range");
+    }
+    mesh = std::move(sub.mesh);
+  }
+  if (last == out.num_levels) {
+    if (mesh.num_faces() != header.num_faces || mesh.num_vertices() != header.num_vertices) {
+      return Error("the decoded mesh does not have the declared size");
+    }
+    if (in.remaining() != 0) return Error(std::to_string(in.remaining()) + " bytes after the last level");
+  }
+  out.level = last;
+  DRACO_ASSIGN_OR_RETURN(out.mesh.positions, Dequantize(header.quantization, values));
+  out.mesh.faces = mesh.Faces();
+  return out;
+}
+
+}  // namespace draco_iwavelet

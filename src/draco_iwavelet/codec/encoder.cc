@@ -1,0 +1,164 @@
+#include "draco_iwavelet/codec/encoder.h"
+
+#include <map>
+#include <string>
+
+#include "draco/compression/decode.h"
+#include "draco/compression/expert_encode.h"
+#include "draco/core/encoder_buffer.h"
+#include "draco_iwavelet/bitstream/byte_io.h"
+#include "draco_iwavelet/codec/codec_shared.h"
+#include "draco_iwavelet/mesh/draco_conversion.h"
+#include "draco_iwavelet/wavelet/lifting.h"
+#include "draco_iwavelet/wavelet/quantization.h"
+
+namespace draco_iwavelet {
+namespace {
+
+draco::Status Error(const std::string &message) {
+  return draco::Status(draco::Status::DRACO_ERROR, message);
+}
+
+// A Draco mesh with integer positions (no quantization of its own), for the base mesh.
+std::unique_ptr<draco::Mesh> IntegerMesh(const std::vector<IntPosition> &values, const std::vector<Face> &faces) {
+  auto mesh = std::make_unique<draco::Mesh>();
+  mesh->set_num_points(static_cast<uint32_t>(values.size()));
+  draco::GeometryAttribute ga;
+  ga.Init(draco::GeometryAttribute::POSITION, nullptr, 3, draco::DT_INT32, false, sizeof(IntPosition), 0);
+  const int id = mesh->AddAttribute(ga, true, static_cast<uint32_t>(values.size()));
+  for (uint32_t i = 0; i < values.size(); ++i) {
+    mesh->attribute(id)->SetAttributeValue(draco::AttributeValueIndex(i), values[i].data());
+  }
+  for (const Face &t : faces) {
+    mesh->AddFace({draco::PointIndex(t[0].value()), draco::PointIndex(t[1].value()), draco::PointIndex(t[2].value())});
+  }
+  return mesh;
+}
+
+// The base mesh as an embedded Draco stream, and the base as its decoder will number it: Draco's
+// edgebreaker renumbers points, so the encoder decodes its own stream and finds each point's vertex by
+// its position. Where two base vertices share a position, the sequential coder (which keeps the order)
+// is used instead.
+draco::Status EncodeBase(const Hierarchy &h, const std::vector<IntPosition> &values, int compression_level,
+                         std::vector<uint8_t> *bytes, RebuiltLevel *base) {
+  const RebuiltLevel first_use = BaseInFirstUseOrder(h);
+  std::vector<IntPosition> base_values(first_use.input_vertex.size());
+  std::map<IntPosition, uint32_t> by_position;
+  for (size_t v = 0; v < base_values.size(); ++v) {
+    base_values[v] = values[first_use.input_vertex[v].value()];
+    by_position.emplace(base_values[v], static_cast<uint32_t>(v));
+  }
+  const bool unique = by_position.size() == base_values.size();
+  const std::unique_ptr<draco::Mesh> mesh = IntegerMesh(base_values, first_use.mesh.Faces());
+  draco::ExpertEncoder encoder(*mesh);
+  encoder.SetSpeedOptions(10 - compression_level, 10 - compression_level);
+  encoder.SetEncodingMethod(unique ? draco::MESH_EDGEBREAKER_ENCODING : draco::MESH_SEQUENTIAL_ENCODING);
+  draco::EncoderBuffer buffer;
+  DRACO_RETURN_IF_ERROR(encoder.EncodeToBuffer(&buffer));
+  bytes->assign(buffer.data(), buffer.data() + buffer.size());
+
+  draco::DecoderBuffer in;
+  in.Init(buffer.data(), buffer.size());
+  draco::Decoder decoder;
+  auto decoded_or = decoder.DecodeMeshFromBuffer(&in);
+  if (!decoded_or.ok()) return Error("the embedded base mesh does not decode: " + decoded_or.status().error_msg_string());
+  const draco::Mesh &decoded = *decoded_or.value();
+  const draco::PointAttribute *pos = decoded.GetNamedAttribute(draco::GeometryAttribute::POSITION);
+  if (pos == nullptr || decoded.num_points() != base_values.size() || decoded.num_faces() != mesh->num_faces()) {
+    return Error("the embedded base mesh decodes to another mesh");
+  }
+  base->input_vertex.resize(decoded.num_points());
+  for (uint32_t p = 0; p < decoded.num_points(); ++p) {
+    IntPosition value;
+    pos->GetMappedValue(draco::PointIndex(p), value.data());
+    const auto it = by_position.find(value);
+    if (it == by_position.end()) return Error("the embedded base mesh decodes to other positions");
+    base->input_vertex[p] = first_use.input_vertex[unique ? it->second : p];
+  }
+  std::vector<Face> faces(decoded.num_faces());
+  for (uint32_t f = 0; f < decoded.num_faces(); ++f) {
+    const auto &face = decoded.face(draco::FaceIndex(f));
+    faces[f] = {VertexIndex(face[0].value()), VertexIndex(face[1].value()), VertexIndex(face[2].value())};
+  }
+  DRACO_ASSIGN_OR_RETURN(base->mesh, CornerTable::Create(decoded.num_points(), faces));
+  return draco::OkStatus();
+}
+
+}  // namespace
+
+draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const EncoderOptions &options,
+                                             EncodeStats *stats) {
+  if (options.compression_level < 0 || options.compression_level > 10) {
+    return Error("compression level must be 0 to 10");
+  }
+  DRACO_ASSIGN_OR_RETURN(IndexedMesh mesh, FromDracoMesh(input));
+  DRACO_ASSIGN_OR_RETURN(const QuantizationParams params, ComputeQuantization(input, options.quantization_bits));
+  DRACO_ASSIGN_OR_RETURN(std::vector<IntPosition> values, Quantize(params, mesh.positions));
+  std::vector<VertexIndex> split;
+  auto table_or = CornerTable::Create(static_cast<uint32_t>(mesh.positions.size()), mesh.faces, &split);
+  if (!table_or.ok()) return Error("cannot code this mesh yet: " + table_or.status().error_msg_string());
+  const CornerTable table = std::move(table_or).value();
+  for (const VertexIndex &v : split) values.push_back(values[v.value()]);
+
+  const Hierarchy h = BuildHierarchy(table, options.hierarchy);
+  std::vector<uint8_t> base_bytes;
+  RebuiltLevel base;
+  DRACO_RETURN_IF_ERROR(EncodeBase(h, values, options.compression_level, &base_bytes, &base));
+
+  ByteWriter out;
+  out.PutBytes(kMagic, 4);
+  out.PutU8(kVersionMajor);
+  out.PutU8(kVersionMinor);
+  out.PutU8(static_cast<uint8_t>(params.bits));
+  for (const float o : params.origin) out.PutF32(o);
+  out.PutF32(params.range);
+  out.PutVarint(table.num_vertices());
+  out.PutVarint(table.num_faces());
+  out.PutVarint(h.levels.size());
+  const size_t header_bytes = out.data().size();
+  out.PutChunk(base_bytes);
+
+  // The levels in the decoder's numbering, from the base the decoder will see.
+  size_t connectivity_bytes = 0, geometry_bytes = 0;
+  CornerTable coarse;
+  std::vector<uint8_t> coarse_codes;
+  std::vector<IntPosition> level_values, details;
+  draco::Status status = draco::OkStatus();
+  const draco::Status rebuilt = RebuildLevels(h, std::move(base), [&](const RebuiltLevel &level) {
+    if (!status.ok()) return;
+    if (level.level > 0) {
+      draco::EncoderBuffer connectivity, geometry;
+      status = EncodeLevelConnectivity(coarse, level.subdivided, {coarse_codes, level.swap_rounds}, &connectivity);
+      if (!status.ok()) return;
+      level_values.resize(level.input_vertex.size());
+      for (size_t v = 0; v < level_values.size(); ++v) level_values[v] = values[level.input_vertex[v].value()];
+      AnalyzeLevel(level.parents, level.first_new_vertex, level_values, &details);
+      status = EncodeDetails(details, &geometry);
+      if (!status.ok()) return;
+      out.PutChunk({connectivity.data(), connectivity.data() + connectivity.size()});
+      out.PutChunk({geometry.data(), geometry.data() + geometry.size()});
+      connectivity_bytes += connectivity.size();
+      geometry_bytes += geometry.size();
+    }
+    coarse = level.mesh;
+    coarse_codes = level.codes;
+  });
+  DRACO_RETURN_IF_ERROR(rebuilt);
+  DRACO_RETURN_IF_ERROR(status);
+
+  if (stats != nullptr) {
+    stats->vertices = table.num_vertices();
+    stats->faces = table.num_faces();
+    stats->levels = static_cast<uint32_t>(h.levels.size());
+    stats->base_faces = static_cast<uint32_t>(h.base_faces.size());
+    stats->base_vertices = static_cast<uint32_t>(BaseInFirstUseOrder(h).input_vertex.size());
+    stats->header_bytes = header_bytes;
+    stats->base_bytes = base_bytes.size();
+    stats->connectivity_bytes = connectivity_bytes;
+    stats->geometry_bytes = geometry_bytes;
+    stats->total_bytes = out.data().size();
+  }
+  return out.data();
+}
+
+}  // namespace draco_iwavelet

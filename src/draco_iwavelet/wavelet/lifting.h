@@ -1,0 +1,37 @@
+// Integer lazy wavelet (Valette, Kim and Prost, eq. 10-12 and 18): the coarse vertices keep their values
+// (A_lazy), each new vertex on a coarse edge (a, b) is coded as its detail D = C - floor((C_a + C_b) / 2)
+// (B_lazy with the rounding of eq. 18), and the synthesis adds the prediction back (eq. 12). All integer,
+// so the decoder agrees with the encoder bit for bit on every platform.
+#ifndef DRACO_IWAVELET_WAVELET_LIFTING_H_
+#define DRACO_IWAVELET_WAVELET_LIFTING_H_
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "draco_iwavelet/mesh/corner_table.h"
+#include "draco_iwavelet/wavelet/quantization.h"
+
+namespace draco_iwavelet {
+
+// floor((a + b) / 2) per coordinate, in 64-bit arithmetic.
+inline IntPosition PredictMidpoint(const IntPosition &a, const IntPosition &b) {
+  IntPosition p;
+  for (int i = 0; i < 3; ++i) {
+    const int64_t sum = int64_t{a[i]} + b[i];
+    p[i] = static_cast<int32_t>(sum >= 0 ? sum / 2 : -((-sum + 1) / 2));
+  }
+  return p;
+}
+
+// Analysis of one level: details[k] for the new vertex first_new + k with parents[k].
+void AnalyzeLevel(const std::vector<std::array<VertexIndex, 2>> &parents, uint32_t first_new,
+                  const std::vector<IntPosition> &values, std::vector<IntPosition> *details);
+// Synthesis: values[first_new + k] from the details and the parents' values (values must hold the
+// coarse vertices and room for the new ones). Fails on a detail that would leave 32 bits.
+bool SynthesizeLevel(const std::vector<std::array<VertexIndex, 2>> &parents, uint32_t first_new,
+                     const std::vector<IntPosition> &details, std::vector<IntPosition> *values);
+
+}  // namespace draco_iwavelet
+
+#endif  // DRACO_IWAVELET_WAVELET_LIFTING_H_

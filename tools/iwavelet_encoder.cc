@@ -1,0 +1,107 @@
+// iwavelet_encoder: encodes a mesh into the progressive iwavelet stream, where draco_encoder is used.
+//
+//   iwavelet_encoder -i IN -o OUT [-qp N] [-cl N] [--json]
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "draco/io/mesh_io.h"
+#include "draco_iwavelet/codec/encoder.h"
+#include "nlohmann/json.hpp"
+#include "tools/tool_common.h"
+
+namespace {
+
+using namespace draco_iwavelet;
+
+void Usage(FILE *out) {
+  std::fprintf(out,
+               "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-cl N] [--json]\n"
+               "\n"
+               "Encodes the positions and triangles of a mesh (PLY, OBJ, STL, glTF, GLB: what Draco\n"
+               "reads) as an irregular wavelet hierarchy: a Draco edgebreaker base mesh, then one chunk\n"
+               "of connectivity and one of wavelet details per level, lossless at the quantization.\n"
+               "\n"
+               "  -i IN      input mesh\n"
+               "  -o OUT     output stream (written only when complete)\n"
+               "  -qp N      position quantization bits, 1 to 30 (default 11, as draco_encoder)\n"
+               "  -cl N      compression level 0 to 10 (default 7); Draco's effort on the base mesh\n"
+               "  --json     print the statistics as one JSON object\n"
+               "  -h         this help\n");
+}
+
+int Fail(const std::string &message) {
+  std::fprintf(stderr, "iwavelet_encoder: %s\n", message.c_str());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  std::string input, output;
+  bool json = false;
+  EncoderOptions options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (arg == "-h" || arg == "--help") {
+      Usage(stdout);
+      return 0;
+    } else if (arg == "-i" && has_value) {
+      input = argv[++i];
+    } else if (arg == "-o" && has_value) {
+      output = argv[++i];
+    } else if (arg == "-qp" && has_value) {
+      if (!tools::ParseInt(argv[++i], 1, 30, &options.quantization_bits)) return Fail("-qp must be 1 to 30");
+    } else if (arg == "-cl" && has_value) {
+      if (!tools::ParseInt(argv[++i], 0, 10, &options.compression_level)) return Fail("-cl must be 0 to 10");
+    } else if (arg == "--json") {
+      json = true;
+    } else {
+      Usage(stderr);
+      return Fail("unknown or incomplete argument '" + arg + "'");
+    }
+  }
+  if (input.empty() || output.empty()) {
+    Usage(stderr);
+    return Fail("-i and -o are required");
+  }
+  const auto t_read = std::chrono::steady_clock::now();
+  auto mesh = draco::ReadMeshFromFile(input);
+  if (!mesh.ok()) return Fail("cannot read '" + input + "': " + mesh.status().error_msg_string());
+  const double read_seconds = tools::Seconds(t_read);
+  const auto t0 = std::chrono::steady_clock::now();
+  EncodeStats stats;
+  auto bytes = Encode(*mesh.value(), options, &stats);
+  if (!bytes.ok()) return Fail("'" + input + "': " + bytes.status().error_msg_string());
+  const double seconds = tools::Seconds(t0);
+  if (!tools::WriteFileAtomically(output, bytes.value())) return Fail("cannot write '" + output + "'");
+  if (json) {
+    nlohmann::json out;
+    out["input"] = input;
+    out["output"] = output;
+    out["qp"] = options.quantization_bits;
+    out["cl"] = options.compression_level;
+    out["vertices"] = stats.vertices;
+    out["faces"] = stats.faces;
+    out["levels"] = stats.levels;
+    out["base_vertices"] = stats.base_vertices;
+    out["base_faces"] = stats.base_faces;
+    out["bytes"] = {{"total", stats.total_bytes}, {"header", stats.header_bytes}, {"base", stats.base_bytes},
+                    {"connectivity", stats.connectivity_bytes}, {"geometry", stats.geometry_bytes}};
+    out["bits_per_vertex"] = 8.0 * stats.total_bytes / stats.vertices;
+    out["encode_seconds"] = seconds;
+    out["read_seconds"] = read_seconds;
+    std::printf("%s\n", out.dump(2).c_str());
+  } else {
+    std::printf("Encoder options:\n  Compression level = %d\n  Positions: Quantization = %d bits\n\n",
+                options.compression_level, options.quantization_bits);
+    std::printf("Encoded mesh saved to %s (%.0f ms to encode).\n", output.c_str(), 1000 * seconds);
+    std::printf("Encoded size = %zu bytes (%.2f bits per vertex: base %zu, connectivity %zu, geometry %zu, "
+                "header %zu; %u levels, base %u faces)\n",
+                stats.total_bytes, 8.0 * stats.total_bytes / stats.vertices, stats.base_bytes,
+                stats.connectivity_bytes, stats.geometry_bytes, stats.header_bytes, stats.levels, stats.base_faces);
+  }
+  return 0;
+}

@@ -1,0 +1,60 @@
+// Small helpers shared by the command-line tools: argument values, timing, whole-file I/O that never
+// leaves a partial output behind.
+#ifndef DRACO_IWAVELET_TOOLS_TOOL_COMMON_H_
+#define DRACO_IWAVELET_TOOLS_TOOL_COMMON_H_
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+namespace draco_iwavelet {
+namespace tools {
+
+inline double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+// Parses an integer in [lo, hi]; false (and no change) otherwise.
+inline bool ParseInt(const char *text, int lo, int hi, int *out) {
+  char *end = nullptr;
+  const long v = std::strtol(text, &end, 10);
+  if (end == text || *end != '\0' || v < lo || v > hi) return false;
+  *out = static_cast<int>(v);
+  return true;
+}
+
+inline bool ReadFile(const std::string &path, std::vector<uint8_t> *bytes) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  bytes->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return !in.bad();
+}
+
+// Writes to path.partial and renames it over path only when complete.
+inline bool WriteFileAtomically(const std::string &path, const std::vector<uint8_t> &bytes) {
+  const std::string temp = path + ".partial";
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) return false;
+    out.write(reinterpret_cast<const char *>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    if (!out) {
+      out.close();
+      std::remove(temp.c_str());
+      return false;
+    }
+  }
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    std::remove(temp.c_str());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace tools
+}  // namespace draco_iwavelet
+
+#endif  // DRACO_IWAVELET_TOOLS_TOOL_COMMON_H_
