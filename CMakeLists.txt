@@ -65,12 +65,14 @@ if(IWAVELET_BUILD_TESTS)
     src/draco_iwavelet/hierarchy/subdivision_cases_test.cc
     src/draco_iwavelet/hierarchy/inverse_subdivision_test.cc
     src/draco_iwavelet/hierarchy/hierarchy_test.cc
+    src/draco_iwavelet/codec/codec_test.cc
     testdata/generators_test.cc
   )
   target_link_libraries(iwavelet_tests PRIVATE iwavelet iwavelet_testdata GTest::gtest_main)
   target_compile_options(iwavelet_tests PRIVATE ${IWAVELET_WARNINGS})
   target_compile_definitions(iwavelet_tests PRIVATE
-    IWAVELET_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/corpus")
+    IWAVELET_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/corpus"
+    IWAVELET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   include(GoogleTest)
   gtest_discover_tests(iwavelet_tests DISCOVERY_TIMEOUT 60)
   if(IWAVELET_BUILD_TOOLS)

@@ -1,0 +1,198 @@
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <random>
+
+#include "draco/compression/decode.h"
+#include "draco/compression/encode.h"
+#include "draco/io/mesh_io.h"
+#include "draco_iwavelet/codec/decoder.h"
+#include "draco_iwavelet/codec/encoder.h"
+#include "draco_iwavelet/mesh/draco_conversion.h"
+#include "draco_iwavelet/wavelet/lifting.h"
+#include "gtest/gtest.h"
+#include "testdata/generators.h"
+
+namespace draco_iwavelet {
+namespace {
+
+std::string CorpusDir() {
+  const char *env = std::getenv("IWAVELET_CORPUS_DIR");
+  return env ? env : IWAVELET_CORPUS_DIR;
+}
+
+// Oriented triangles over positions, each in its least rotation, sorted: equal for two
+// meshes exactly when they are the same triangles over the same positions, whatever the numbering.
+using PositionTriangle = std::array<Position, 3>;
+std::vector<PositionTriangle> Triangles(const IndexedMesh &m) {
+  std::vector<PositionTriangle> out;
+  out.reserve(m.faces.size());
+  for (const Face &f : m.faces) {
+    const PositionTriangle t = {m.positions[f[0].value()], m.positions[f[1].value()], m.positions[f[2].value()]};
+    // The least of the three rotations (corners may share a position after quantization).
+    PositionTriangle best = t;
+    for (int r = 1; r < 3; ++r) best = std::min(best, PositionTriangle{t[r], t[(r + 1) % 3], t[(r + 2) % 3]});
+    out.push_back(best);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Draco's own round trip (edgebreaker, the same quantization): the independent reference.
+IndexedMesh DracoRoundTrip(const draco::Mesh &mesh, int qp) {
+  draco::Encoder encoder;
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, qp);
+  draco::EncoderBuffer buffer;
+  EXPECT_TRUE(encoder.EncodeMeshToBuffer(mesh, &buffer).ok());
+  draco::DecoderBuffer in;
+  in.Init(buffer.data(), buffer.size());
+  auto decoded = draco::Decoder().DecodeMeshFromBuffer(&in);
+  EXPECT_TRUE(decoded.ok());
+  return FromDracoMesh(*decoded.value()).value();
+}
+
+std::vector<uint8_t> EncodeOrDie(const draco::Mesh &mesh, int qp) {
+  EncoderOptions options;
+  options.quantization_bits = qp;
+  auto bytes = Encode(mesh, options, nullptr);
+  EXPECT_TRUE(bytes.ok()) << bytes.status().error_msg_string();
+  return bytes.ok() ? bytes.value() : std::vector<uint8_t>();
+}
+
+void ExpectLosslessAgainstDraco(const draco::Mesh &mesh, int qp) {
+  SCOPED_TRACE("qp " + std::to_string(qp));
+  const std::vector<uint8_t> bytes = EncodeOrDie(mesh, qp);
+  auto decoded = Decode(bytes.data(), bytes.size(), DecoderOptions());
+  ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+  const IndexedMesh reference = DracoRoundTrip(mesh, qp);
+  EXPECT_EQ(decoded.value().mesh.faces.size(), reference.faces.size());
+  EXPECT_EQ(decoded.value().mesh.positions.size(), reference.positions.size());
+  EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(reference))
+      << "decoded triangles differ from Draco's decode at the same quantization";
+}
+
+std::unique_ptr<draco::Mesh> Generated(const IndexedMesh &m) { return ToDracoMesh(m.positions, m.faces); }
+
+TEST(LiftingTest, LazyWaveletIsExactlyInvertibleAtThirtyBits) {
+  std::mt19937 rng(3);
+  const int32_t top = (1 << 30) - 1;
+  std::vector<IntPosition> values(200);
+  for (size_t v = 0; v < values.size(); ++v) {
+    for (int i = 0; i < 3; ++i) values[v][i] = v % 7 == 0 ? (v % 2 ? top : 0) : static_cast<int32_t>(rng() % (top + 1u));
+  }
+  std::vector<std::array<VertexIndex, 2>> parents;
+  for (uint32_t k = 0; k < 100; ++k) parents.push_back({VertexIndex(k % 100), VertexIndex((k * 37 + 1) % 100)});
+  std::vector<IntPosition> details;
+  AnalyzeLevel(parents, 100, values, &details);
+  std::vector<IntPosition> rebuilt(values.begin(), values.begin() + 100);
+  rebuilt.resize(200);
+  ASSERT_TRUE(SynthesizeLevel(parents, 100, details, &rebuilt));
+  EXPECT_EQ(rebuilt, values);
+  // floor((a + b) / 2), also for negative sums.
+  EXPECT_EQ(PredictMidpoint({-3, 3, -1}, {0, 0, 0}), (IntPosition{-2, 1, -1}));
+  EXPECT_EQ(PredictMidpoint({top, top, 0}, {top, top - 1, 1}), (IntPosition{top, top - 1, 0}));
+}
+
+TEST(CodecTest, GeneratedMeshesAreLosslessAgainstDraco) {
+  const IndexedMesh meshes[] = {testdata::SubdivideUniformly(testdata::Icosahedron(), 4, true),
+                                testdata::Torus(48, 24, 1.0f, 0.35f), testdata::GenusSurface(3, 48),
+                                testdata::Blob(32)};
+  const char *names[] = {"icosphere4", "torus", "genus3", "blob"};
+  for (int k = 0; k < 4; ++k) {
+    SCOPED_TRACE(names[k]);
+    const auto mesh = Generated(meshes[k]);
+    for (const int qp : {8, 11, 14, 16}) ExpectLosslessAgainstDraco(*mesh, qp);
+  }
+}
+
+TEST(CodecTest, EncodingIsDeterministic) {
+  const auto mesh = Generated(testdata::Blob(32));
+  EXPECT_EQ(EncodeOrDie(*mesh, 11), EncodeOrDie(*mesh, 11));
+}
+
+TEST(CodecTest, EveryPrefixLevelDecodesToAValidCoarserMesh) {
+  const auto mesh = Generated(testdata::GenusSurface(3, 40));
+  const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 12);
+  auto all = Decode(bytes.data(), bytes.size(), DecoderOptions());
+  ASSERT_TRUE(all.ok());
+  size_t previous = 0;
+  for (int level = 0; level <= all.value().num_levels; ++level) {
+    DecoderOptions options;
+    options.max_level = level;
+    auto decoded = Decode(bytes.data(), bytes.size(), options);
+    ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+    EXPECT_EQ(decoded.value().level, level);
+    EXPECT_GT(decoded.value().mesh.faces.size(), previous);
+    previous = decoded.value().mesh.faces.size();
+    auto table = CornerTable::Create(static_cast<uint32_t>(decoded.value().mesh.positions.size()), decoded.value().mesh.faces);
+    ASSERT_TRUE(table.ok());
+    EXPECT_TRUE(table.value().Validate().ok());
+  }
+  EXPECT_EQ(previous, mesh->num_faces());
+}
+
+TEST(CodecTest, MustFailStreamsFailCleanly) {
+  const auto mesh = Generated(testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true));
+  const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 11);
+  ASSERT_TRUE(Decode(bytes.data(), bytes.size(), DecoderOptions()).ok());
+  // Truncated at every byte.
+  for (size_t n = 0; n < bytes.size(); ++n) {
+    const std::vector<uint8_t> prefix(bytes.begin(), bytes.begin() + n);
+    EXPECT_FALSE(Decode(prefix.data(), prefix.size(), DecoderOptions()).ok()) << "prefix of " << n << " bytes";
+  }
+  auto corrupt = [&](size_t at, uint8_t value) {
+    std::vector<uint8_t> b = bytes;
+    b[at] = value;
+    return Decode(b.data(), b.size(), DecoderOptions());
+  };
+  auto wrong_magic = corrupt(0, 'X');
+  ASSERT_FALSE(wrong_magic.ok());
+  EXPECT_NE(wrong_magic.status().error_msg_string().find("magic"), std::string::npos);
+  auto wrong_version = corrupt(4, 9);
+  ASSERT_FALSE(wrong_version.ok());
+  EXPECT_NE(wrong_version.status().error_msg_string().find("version"), std::string::npos);
+  EXPECT_FALSE(corrupt(6, 0).ok());   // 0 quantization bits
+  EXPECT_FALSE(corrupt(6, 31).ok());  // 31 quantization bits
+  // Trailing bytes.
+  std::vector<uint8_t> longer = bytes;
+  longer.push_back(0);
+  EXPECT_FALSE(Decode(longer.data(), longer.size(), DecoderOptions()).ok());
+  // Counts larger than the data: a huge face count in the header.
+  std::vector<uint8_t> huge(bytes.begin(), bytes.begin() + 23);
+  for (int i = 0; i < 9; ++i) huge.push_back(0xFF);
+  huge.push_back(0x01);
+  huge.insert(huge.end(), bytes.begin() + 23, bytes.end());
+  EXPECT_FALSE(Decode(huge.data(), huge.size(), DecoderOptions()).ok());
+  // Every single byte flipped: fails or decodes, never crashes.
+  for (size_t at = 0; at < bytes.size(); ++at) (void)corrupt(at, static_cast<uint8_t>(bytes[at] ^ 0x5A));
+}
+
+TEST(CodecTest, GoldenStreamKeepsDecoding) {
+  // testdata/golden/icosphere2_qp11.iwv was written by version 0.1 from the icosphere below; it must keep
+  // decoding to Draco's round trip of the same input.
+  std::ifstream in(std::string(IWAVELET_SOURCE_DIR) + "/testdata/golden/icosphere2_qp11.iwv", std::ios::binary);
+  ASSERT_TRUE(in.good());
+  const std::vector<uint8_t> golden((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
+  ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+  const auto mesh = Generated(testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true));
+  EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 11)));
+}
+
+class CorpusCodecTest : public ::testing::TestWithParam<const char *> {};
+
+TEST_P(CorpusCodecTest, LosslessAgainstDracoAtQp11And14) {
+  const std::string path = CorpusDir() + "/" + GetParam() + ".ply";
+  if (!std::ifstream(path).good()) GTEST_SKIP() << path << " not found";
+  auto mesh = draco::ReadMeshFromFile(path);
+  ASSERT_TRUE(mesh.ok());
+  for (const int qp : {11, 14}) ExpectLosslessAgainstDraco(*mesh.value(), qp);
+}
+
+INSTANTIATE_TEST_SUITE_P(ClosedSingleComponent, CorpusCodecTest,
+                         ::testing::Values("bunny_closed", "armadillo", "camel", "elephant", "fandisk", "cow",
+                                           "homer", "man", "femur", "blobby", "knot1", "rotor", "anchor",
+                                           "cheese"));
+
+}  // namespace
+}  // namespace draco_iwavelet
