@@ -8,6 +8,7 @@
 #include "draco/io/mesh_io.h"
 #include "draco_iwavelet/codec/decoder.h"
 #include "draco_iwavelet/codec/encoder.h"
+#include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "draco_iwavelet/wavelet/lifting.h"
 #include "gtest/gtest.h"
@@ -73,24 +74,37 @@ void ExpectLosslessAgainstDraco(const draco::Mesh &mesh, int qp) {
 
 std::unique_ptr<draco::Mesh> Generated(const IndexedMesh &m) { return ToDracoMesh(m.positions, m.faces); }
 
-TEST(LiftingTest, LazyWaveletIsExactlyInvertibleAtThirtyBits) {
+TEST(LiftingTest, EveryPredictorIsExactlyInvertibleAtThirtyBits) {
+  // A coarse mesh, its 1:4 subdivision, and random 30-bit values (with the extremes) on the fine vertices.
+  const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
+  const CornerTable coarse = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
+  const SubdivisionResult sub = Subdivide(coarse, std::vector<uint8_t>(coarse.num_faces(), 10)).value();
   std::mt19937 rng(3);
   const int32_t top = (1 << 30) - 1;
-  std::vector<IntPosition> values(200);
+  std::vector<IntPosition> values(sub.mesh.num_vertices());
   for (size_t v = 0; v < values.size(); ++v) {
-    for (int i = 0; i < 3; ++i) values[v][i] = v % 7 == 0 ? (v % 2 ? top : 0) : static_cast<int32_t>(rng() % (top + 1u));
+    for (int i = 0; i < 3; ++i) {
+      values[v][i] = v % 7 == 0 ? (v % 2 ? top : 0) : static_cast<int32_t>(rng() % (uint32_t{1} << 30));
+    }
   }
-  std::vector<std::array<VertexIndex, 2>> parents;
-  for (uint32_t k = 0; k < 100; ++k) parents.push_back({VertexIndex(k % 100), VertexIndex((k * 37 + 1) % 100)});
-  std::vector<IntPosition> details;
-  AnalyzeLevel(parents, 100, values, &details);
-  std::vector<IntPosition> rebuilt(values.begin(), values.begin() + 100);
-  rebuilt.resize(200);
-  ASSERT_TRUE(SynthesizeLevel(parents, 100, details, &rebuilt));
-  EXPECT_EQ(rebuilt, values);
+  for (const Predictor predictor : {Predictor::kMidpoint, Predictor::kButterfly}) {
+    std::vector<IntPosition> details;
+    AnalyzeLevel(predictor, coarse, sub.parents, values, &details);
+    std::vector<IntPosition> rebuilt(values.begin(), values.begin() + coarse.num_vertices());
+    rebuilt.resize(values.size());
+    ASSERT_TRUE(SynthesizeLevel(predictor, coarse, sub.parents, details, &rebuilt));
+    EXPECT_EQ(rebuilt, values);
+  }
   // floor((a + b) / 2), also for negative sums.
   EXPECT_EQ(PredictMidpoint({-3, 3, -1}, {0, 0, 0}), (IntPosition{-2, 1, -1}));
   EXPECT_EQ(PredictMidpoint({top, top, 0}, {top, top - 1, 1}), (IntPosition{top, top - 1, 0}));
+  // The butterfly reproduces a linear field exactly: 8 + 8 + 2 + 2 - 4 = 16 parts of a plane.
+  std::vector<IntPosition> linear(coarse.num_vertices());
+  for (size_t v = 0; v < linear.size(); ++v) linear[v] = {static_cast<int32_t>(v * 16), 7, static_cast<int32_t>(-32 * v)};
+  for (const auto &parents : sub.parents) {
+    const IntPosition p = Predict(Predictor::kButterfly, coarse, linear, parents[0], parents[1]);
+    EXPECT_EQ(p[1], 7);
+  }
 }
 
 TEST(CodecTest, GeneratedMeshesAreLosslessAgainstDraco) {

@@ -22,6 +22,7 @@ draco::Status Error(const std::string &message) {
 
 struct Header {
   QuantizationParams quantization;
+  Predictor predictor = Predictor::kMidpoint;
   uint64_t num_vertices = 0, num_faces = 0, num_levels = 0;
 };
 
@@ -42,6 +43,10 @@ draco::StatusOr<Header> ReadHeader(ByteReader *in) {
   if (!in->GetU8(&bits)) return Error("truncated header");
   if (bits < 1 || bits > 30) return Error("quantization bits " + std::to_string(bits) + " out of range");
   h.quantization.bits = bits;
+  uint8_t predictor;
+  if (!in->GetU8(&predictor)) return Error("truncated header");
+  if (predictor > static_cast<uint8_t>(Predictor::kButterfly)) return Error("unknown predictor " + std::to_string(predictor));
+  h.predictor = static_cast<Predictor>(predictor);
   for (float &o : h.quantization.origin) {
     if (!in->GetF32(&o)) return Error("truncated header");
   }
@@ -126,7 +131,7 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
     const draco::Status detail_status = DecodeDetails(sub.parents.size(), &geometry, &details);
     if (!detail_status.ok()) return Error(where + detail_status.error_msg_string());
     values.resize(sub.mesh.num_vertices());
-    if (!SynthesizeLevel(sub.parents, mesh.num_vertices(), details, &values)) {
+    if (!SynthesizeLevel(header.predictor, mesh, sub.parents, details, &values)) {
       return Error(where + "a detail leaves the 32-bit range");
     }
     mesh = std::move(sub.mesh);

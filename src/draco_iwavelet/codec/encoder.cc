@@ -110,6 +110,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   out.PutU8(kVersionMajor);
   out.PutU8(kVersionMinor);
   out.PutU8(static_cast<uint8_t>(params.bits));
+  out.PutU8(static_cast<uint8_t>(options.predictor));
   for (const float o : params.origin) out.PutF32(o);
   out.PutF32(params.range);
   out.PutVarint(table.num_vertices());
@@ -132,7 +133,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
       if (!status.ok()) return;
       level_values.resize(level.input_vertex.size());
       for (size_t v = 0; v < level_values.size(); ++v) level_values[v] = values[level.input_vertex[v].value()];
-      AnalyzeLevel(level.parents, level.first_new_vertex, level_values, &details);
+      AnalyzeLevel(options.predictor, coarse, level.parents, level_values, &details);
       status = EncodeDetails(details, &geometry);
       if (!status.ok()) return;
       out.PutChunk({connectivity.data(), connectivity.data() + connectivity.size()});

@@ -8,12 +8,14 @@
 #include "draco/core/status_or.h"
 #include "draco/mesh/mesh.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
+#include "draco_iwavelet/wavelet/lifting.h"
 
 namespace draco_iwavelet {
 
 struct EncoderOptions {
   int quantization_bits = 11;  // 1..30, as draco_encoder -qp
   int compression_level = 7;   // 0..10, as draco_encoder -cl; sets Draco's effort on the base mesh
+  Predictor predictor = Predictor::kButterfly;
   HierarchyOptions hierarchy;
 };
 

@@ -2,23 +2,51 @@
 
 namespace draco_iwavelet {
 
-void AnalyzeLevel(const std::vector<std::array<VertexIndex, 2>> &parents, uint32_t first_new,
-                  const std::vector<IntPosition> &values, std::vector<IntPosition> *details) {
+IntPosition Predict(Predictor predictor, const CornerTable &coarse, const std::vector<IntPosition> &values,
+                    VertexIndex a, VertexIndex b) {
+  const IntPosition &va = values[a.value()], &vb = values[b.value()];
+  if (predictor == Predictor::kMidpoint) return PredictMidpoint(va, vb);
+  // Face (a, b, c) holds a->b; face (d, b, a) holds b->a.
+  const CornerIndex ca = coarse.FindHalfEdge(a, b);
+  if (ca == kInvalidCornerIndex) return PredictMidpoint(va, vb);
+  const CornerIndex od = coarse.Opposite(Previous(ca));
+  if (od == kInvalidCornerIndex) return PredictMidpoint(va, vb);
+  const CornerIndex wings[4] = {coarse.Opposite(ca), coarse.Opposite(Next(ca)), coarse.Opposite(Next(od)),
+                                coarse.Opposite(Previous(od))};
+  for (const CornerIndex &w : wings) {
+    if (w == kInvalidCornerIndex) return PredictMidpoint(va, vb);
+  }
+  const IntPosition &vc = values[coarse.Vertex(Previous(ca)).value()], &vd = values[coarse.Vertex(od).value()];
+  IntPosition p;
+  for (int i = 0; i < 3; ++i) {
+    int64_t sum = 8 * (int64_t{va[i]} + vb[i]) + 2 * (int64_t{vc[i]} + vd[i]);
+    for (const CornerIndex &w : wings) sum -= values[coarse.Vertex(w).value()][i];
+    const int64_t q = sum >> 4;  // floor division by 16 (arithmetic shift)
+    p[i] = static_cast<int32_t>(q < INT32_MIN ? INT32_MIN : q > INT32_MAX ? INT32_MAX : q);
+  }
+  return p;
+}
+
+void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
+                  const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &values,
+                  std::vector<IntPosition> *details) {
+  const uint32_t first_new = coarse.num_vertices();
   details->resize(parents.size());
   for (size_t k = 0; k < parents.size(); ++k) {
-    const IntPosition p = PredictMidpoint(values[parents[k][0].value()], values[parents[k][1].value()]);
+    const IntPosition p = Predict(predictor, coarse, values, parents[k][0], parents[k][1]);
     const IntPosition &v = values[first_new + k];
     for (int i = 0; i < 3; ++i) (*details)[k][i] = static_cast<int32_t>(int64_t{v[i]} - p[i]);
   }
 }
 
-bool SynthesizeLevel(const std::vector<std::array<VertexIndex, 2>> &parents, uint32_t first_new,
-                     const std::vector<IntPosition> &details, std::vector<IntPosition> *values) {
+bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
+                     const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &details,
+                     std::vector<IntPosition> *values) {
+  const uint32_t first_new = coarse.num_vertices();
   if (details.size() != parents.size() || values->size() < first_new + parents.size()) return false;
   for (size_t k = 0; k < parents.size(); ++k) {
-    const uint32_t a = parents[k][0].value(), b = parents[k][1].value();
-    if (a >= first_new || b >= first_new) return false;  // parents are coarse vertices
-    const IntPosition p = PredictMidpoint((*values)[a], (*values)[b]);
+    if (parents[k][0].value() >= first_new || parents[k][1].value() >= first_new) return false;
+    const IntPosition p = Predict(predictor, coarse, *values, parents[k][0], parents[k][1]);
     for (int i = 0; i < 3; ++i) {
       const int64_t v = int64_t{p[i]} + details[k][i];
       if (v < INT32_MIN || v > INT32_MAX) return false;

@@ -24,13 +24,27 @@ inline IntPosition PredictMidpoint(const IntPosition &a, const IntPosition &b) {
   return p;
 }
 
-// Analysis of one level: details[k] for the new vertex first_new + k with parents[k].
-void AnalyzeLevel(const std::vector<std::array<VertexIndex, 2>> &parents, uint32_t first_new,
-                  const std::vector<IntPosition> &values, std::vector<IntPosition> *details);
-// Synthesis: values[first_new + k] from the details and the parents' values (values must hold the
-// coarse vertices and room for the new ones). Fails on a detail that would leave 32 bits.
-bool SynthesizeLevel(const std::vector<std::array<VertexIndex, 2>> &parents, uint32_t first_new,
-                     const std::vector<IntPosition> &details, std::vector<IntPosition> *values);
+enum class Predictor : uint8_t {
+  kMidpoint = 0,   // floor((a + b) / 2)
+  kButterfly = 1,  // floor((8 (a + b) + 2 (c + d) - (w1 + w2 + w3 + w4)) / 16) on the coarse faces of the
+                   // split edge a-b (c, d their third vertices, w the vertices across their other edges);
+                   // the midpoint where that neighbourhood is not there
+};
+
+// The prediction of the new vertex on the coarse edge (a, b) of `coarse` from the coarse values.
+IntPosition Predict(Predictor predictor, const CornerTable &coarse, const std::vector<IntPosition> &values,
+                    VertexIndex a, VertexIndex b);
+
+// Analysis of one level: details[k] = value - prediction for the new vertex first_new + k with
+// parents[k] (first_new = coarse.num_vertices()).
+void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
+                  const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &values,
+                  std::vector<IntPosition> *details);
+// Synthesis: values[first_new + k] from the details and the coarse values (values must hold the coarse
+// vertices and room for the new ones). Fails on bad parents or a value that would leave 32 bits.
+bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
+                     const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &details,
+                     std::vector<IntPosition> *values);
 
 }  // namespace draco_iwavelet
 
