@@ -6,6 +6,7 @@
 #include "draco/compression/decode.h"
 #include "draco/compression/encode.h"
 #include "draco/io/mesh_io.h"
+#include "draco_iwavelet/bitstream/byte_io.h"
 #include "draco_iwavelet/codec/decoder.h"
 #include "draco_iwavelet/codec/encoder.h"
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
@@ -171,18 +172,44 @@ TEST(CodecTest, MustFailStreamsFailCleanly) {
   std::vector<uint8_t> longer = bytes;
   longer.push_back(0);
   EXPECT_FALSE(Decode(longer.data(), longer.size(), DecoderOptions()).ok());
-  // Counts larger than the data: a huge face count in the header.
-  std::vector<uint8_t> huge(bytes.begin(), bytes.begin() + 23);
-  for (int i = 0; i < 9; ++i) huge.push_back(0xFF);
-  huge.push_back(0x01);
-  huge.insert(huge.end(), bytes.begin() + 23, bytes.end());
-  EXPECT_FALSE(Decode(huge.data(), huge.size(), DecoderOptions()).ok());
+  // Counts larger than the data: a face count beyond the limit, and a base chunk longer than the stream.
+  ByteReader reader(bytes.data(), bytes.size());
+  uint8_t byte;
+  for (int i = 0; i < 24; ++i) ASSERT_TRUE(reader.GetU8(&byte));  // magic, version, qp, predictor, floats
+  const size_t counts_at = bytes.size() - reader.remaining();
+  uint64_t count;
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(reader.GetVarint(&count));  // vertices, faces, levels
+  const size_t chunk_at = bytes.size() - reader.remaining();
+  ASSERT_TRUE(reader.GetVarint(&count));
+  const size_t chunk_data_at = bytes.size() - reader.remaining();
+  auto replace = [&](size_t from, size_t to, uint64_t value) {
+    ByteWriter w;
+    w.PutBytes(bytes.data(), from);
+    w.PutVarint(value);
+    w.PutBytes(bytes.data() + to, bytes.size() - to);
+    return w.data();
+  };
+  {
+    ByteReader skip(bytes.data() + counts_at, bytes.size() - counts_at);
+    ASSERT_TRUE(skip.GetVarint(&count));
+    const size_t faces_at = counts_at + (bytes.size() - counts_at - skip.remaining());
+    ASSERT_TRUE(skip.GetVarint(&count));
+    const size_t faces_end = counts_at + (bytes.size() - counts_at - skip.remaining());
+    const std::vector<uint8_t> many_faces = replace(faces_at, faces_end, uint64_t{1} << 40);
+    auto r = Decode(many_faces.data(), many_faces.size(), DecoderOptions());
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.status().error_msg_string().find("limit"), std::string::npos) << r.status().error_msg_string();
+  }
+  const std::vector<uint8_t> long_chunk = replace(chunk_at, chunk_data_at, bytes.size());
+  auto r = Decode(long_chunk.data(), long_chunk.size(), DecoderOptions());
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().error_msg_string().find("truncated base"), std::string::npos) << r.status().error_msg_string();
   // Every single byte flipped: fails or decodes, never crashes.
   for (size_t at = 0; at < bytes.size(); ++at) (void)corrupt(at, static_cast<uint8_t>(bytes[at] ^ 0x5A));
 }
 
 TEST(CodecTest, GoldenStreamKeepsDecoding) {
-  // testdata/golden/icosphere2_qp11.iwv was written by version 0.1 from the icosphere below; it must keep
+  // testdata/golden/icosphere2_qp11.iwv was written by format 0.1 from the icosphere below; it must keep
   // decoding to Draco's round trip of the same input.
   std::ifstream in(std::string(IWAVELET_SOURCE_DIR) + "/testdata/golden/icosphere2_qp11.iwv", std::ios::binary);
   ASSERT_TRUE(in.good());
