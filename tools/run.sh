@@ -1,11 +1,18 @@
 #!/usr/bin/env bash
-# The main job on the bundled default mesh: build, then print the hierarchy of testdata/blob.ply and
-# write every level (rebuilt from the base) to build/levels/blob_level<K>.ply.
-# Any other mesh: tools/run.sh path/to/mesh.{ply,obj,stl,gltf,glb}
+# The main job on the bundled default mesh: build, then encode testdata/blob.ply (or the mesh given) at
+# -qp 11, decode it back, and show Draco's size for the same input and quantization; the levels of the
+# hierarchy are written to build/levels/<name>_level<K>.ply (K = 0 is the base mesh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/build.sh
 mesh=${1:-testdata/blob.ply}
-mkdir -p build/levels
 name=$(basename "${mesh%.*}")
+mkdir -p build/out build/levels
 build/iwavelet_hierarchy -i "$mesh" -o "build/levels/$name"
+echo
+build/iwavelet_encoder -i "$mesh" -o "build/out/$name.iwv" -qp 11
+build/iwavelet_decoder -i "build/out/$name.iwv" -o "build/out/$name.decoded.ply"
+build/iwavelet_decoder -i "build/out/$name.iwv" -o "build/out/$name.base.ply" --level 0
+echo
+echo "Draco 1.5.5 on the same input (edgebreaker, -cl 10, -qp 11), for comparison:"
+draco_encoder -i "$mesh" -o "build/out/$name.drc" -qp 11 -cl 10 | grep -i "size\|encoded" || true
