@@ -27,6 +27,7 @@ add_library(iwavelet
   src/draco_iwavelet/hierarchy/hierarchy.cc
   src/draco_iwavelet/wavelet/quantization.cc
   src/draco_iwavelet/wavelet/lifting.cc
+  src/draco_iwavelet/wavelet/lifting_reference.cc
   src/draco_iwavelet/codec/codec_shared.cc
   src/draco_iwavelet/codec/encoder.cc
   src/draco_iwavelet/codec/decoder.cc

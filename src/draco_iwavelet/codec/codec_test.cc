@@ -12,6 +12,7 @@
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "draco_iwavelet/wavelet/lifting.h"
+#include "draco_iwavelet/wavelet/lifting_reference.h"
 #include "gtest/gtest.h"
 #include "testdata/generators.h"
 
@@ -105,6 +106,29 @@ TEST(LiftingTest, EveryPredictorIsExactlyInvertibleAtThirtyBits) {
   for (const auto &parents : sub.parents) {
     const IntPosition p = Predict(Predictor::kButterfly, coarse, linear, parents[0], parents[1]);
     EXPECT_EQ(p[1], 7);
+  }
+}
+
+TEST(LiftingTest, FastPathEqualsTheSparseMatrixReference) {
+  // Irregular levels: random consistent subdivisions of a closed mesh and of one with a hole.
+  const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
+  for (const size_t cut : {size_t{0}, size_t{4}}) {
+    const std::vector<Face> faces(m.faces.begin() + cut, m.faces.end());
+    const CornerTable coarse = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), faces).value();
+    for (uint32_t seed = 1; seed <= 5; ++seed) {
+      const SubdivisionResult sub = Subdivide(coarse, testdata::RandomSubdivisionCodes(coarse, 0.6, seed)).value();
+      std::mt19937 rng(seed);
+      std::vector<IntPosition> values(sub.mesh.num_vertices());
+      for (IntPosition &v : values) {
+        for (int32_t &x : v) x = static_cast<int32_t>(rng() % (uint32_t{1} << 30));
+      }
+      for (const Predictor predictor : {Predictor::kMidpoint, Predictor::kButterfly}) {
+        std::vector<IntPosition> fast;
+        AnalyzeLevel(predictor, coarse, sub.parents, values, &fast);
+        EXPECT_EQ(fast, ReferenceDetails(PredictionMatrix16(predictor, coarse, sub), values, coarse.num_vertices()))
+            << "predictor " << int(predictor) << " seed " << seed << " cut " << cut;
+      }
+    }
   }
 }
 
