@@ -2,7 +2,7 @@
 // the same quantization; bytes (split into base, connectivity, geometry), encode and decode times (median
 // of 5 runs after a warm-up), and the lossless check against Draco's decode. Prints a markdown table.
 //
-//   iwavelet_codec_table [--qp 12] MESH...
+//   iwavelet_codec_table [--qp 12] [--lifting] MESH...
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -50,10 +50,13 @@ std::vector<Tri> Triangles(const IndexedMesh &m) {
 
 int main(int argc, char **argv) {
   int qp = 12;
+  bool lifting = false;
   std::vector<std::string> paths;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--qp") == 0 && i + 1 < argc) {
       qp = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--lifting") == 0) {
+      lifting = true;
     } else {
       paths.push_back(argv[i]);
     }
@@ -70,6 +73,7 @@ int main(int argc, char **argv) {
     const draco::Mesh &mesh = *mesh_or.value();
     EncoderOptions options;
     options.quantization_bits = qp;
+    options.lifting = lifting;
     EncodeStats stats;
     std::vector<uint8_t> bytes;
     const double enc = MedianSeconds([&] { bytes = Encode(mesh, options, &stats).value(); });

@@ -1,6 +1,6 @@
 // iwavelet_encoder: encodes a mesh into the progressive iwavelet stream, where draco_encoder is used.
 //
-//   iwavelet_encoder -i IN -o OUT [-qp N] [-cl N] [--json]
+//   iwavelet_encoder -i IN -o OUT [-qp N] [-cl N] [--lifting] [--json]
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -17,7 +17,7 @@ using namespace draco_iwavelet;
 
 void Usage(FILE *out) {
   std::fprintf(out,
-               "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-cl N] [--json]\n"
+               "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-cl N] [--lifting] [--json]\n"
                "\n"
                "Encodes the positions and triangles of a mesh (PLY, OBJ, STL, glTF, GLB: what Draco\n"
                "reads) as an irregular wavelet hierarchy: a Draco edgebreaker base mesh, then one chunk\n"
@@ -27,6 +27,8 @@ void Usage(FILE *out) {
                "  -o OUT     output stream (written only when complete)\n"
                "  -qp N      position quantization bits, 1 to 30 (default 11, as draco_encoder)\n"
                "  -cl N      compression level 0 to 10 (default 7); Draco's effort on the base mesh\n"
+               "  --lifting  add the wavelet update step (eq. 19-20): smoother coarse levels; for\n"
+               "             lossless size it does not pay (measured +0.01 %), so it is off by default\n"
                "  --json     print the statistics as one JSON object\n"
                "  -h         this help\n");
 }
@@ -56,6 +58,8 @@ int main(int argc, char **argv) {
       if (!tools::ParseInt(argv[++i], 1, 30, &options.quantization_bits)) return Fail("-qp must be 1 to 30");
     } else if (arg == "-cl" && has_value) {
       if (!tools::ParseInt(argv[++i], 0, 10, &options.compression_level)) return Fail("-cl must be 0 to 10");
+    } else if (arg == "--lifting") {
+      options.lifting = true;
     } else if (arg == "--json") {
       json = true;
     } else {

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "draco/compression/bit_coders/direct_bit_decoder.h"
+#include "draco/compression/bit_coders/direct_bit_encoder.h"
 #include "draco/compression/bit_coders/rans_bit_decoder.h"
 #include "draco/compression/bit_coders/rans_bit_encoder.h"
 #include "draco/compression/entropy/symbol_decoding.h"
@@ -104,13 +106,39 @@ draco::Status DecodeAndUndoSwaps(draco::DecoderBuffer *in, CornerTable *mesh) {
   return draco::OkStatus();
 }
 
+// Details are zigzag symbols; those below kEscape are coded directly, larger ones as an escape token
+// holding their bit length n and their n - 1 bits below the leading one, raw. Draco's symbol coder builds
+// a table as large as the largest symbol, so this keeps its tables small at every quantization.
+constexpr uint32_t kEscape = 1u << 12;
+constexpr int kEscapeMinBits = 13;
+
+int BitLength(uint32_t s) {
+  int n = 0;
+  while (s) {
+    ++n;
+    s >>= 1;
+  }
+  return n;
+}
+
 draco::Status EncodeDetails(const std::vector<IntPosition> &details, draco::EncoderBuffer *out) {
   if (details.empty()) return draco::OkStatus();
   std::vector<uint32_t> symbols(3 * details.size());
   draco::ConvertSignedIntsToSymbols(details[0].data(), static_cast<int>(symbols.size()), symbols.data());
+  draco::DirectBitEncoder raw;
+  raw.StartEncoding();
+  bool escaped = false;
+  for (uint32_t &s : symbols) {
+    if (s < kEscape) continue;
+    const int n = BitLength(s);
+    raw.EncodeLeastSignificantBits32(n - 1, s - (1u << (n - 1)));
+    s = kEscape + static_cast<uint32_t>(n - kEscapeMinBits);
+    escaped = true;
+  }
   if (!draco::EncodeSymbols(symbols.data(), static_cast<int>(symbols.size()), 3, nullptr, out)) {
     return Error("detail coding failed");
   }
+  if (escaped) raw.EndEncoding(out);
   return draco::OkStatus();
 }
 
@@ -120,6 +148,22 @@ draco::Status DecodeDetails(size_t count, draco::DecoderBuffer *in, std::vector<
   std::vector<uint32_t> symbols(3 * count);
   if (!draco::DecodeSymbols(static_cast<uint32_t>(symbols.size()), 3, in, symbols.data())) {
     return Error("details: truncated or corrupt");
+  }
+  bool escaped = false;
+  for (const uint32_t s : symbols) {
+    if (s > kEscape + (32 - kEscapeMinBits)) return Error("details: bad escape");
+    escaped |= s >= kEscape;
+  }
+  if (escaped) {
+    draco::DirectBitDecoder raw;
+    if (!raw.StartDecoding(in)) return Error("details: truncated raw bits");
+    for (uint32_t &s : symbols) {
+      if (s < kEscape) continue;
+      const int n = static_cast<int>(s - kEscape) + kEscapeMinBits;
+      uint32_t low = 0;
+      if (!raw.DecodeLeastSignificantBits32(n - 1, &low)) return Error("details: truncated raw bits");
+      s = (1u << (n - 1)) | low;
+    }
   }
   draco::ConvertSymbolsToSignedInts(symbols.data(), static_cast<int>(symbols.size()), (*details)[0].data());
   return draco::OkStatus();

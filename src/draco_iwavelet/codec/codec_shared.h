@@ -20,6 +20,12 @@ constexpr char kMagic[4] = {'I', 'W', 'V', 'L'};
 constexpr uint8_t kVersionMajor = 0;
 constexpr uint8_t kVersionMinor = 1;
 constexpr uint32_t kMaxLevels = 64;
+// The embedded Draco base stream carries positions at no more than this many bits (Draco's symbol coder
+// slows down sharply on larger values); the bits below follow in a chunk of their own.
+constexpr int kBaseDracoBits = 16;
+inline int BaseLowBits(int quantization_bits) {
+  return quantization_bits > kBaseDracoBits ? quantization_bits - kBaseDracoBits : 0;
+}
 
 // Interior edges in canonical order: faces in order, then edges e0, e1, e2 of the face (edge i is
 // opposite corner i + 2), each edge from its face of lower index. fn(face, edge, corner opposite it).

@@ -54,17 +54,18 @@ IndexedMesh DracoRoundTrip(const draco::Mesh &mesh, int qp) {
   return FromDracoMesh(*decoded.value()).value();
 }
 
-std::vector<uint8_t> EncodeOrDie(const draco::Mesh &mesh, int qp) {
+std::vector<uint8_t> EncodeOrDie(const draco::Mesh &mesh, int qp, bool lifting = false) {
   EncoderOptions options;
   options.quantization_bits = qp;
+  options.lifting = lifting;
   auto bytes = Encode(mesh, options, nullptr);
   EXPECT_TRUE(bytes.ok()) << bytes.status().error_msg_string();
   return bytes.ok() ? bytes.value() : std::vector<uint8_t>();
 }
 
-void ExpectLosslessAgainstDraco(const draco::Mesh &mesh, int qp) {
-  SCOPED_TRACE("qp " + std::to_string(qp));
-  const std::vector<uint8_t> bytes = EncodeOrDie(mesh, qp);
+void ExpectLosslessAgainstDraco(const draco::Mesh &mesh, int qp, bool lifting = false) {
+  SCOPED_TRACE("qp " + std::to_string(qp) + (lifting ? " with the update step" : ""));
+  const std::vector<uint8_t> bytes = EncodeOrDie(mesh, qp, lifting);
   auto decoded = Decode(bytes.data(), bytes.size(), DecoderOptions());
   ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
   const IndexedMesh reference = DracoRoundTrip(mesh, qp);
@@ -141,6 +142,22 @@ TEST(CodecTest, GeneratedMeshesAreLosslessAgainstDraco) {
     SCOPED_TRACE(names[k]);
     const auto mesh = Generated(meshes[k]);
     for (const int qp : {8, 11, 14, 16}) ExpectLosslessAgainstDraco(*mesh, qp);
+    ExpectLosslessAgainstDraco(*mesh, 14, true);  // with the update step
+  }
+}
+
+TEST(CodecTest, ThirtyBitsRoundTripExactly) {
+  // Draco's own encoder takes minutes at 30 bits, so the reference here is Draco's quantizer itself.
+  const IndexedMesh m = testdata::GenusSurface(3, 40);
+  const auto mesh = Generated(m);
+  for (const bool lifting : {false, true}) {
+    const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 30, lifting);
+    auto decoded = Decode(bytes.data(), bytes.size(), DecoderOptions());
+    ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+    const QuantizationParams params = ComputeQuantization(*mesh, 30).value();
+    IndexedMesh expected = m;
+    expected.positions = Dequantize(params, Quantize(params, m.positions).value()).value();
+    EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(expected)) << "lifting " << lifting;
   }
 }
 
@@ -199,7 +216,7 @@ TEST(CodecTest, MustFailStreamsFailCleanly) {
   // Counts larger than the data: a face count beyond the limit, and a base chunk longer than the stream.
   ByteReader reader(bytes.data(), bytes.size());
   uint8_t byte;
-  for (int i = 0; i < 24; ++i) ASSERT_TRUE(reader.GetU8(&byte));  // magic, version, qp, predictor, floats
+  for (int i = 0; i < 25; ++i) ASSERT_TRUE(reader.GetU8(&byte));  // magic, version, qp, predictor, lifting, floats
   const size_t counts_at = bytes.size() - reader.remaining();
   uint64_t count;
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(reader.GetVarint(&count));  // vertices, faces, levels

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "draco/compression/bit_coders/direct_bit_decoder.h"
 #include "draco/compression/config/compression_shared.h"
 #include "draco/compression/decode.h"
 #include "draco_iwavelet/bitstream/byte_io.h"
@@ -23,6 +24,7 @@ draco::Status Error(const std::string &message) {
 struct Header {
   QuantizationParams quantization;
   Predictor predictor = Predictor::kMidpoint;
+  bool lifting = false;
   uint64_t num_vertices = 0, num_faces = 0, num_levels = 0;
 };
 
@@ -47,6 +49,10 @@ draco::StatusOr<Header> ReadHeader(ByteReader *in) {
   if (!in->GetU8(&predictor)) return Error("truncated header");
   if (predictor > static_cast<uint8_t>(Predictor::kButterfly)) return Error("unknown predictor " + std::to_string(predictor));
   h.predictor = static_cast<Predictor>(predictor);
+  uint8_t lifting;
+  if (!in->GetU8(&lifting)) return Error("truncated header");
+  if (lifting > 1) return Error("unknown lifting mode " + std::to_string(lifting));
+  h.lifting = lifting == 1;
   for (float &o : h.quantization.origin) {
     if (!in->GetF32(&o)) return Error("truncated header");
   }
@@ -98,6 +104,21 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
   }
   std::vector<IntPosition> values(base.num_points());
   for (uint32_t p = 0; p < base.num_points(); ++p) pos->GetMappedValue(draco::PointIndex(p), values[p].data());
+  const int low_bits = BaseLowBits(header.quantization.bits);
+  if (low_bits > 0) {
+    if (!in.GetChunk(&chunk, &chunk_size)) return Error("truncated base low bits chunk");
+    draco::DecoderBuffer low_buffer = ChunkBuffer(chunk, chunk_size);
+    draco::DirectBitDecoder low;
+    if (!low.StartDecoding(&low_buffer)) return Error("base low bits: truncated");
+    for (IntPosition &v : values) {
+      for (int32_t &x : v) {
+        uint32_t bits;
+        if (x < 0 || x >= (int32_t{1} << (31 - low_bits))) return Error("base position out of range");
+        if (!low.DecodeLeastSignificantBits32(low_bits, &bits)) return Error("base low bits: truncated");
+        x = static_cast<int32_t>((static_cast<uint32_t>(x) << low_bits) | bits);
+      }
+    }
+  }
   std::vector<Face> faces(base.num_faces());
   for (uint32_t f = 0; f < base.num_faces(); ++f) {
     const auto &face = base.face(draco::FaceIndex(f));
@@ -111,7 +132,7 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
   out.num_levels = static_cast<int>(header.num_levels);
   const int last = options.max_level < 0 ? out.num_levels : std::min(options.max_level, out.num_levels);
   std::vector<uint8_t> codes;
-  std::vector<IntPosition> details;
+  std::vector<IntPosition> details, update;
   for (int j = 0; j < last; ++j) {
     const std::string where = "level " + std::to_string(j + 1) + ": ";
     if (!in.GetChunk(&chunk, &chunk_size)) return Error(where + "truncated connectivity chunk");
@@ -130,6 +151,16 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
     if (!swaps.ok()) return Error(where + swaps.error_msg_string());
     const draco::Status detail_status = DecodeDetails(sub.parents.size(), &geometry, &details);
     if (!detail_status.ok()) return Error(where + detail_status.error_msg_string());
+    if (header.lifting) {
+      ComputeUpdate(sub.parents, details, base.num_points(), mesh.num_vertices(), &update);
+      for (uint32_t v = 0; v < mesh.num_vertices(); ++v) {
+        for (int i = 0; i < 3; ++i) {
+          const int64_t even = int64_t{values[v][i]} - update[v][i];
+          if (even < INT32_MIN || even > INT32_MAX) return Error(where + "a value leaves the 32-bit range");
+          values[v][i] = static_cast<int32_t>(even);
+        }
+      }
+    }
     values.resize(sub.mesh.num_vertices());
     if (!SynthesizeLevel(header.predictor, mesh, sub.parents, details, &values)) {
       return Error(where + "a detail leaves the 32-bit range");

@@ -3,6 +3,7 @@
 #include <map>
 #include <string>
 
+#include "draco/compression/bit_coders/direct_bit_encoder.h"
 #include "draco/compression/decode.h"
 #include "draco/compression/expert_encode.h"
 #include "draco/core/encoder_buffer.h"
@@ -40,12 +41,13 @@ std::unique_ptr<draco::Mesh> IntegerMesh(const std::vector<IntPosition> &values,
 // its position. Where two base vertices share a position, the sequential coder (which keeps the order)
 // is used instead.
 draco::Status EncodeBase(const Hierarchy &h, const std::vector<IntPosition> &values, int compression_level,
-                         std::vector<uint8_t> *bytes, RebuiltLevel *base) {
+                         int low_bits, std::vector<uint8_t> *bytes, std::vector<uint8_t> *low_bytes,
+                         RebuiltLevel *base) {
   const RebuiltLevel first_use = BaseInFirstUseOrder(h);
   std::vector<IntPosition> base_values(first_use.input_vertex.size());
   std::map<IntPosition, uint32_t> by_position;
   for (size_t v = 0; v < base_values.size(); ++v) {
-    base_values[v] = values[first_use.input_vertex[v].value()];
+    for (int i = 0; i < 3; ++i) base_values[v][i] = values[first_use.input_vertex[v].value()][i] >> low_bits;
     by_position.emplace(base_values[v], static_cast<uint32_t>(v));
   }
   const bool unique = by_position.size() == base_values.size();
@@ -81,6 +83,20 @@ draco::Status EncodeBase(const Hierarchy &h, const std::vector<IntPosition> &val
     faces[f] = {VertexIndex(face[0].value()), VertexIndex(face[1].value()), VertexIndex(face[2].value())};
   }
   DRACO_ASSIGN_OR_RETURN(base->mesh, CornerTable::Create(decoded.num_points(), faces));
+  // The low bits of every base position, in the decoder's point order.
+  low_bytes->clear();
+  if (low_bits > 0) {
+    draco::DirectBitEncoder low;
+    low.StartEncoding();
+    for (const VertexIndex &v : base->input_vertex) {
+      for (int i = 0; i < 3; ++i) {
+        low.EncodeLeastSignificantBits32(low_bits, static_cast<uint32_t>(values[v.value()][i]) & ((1u << low_bits) - 1));
+      }
+    }
+    draco::EncoderBuffer buffer_low;
+    low.EndEncoding(&buffer_low);
+    low_bytes->assign(buffer_low.data(), buffer_low.data() + buffer_low.size());
+  }
   return draco::OkStatus();
 }
 
@@ -101,9 +117,10 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   for (const VertexIndex &v : split) values.push_back(values[v.value()]);
 
   const Hierarchy h = BuildHierarchy(table, options.hierarchy);
-  std::vector<uint8_t> base_bytes;
+  std::vector<uint8_t> base_bytes, base_low_bytes;
   RebuiltLevel base;
-  DRACO_RETURN_IF_ERROR(EncodeBase(h, values, options.compression_level, &base_bytes, &base));
+  DRACO_RETURN_IF_ERROR(EncodeBase(h, values, options.compression_level, BaseLowBits(params.bits), &base_bytes,
+                                   &base_low_bytes, &base));
 
   ByteWriter out;
   out.PutBytes(kMagic, 4);
@@ -111,6 +128,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   out.PutU8(kVersionMinor);
   out.PutU8(static_cast<uint8_t>(params.bits));
   out.PutU8(static_cast<uint8_t>(options.predictor));
+  out.PutU8(options.lifting ? 1 : 0);
   for (const float o : params.origin) out.PutF32(o);
   out.PutF32(params.range);
   out.PutVarint(table.num_vertices());
@@ -118,34 +136,57 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   out.PutVarint(h.levels.size());
   const size_t header_bytes = out.data().size();
   out.PutChunk(base_bytes);
+  if (BaseLowBits(params.bits) > 0) out.PutChunk(base_low_bytes);
 
-  // The levels in the decoder's numbering, from the base the decoder will see.
-  size_t connectivity_bytes = 0, geometry_bytes = 0;
+  // The levels in the decoder's numbering, from the base the decoder will see; their geometry is then
+  // analysed finest first (the update step changes the coarse values each coarser level starts from),
+  // and everything is written coarse to fine.
+  struct LevelRecord {
+    CornerTable coarse, fine, subdivided;
+    std::vector<uint8_t> coarse_codes;
+    std::vector<std::array<VertexIndex, 2>> parents;
+    std::vector<std::vector<std::array<VertexIndex, 2>>> swap_rounds;
+  };
+  std::vector<LevelRecord> records;
+  std::vector<VertexIndex> finest_input_vertex;
   CornerTable coarse;
   std::vector<uint8_t> coarse_codes;
-  std::vector<IntPosition> level_values, details;
-  draco::Status status = draco::OkStatus();
-  const draco::Status rebuilt = RebuildLevels(h, std::move(base), [&](const RebuiltLevel &level) {
-    if (!status.ok()) return;
+  DRACO_RETURN_IF_ERROR(RebuildLevels(h, std::move(base), [&](const RebuiltLevel &level) {
     if (level.level > 0) {
-      draco::EncoderBuffer connectivity, geometry;
-      status = EncodeLevelConnectivity(coarse, level.subdivided, {coarse_codes, level.swap_rounds}, &connectivity);
-      if (!status.ok()) return;
-      level_values.resize(level.input_vertex.size());
-      for (size_t v = 0; v < level_values.size(); ++v) level_values[v] = values[level.input_vertex[v].value()];
-      AnalyzeLevel(options.predictor, coarse, level.parents, level_values, &details);
-      status = EncodeDetails(details, &geometry);
-      if (!status.ok()) return;
-      out.PutChunk({connectivity.data(), connectivity.data() + connectivity.size()});
-      out.PutChunk({geometry.data(), geometry.data() + geometry.size()});
-      connectivity_bytes += connectivity.size();
-      geometry_bytes += geometry.size();
+      records.push_back({std::move(coarse), level.mesh, level.subdivided, std::move(coarse_codes), level.parents,
+                         level.swap_rounds});
     }
     coarse = level.mesh;
     coarse_codes = level.codes;
-  });
-  DRACO_RETURN_IF_ERROR(rebuilt);
-  DRACO_RETURN_IF_ERROR(status);
+    finest_input_vertex = level.input_vertex;
+  }));
+  std::vector<IntPosition> level_values(finest_input_vertex.size());
+  for (size_t v = 0; v < level_values.size(); ++v) level_values[v] = values[finest_input_vertex[v].value()];
+  std::vector<std::vector<IntPosition>> details(records.size());
+  std::vector<IntPosition> update;
+  for (size_t j = records.size(); j-- > 0;) {
+    const LevelRecord &r = records[j];
+    AnalyzeLevel(options.predictor, r.coarse, r.parents, level_values, &details[j]);
+    level_values.resize(r.coarse.num_vertices());
+    // No update of the base vertices: their values travel in the Draco stream encoded above.
+    if (options.lifting) {
+      ComputeUpdate(r.parents, details[j], records[0].coarse.num_vertices(), r.coarse.num_vertices(), &update);
+      for (size_t v = 0; v < level_values.size(); ++v) {
+        for (int i = 0; i < 3; ++i) level_values[v][i] += update[v][i];
+      }
+    }
+  }
+  size_t connectivity_bytes = 0, geometry_bytes = 0;
+  for (size_t j = 0; j < records.size(); ++j) {
+    const LevelRecord &r = records[j];
+    draco::EncoderBuffer connectivity, geometry;
+    DRACO_RETURN_IF_ERROR(EncodeLevelConnectivity(r.coarse, r.subdivided, {r.coarse_codes, r.swap_rounds}, &connectivity));
+    DRACO_RETURN_IF_ERROR(EncodeDetails(details[j], &geometry));
+    out.PutChunk({connectivity.data(), connectivity.data() + connectivity.size()});
+    out.PutChunk({geometry.data(), geometry.data() + geometry.size()});
+    connectivity_bytes += connectivity.size();
+    geometry_bytes += geometry.size();
+  }
 
   if (stats != nullptr) {
     stats->vertices = table.num_vertices();
@@ -154,7 +195,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
     stats->base_faces = static_cast<uint32_t>(h.base_faces.size());
     stats->base_vertices = static_cast<uint32_t>(BaseInFirstUseOrder(h).input_vertex.size());
     stats->header_bytes = header_bytes;
-    stats->base_bytes = base_bytes.size();
+    stats->base_bytes = base_bytes.size() + base_low_bytes.size();
     stats->connectivity_bytes = connectivity_bytes;
     stats->geometry_bytes = geometry_bytes;
     stats->total_bytes = out.data().size();

@@ -16,6 +16,7 @@ struct EncoderOptions {
   int quantization_bits = 11;  // 1..30, as draco_encoder -qp
   int compression_level = 7;   // 0..10, as draco_encoder -cl; sets Draco's effort on the base mesh
   Predictor predictor = Predictor::kButterfly;
+  bool lifting = false;  // the update step of eq. 19-20 (measured: it does not pay for lossless coding)
   HierarchyOptions hierarchy;
 };
 

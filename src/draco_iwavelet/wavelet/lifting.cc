@@ -56,4 +56,27 @@ bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
   return true;
 }
 
+void ComputeUpdate(const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &details,
+                   uint32_t first_updated, uint32_t num_coarse, std::vector<IntPosition> *update) {
+  std::vector<std::array<int64_t, 3>> sum(num_coarse, {0, 0, 0});
+  std::vector<int64_t> children(num_coarse, 0);
+  for (size_t k = 0; k < parents.size() && k < details.size(); ++k) {
+    for (const VertexIndex &p : parents[k]) {
+      if (p.value() >= num_coarse) continue;
+      ++children[p.value()];
+      for (int i = 0; i < 3; ++i) sum[p.value()][i] += details[k][i];
+    }
+  }
+  update->assign(num_coarse, IntPosition{0, 0, 0});
+  for (uint32_t v = first_updated; v < num_coarse; ++v) {
+    if (children[v] == 0) continue;
+    const int64_t d = 2 * children[v];
+    for (int i = 0; i < 3; ++i) {
+      const int64_t s = sum[v][i];
+      const int64_t q = s >= 0 ? s / d : -((-s + d - 1) / d);  // floor
+      (*update)[v][i] = static_cast<int32_t>(q);
+    }
+  }
+}
+
 }  // namespace draco_iwavelet

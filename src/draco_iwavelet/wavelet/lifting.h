@@ -46,6 +46,15 @@ bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
                      const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &details,
                      std::vector<IntPosition> *values);
 
+// The lifted update (eq. 19-20): C^j = A_lazy C^{j+1} + floor(alpha D^j), with alpha spreading every
+// detail over its two parents: each coarse vertex v gets floor(sum of its children's details / (2 m_v)),
+// m_v its number of children (the weight of the linear B-spline lifting, 1/4 for two children). The
+// analysis adds it to the coarse values, the synthesis subtracts it before predicting; it depends only on
+// the details, so the pair is exactly invertible. update[v] for v < num_coarse; vertices below
+// first_updated (the base mesh's, whose values travel in the Draco stream) get none.
+void ComputeUpdate(const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &details,
+                   uint32_t first_updated, uint32_t num_coarse, std::vector<IntPosition> *update);
+
 }  // namespace draco_iwavelet
 
 #endif  // DRACO_IWAVELET_WAVELET_LIFTING_H_
