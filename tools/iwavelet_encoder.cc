@@ -28,7 +28,7 @@ void Usage(FILE *out) {
                "  -qp N      position quantization bits, 1 to 30 (default 11, as draco_encoder)\n"
                "  -cl N      compression level 0 to 10 (default 7); Draco's effort on the base mesh\n"
                "  --lifting  add the wavelet update step (eq. 19-20): smoother coarse levels; for\n"
-               "             lossless size it does not pay (measured +0.01 %), so it is off by default\n"
+               "             lossless size it does not pay (measured +0.01 percent), so it is off by default\n"
                "  --json     print the statistics as one JSON object\n"
                "  -h         this help\n");
 }
