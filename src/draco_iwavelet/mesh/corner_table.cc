@@ -71,6 +71,9 @@ draco::StatusOr<CornerTable> CornerTable::Create(uint32_t num_vertices, const st
     }
   }
 
+  for (uint32_t c = 0; c < num_corners && !t.has_boundary_; ++c) {
+    t.has_boundary_ = t.opposite_[CornerIndex(c)] == kInvalidCornerIndex;
+  }
   // Vertex corners: the first corner of each fan counter-clockwise (found by swinging clockwise to a
   // boundary). A vertex with corners outside its first fan is non-manifold.
   std::vector<uint8_t> visited(num_corners, 0);
@@ -168,6 +171,7 @@ void CornerTable::Swap(CornerIndex c) {
 
 void CornerTable::RewindToFirstCorner(VertexIndex v) {
   // A boundary vertex's corner must be the first of its fan counter-clockwise.
+  if (!has_boundary_) return;
   const CornerIndex start = vertex_corner_[v];
   CornerIndex c = start;
   for (CornerIndex cw = SwingCw(c); cw != kInvalidCornerIndex && cw != start; cw = SwingCw(c)) c = cw;

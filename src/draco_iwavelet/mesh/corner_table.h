@@ -146,6 +146,7 @@ class CornerTable {
   draco::IndexTypeVector<CornerIndex, VertexIndex> corner_vertex_;
   draco::IndexTypeVector<CornerIndex, CornerIndex> opposite_;
   draco::IndexTypeVector<VertexIndex, CornerIndex> vertex_corner_;
+  bool has_boundary_ = false;  // swaps keep it: they only touch interior edges
 };
 
 }  // namespace draco_iwavelet
