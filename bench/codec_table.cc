@@ -33,19 +33,6 @@ double MedianSeconds(Fn fn) {
   return t[2];
 }
 
-using Tri = std::array<Position, 3>;
-std::vector<Tri> Triangles(const IndexedMesh &m) {
-  std::vector<Tri> out;
-  for (const Face &f : m.faces) {
-    const Tri t = {m.positions[f[0].value()], m.positions[f[1].value()], m.positions[f[2].value()]};
-    Tri best = t;
-    for (int r = 1; r < 3; ++r) best = std::min(best, Tri{t[r], t[(r + 1) % 3], t[(r + 2) % 3]});
-    out.push_back(best);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -93,7 +80,7 @@ int main(int argc, char **argv) {
       in.Init(buffer.data(), buffer.size());
       draco_mesh = draco::Decoder().DecodeMeshFromBuffer(&in).value();
     });
-    const bool lossless = Triangles(decoded.mesh) == Triangles(FromDracoMesh(*draco_mesh).value());
+    const bool lossless = CanonicalTriangles(decoded.mesh) == CanonicalTriangles(FromDracoMesh(*draco_mesh).value());
     std::string name = path.substr(path.find_last_of('/') + 1);
     name = name.substr(0, name.find('.'));
     std::printf("| %s | %u | %zu | %zu | %zu | %zu | %.2f (%.2f / %.2f) | %zu | %.2f | %.1f | %.1f | %.1f | %.1f | %s |\n",

@@ -9,6 +9,7 @@
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
+#include "testdata/corpus.h"
 #include "testdata/generators.h"
 
 namespace draco_iwavelet {
@@ -19,8 +20,7 @@ const IndexedMesh &Mesh(int which) {
   static const IndexedMesh blob = testdata::Blob(48);
   static const IndexedMesh icosphere = testdata::SubdivideUniformly(testdata::Icosahedron(), 6, true);
   static const IndexedMesh bunny = [] {
-    const char *env = std::getenv("IWAVELET_CORPUS_DIR");
-    const std::string path = std::string(env ? env : IWAVELET_CORPUS_DIR) + "/bunny_closed.ply";
+    const std::string path = testdata::CorpusDir() + "/bunny_closed.ply";
     auto read = ReadIndexedMesh(path);
     return read.ok() ? read.value() : testdata::Blob(64);
   }();

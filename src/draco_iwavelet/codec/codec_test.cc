@@ -14,32 +14,15 @@
 #include "draco_iwavelet/wavelet/lifting.h"
 #include "draco_iwavelet/wavelet/lifting_reference.h"
 #include "gtest/gtest.h"
+#include "testdata/corpus.h"
 #include "testdata/generators.h"
 
 namespace draco_iwavelet {
 namespace {
 
-std::string CorpusDir() {
-  const char *env = std::getenv("IWAVELET_CORPUS_DIR");
-  return env ? env : IWAVELET_CORPUS_DIR;
-}
+using testdata::CorpusDir;
 
-// Oriented triangles over positions, each in its least rotation, sorted: equal for two
-// meshes exactly when they are the same triangles over the same positions, whatever the numbering.
-using PositionTriangle = std::array<Position, 3>;
-std::vector<PositionTriangle> Triangles(const IndexedMesh &m) {
-  std::vector<PositionTriangle> out;
-  out.reserve(m.faces.size());
-  for (const Face &f : m.faces) {
-    const PositionTriangle t = {m.positions[f[0].value()], m.positions[f[1].value()], m.positions[f[2].value()]};
-    // The least of the three rotations (corners may share a position after quantization).
-    PositionTriangle best = t;
-    for (int r = 1; r < 3; ++r) best = std::min(best, PositionTriangle{t[r], t[(r + 1) % 3], t[(r + 2) % 3]});
-    out.push_back(best);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<PositionTriangle> Triangles(const IndexedMesh &m) { return CanonicalTriangles(m); }
 
 // Draco's own round trip (edgebreaker, the same quantization): the independent reference.
 IndexedMesh DracoRoundTrip(const draco::Mesh &mesh, int qp) {
@@ -272,9 +255,7 @@ TEST_P(CorpusCodecTest, LosslessAgainstDracoAtQp11And14) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ClosedSingleComponent, CorpusCodecTest,
-                         ::testing::Values("bunny_closed", "armadillo", "camel", "elephant", "fandisk", "cow",
-                                           "homer", "man", "femur", "blobby", "knot1", "rotor", "anchor",
-                                           "cheese"));
+                         ::testing::ValuesIn(testdata::kClosedCorpusMeshes));
 
 }  // namespace
 }  // namespace draco_iwavelet

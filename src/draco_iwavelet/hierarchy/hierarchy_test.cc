@@ -8,6 +8,7 @@
 
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "gtest/gtest.h"
+#include "testdata/corpus.h"
 #include "testdata/generators.h"
 
 namespace draco_iwavelet {
@@ -139,10 +140,7 @@ TEST(HierarchyTest, CorruptHierarchiesFailCleanly) {
   EXPECT_TRUE(fails(h));
 }
 
-std::string CorpusDir() {
-  const char *env = std::getenv("IWAVELET_CORPUS_DIR");
-  return env ? env : IWAVELET_CORPUS_DIR;
-}
+using testdata::CorpusDir;
 
 // Every mesh of the corpus manifest either gets an exact hierarchy or is refused with a message that
 // names the problem (what cannot be refused yet: inconsistent orientation, non-manifold edges, faces
@@ -194,9 +192,7 @@ TEST_P(CorpusHierarchyTest, FinestLevelRebuiltFromTheBaseEqualsTheInput) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ClosedSingleComponent, CorpusHierarchyTest,
-                         ::testing::Values("bunny_closed", "armadillo", "camel", "elephant", "fandisk", "cow",
-                                           "homer", "man", "femur", "blobby", "knot1", "rotor", "anchor",
-                                           "cheese"));
+                         ::testing::ValuesIn(testdata::kClosedCorpusMeshes));
 
 }  // namespace
 }  // namespace draco_iwavelet

@@ -1,5 +1,6 @@
 #include "draco_iwavelet/mesh/draco_conversion.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "draco/io/mesh_io.h"
@@ -22,6 +23,20 @@ bool EndsWith(const std::string &s, const std::string &suffix) {
 }
 
 }  // namespace
+
+std::vector<PositionTriangle> CanonicalTriangles(const IndexedMesh &m) {
+  std::vector<PositionTriangle> out;
+  out.reserve(m.faces.size());
+  for (const Face &f : m.faces) {
+    const PositionTriangle t = {m.positions[f[0].value()], m.positions[f[1].value()], m.positions[f[2].value()]};
+    // The least of the three rotations (corners may share a position after quantization).
+    PositionTriangle best = t;
+    for (int r = 1; r < 3; ++r) best = std::min(best, PositionTriangle{t[r], t[(r + 1) % 3], t[(r + 2) % 3]});
+    out.push_back(best);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 draco::StatusOr<IndexedMesh> FromDracoMesh(const draco::Mesh &mesh) {
   const draco::PointAttribute *pos = mesh.GetNamedAttribute(draco::GeometryAttribute::POSITION);

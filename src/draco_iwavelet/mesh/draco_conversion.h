@@ -22,6 +22,11 @@ struct IndexedMesh {
   std::vector<Face> faces;
 };
 
+// The oriented triangles of a mesh over their positions, each in its least rotation, sorted: equal for
+// two meshes exactly when they hold the same triangles over the same positions, whatever the numbering.
+using PositionTriangle = std::array<Position, 3>;
+std::vector<PositionTriangle> CanonicalTriangles(const IndexedMesh &mesh);
+
 // Faces over the position attribute's values (Draco's points that share a position value share a
 // vertex). Fails when the mesh has no position attribute or no faces.
 draco::StatusOr<IndexedMesh> FromDracoMesh(const draco::Mesh &mesh);
