@@ -35,6 +35,55 @@ draco::Status MarkEdges(const CornerTable &mesh, const std::vector<std::array<Ve
   return draco::OkStatus();
 }
 
+// Sorted distinct keys as a count and Rice-coded gaps (gap = key - previous key - 1, the Rice parameter
+// b chosen from the mean gap): a varint count, a byte b, then a Draco DirectBitEncoder stream.
+void EncodeSortedKeys(const std::vector<uint32_t> &keys, draco::EncoderBuffer *out) {
+  draco::EncodeVarint<uint32_t>(static_cast<uint32_t>(keys.size()), out);
+  if (keys.empty()) return;
+  const uint64_t span = uint64_t{keys.back()} + 1;
+  int b = 0;
+  while (b < 31 && (uint64_t{2} << b) * keys.size() <= span) ++b;
+  out->Encode(static_cast<uint8_t>(b));
+  draco::DirectBitEncoder bits;
+  bits.StartEncoding();
+  int64_t previous = -1;
+  for (const uint32_t key : keys) {
+    const uint64_t gap = static_cast<uint64_t>(int64_t{key} - previous - 1);
+    for (uint64_t q = gap >> b; q > 0; --q) bits.EncodeBit(true);
+    bits.EncodeBit(false);
+    if (b > 0) bits.EncodeLeastSignificantBits32(b, static_cast<uint32_t>(gap & ((uint64_t{1} << b) - 1)));
+    previous = key;
+  }
+  bits.EndEncoding(out);
+}
+
+draco::Status DecodeSortedKeys(uint32_t key_limit, draco::DecoderBuffer *in, std::vector<uint32_t> *keys) {
+  keys->clear();
+  uint32_t n = 0;
+  if (!draco::DecodeVarint<uint32_t>(&n, in)) return Error("swap list: truncated");
+  if (n > key_limit) return Error("swap list: more entries than edges");
+  if (n == 0) return draco::OkStatus();
+  uint8_t b;
+  if (!in->Decode(&b) || b > 31) return Error("swap list: bad Rice parameter");
+  draco::DirectBitDecoder bits;
+  if (!bits.StartDecoding(in)) return Error("swap list: truncated");
+  int64_t previous = -1;
+  keys->reserve(n);
+  for (uint32_t k = 0; k < n; ++k) {
+    uint64_t q = 0;
+    while (bits.DecodeNextBit()) {
+      if (++q > key_limit) return Error("swap list: corrupt gap");
+    }
+    uint32_t low = 0;
+    if (b > 0 && !bits.DecodeLeastSignificantBits32(b, &low)) return Error("swap list: truncated");
+    const int64_t key = previous + 1 + static_cast<int64_t>((q << b) | low);
+    if (key >= key_limit) return Error("swap list: key out of range");
+    keys->push_back(static_cast<uint32_t>(key));
+    previous = key;
+  }
+  return draco::OkStatus();
+}
+
 }  // namespace
 
 draco::Status EncodeLevelConnectivity(const CornerTable &coarse, const CornerTable &subdivided,
@@ -54,11 +103,24 @@ draco::Status EncodeLevelConnectivity(const CornerTable &coarse, const CornerTab
   draco::EncodeVarint<uint32_t>(static_cast<uint32_t>(level.swap_rounds.size()), out);
   CornerTable mesh = subdivided;
   std::vector<uint8_t> marked;
+  std::vector<uint32_t> keys;
   for (size_t r = level.swap_rounds.size(); r-- > 0;) {
     DRACO_RETURN_IF_ERROR(MarkEdges(mesh, level.swap_rounds[r], &marked));
+    // Either mode; the smaller one is written. Flags: one bit per interior edge. List: the sorted keys
+    // 3 f + i of the flagged edges (edge i of face f, f the lower of its two faces), Rice-coded gaps.
+    draco::EncoderBuffer as_flags, as_list;
     swaps.StartEncoding();
-    ForEachInteriorEdge(mesh, [&](uint32_t, int, CornerIndex c) { swaps.EncodeBit(marked[c.value()] != 0); });
-    swaps.EndEncoding(out);
+    keys.clear();
+    ForEachInteriorEdge(mesh, [&](uint32_t f, int i, CornerIndex c) {
+      swaps.EncodeBit(marked[c.value()] != 0);
+      if (marked[c.value()]) keys.push_back(3 * f + static_cast<uint32_t>(i));
+    });
+    swaps.EndEncoding(&as_flags);
+    EncodeSortedKeys(keys, &as_list);
+    const bool list = as_list.size() <= as_flags.size();
+    out->Encode(static_cast<uint8_t>(list ? 1 : 0));
+    const draco::EncoderBuffer &chosen = list ? as_list : as_flags;
+    out->Encode(chosen.data(), chosen.size());
     DRACO_RETURN_IF_ERROR(UndoSwapRound(level.swap_rounds[r], &mesh));
   }
   return draco::OkStatus();
@@ -93,14 +155,27 @@ draco::Status DecodeAndUndoSwaps(draco::DecoderBuffer *in, CornerTable *mesh) {
   if (!draco::DecodeVarint<uint32_t>(&rounds, in)) return Error("swap rounds: truncated");
   if (rounds > mesh->num_faces()) return Error("swap rounds: more rounds than faces");
   std::vector<std::array<VertexIndex, 2>> edges;
+  std::vector<uint32_t> keys;
   for (uint32_t r = 0; r < rounds; ++r) {
-    draco::RAnsBitDecoder flags;
-    if (!flags.StartDecoding(in)) return Error("swap flags: truncated or corrupt");
+    uint8_t mode;
+    if (!in->Decode(&mode) || mode > 1) return Error("swap round: truncated or unknown mode");
     edges.clear();
-    ForEachInteriorEdge(*mesh, [&](uint32_t, int, CornerIndex c) {
-      if (flags.DecodeNextBit()) edges.push_back({mesh->Vertex(Next(c)), mesh->Vertex(Previous(c))});
-    });
-    flags.EndDecoding();
+    if (mode == 0) {
+      draco::RAnsBitDecoder flags;
+      if (!flags.StartDecoding(in)) return Error("swap flags: truncated or corrupt");
+      ForEachInteriorEdge(*mesh, [&](uint32_t, int, CornerIndex c) {
+        if (flags.DecodeNextBit()) edges.push_back({mesh->Vertex(Next(c)), mesh->Vertex(Previous(c))});
+      });
+      flags.EndDecoding();
+    } else {
+      DRACO_RETURN_IF_ERROR(DecodeSortedKeys(3 * mesh->num_faces(), in, &keys));
+      for (const uint32_t key : keys) {
+        const CornerIndex c(3 * (key / 3) + (key % 3 + 2) % 3);  // edge key % 3 is opposite corner + 2
+        const CornerIndex o = mesh->Opposite(c);
+        if (o == kInvalidCornerIndex || o.value() / 3 < key / 3) return Error("swap list: not an interior edge key");
+        edges.push_back({mesh->Vertex(Next(c)), mesh->Vertex(Previous(c))});
+      }
+    }
     DRACO_RETURN_IF_ERROR(UndoSwapRound(edges, mesh));
   }
   return draco::OkStatus();
