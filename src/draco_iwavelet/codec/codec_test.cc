@@ -2,11 +2,14 @@
 #include <cstring>
 #include <fstream>
 #include <random>
+#include <set>
 
 #include "draco/compression/decode.h"
 #include "draco/compression/encode.h"
 #include "draco/io/mesh_io.h"
 #include "draco_iwavelet/bitstream/byte_io.h"
+#include "draco/compression/config/compression_shared.h"
+#include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/codec/decoder.h"
 #include "draco_iwavelet/codec/encoder.h"
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
@@ -114,6 +117,48 @@ TEST(LiftingTest, FastPathEqualsTheSparseMatrixReference) {
       }
     }
   }
+}
+
+TEST(QuantizationTest, EqualsDracosOwnRoundTrip) {
+  // Every position Draco's decoder returns is one this quantizer gives, and the other way round.
+  const IndexedMesh m = testdata::Blob(32);
+  const auto mesh = ToDracoMesh(m.positions, m.faces);
+  for (const int qp : {4, 11, 16}) {
+    const QuantizationParams params = ComputeQuantization(*mesh, qp).value();
+    const std::vector<Position> ours = Dequantize(params, Quantize(params, m.positions).value()).value();
+    const IndexedMesh draco_decoded = DracoRoundTrip(*mesh, qp);
+    EXPECT_EQ(std::set<Position>(ours.begin(), ours.end()),
+              std::set<Position>(draco_decoded.positions.begin(), draco_decoded.positions.end()))
+        << "qp " << qp;
+  }
+  EXPECT_FALSE(ComputeQuantization(*mesh, 0).ok());
+  EXPECT_FALSE(ComputeQuantization(*mesh, 31).ok());
+}
+
+TEST(EntropyTest, DetailsRoundTripIncludingEscapes) {
+  std::mt19937 rng(5);
+  std::vector<IntPosition> details(5000);
+  for (size_t k = 0; k < details.size(); ++k) {
+    for (int i = 0; i < 3; ++i) {
+      // Mostly small, some just below and above the escape, some at the 32-bit extremes.
+      const int kind = static_cast<int>(rng() % 20);
+      details[k][i] = kind < 16 ? static_cast<int32_t>(rng() % 64) - 32
+                      : kind < 18 ? static_cast<int32_t>(rng() % 8192) - 4096
+                      : kind < 19 ? INT32_MIN + static_cast<int32_t>(rng() % 3)
+                                  : INT32_MAX - static_cast<int32_t>(rng() % 3);
+    }
+  }
+  draco::EncoderBuffer out;
+  ASSERT_TRUE(EncodeDetails(details, &out).ok());
+  draco::DecoderBuffer in;
+  in.Init(out.data(), out.size(), draco::kDracoMeshBitstreamVersion);
+  std::vector<IntPosition> back;
+  ASSERT_TRUE(DecodeDetails(details.size(), &in, &back).ok());
+  EXPECT_EQ(back, details);
+  // Truncated: an error, not a crash.
+  draco::DecoderBuffer cut;
+  cut.Init(out.data(), out.size() / 2, draco::kDracoMeshBitstreamVersion);
+  EXPECT_FALSE(DecodeDetails(details.size(), &cut, &back).ok());
 }
 
 TEST(CodecTest, GeneratedMeshesAreLosslessAgainstDraco) {
