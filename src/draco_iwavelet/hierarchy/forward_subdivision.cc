@@ -51,17 +51,66 @@ draco::StatusOr<SubdivisionResult> Subdivide(const CornerTable &coarse, const st
       }
     }
   }
-  std::vector<Face> fine;
-  fine.reserve(num_fine);
+  // The fine faces, and their opposites without any search: inside a coarse face from the case's own
+  // faces, across a coarse edge from the coarse opposite. slot[2 (3 f + i) + h] is the fine corner
+  // opposite half h of edge e_i of coarse face f (h = 0 from v_i, 1 towards v_{i+1}; an unsplit edge has
+  // only half 0).
+  std::vector<VertexIndex> corner_vertex;
+  corner_vertex.reserve(3 * num_fine);
+  std::vector<CornerIndex> opposite(3 * num_fine, kInvalidCornerIndex);
+  std::vector<uint32_t> slot(6 * static_cast<size_t>(nf), UINT32_MAX);
   std::array<Face, 4> out;
   for (uint32_t f = 0; f < nf; ++f) {
-    const Face mids = {result.edge_vertex[3 * f], result.edge_vertex[3 * f + 1], result.edge_vertex[3 * f + 2]};
-    const int n = FineFaces(codes[f], coarse.FaceVertices(FaceIndex(f)), mids, &out);
-    fine.insert(fine.end(), out.begin(), out.begin() + n);
+    const Face v = coarse.FaceVertices(FaceIndex(f));
+    const Face m = {result.edge_vertex[3 * f], result.edge_vertex[3 * f + 1], result.edge_vertex[3 * f + 2]};
+    const int n = FineFaces(codes[f], v, m, &out);
+    const uint32_t first = static_cast<uint32_t>(corner_vertex.size());
+    for (int q = 0; q < n; ++q) corner_vertex.insert(corner_vertex.end(), out[q].begin(), out[q].end());
+    for (int q = 0; q < n; ++q) {
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t c = first + 3 * q + k;
+        const VertexIndex x = out[q][(k + 1) % 3], y = out[q][(k + 2) % 3];  // the edge x->y opposite c
+        int on = -1;
+        for (int i = 0; i < 3 && on < 0; ++i) {
+          const VertexIndex a = v[i], b = v[(i + 1) % 3];
+          if (m[i] == kInvalidVertexIndex) {
+            if (x == a && y == b) on = 2 * (3 * static_cast<int>(f) + i);
+          } else if (x == a && y == m[i]) {
+            on = 2 * (3 * static_cast<int>(f) + i);
+          } else if (x == m[i] && y == b) {
+            on = 2 * (3 * static_cast<int>(f) + i) + 1;
+          }
+        }
+        if (on >= 0) {
+          slot[on] = c;
+          continue;
+        }
+        // Inside the coarse face: the fine face holding y->x.
+        for (int q2 = 0; q2 < n; ++q2) {
+          for (int k2 = 0; k2 < 3; ++k2) {
+            if (out[q2][(k2 + 1) % 3] == y && out[q2][(k2 + 2) % 3] == x) opposite[c] = CornerIndex(first + 3 * q2 + k2);
+          }
+        }
+      }
+    }
   }
-  auto mesh = CornerTable::Create(next_vertex, fine);
-  if (!mesh.ok()) return Error("subdivision: " + mesh.status().error_msg_string());
-  result.mesh = std::move(mesh).value();
+  for (uint32_t f = 0; f < nf; ++f) {
+    for (int i = 0; i < 3; ++i) {
+      const CornerIndex o = coarse.Opposite(CornerIndex(3 * f + (i + 2) % 3));
+      if (o == kInvalidCornerIndex) continue;
+      const uint32_t g = o.value() / 3;
+      const int j = (o.value() % 3 + 1) % 3;
+      const bool split = result.edge_vertex[3 * f + i] != kInvalidVertexIndex;
+      // The neighbour runs the edge the other way: its half 1 is this face's half 0.
+      for (int h = 0; h < (split ? 2 : 1); ++h) {
+        const uint32_t mine = slot[2 * (3 * f + i) + h];
+        const uint32_t theirs = slot[2 * (3 * g + j) + (split ? 1 - h : 0)];
+        if (mine == UINT32_MAX || theirs == UINT32_MAX) return Error("subdivision: inconsistent coarse edge");
+        opposite[mine] = CornerIndex(theirs);
+      }
+    }
+  }
+  result.mesh = CornerTable::FromCornersAndOpposites(next_vertex, std::move(corner_vertex), std::move(opposite));
   return result;
 }
 

@@ -117,6 +117,27 @@ TEST(ForwardSubdivisionTest, MixedCasesGiveAValidMesh) {
   EXPECT_TRUE(sub.value().mesh.Validate().ok());
 }
 
+TEST(ForwardSubdivisionTest, TableEqualsTheOneBuiltFromItsFaces) {
+  // Subdivide derives the fine opposites from the coarse table; CornerTable::Create searches for them.
+  const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
+  for (const size_t cut : {size_t{0}, size_t{4}}) {
+    const std::vector<Face> faces(m.faces.begin() + cut, m.faces.end());
+    const CornerTable coarse = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), faces).value();
+    for (uint32_t seed = 1; seed <= 10; ++seed) {
+      const SubdivisionResult sub = Subdivide(coarse, testdata::RandomSubdivisionCodes(coarse, 0.5, seed)).value();
+      ASSERT_TRUE(sub.mesh.Validate().ok()) << sub.mesh.Validate().error_msg_string();
+      const CornerTable searched = CornerTable::Create(sub.mesh.num_vertices(), sub.mesh.Faces()).value();
+      for (uint32_t c = 0; c < searched.num_corners(); ++c) {
+        ASSERT_EQ(sub.mesh.Opposite(CornerIndex(c)), searched.Opposite(CornerIndex(c))) << "corner " << c;
+      }
+      for (uint32_t v = 0; v < searched.num_vertices(); ++v) {
+        EXPECT_EQ(sub.mesh.IsBoundaryVertex(VertexIndex(v)), searched.IsBoundaryVertex(VertexIndex(v)));
+        EXPECT_EQ(sub.mesh.Valence(VertexIndex(v)), searched.Valence(VertexIndex(v)));
+      }
+    }
+  }
+}
+
 TEST(ForwardSubdivisionTest, RejectsInconsistentCodes) {
   const IndexedMesh ico = testdata::Icosahedron();
   auto coarse = CornerTable::Create(12, ico.faces).value();

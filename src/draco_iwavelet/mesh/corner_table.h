@@ -59,6 +59,11 @@ class CornerTable {
   static draco::StatusOr<CornerTable> Create(uint32_t num_vertices, const std::vector<Face> &faces,
                                              std::vector<VertexIndex> *split_origin);
 
+  // A table from corners whose opposites the caller already knows (forward subdivision derives them from
+  // the coarse table): no searching. The caller guarantees a valid manifold table; Validate() checks it.
+  static CornerTable FromCornersAndOpposites(uint32_t num_vertices, std::vector<VertexIndex> corner_vertex,
+                                             std::vector<CornerIndex> opposite);
+
   uint32_t num_vertices() const { return static_cast<uint32_t>(vertex_corner_.size()); }
   uint32_t num_faces() const { return static_cast<uint32_t>(corner_vertex_.size() / 3); }
   uint32_t num_corners() const { return static_cast<uint32_t>(corner_vertex_.size()); }
