@@ -189,6 +189,16 @@ TEST(CodecTest, ThirtyBitsRoundTripExactly) {
   }
 }
 
+TEST(CodecTest, UnreferencedVerticesAreDroppedAsDracoDrops) {
+  IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
+  m.positions.push_back({5, 5, 5});  // referenced by no face
+  m.positions.insert(m.positions.begin(), Position{-5, 0, 0});
+  for (Face &f : m.faces) {
+    for (VertexIndex &v : f) v = VertexIndex(v.value() + 1);
+  }
+  ExpectLosslessAgainstDraco(*Generated(m), 11);
+}
+
 TEST(CodecTest, EncodingIsDeterministic) {
   const auto mesh = Generated(testdata::Blob(32));
   EXPECT_EQ(EncodeOrDie(*mesh, 11), EncodeOrDie(*mesh, 11));
@@ -287,6 +297,35 @@ TEST(CodecTest, GoldenStreamKeepsDecoding) {
   ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
   const auto mesh = Generated(testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true));
   EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 11)));
+}
+
+// Every mesh of the corpus manifest is coded losslessly against Draco's round trip at qp 11, or refused
+// with a reason (what issue 4 will take on: repeated vertices in a face, non-manifold or flipped edges).
+TEST(CorpusCodecTest, EveryManifestMeshIsLosslessOrRefused) {
+  std::ifstream manifest(CorpusDir() + "/manifest.tsv");
+  if (!manifest.good()) GTEST_SKIP() << "no corpus manifest";
+  std::string line;
+  std::getline(manifest, line);
+  int coded = 0;
+  while (std::getline(manifest, line)) {
+    const size_t a = line.find('\t'), b = line.find('\t', a + 1);
+    const std::string file = line.substr(a + 1, b - a - 1);
+    SCOPED_TRACE(file);
+    auto mesh = draco::ReadMeshFromFile(CorpusDir() + "/" + file);
+    ASSERT_TRUE(mesh.ok());
+    EncoderOptions options;
+    auto bytes = Encode(*mesh.value(), options, nullptr);
+    if (!bytes.ok()) {
+      EXPECT_NE(bytes.status().error_msg_string().find("cannot code this mesh yet"), std::string::npos)
+          << bytes.status().error_msg_string();
+      continue;
+    }
+    auto decoded = Decode(bytes.value().data(), bytes.value().size(), DecoderOptions());
+    ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+    EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh.value(), 11)));
+    ++coded;
+  }
+  EXPECT_GE(coded, 30);
 }
 
 class CorpusCodecTest : public ::testing::TestWithParam<const char *> {};

@@ -131,7 +131,10 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   out.PutU8(options.lifting ? 1 : 0);
   for (const float o : params.origin) out.PutF32(o);
   out.PutF32(params.range);
-  out.PutVarint(table.num_vertices());
+  // Vertices without faces are not coded (Draco drops them too).
+  uint32_t referenced = 0;
+  for (uint32_t v = 0; v < table.num_vertices(); ++v) referenced += !table.IsIsolated(VertexIndex(v));
+  out.PutVarint(referenced);
   out.PutVarint(table.num_faces());
   out.PutVarint(h.levels.size());
   const size_t header_bytes = out.data().size();
@@ -189,7 +192,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   }
 
   if (stats != nullptr) {
-    stats->vertices = table.num_vertices();
+    stats->vertices = referenced;
     stats->faces = table.num_faces();
     stats->levels = static_cast<uint32_t>(h.levels.size());
     stats->base_faces = static_cast<uint32_t>(h.base_faces.size());
