@@ -84,17 +84,46 @@ draco::Status DecodeSortedKeys(uint32_t key_limit, draco::DecoderBuffer *in, std
   return draco::OkStatus();
 }
 
+// The context of an edge's split flag: how many of the other edges of its two faces, coded before it,
+// are split (0, 1, 2 or more). Subdivision splits edges in clusters (4:1 regions), so this predicts well.
+constexpr int kSplitContexts = 3;
+class SplitContext {
+ public:
+  explicit SplitContext(const CornerTable &coarse) : coarse_(coarse), split_(coarse.num_faces(), 0) {}
+  int Of(uint32_t f, int i, CornerIndex c) const {
+    const CornerIndex o = coarse_.Opposite(c);
+    const uint32_t g = o.value() / 3;
+    const int n = Count(split_[f] & ~(1u << i)) + Count(split_[g] & ~(1u << Edge(o)));
+    return n < kSplitContexts ? n : kSplitContexts - 1;
+  }
+  void Record(uint32_t f, int i, CornerIndex c, bool split) {
+    if (!split) return;
+    const CornerIndex o = coarse_.Opposite(c);
+    split_[f] |= static_cast<uint8_t>(1u << i);
+    split_[o.value() / 3] |= static_cast<uint8_t>(1u << Edge(o));
+  }
+
+ private:
+  static int Edge(CornerIndex opposite_corner) { return (opposite_corner.value() % 3 + 1) % 3; }
+  static int Count(unsigned m) { return (m & 1u) + (m >> 1 & 1u) + (m >> 2 & 1u); }
+  const CornerTable &coarse_;
+  std::vector<uint8_t> split_;  // per face, the edges known to be split so far
+};
+
 }  // namespace
 
 draco::Status EncodeLevelConnectivity(const CornerTable &coarse, const CornerTable &subdivided,
                                       const LevelConnectivity &level, draco::EncoderBuffer *out) {
   if (level.codes.size() != coarse.num_faces()) return Error("one case code per coarse face expected");
-  draco::RAnsBitEncoder splits, diagonals, swaps;
-  splits.StartEncoding();
-  ForEachInteriorEdge(coarse, [&](uint32_t f, int i, CornerIndex) {
-    splits.EncodeBit((SplitMask(level.codes[f]) >> i & 1u) != 0);
+  draco::RAnsBitEncoder splits[kSplitContexts], diagonals, swaps;
+  for (auto &coder : splits) coder.StartEncoding();
+  SplitContext context(coarse);
+  ForEachInteriorEdge(coarse, [&](uint32_t f, int i, CornerIndex c) {
+    const bool split = (SplitMask(level.codes[f]) >> i & 1u) != 0;
+    splits[context.Of(f, i, c)].EncodeBit(split);
+    context.Record(f, i, c, split);
   });
-  splits.EndEncoding(out);
+  for (auto &coder : splits) coder.EndEncoding(out);
   diagonals.StartEncoding();
   for (const uint8_t code : level.codes) {
     if (NumFineFaces(code) == 3) diagonals.EncodeBit(Diagonal(code) != 0);
@@ -129,17 +158,20 @@ draco::Status EncodeLevelConnectivity(const CornerTable &coarse, const CornerTab
 draco::Status DecodeCodes(const CornerTable &coarse, draco::DecoderBuffer *in, std::vector<uint8_t> *codes) {
   codes->assign(coarse.num_faces(), 0);
   std::vector<uint8_t> mask(coarse.num_faces(), 0);
-  draco::RAnsBitDecoder splits, diagonals;
-  if (!splits.StartDecoding(in)) return Error("split flags: truncated or corrupt");
+  draco::RAnsBitDecoder splits[kSplitContexts], diagonals;
+  for (auto &coder : splits) {
+    if (!coder.StartDecoding(in)) return Error("split flags: truncated or corrupt");
+  }
+  SplitContext context(coarse);
   ForEachInteriorEdge(coarse, [&](uint32_t f, int i, CornerIndex c) {
-    if (!splits.DecodeNextBit()) return;
+    const bool split = splits[context.Of(f, i, c)].DecodeNextBit();
+    context.Record(f, i, c, split);
+    if (!split) return;
     mask[f] |= static_cast<uint8_t>(1u << i);
     const CornerIndex o = coarse.Opposite(c);
-    const uint32_t g = o.value() / 3;
-    const int j = (o.value() % 3 + 1) % 3;  // the same edge in the other face
-    mask[g] |= static_cast<uint8_t>(1u << j);
+    mask[o.value() / 3] |= static_cast<uint8_t>(1u << ((o.value() % 3 + 1) % 3));  // the edge in the other face
   });
-  splits.EndDecoding();
+  for (auto &coder : splits) coder.EndDecoding();
   if (!diagonals.StartDecoding(in)) return Error("diagonal flags: truncated or corrupt");
   for (uint32_t f = 0; f < coarse.num_faces(); ++f) {
     const uint8_t m = mask[f];
