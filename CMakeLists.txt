@@ -81,6 +81,10 @@ if(IWAVELET_BUILD_TESTS)
       COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:iwavelet_hierarchy>
               -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tool_test
               -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_iwavelet_hierarchy.cmake)
+    add_test(NAME tool_codec_round_trip
+      COMMAND ${CMAKE_COMMAND} -DENCODER=$<TARGET_FILE:iwavelet_encoder> -DDECODER=$<TARGET_FILE:iwavelet_decoder>
+              -DMESH=${CMAKE_CURRENT_SOURCE_DIR}/testdata/blob.ply -DOUT=${CMAKE_CURRENT_BINARY_DIR}/codec_tool_test
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_codec_tools.cmake)
   endif()
 endif()
 
