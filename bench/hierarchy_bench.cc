@@ -5,7 +5,10 @@
 #include <string>
 
 #include "benchmark/benchmark.h"
+#include "draco/compression/decode.h"
 #include "draco/compression/encode.h"
+#include "draco_iwavelet/codec/decoder.h"
+#include "draco_iwavelet/codec/encoder.h"
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
@@ -112,6 +115,43 @@ void BM_InverseOfRandomSubdivision(benchmark::State &state) {
   state.counters["swaps"] = swaps / trials;
 }
 BENCHMARK(BM_InverseOfRandomSubdivision)->Iterations(20)->Unit(benchmark::kMillisecond);
+
+// The codec end to end at qp 11 (Draco's default), against Draco's encoder and decoder below.
+void BM_IwaveletEncode(benchmark::State &state) {
+  const IndexedMesh &m = Mesh(static_cast<int>(state.range(0)));
+  const std::unique_ptr<draco::Mesh> mesh = ToDracoMesh(m.positions, m.faces);
+  for (auto _ : state) benchmark::DoNotOptimize(Encode(*mesh, EncoderOptions(), nullptr));
+  state.SetLabel(kNames[state.range(0)]);
+  state.SetItemsProcessed(state.iterations() * m.faces.size());
+}
+BENCHMARK(BM_IwaveletEncode)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+void BM_IwaveletDecode(benchmark::State &state) {
+  const IndexedMesh &m = Mesh(static_cast<int>(state.range(0)));
+  const std::vector<uint8_t> bytes = Encode(*ToDracoMesh(m.positions, m.faces), EncoderOptions(), nullptr).value();
+  for (auto _ : state) benchmark::DoNotOptimize(Decode(bytes.data(), bytes.size(), DecoderOptions()));
+  state.SetLabel(kNames[state.range(0)]);
+  state.SetItemsProcessed(state.iterations() * m.faces.size());
+}
+BENCHMARK(BM_IwaveletDecode)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+void BM_DracoEdgebreakerDecode(benchmark::State &state) {
+  const IndexedMesh &m = Mesh(static_cast<int>(state.range(0)));
+  const std::unique_ptr<draco::Mesh> mesh = ToDracoMesh(m.positions, m.faces);
+  draco::Encoder encoder;
+  encoder.SetSpeedOptions(0, 0);
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, 11);
+  draco::EncoderBuffer buffer;
+  (void)encoder.EncodeMeshToBuffer(*mesh, &buffer);
+  for (auto _ : state) {
+    draco::DecoderBuffer in;
+    in.Init(buffer.data(), buffer.size());
+    benchmark::DoNotOptimize(draco::Decoder().DecodeMeshFromBuffer(&in));
+  }
+  state.SetLabel(kNames[state.range(0)]);
+  state.SetItemsProcessed(state.iterations() * m.faces.size());
+}
+BENCHMARK(BM_DracoEdgebreakerDecode)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 // Draco 1.5.5 edgebreaker (positions at 11 bits, compression level 10) on the same meshes, for scale.
 void BM_DracoEdgebreakerEncode(benchmark::State &state) {
