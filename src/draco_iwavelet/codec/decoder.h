@@ -13,7 +13,8 @@ namespace draco_iwavelet {
 
 struct DecoderOptions {
   int max_level = -1;                  // stop after this level (0 = the base mesh); -1 decodes all
-  uint64_t max_faces = uint64_t{1} << 26;  // refuse streams that would grow beyond this
+  // Streams that declare more faces are refused; memory while decoding stays within about 50 bytes a face.
+  uint64_t max_faces = uint64_t{1} << 24;
 };
 
 struct DecodedMesh {

@@ -145,7 +145,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   // analysed finest first (the update step changes the coarse values each coarser level starts from),
   // and everything is written coarse to fine.
   struct LevelRecord {
-    CornerTable coarse, fine, subdivided;
+    CornerTable coarse, subdivided;
     std::vector<uint8_t> coarse_codes;
     std::vector<std::array<VertexIndex, 2>> parents;
     std::vector<std::vector<std::array<VertexIndex, 2>>> swap_rounds;
@@ -154,9 +154,10 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   std::vector<VertexIndex> finest_input_vertex;
   CornerTable coarse;
   std::vector<uint8_t> coarse_codes;
+  const uint32_t base_vertices = base.mesh.num_vertices();
   DRACO_RETURN_IF_ERROR(RebuildLevels(h, std::move(base), [&](const RebuiltLevel &level) {
     if (level.level > 0) {
-      records.push_back({std::move(coarse), level.mesh, level.subdivided, std::move(coarse_codes), level.parents,
+      records.push_back({std::move(coarse), level.subdivided, std::move(coarse_codes), level.parents,
                          level.swap_rounds});
     }
     coarse = level.mesh;
@@ -173,7 +174,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
     level_values.resize(r.coarse.num_vertices());
     // No update of the base vertices: their values travel in the Draco stream encoded above.
     if (options.lifting) {
-      ComputeUpdate(r.parents, details[j], records[0].coarse.num_vertices(), r.coarse.num_vertices(), &update);
+      ComputeUpdate(r.parents, details[j], base_vertices, r.coarse.num_vertices(), &update);
       for (size_t v = 0; v < level_values.size(); ++v) {
         for (int i = 0; i < 3; ++i) level_values[v][i] += update[v][i];
       }
@@ -196,7 +197,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
     stats->faces = table.num_faces();
     stats->levels = static_cast<uint32_t>(h.levels.size());
     stats->base_faces = static_cast<uint32_t>(h.base_faces.size());
-    stats->base_vertices = static_cast<uint32_t>(BaseInFirstUseOrder(h).input_vertex.size());
+    stats->base_vertices = base_vertices;
     stats->header_bytes = header_bytes;
     stats->base_bytes = base_bytes.size() + base_low_bytes.size();
     stats->connectivity_bytes = connectivity_bytes;
