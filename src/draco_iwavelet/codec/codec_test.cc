@@ -209,11 +209,29 @@ TEST(CodecTest, EveryPrefixLevelDecodesToAValidCoarserMesh) {
   const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 12);
   auto all = Decode(bytes.data(), bytes.size(), DecoderOptions());
   ASSERT_TRUE(all.ok());
+  // Where each level's chunks end: the header, the base chunk (qp 12: no low-bits chunk), then two chunks
+  // a level.
+  ByteReader reader(bytes.data(), bytes.size());
+  uint8_t byte;
+  uint64_t count;
+  for (int i = 0; i < 25; ++i) ASSERT_TRUE(reader.GetU8(&byte));
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(reader.GetVarint(&count));
+  const uint8_t *chunk;
+  size_t chunk_size;
+  std::vector<size_t> level_end;
+  ASSERT_TRUE(reader.GetChunk(&chunk, &chunk_size));
+  level_end.push_back(bytes.size() - reader.remaining());
+  for (int level = 1; level <= all.value().num_levels; ++level) {
+    ASSERT_TRUE(reader.GetChunk(&chunk, &chunk_size) && reader.GetChunk(&chunk, &chunk_size));
+    level_end.push_back(bytes.size() - reader.remaining());
+  }
+  EXPECT_EQ(level_end.back(), bytes.size());
   size_t previous = 0;
   for (int level = 0; level <= all.value().num_levels; ++level) {
     DecoderOptions options;
     options.max_level = level;
-    auto decoded = Decode(bytes.data(), bytes.size(), options);
+    // From the stream cut right after the level's chunks: a progressive prefix.
+    auto decoded = Decode(bytes.data(), level_end[level], options);
     ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
     EXPECT_EQ(decoded.value().level, level);
     EXPECT_GT(decoded.value().mesh.faces.size(), previous);
