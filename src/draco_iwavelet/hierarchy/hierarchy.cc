@@ -59,13 +59,15 @@ Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &optio
   std::vector<uint32_t> compact;
   while (options.max_levels <= 0 || static_cast<int>(fine_to_coarse.size()) < options.max_levels) {
     // The greedy merge depends on the order it visits the mesh in; where it merges too little on a small
-    // level, a few other orders are tried before the hierarchy stops.
+    // level, it is tried again with removal by swaps and in a few other orders before the hierarchy stops.
     LevelCode code;
     bool merged = false;
     const uint32_t retries = current.num_faces() <= kStallRetryMaxFaces ? kStallRetries : 0;
     for (uint32_t attempt = 0; attempt <= retries && !merged; ++attempt) {
       InverseSubdivisionOptions level_options = options.level;
-      level_options.order_salt = options.level.order_salt + attempt * 977;
+      // The first retry keeps the order and adds the swap-heavy removal; later ones change the order too.
+      level_options.order_salt = options.level.order_salt + (attempt > 1 ? attempt * 977 : 0);
+      level_options.remove_by_swaps = options.level.remove_by_swaps || attempt > 0;
       auto code_or = InverseSubdivide(&current, level_options);
       if (!code_or.ok()) {
         h.stop_reason = code_or.status().error_msg_string();

@@ -499,7 +499,7 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
     ++attempts;
     CloseAll();
   }
-  if (label_[v] == kFree && options_.allow_swaps && RemoveBySwaps(v)) return;
+  if (label_[v] == kFree && options_.allow_swaps && options_.remove_by_swaps && RemoveBySwaps(v)) return;
   // The swap that gave v its fourth edge is undone when v stayed and nothing was built on it since.
   if (raised && label_[v] == kFree && swaps_.size() == first_swap + 1) UndoSwapsSince(first_swap);
 }

@@ -56,6 +56,9 @@ struct InverseSubdivisionOptions {
   // 0 visits vertices and faces in index order; other values in another fixed order (a level that
   // stalls is tried again in a few other orders).
   uint32_t order_salt = 0;
+  // The last resort for a vertex no patch removes: swap its edges away down to valence 4. It costs many
+  // swaps, so the hierarchy uses it only on small levels that stall without it.
+  bool remove_by_swaps = false;
 };
 
 // Coarsens `fine` by one level. The swaps are applied to *fine in place, which afterwards is exactly the
