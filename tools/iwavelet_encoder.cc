@@ -33,10 +33,7 @@ void Usage(FILE *out) {
                "  -h         this help\n");
 }
 
-int Fail(const std::string &message) {
-  std::fprintf(stderr, "iwavelet_encoder: %s\n", message.c_str());
-  return 1;
-}
+int Fail(const std::string &message) { return tools::Fail("iwavelet_encoder", message); }
 
 }  // namespace
 

@@ -14,6 +14,7 @@
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "nlohmann/json.hpp"
 #include "testdata/generators.h"
+#include "tools/tool_common.h"
 
 namespace {
 
@@ -40,10 +41,7 @@ void Usage(FILE *out) {
                "  -h, --help       this help\n");
 }
 
-int Fail(const std::string &message) {
-  std::fprintf(stderr, "iwavelet_hierarchy: %s\n", message.c_str());
-  return 1;
-}
+int Fail(const std::string &message) { return tools::Fail("iwavelet_hierarchy", message); }
 
 }  // namespace
 

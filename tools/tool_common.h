@@ -14,6 +14,12 @@
 namespace draco_iwavelet {
 namespace tools {
 
+// Prints "tool: message" to stderr and returns the exit status of a failure.
+inline int Fail(const char *tool, const std::string &message) {
+  std::fprintf(stderr, "%s: %s\n", tool, message.c_str());
+  return 1;
+}
+
 inline double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
