@@ -5,13 +5,15 @@
 //
 // The fine faces are grouped into coarse faces greedily, in time linear in the mesh:
 //  1. 4:1 seeds, first around irregular vertices (they are the natural coarse vertices), then anywhere,
-//     each grown across its split edges as in figure 6 while the neighbouring patch is a 4:1 patch.
+//     each grown across its split edges as in figure 6: 4:1 where the other side allows it, else the best
+//     3:1 or 2:1 patch while the neighbourhood is still free.
 //  2. Closing: every new (odd) vertex splits a coarse edge and must be matched on the other side of that
 //     edge by a 4:1, 3:1 or 2:1 patch; where the other side has too many faces, edges there are swapped;
 //     a vertex that cannot be matched undoes the patch that made it odd (each fine face can be undone only
 //     a bounded number of times, which bounds the work).
-//  3. Leftover vertices are removed by 2:1 merges (a valence-3 vertex first gains an edge by a swap),
-//     closed as in 2.
+//  3. Leftover vertices get a 3:1/4:1 or 2:1 patch on one side (a valence-3 vertex first gains an edge by a
+//     swap), closed as in 2; with options.remove_by_swaps, a vertex no patch fits has its edges swapped
+//     away down to valence 4.
 //  4. What remains stays 1:1.
 // Boundary vertices are never removed (boundary edges are never split); they take part as coarse corners.
 #ifndef DRACO_IWAVELET_HIERARCHY_INVERSE_SUBDIVISION_H_

@@ -118,6 +118,18 @@ TEST(InverseSubdivisionTest, BoundaryVerticesStayAndTheRestMerges) {
   const Hierarchy h = OneLevel(t.value(), true);
   ASSERT_EQ(h.levels.size(), 1u);
   EXPECT_LT(h.levels[0].faces.size(), open.size());
+  // Every boundary edge of the input is an edge of the coarse mesh, unsplit, in the same direction.
+  const CornerTable coarse = CornerTable::Create(t.value().num_vertices(), h.base_faces).value();
+  int boundary_edges = 0;
+  for (uint32_t c = 0; c < t.value().num_corners(); ++c) {
+    const CornerIndex ci(c);
+    if (t.value().Opposite(ci) != kInvalidCornerIndex) continue;
+    ++boundary_edges;
+    const VertexIndex a = t.value().Vertex(Next(ci)), b = t.value().Vertex(Previous(ci));
+    EXPECT_NE(coarse.FindHalfEdge(a, b), kInvalidCornerIndex) << "boundary edge " << a << "-" << b;
+    EXPECT_TRUE(coarse.IsBoundaryVertex(a));
+  }
+  EXPECT_GT(boundary_edges, 0);
 }
 
 }  // namespace

@@ -13,14 +13,25 @@ draco::Status Error(const std::string &message) {
   return draco::Status(draco::Status::DRACO_ERROR, message);
 }
 
-std::unique_ptr<draco::PointAttribute> MakeAttribute(draco::DataType type, size_t count) {
+// A position attribute of `type` holding `values` (three components each), one value per point.
+template <class T>
+std::unique_ptr<draco::PointAttribute> AttributeOf(draco::DataType type, const std::vector<std::array<T, 3>> &values) {
   draco::GeometryAttribute ga;
-  const int64_t stride = 3 * (type == draco::DT_FLOAT32 ? sizeof(float) : sizeof(int32_t));
-  ga.Init(draco::GeometryAttribute::POSITION, nullptr, 3, type, false, stride, 0);
+  ga.Init(draco::GeometryAttribute::POSITION, nullptr, 3, type, false, sizeof(std::array<T, 3>), 0);
   auto att = std::make_unique<draco::PointAttribute>(ga);
-  att->Reset(count);
+  att->Reset(values.size());
   att->SetIdentityMapping();
+  for (size_t i = 0; i < values.size(); ++i) {
+    att->SetAttributeValue(draco::AttributeValueIndex(static_cast<uint32_t>(i)), values[i].data());
+  }
   return att;
+}
+
+template <class T>
+std::vector<std::array<T, 3>> ValuesOf(const draco::PointAttribute &att, size_t count) {
+  std::vector<std::array<T, 3>> out(count);
+  for (size_t i = 0; i < count; ++i) att.GetValue(draco::AttributeValueIndex(static_cast<uint32_t>(i)), out[i].data());
+  return out;
 }
 
 bool SetTransform(const QuantizationParams &params, draco::AttributeQuantizationTransform *t) {
@@ -46,34 +57,20 @@ draco::StatusOr<std::vector<IntPosition>> Quantize(const QuantizationParams &par
                                                    const std::vector<Position> &positions) {
   draco::AttributeQuantizationTransform t;
   if (!SetTransform(params, &t)) return Error("invalid quantization parameters");
-  auto source = MakeAttribute(draco::DT_FLOAT32, positions.size());
-  for (size_t i = 0; i < positions.size(); ++i) {
-    source->SetAttributeValue(draco::AttributeValueIndex(static_cast<uint32_t>(i)), positions[i].data());
-  }
-  auto target = MakeAttribute(draco::DT_INT32, positions.size());
+  const auto source = AttributeOf(draco::DT_FLOAT32, positions);
+  auto target = AttributeOf(draco::DT_INT32, std::vector<IntPosition>(positions.size()));
   if (!t.TransformAttribute(*source, {}, target.get())) return Error("quantization failed");
-  std::vector<IntPosition> out(positions.size());
-  for (size_t i = 0; i < positions.size(); ++i) {
-    target->GetValue(draco::AttributeValueIndex(static_cast<uint32_t>(i)), out[i].data());
-  }
-  return out;
+  return ValuesOf<int32_t>(*target, positions.size());
 }
 
 draco::StatusOr<std::vector<Position>> Dequantize(const QuantizationParams &params,
                                                   const std::vector<IntPosition> &values) {
   draco::AttributeQuantizationTransform t;
   if (!SetTransform(params, &t)) return Error("invalid quantization parameters");
-  auto source = MakeAttribute(draco::DT_INT32, values.size());
-  for (size_t i = 0; i < values.size(); ++i) {
-    source->SetAttributeValue(draco::AttributeValueIndex(static_cast<uint32_t>(i)), values[i].data());
-  }
-  auto target = MakeAttribute(draco::DT_FLOAT32, values.size());
+  const auto source = AttributeOf(draco::DT_INT32, values);
+  auto target = AttributeOf(draco::DT_FLOAT32, std::vector<Position>(values.size()));
   if (!t.InverseTransformAttribute(*source, target.get())) return Error("dequantization failed");
-  std::vector<Position> out(values.size());
-  for (size_t i = 0; i < values.size(); ++i) {
-    target->GetValue(draco::AttributeValueIndex(static_cast<uint32_t>(i)), out[i].data());
-  }
-  return out;
+  return ValuesOf<float>(*target, values.size());
 }
 
 }  // namespace draco_iwavelet
