@@ -1,6 +1,6 @@
 // iwavelet_hierarchy: builds the irregular subdivision hierarchy of a mesh and prints its levels.
 //
-//   iwavelet_hierarchy -i IN [-o PREFIX] [--json] [--max-levels N] [--no-swaps]
+//   iwavelet_hierarchy -i IN [-o PREFIX] [--json] [--max-levels N] [--no-swaps] [-qp N]
 //   iwavelet_hierarchy --generate NAME [...]     (icosphere5, torus, genus3, blob instead of -i)
 #include <chrono>
 #include <cstdio>
@@ -14,6 +14,7 @@
 #include "draco_iwavelet/hierarchy/hierarchy.h"
 #include "draco_iwavelet/mesh/corner_table.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
+#include "draco_iwavelet/wavelet/quantization.h"
 #include "nlohmann/json.hpp"
 #include "testdata/generators.h"
 #include "tools/tool_common.h"
@@ -24,7 +25,7 @@ using namespace draco_iwavelet;
 
 void Usage(FILE *out) {
   std::fprintf(out,
-               "Usage: iwavelet_hierarchy -i IN [-o PREFIX] [--json] [--max-levels N] [--no-swaps]\n"
+               "Usage: iwavelet_hierarchy -i IN [-o PREFIX] [--json] [--max-levels N] [--no-swaps] [-qp N]\n"
                "       iwavelet_hierarchy --generate icosphere5|torus|genus3|blob|gyroid2m [options]\n"
                "\n"
                "Builds the irregular subdivision hierarchy of a triangle mesh (any file Draco reads:\n"
@@ -39,6 +40,8 @@ void Usage(FILE *out) {
                "  --json           print one JSON object instead of the table\n"
                "  --max-levels N   build at most N levels\n"
                "  --no-swaps       do not swap edges while merging\n"
+               "  -qp N            the merge follows the positions quantized to N bits, as the encoder's\n"
+               "                   does at -qp N (default 11, as iwavelet_encoder); 0: connectivity only\n"
                "  --generate NAME  use a generated mesh instead of -i (gyroid2m: 2M faces, the large-mesh test's)\n"
                "  --write-input OUT  write the input as the hierarchy sees it (after Draco's clean-up) to OUT\n"
                "                   (.ply or .obj), e.g. to save a generated mesh\n"
@@ -52,6 +55,7 @@ int Fail(const std::string &message) { return tools::Fail("iwavelet_hierarchy", 
 int main(int argc, char **argv) {
   std::string input, prefix, generate, write_input;
   bool json = false;
+  int qp = 11;
   HierarchyOptions options;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -79,6 +83,9 @@ int main(int argc, char **argv) {
       const long n = std::strtol(v, &end, 10);
       if (*end != '\0' || n < 0 || n > 1000) return Fail(std::string("bad --max-levels '") + v + "'");
       options.max_levels = static_cast<int>(n);
+    } else if (arg == "-qp") {
+      const char *v = value("-qp");
+      if (!tools::ParseInt(v, 0, 30, &qp)) return Fail(std::string("bad -qp '") + v + "' (0 to 30)");
     } else if (arg == "--generate") {
       generate = value("--generate");
     } else if (arg == "--write-input") {
@@ -94,6 +101,7 @@ int main(int argc, char **argv) {
   }
 
   IndexedMesh mesh;
+  GuidePositions guide;
   if (!generate.empty()) {
     if (generate == "icosphere5") {
       mesh = testdata::SubdivideUniformly(testdata::Icosahedron(), 5, true);
@@ -123,6 +131,12 @@ int main(int argc, char **argv) {
     auto clean = CleanUpAsDraco(*draco_mesh, nullptr);
     if (!clean.ok()) return Fail("'" + input + "': " + clean.status().error_msg_string());
     mesh = std::move(clean).value();
+    if (qp > 0) {
+      auto params = ComputeQuantization(*draco_mesh, qp);
+      auto quantized = params.ok() ? Quantize(params.value(), mesh.positions) : params.status();
+      if (!quantized.ok()) return Fail("'" + input + "': " + quantized.status().error_msg_string());
+      guide = std::move(quantized).value();
+    }
   }
   auto table = CornerTable::Create(static_cast<uint32_t>(mesh.positions.size()), mesh.faces);
   if (!table.ok()) return Fail("'" + input + "': " + table.status().error_msg_string());
@@ -132,7 +146,7 @@ int main(int argc, char **argv) {
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  const Hierarchy hierarchy = BuildHierarchy(table.value(), options);
+  const Hierarchy hierarchy = BuildHierarchy(table.value(), options, qp > 0 ? &guide : nullptr);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::vector<LevelStats> stats = ComputeLevelStats(hierarchy);
 

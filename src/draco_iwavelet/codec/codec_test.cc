@@ -502,12 +502,28 @@ TEST(CodecTest, GoldenStreamWithBoundarySplitsKeepsDecoding) {
   EXPECT_GE(decoded.value().num_levels, 3);
 }
 
-TEST(CodecTest, GoldenStreamOfFormat02KeepsDecodingAndIsWhatTheEncoderWrites) {
-  // testdata/golden/genus3_24_qp12_v0.2.iwv was written by format 0.2 (the context-modelled geometry
-  // coder) from the genus-3 surface below at qp 12: 12 levels of irregular subdivision. It must keep
-  // decoding to Draco's round trip, and the encoder must still write exactly these bytes (a change of
-  // the format needs a new version and a new golden stream).
+TEST(CodecTest, GoldenStreamOfFormat02KeepsDecoding) {
+  // testdata/golden/genus3_24_qp12_v0.2.iwv was written by the first encoder of format 0.2 from the
+  // genus-3 surface below at qp 12: 12 levels of irregular subdivision. Frozen: it must keep decoding to
+  // Draco's round trip whatever the encoder writes now.
   const std::string path = std::string(IWAVELET_SOURCE_DIR) + "/testdata/golden/genus3_24_qp12_v0.2.iwv";
+  const auto mesh = Generated(testdata::GenusSurface(3, 24));
+  std::ifstream in(path, std::ios::binary);
+  ASSERT_TRUE(in.good());
+  const std::vector<uint8_t> golden((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(golden.size(), 6u);
+  EXPECT_EQ(golden[5], 2) << "format 0.2";
+  auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
+  ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+  EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));
+}
+
+TEST(CodecTest, EncoderWritesTheGoldenStream) {
+  // testdata/golden/genus3_24_qp12_encoder.iwv: what the encoder writes for the same surface now. Any
+  // change of these bytes is either a format change (a new version, and the old golden stays) or a
+  // deliberate change of the encoder's choices; then rewrite it with IWAVELET_WRITE_GOLDEN set
+  // (--gtest_filter=CodecTest.EncoderWritesTheGoldenStream) and say why in the commit.
+  const std::string path = std::string(IWAVELET_SOURCE_DIR) + "/testdata/golden/genus3_24_qp12_encoder.iwv";
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
   if (std::getenv("IWAVELET_WRITE_GOLDEN") != nullptr) {
     const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 12);
@@ -516,8 +532,6 @@ TEST(CodecTest, GoldenStreamOfFormat02KeepsDecodingAndIsWhatTheEncoderWrites) {
   std::ifstream in(path, std::ios::binary);
   ASSERT_TRUE(in.good());
   const std::vector<uint8_t> golden((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_GT(golden.size(), 6u);
-  EXPECT_EQ(golden[5], 2) << "format 0.2";
   auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
   ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
   EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));

@@ -314,7 +314,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   const CornerTable table = std::move(table_or).value();
 
   DRACO_ASSIGN_OR_RETURN(const FormatFeatures features, FeaturesOfVersion(kVersionMajor, kVersionMinor));
-  const Hierarchy h = BuildHierarchy(table, options.hierarchy);
+  const Hierarchy h = BuildHierarchy(table, options.hierarchy, &values);
   EncodeStats local;
   EncodeStats &out_stats = stats != nullptr ? *stats : local;
   DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, EncodeHierarchy(h, table, params, values, features, options, &out_stats));

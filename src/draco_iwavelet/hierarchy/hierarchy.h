@@ -23,6 +23,9 @@ struct HierarchyOptions {
   // Stop at a level that would remove fewer than this fraction of the faces (and always at one that
   // removes none): such a level costs a full code for almost no coarsening.
   double min_merged_fraction = 0.005;
+  // Build each level both with level.max_closing_swap_round = 0 and as level says, and keep the one that
+  // is expected to code in fewer bits per removed vertex.
+  bool choose_closing_swap_rounds = true;
 };
 
 struct Hierarchy {
@@ -36,7 +39,10 @@ struct Hierarchy {
 // Builds the hierarchy of a mesh. Stops when a level would remove too few faces, when options.max_levels
 // is reached, or when a level cannot be built (the reason is kept in stop_reason; the levels built so far
 // stay valid).
-Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &options);
+// With positions (the input's, quantized), the choices connectivity leaves open follow the geometry
+// (InverseSubdivide).
+Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &options,
+                         const GuidePositions *positions = nullptr);
 
 // One level as a decoder rebuilds it: vertices numbered as forward subdivision numbers them.
 struct RebuiltLevel {

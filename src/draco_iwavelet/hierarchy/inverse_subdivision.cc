@@ -78,6 +78,7 @@ class LevelBuilder {
   }
 
   draco::StatusOr<LevelCode> Run();
+  void SetPositions(const std::array<int32_t, 3> *positions) { pos_ = positions; }
 
  private:
   struct Group {
@@ -128,8 +129,30 @@ class LevelBuilder {
   bool ReduceToFour(VertexIndex v, VertexIndex p, VertexIndex q);
   bool RemoveBySwaps(VertexIndex v);
 
+  // |2 v - p - q|^2: how far v lies from the midpoint of p and q (0 without positions).
+  int64_t MidpointDeviation(VertexIndex v, VertexIndex p, VertexIndex q) const {
+    if (pos_ == nullptr) return 0;
+    int64_t sum = 0;
+    for (int i = 0; i < 3; ++i) {
+      const int64_t e = 2 * int64_t{pos_[v.value()][i]} - pos_[p.value()][i] - pos_[q.value()][i];
+      sum += e * e;
+    }
+    return sum;
+  }
+
   CornerTable &m_;
   const InverseSubdivisionOptions options_;
+  const std::array<int32_t, 3> *pos_ = nullptr;
+  // The latest swap round a swap may go into now (SwapAllowed), set for a scope by RoundLimit.
+  uint32_t swap_round_limit_ = UINT32_MAX;
+  class RoundLimit {
+   public:
+    RoundLimit(uint32_t *limit, uint32_t value) : limit_(limit), old_(*limit) { *limit = value; }
+    ~RoundLimit() { *limit_ = old_; }
+
+   private:
+    uint32_t *limit_, old_;
+  };
   template <class T>
   using PerVertex = draco::IndexTypeVector<VertexIndex, T>;
   template <class T>
@@ -376,6 +399,8 @@ bool LevelBuilder::SwapAllowed(CornerIndex c) const {
   if (o == kInvalidCornerIndex) return false;
   if (face_group_[FaceOf(c)] != kNoGroup || face_group_[FaceOf(o)] != kNoGroup) return false;
   if (!m_.CanSwap(c) || !m_.SwapKeepsValence(c)) return false;
+  // The swap's round (DoSwap) within the limit of the caller.
+  if (std::max(face_rounds_[FaceOf(c)], face_rounds_[FaceOf(o)]) > swap_round_limit_) return false;
   // No swap may bring back an edge an earlier swap of this level removed: then undoing the rounds last
   // first, in any order within a round, never meets an edge that exists twice.
   const VertexIndex a = m_.Vertex(c), d = m_.Vertex(o);
@@ -423,6 +448,7 @@ void LevelBuilder::UndoSwapsSince(size_t first) {
 }
 
 void LevelBuilder::Close(VertexIndex v) {
+  const RoundLimit limit(&swap_round_limit_, options_.max_closing_swap_round);
   OpenSide side;
   const size_t first_swap = swaps_.size();
   while (FindOpenSide(v, &side)) {
@@ -494,10 +520,12 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
   }
   if (valence < 4) return;
   // Start a patch on one side of v: parents r_i and r_{i+s} around a side of s = 3 faces (4:1 or 3:1)
-  // or s = 2 (2:1), bigger patches and higher-valence parents first; then v's other side is closed as
+  // or s = 2 (2:1), bigger patches first, then the parents v lies nearest the midpoint of (with
+  // positions) or those of higher valence; then v's other side is closed as
   // usual. Closing may swap edges of v, so each start is checked against the fan as it is then.
   struct Start {
-    int size, score;
+    int size;
+    int64_t score;
     VertexIndex p, q;
   };
   std::array<Start, 2 * kMaxFan> starts;
@@ -510,7 +538,10 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
       if (n - size < 2) continue;
       for (int i = 0; i < n; ++i) {
         const VertexIndex p = m_.Vertex(Next(fan[i])), q = m_.Vertex(Next(fan[(i + size) % n]));
-        starts[num_starts++] = {size, m_.Valence(p) + m_.Valence(q), p, q};
+        // Nearest the midpoint of its parents, where positions are known: smaller details, and edge
+        // lengths that the connectivity contexts read better (-1.3 % over 13 corpus meshes at qp 12).
+        const int64_t score = pos_ != nullptr ? -MidpointDeviation(v, p, q) : m_.Valence(p) + m_.Valence(q);
+        starts[num_starts++] = {size, score, p, q};
       }
     }
   }
@@ -574,6 +605,10 @@ int LevelBuilder::ReadRing(VertexIndex v, std::array<CornerIndex, kMaxFan> *fan)
 }
 
 bool LevelBuilder::ReduceToFour(VertexIndex v, VertexIndex p, VertexIndex q) {
+  // Swaps only on faces no swap of this level has touched: measured at qp 12, chained swaps here cost
+  // more than the vertices they remove (cheese 41,985 -> 39,639 bytes, featuretype 8,692 -> 8,346; no
+  // mesh of the 13 tried got larger).
+  const RoundLimit limit(&swap_round_limit_, 0);
   for (int guard = 0; guard < kMaxFan; ++guard) {
     std::array<CornerIndex, kMaxFan> fan;
     const int n = ReadRing(v, &fan);
@@ -692,8 +727,10 @@ draco::StatusOr<LevelCode> LevelBuilder::Run() {
 
 }  // namespace
 
-draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options) {
+draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options,
+                                            const GuidePositions *positions) {
   LevelBuilder builder(fine, options);
+  if (positions != nullptr && positions->size() == fine->num_vertices()) builder.SetPositions(positions->data());
   return builder.Run();
 }
 

@@ -1,5 +1,6 @@
 #include "draco_iwavelet/hierarchy/inverse_subdivision.h"
 
+#include <cmath>
 
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
@@ -216,6 +217,75 @@ TEST(InverseSubdivisionTest, OpenCornerCasesStayValid) {
     // The single triangle stays, the quad and each grid become one triangle at most levels.
     EXPECT_LT(h.base_faces.size(), faces.size() / 2);
   }
+}
+
+// Positions in integer units (1/4096), as the encoder's quantized ones.
+GuidePositions Guide(const IndexedMesh &m) {
+  GuidePositions guide(m.positions.size());
+  for (size_t v = 0; v < guide.size(); ++v) {
+    for (int i = 0; i < 3; ++i) guide[v][i] = static_cast<int32_t>(std::lround(m.positions[v][i] * 4096.0f));
+  }
+  return guide;
+}
+
+// Builds the whole hierarchy, checks that it rebuilds the input, and returns it.
+Hierarchy Exact(const CornerTable &input, const HierarchyOptions &options, const GuidePositions *guide) {
+  Hierarchy h = BuildHierarchy(input, options, guide);
+  bool exact = false;
+  EXPECT_TRUE(RebuildLevels(h, [&](const RebuiltLevel &level) {
+                if (level.level == static_cast<int>(h.levels.size())) {
+                  exact = SameOrientedTriangles(InputFaces(level), input.Faces());
+                }
+              }).ok());
+  EXPECT_TRUE(exact);
+  return h;
+}
+
+TEST(InverseSubdivisionTest, PositionsPutNewVerticesNearerTheMidpointsOfTheirParents) {
+  // Sum over every level of |2 m - a - b|^2 for each split coarse edge (a, b) at m: guided by positions,
+  // the vertices removed on their own get the parents they lie nearest the midpoint of.
+  const IndexedMesh m = testdata::Blob(40);
+  const CornerTable input = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
+  const GuidePositions guide = Guide(m);
+  auto deviation = [&](const Hierarchy &h) {
+    double sum = 0;
+    for (const LevelCode &level : h.levels) {
+      for (const CoarseFace &cf : level.faces) {
+        for (int i = 0; i < 3; ++i) {
+          if (!(SplitMask(cf.code) >> i & 1u)) continue;
+          const auto &a = guide[cf.corner[i].value()], &b = guide[cf.corner[(i + 1) % 3].value()];
+          const auto &mid = guide[cf.midpoint[i].value()];
+          for (int k = 0; k < 3; ++k) sum += std::pow(2.0 * mid[k] - a[k] - b[k], 2);
+        }
+      }
+    }
+    return sum;
+  };
+  const Hierarchy guided = Exact(input, HierarchyOptions(), &guide);
+  const Hierarchy blind = Exact(input, HierarchyOptions(), nullptr);
+  EXPECT_LT(deviation(guided), 0.9 * deviation(blind));  // measured: 0.67
+}
+
+TEST(InverseSubdivisionTest, ClosingSwapsCanBeKeptToTheFirstRound) {
+  // Closing swaps limited to round 0 leave fewer swaps in later rounds (they cost ~10 bits each); every
+  // setting, and the per-level choice between two of them, rebuilds the input exactly.
+  const IndexedMesh m = testdata::GenusSurface(3, 40);
+  const CornerTable input = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
+  auto later_round_swaps = [](const Hierarchy &h) {
+    size_t n = 0;
+    for (const LevelCode &level : h.levels) {
+      for (const EdgeSwap &swap : level.swaps) n += swap.round > 0;
+    }
+    return n;
+  };
+  HierarchyOptions any, first_only;
+  any.choose_closing_swap_rounds = first_only.choose_closing_swap_rounds = false;
+  first_only.level.max_closing_swap_round = 0;
+  const Hierarchy h_any = Exact(input, any, nullptr);
+  const Hierarchy h_first = Exact(input, first_only, nullptr);
+  Exact(input, HierarchyOptions(), nullptr);
+  ASSERT_GT(later_round_swaps(h_any), 0u);
+  EXPECT_LT(later_round_swaps(h_first), later_round_swaps(h_any) / 2);  // measured: 19 against 250
 }
 
 }  // namespace
