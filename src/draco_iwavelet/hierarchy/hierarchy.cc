@@ -38,59 +38,6 @@ namespace {
 constexpr uint32_t kStallRetries = 4;
 constexpr uint32_t kStallRetryMaxFaces = 4096;
 
-// The bits a level's connectivity code is expected to take per vertex it removes, to choose between two
-// builds of one level: the split flags at their order-0 entropy, round 0's swaps as flags at half theirs
-// (what the contexts save, measured), later rounds as lists of log2(edges / swaps) + 2 bits per swap.
-double EstimatedBitsPerRemovedVertex(const CornerTable &fine, const LevelCode &code) {
-  std::vector<uint8_t> corner(fine.num_vertices(), 0);
-  uint32_t coarse_vertices = 0;
-  for (const CoarseFace &cf : code.faces) {
-    for (const VertexIndex v : cf.corner) {
-      coarse_vertices += corner[v.value()] == 0;
-      corner[v.value()] = 1;
-    }
-  }
-  uint32_t fine_vertices = 0;
-  for (uint32_t v = 0; v < fine.num_vertices(); ++v) fine_vertices += !fine.IsIsolated(VertexIndex(v));
-  if (fine_vertices <= coarse_vertices) return HUGE_VAL;
-  const double removed = fine_vertices - coarse_vertices;
-  const double coarse_edges = 1.5 * code.faces.size(), fine_edges = 1.5 * fine.num_faces();
-  double bits = BinaryEntropyBits(static_cast<uint64_t>(removed), static_cast<uint64_t>(coarse_edges));
-  std::vector<uint32_t> per_round;
-  for (const EdgeSwap &swap : code.swaps) {
-    if (swap.round >= per_round.size()) per_round.resize(swap.round + 1, 0);
-    ++per_round[swap.round];
-  }
-  for (size_t r = 0; r < per_round.size(); ++r) {
-    if (per_round[r] == 0) continue;
-    const double n = per_round[r], list = n * (std::log2(fine_edges / n) + 2);
-    bits += r == 0 ? std::min(list, 0.5 * BinaryEntropyBits(per_round[r], static_cast<uint64_t>(fine_edges))) : list;
-  }
-  return bits / removed;
-}
-
-// One level of the hierarchy; with `choose`, built both with closing swaps in round 0 only and in any
-// round, and the one of fewer estimated bits per removed vertex kept. Measured at qp 12: either alone
-// loses on some meshes (round 0 only: bunny_closed 83,244 -> 79,742 bytes, dragon_vrip 818,473 ->
-// 766,725, but fandisk 16,189 -> 19,319, bunny_scan 72,633 -> 84,996).
-draco::StatusOr<LevelCode> BuildLevel(CornerTable *mesh, const InverseSubdivisionOptions &options, bool choose,
-                                      const GuidePositions *positions) {
-  if (!choose || !options.allow_swaps || options.max_closing_swap_round == 0) {
-    return InverseSubdivide(mesh, options, positions);
-  }
-  InverseSubdivisionOptions round_zero = options;
-  round_zero.max_closing_swap_round = 0;
-  CornerTable trial = *mesh;
-  auto a = InverseSubdivide(&trial, round_zero, positions);
-  auto b = InverseSubdivide(mesh, options, positions);
-  if (a.ok() && (!b.ok() || EstimatedBitsPerRemovedVertex(trial, a.value()) <=
-                                EstimatedBitsPerRemovedVertex(*mesh, b.value()))) {
-    *mesh = std::move(trial);
-    return a;
-  }
-  return b;
-}
-
 // Undoes the swaps InverseSubdivide applied to `mesh`, last first.
 void UndoSwaps(const LevelCode &code, CornerTable *mesh) {
   for (auto it = code.swaps.rbegin(); it != code.swaps.rend(); ++it) {
@@ -126,8 +73,7 @@ Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &optio
         level_positions.resize(current.num_vertices());
         for (uint32_t v = 0; v < current.num_vertices(); ++v) level_positions[v] = (*positions)[to_input[v].value()];
       }
-      auto code_or = BuildLevel(&current, level_options, options.choose_closing_swap_rounds,
-                                positions != nullptr ? &level_positions : nullptr);
+      auto code_or = InverseSubdivide(&current, level_options, positions != nullptr ? &level_positions : nullptr);
       if (!code_or.ok()) {
         h.stop_reason = code_or.status().error_msg_string();
         break;

@@ -23,9 +23,6 @@ struct HierarchyOptions {
   // Stop at a level that would remove fewer than this fraction of the faces (and always at one that
   // removes none): such a level costs a full code for almost no coarsening.
   double min_merged_fraction = 0.005;
-  // Build each level both with level.max_closing_swap_round = 0 and as level says, and keep the one that
-  // is expected to code in fewer bits per removed vertex.
-  bool choose_closing_swap_rounds = true;
 };
 
 struct Hierarchy {

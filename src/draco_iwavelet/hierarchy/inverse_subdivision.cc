@@ -11,10 +11,11 @@ namespace {
 
 enum Label : uint8_t { kFree = 0, kEven = 1, kOdd = 2 };
 constexpr uint32_t kNoGroup = UINT32_MAX;
-// An odd vertex whose open side holds more fine faces than this is not worth swapping down: measured,
-// the stream over the 12 baseline meshes is +2.4 % at 10, +1.8 % at 6, -0.1 % at 3 against 4, which codes
-// the hierarchy in fewer bits; every base mesh stays within its target.
-constexpr int kMaxOpenFaces = 4;
+// An odd vertex whose open side holds more fine faces than this is not worth swapping down (the swaps
+// chain into later rounds, which cost ~10 bits a swap against ~3 in round 0). Measured at qp 12 over 13
+// corpus meshes (format 0.2's coder, positions-guided hierarchy): 380,107 bytes at 4, 373,306 at 3
+// (cheese 39,296 -> 37,320), 385,531 at 5; in format 0.1 terms 3 and 4 were even.
+constexpr int kMaxOpenFaces = 3;
 
 // The order in which vertices or faces are visited: identity for salt 0, otherwise i -> (i * step + salt)
 // mod n with step coprime to n, a cheap deterministic permutation.
@@ -115,7 +116,8 @@ class LevelBuilder {
   bool TryQuadAt(FaceIndex center);
   bool TryCloseWithoutSwaps(VertexIndex v, const OpenSide &side);
   bool TrySwapOnOpenSide(VertexIndex v, const OpenSide &side);
-  bool SwapAllowed(CornerIndex c) const;
+  // first_round_only: the swap must go into round 0 (neither face touched by a swap of this level yet).
+  bool SwapAllowed(CornerIndex c, bool first_round_only = false) const;
   void DoSwap(CornerIndex c);
   void UndoSwapsSince(size_t first);
   void Close(VertexIndex v);
@@ -143,16 +145,6 @@ class LevelBuilder {
   CornerTable &m_;
   const InverseSubdivisionOptions options_;
   const std::array<int32_t, 3> *pos_ = nullptr;
-  // The latest swap round a swap may go into now (SwapAllowed), set for a scope by RoundLimit.
-  uint32_t swap_round_limit_ = UINT32_MAX;
-  class RoundLimit {
-   public:
-    RoundLimit(uint32_t *limit, uint32_t value) : limit_(limit), old_(*limit) { *limit = value; }
-    ~RoundLimit() { *limit_ = old_; }
-
-   private:
-    uint32_t *limit_, old_;
-  };
   template <class T>
   using PerVertex = draco::IndexTypeVector<VertexIndex, T>;
   template <class T>
@@ -392,15 +384,14 @@ bool LevelBuilder::TryCloseWithoutSwaps(VertexIndex v, const OpenSide &s) {
   return false;
 }
 
-bool LevelBuilder::SwapAllowed(CornerIndex c) const {
+bool LevelBuilder::SwapAllowed(CornerIndex c, bool first_round_only) const {
   // Swapping the edge opposite c: both faces free, the result valid, the new edge not a split coarse
   // edge. Swaps are undone last first, so they may follow one another on the same faces.
   const CornerIndex o = m_.Opposite(c);
   if (o == kInvalidCornerIndex) return false;
   if (face_group_[FaceOf(c)] != kNoGroup || face_group_[FaceOf(o)] != kNoGroup) return false;
   if (!m_.CanSwap(c) || !m_.SwapKeepsValence(c)) return false;
-  // The swap's round (DoSwap) within the limit of the caller.
-  if (std::max(face_rounds_[FaceOf(c)], face_rounds_[FaceOf(o)]) > swap_round_limit_) return false;
+  if (first_round_only && (face_rounds_[FaceOf(c)] != 0 || face_rounds_[FaceOf(o)] != 0)) return false;
   // No swap may bring back an edge an earlier swap of this level removed: then undoing the rounds last
   // first, in any order within a round, never meets an edge that exists twice.
   const VertexIndex a = m_.Vertex(c), d = m_.Vertex(o);
@@ -448,7 +439,6 @@ void LevelBuilder::UndoSwapsSince(size_t first) {
 }
 
 void LevelBuilder::Close(VertexIndex v) {
-  const RoundLimit limit(&swap_round_limit_, options_.max_closing_swap_round);
   OpenSide side;
   const size_t first_swap = swaps_.size();
   while (FindOpenSide(v, &side)) {
@@ -605,10 +595,6 @@ int LevelBuilder::ReadRing(VertexIndex v, std::array<CornerIndex, kMaxFan> *fan)
 }
 
 bool LevelBuilder::ReduceToFour(VertexIndex v, VertexIndex p, VertexIndex q) {
-  // Swaps only on faces no swap of this level has touched: measured at qp 12, chained swaps here cost
-  // more than the vertices they remove (cheese 41,985 -> 39,639 bytes, featuretype 8,692 -> 8,346; no
-  // mesh of the 13 tried got larger).
-  const RoundLimit limit(&swap_round_limit_, 0);
   for (int guard = 0; guard < kMaxFan; ++guard) {
     std::array<CornerIndex, kMaxFan> fan;
     const int n = ReadRing(v, &fan);
@@ -631,7 +617,10 @@ bool LevelBuilder::ReduceToFour(VertexIndex v, VertexIndex p, VertexIndex q) {
         const int u = (from + t) % n;
         if (label_[m_.Vertex(Next(fan[u]))] == kOdd) continue;
         const CornerIndex c = Next(fan[(u + n - 1) % n]);
-        if (SwapAllowed(c)) {
+        // Only on faces no swap of the level has touched (round 0): chained swaps here cost more than the
+        // vertices they remove (measured at qp 12: cheese 41,985 -> 39,639 bytes, featuretype 8,692 ->
+        // 8,346; no mesh of the 13 tried got larger).
+        if (SwapAllowed(c, /*first_round_only=*/true)) {
           DoSwap(c);
           swapped = true;
         }

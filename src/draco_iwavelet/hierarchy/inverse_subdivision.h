@@ -68,11 +68,6 @@ struct InverseSubdivisionOptions {
   // Boundary vertices may be removed (split boundary edges, format 0.2); false keeps every boundary vertex
   // as a coarse corner, as format 0.1's encoder did.
   bool remove_boundary_vertices = true;
-  // The latest swap round (EdgeSwap::round) a swap made while closing an odd vertex may go into:
-  // UINT32_MAX for any, 0 for swaps on faces no earlier swap of the level touched. Later rounds are
-  // dear to code (a list, ~10 bits per swap against ~3 for round 0's flags) but let regular meshes
-  // merge more; BuildHierarchy tries both per level (HierarchyOptions::choose_closing_swap_rounds).
-  uint32_t max_closing_swap_round = UINT32_MAX;
 };
 
 // Positions per vertex (quantized), which guide the choices the connectivity leaves open.

@@ -266,26 +266,20 @@ TEST(InverseSubdivisionTest, PositionsPutNewVerticesNearerTheMidpointsOfTheirPar
   EXPECT_LT(deviation(guided), 0.9 * deviation(blind));  // measured: 0.67
 }
 
-TEST(InverseSubdivisionTest, ClosingSwapsCanBeKeptToTheFirstRound) {
-  // Closing swaps limited to round 0 leave fewer swaps in later rounds (they cost ~10 bits each); every
-  // setting, and the per-level choice between two of them, rebuilds the input exactly.
-  const IndexedMesh m = testdata::GenusSurface(3, 40);
-  const CornerTable input = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
-  auto later_round_swaps = [](const Hierarchy &h) {
-    size_t n = 0;
+TEST(InverseSubdivisionTest, MostSwapsAreInTheFirstRound) {
+  // Open sides of at most 3 faces and remove-by-swaps in round 0 keep chained swaps (later rounds, which
+  // cost ~10 bits a swap against ~3 in round 0) few.
+  for (const IndexedMesh &m : {testdata::GenusSurface(3, 40), testdata::Blob(40)}) {
+    const CornerTable input = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
+    const Hierarchy h = Exact(input, HierarchyOptions(), nullptr);
+    size_t later = 0, all = 0;
     for (const LevelCode &level : h.levels) {
-      for (const EdgeSwap &swap : level.swaps) n += swap.round > 0;
+      for (const EdgeSwap &swap : level.swaps) later += swap.round > 0;
+      all += level.swaps.size();
     }
-    return n;
-  };
-  HierarchyOptions any, first_only;
-  any.choose_closing_swap_rounds = first_only.choose_closing_swap_rounds = false;
-  first_only.level.max_closing_swap_round = 0;
-  const Hierarchy h_any = Exact(input, any, nullptr);
-  const Hierarchy h_first = Exact(input, first_only, nullptr);
-  Exact(input, HierarchyOptions(), nullptr);
-  ASSERT_GT(later_round_swaps(h_any), 0u);
-  EXPECT_LT(later_round_swaps(h_first), later_round_swaps(h_any) / 2);  // measured: 19 against 250
+    ASSERT_GT(all, 100u);
+    EXPECT_LT(later * 10, all) << later << " of " << all;  // measured: 25 of 1133, 22 of 1147 (4-face sides: 250 of 1330)
+  }
 }
 
 }  // namespace
