@@ -131,6 +131,15 @@ class LevelBuilder {
   bool ReduceToFour(VertexIndex v, VertexIndex p, VertexIndex q);
   bool RemoveBySwaps(VertexIndex v);
 
+  // |p - q|^2 in the guiding positions (which must be set).
+  int64_t SquaredDistance(VertexIndex p, VertexIndex q) const {
+    int64_t sum = 0;
+    for (int i = 0; i < 3; ++i) {
+      const int64_t e = int64_t{pos_[p.value()][i]} - pos_[q.value()][i];
+      sum += e * e;
+    }
+    return sum;
+  }
   // |2 v - p - q|^2: how far v lies from the midpoint of p and q (0 without positions).
   int64_t MidpointDeviation(VertexIndex v, VertexIndex p, VertexIndex q) const {
     if (pos_ == nullptr) return 0;
@@ -412,16 +421,30 @@ void LevelBuilder::DoSwap(CornerIndex c) {
 
 bool LevelBuilder::TrySwapOnOpenSide(VertexIndex v, const OpenSide &s) {
   // The chain edge v-x_i is shared by faces i-1 and i; swapping it takes one face off v's open side.
+  // Of the edges that may go, with positions the one whose swap makes the shortest new edge
+  // x_{i-1}-x_{i+1} (better shaped coarse faces predict better: 13 corpus meshes at qp 12, 374,490 ->
+  // 370,595 bytes, geometry -1.2 %, connectivity +0.3 %); without, the first.
+  CornerIndex best = kInvalidCornerIndex;
+  int64_t best_length = INT64_MAX;
   for (int i = 1; i < s.num_faces; ++i) {
     const VertexIndex x = m_.Vertex(Next(s.corner[i]));
     if (label_[x] == kOdd) continue;
     // In face i-1 = (v, x_{i-1}, x_i) the edge x_i-v is opposite the corner at x_{i-1}.
     const CornerIndex c = Next(s.corner[i - 1]);
     if (!SwapAllowed(c)) continue;
-    DoSwap(c);
-    return true;
+    if (pos_ == nullptr) {
+      best = c;
+      break;
+    }
+    const int64_t length = SquaredDistance(m_.Vertex(c), m_.Vertex(Previous(s.corner[i])));
+    if (length < best_length) {
+      best_length = length;
+      best = c;
+    }
   }
-  return false;
+  if (best == kInvalidCornerIndex) return false;
+  DoSwap(best);
+  return true;
 }
 
 void LevelBuilder::UndoSwapsSince(size_t first) {
@@ -495,13 +518,18 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
   const size_t first_swap = swaps_.size();
   const bool raised = valence == 3;
   if (raised) {
-    // Give v a fourth edge: swap the edge opposite v in one of its faces.
+    // Give v a fourth edge: swap the edge opposite v in one of its faces (with positions, the one whose
+    // new edge at v is shortest: 370,595 -> 370,307 bytes on the 13 meshes).
     if (!options_.allow_swaps) return;
     CornerIndex chosen = kInvalidCornerIndex;
+    int64_t best_length = INT64_MAX;
     m_.ForEachCorner(v, [&](CornerIndex c) {
-      if (chosen == kInvalidCornerIndex && label_[m_.Vertex(Next(c))] != kOdd &&
-          label_[m_.Vertex(Previous(c))] != kOdd && SwapAllowed(c)) {
-        chosen = c;
+      if (label_[m_.Vertex(Next(c))] != kOdd && label_[m_.Vertex(Previous(c))] != kOdd && SwapAllowed(c)) {
+        const int64_t length = pos_ != nullptr ? SquaredDistance(v, m_.Vertex(m_.Opposite(c))) : 0;
+        if (chosen == kInvalidCornerIndex || length < best_length) {
+          chosen = c;
+          best_length = length;
+        }
       }
     });
     if (chosen == kInvalidCornerIndex) return;
