@@ -709,8 +709,10 @@ draco::StatusOr<LevelCode> LevelBuilder::Run() {
   // 2. Close every odd vertex left open.
   queue_head_ = 0;
   CloseAll();
-  // 3. Remove leftover vertices, those easiest to remove first; their open sides may need swaps. Faces
-  // released while closing get a fresh budget: these attempts are local, one vertex at a time.
+  // 3. Remove leftover vertices, valence 6 and more first, then 5, 4 and 3 (measured at qp 12: 13 corpus
+  // meshes 370,307 -> 369,341 bytes, 12 of them smaller, dragon_vrip -0.4 %, mc_gyroid_ball -0.6 %,
+  // against 4, 5, 6+, 3); their open sides may need swaps. Faces released while closing get a fresh
+  // budget: these attempts are local, one vertex at a time.
   if (options_.allow_swaps) max_open_faces_ = kMaxOpenFaces;
   std::fill(face_releases_.begin(), face_releases_.end(), 0);
   for (int pass = 0; pass < 4; ++pass) {
@@ -718,7 +720,7 @@ draco::StatusOr<LevelCode> LevelBuilder::Run() {
       const VertexIndex vi(vertex_order(i));
       if (label_[vi] != kFree || !removable_[vi]) continue;
       const int valence = m_.Valence(vi);
-      const bool take = pass == 0 ? valence == 4 : pass == 1 ? valence == 5 : pass == 2 ? valence >= 6
+      const bool take = pass == 0 ? valence >= 6 : pass == 1 ? valence == 5 : pass == 2 ? valence == 4
                                                                                        : valence == 3;
       if (take) RemoveLeftoverVertex(vi);
     }

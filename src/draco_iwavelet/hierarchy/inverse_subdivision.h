@@ -11,9 +11,9 @@
 //     edge by a 4:1, 3:1 or 2:1 patch; where the other side has too many faces, edges there are swapped;
 //     a vertex that cannot be matched undoes the patch that made it odd (each fine face can be undone only
 //     a bounded number of times, which bounds the work).
-//  3. Leftover vertices get a 3:1/4:1 or 2:1 patch on one side (a valence-3 vertex first gains an edge by a
-//     swap), closed as in 2; with options.remove_by_swaps, a vertex no patch fits has its edges swapped
-//     away down to valence 4.
+//  3. Leftover vertices, highest valence first, get a 3:1/4:1 or 2:1 patch on one side (a valence-3 vertex
+//     first gains an edge by a swap), closed as in 2; with options.remove_by_swaps, a vertex no patch fits
+//     has its edges swapped away down to valence 4.
 //  4. What remains stays 1:1.
 // Boundary edges take part as any edge does, except that a split boundary edge has only one coarse face: a
 // boundary vertex v with boundary neighbours a and b (fan (v, b, ..), .., (.., a, v)) is removed only as the
