@@ -48,7 +48,8 @@ void UndoSwaps(const LevelCode &code, CornerTable *mesh) {
 }  // namespace
 
 Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &options, const GuidePositions *positions) {
-  GuidePositions level_positions;
+  const bool guided = positions != nullptr && positions->size() == input.num_vertices();
+  GuidePositions level_positions;  // of the current level's vertices
   Hierarchy h;
   h.num_vertices = input.num_vertices();
   // Each level is compacted to its own vertices, so that coarse levels cost what their size costs;
@@ -64,16 +65,16 @@ Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &optio
     LevelCode code;
     bool merged = false;
     const uint32_t retries = current.num_faces() <= kStallRetryMaxFaces ? kStallRetries : 0;
+    if (guided) {
+      level_positions.resize(current.num_vertices());
+      for (uint32_t v = 0; v < current.num_vertices(); ++v) level_positions[v] = (*positions)[to_input[v].value()];
+    }
     for (uint32_t attempt = 0; attempt <= retries && !merged; ++attempt) {
       InverseSubdivisionOptions level_options = options.level;
       // The first retry keeps the order and adds the swap-heavy removal; later ones change the order too.
       level_options.order_salt = options.level.order_salt + (attempt > 1 ? attempt * 977 : 0);
       level_options.remove_by_swaps = options.level.remove_by_swaps || attempt > 0;
-      if (positions != nullptr && positions->size() == input.num_vertices()) {
-        level_positions.resize(current.num_vertices());
-        for (uint32_t v = 0; v < current.num_vertices(); ++v) level_positions[v] = (*positions)[to_input[v].value()];
-      }
-      auto code_or = InverseSubdivide(&current, level_options, positions != nullptr ? &level_positions : nullptr);
+      auto code_or = InverseSubdivide(&current, level_options, guided ? &level_positions : nullptr);
       if (!code_or.ok()) {
         h.stop_reason = code_or.status().error_msg_string();
         break;

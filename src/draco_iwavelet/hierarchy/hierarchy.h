@@ -36,8 +36,8 @@ struct Hierarchy {
 // Builds the hierarchy of a mesh. Stops when a level would remove too few faces, when options.max_levels
 // is reached, or when a level cannot be built (the reason is kept in stop_reason; the levels built so far
 // stay valid).
-// With positions (the input's, quantized), the choices connectivity leaves open follow the geometry
-// (InverseSubdivide).
+// With positions (the input's, quantized; ignored unless one per input vertex), the choices connectivity
+// leaves open follow the geometry (InverseSubdivide).
 Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &options,
                          const GuidePositions *positions = nullptr);
 

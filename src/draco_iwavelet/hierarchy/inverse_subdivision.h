@@ -77,7 +77,7 @@ using GuidePositions = std::vector<std::array<int32_t, 3>>;
 // subdivision of the returned coarse faces (up to the numbering of faces). Fails only on an internal
 // inconsistency (the coarse mesh not being valid), which callers treat as "stop here". With positions
 // (one per vertex of *fine), a vertex removed on its own is given the parents it lies nearest the
-// midpoint of.
+// midpoint of, and of the edges a swap may take, the one whose new edge is shortest is taken.
 draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options,
                                             const GuidePositions *positions = nullptr);
 
