@@ -143,11 +143,31 @@ int CornerTable::Valence(VertexIndex v) const {
 }
 
 CornerIndex CornerTable::FindHalfEdge(VertexIndex from, VertexIndex to) const {
-  CornerIndex found = kInvalidCornerIndex;
-  ForEachCorner(from, [&](CornerIndex c) {
-    if (corner_vertex_[Next(c)] == to) found = c;
-  });
-  return found;
+  // A manifold fan holds the edge from->to at most once: the walk stops there (the hierarchy builder
+  // looks up every fine face of a patch this way, so the walk is hot).
+  const CornerIndex start = vertex_corner_[from];
+  if (start == kInvalidCornerIndex) return kInvalidCornerIndex;
+  CornerIndex c = start;
+  do {
+    if (corner_vertex_[Next(c)] == to) return c;
+    c = SwingCcw(c);
+  } while (c != kInvalidCornerIndex && c != start);
+  return kInvalidCornerIndex;
+}
+
+bool CornerTable::HasEdge(VertexIndex a, VertexIndex b) const {
+  // The neighbours as ForEachNeighbor lists them, stopping at b.
+  const CornerIndex start = vertex_corner_[a];
+  if (start == kInvalidCornerIndex) return false;
+  CornerIndex c = start;
+  while (true) {
+    if (corner_vertex_[Next(c)] == b) return true;
+    const CornerIndex ccw = SwingCcw(c);
+    if (ccw == start) return false;
+    // On a boundary the last face's edge back to a adds its previous vertex.
+    if (ccw == kInvalidCornerIndex) return corner_vertex_[Previous(c)] == b;
+    c = ccw;
+  }
 }
 
 bool CornerTable::CanSwap(CornerIndex c) const {

@@ -98,11 +98,7 @@ class CornerTable {
   int Valence(VertexIndex v) const;
   // The corner at `from` whose face holds the directed edge from->to, or kInvalidCornerIndex.
   CornerIndex FindHalfEdge(VertexIndex from, VertexIndex to) const;
-  bool HasEdge(VertexIndex a, VertexIndex b) const {
-    bool found = false;
-    ForEachNeighbor(a, [&](VertexIndex n) { found |= n == b; });
-    return found;
-  }
+  bool HasEdge(VertexIndex a, VertexIndex b) const;
 
   // Calls fn(corner) for every corner at v, counter-clockwise, starting at VertexCorner(v).
   template <class Fn>
