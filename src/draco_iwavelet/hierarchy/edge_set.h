@@ -65,8 +65,13 @@ class EdgeSet {
     if (b < a) std::swap(a, b);
     return uint64_t{a.value()} << 32 | b.value();
   }
+  // The edges at 4 consecutive smaller vertices share a line of 8 slots (64 bytes), 2 per vertex, and the
+  // lines are spread at random: the builder visits the mesh in index order, and nearby vertices mostly
+  // have nearby indices, so on large meshes lookups hit cached lines instead of one random slot each.
   size_t Hash(uint64_t key) const {
-    return static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & (slots_.size() - 1);
+    const uint64_t a = key >> 32, b = key & 0xffffffffu;
+    const uint64_t line = ((a >> 2) * 0x9E3779B97F4A7C15ull) >> 20;
+    return static_cast<size_t>(line << 3 | (a & 3) << 1 | (b & 1)) & (slots_.size() - 1);
   }
   void Grow() {
     std::vector<uint64_t> old;
