@@ -191,6 +191,8 @@ class LevelBuilder {
 
 bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass) {
   if (commit_budget_ <= 0 && !final_pass) return false;
+  // The checks have no side effects, so they run cheapest first: the labels, then the walks about the
+  // patch's vertices (most patches tried fail at the labels or at closability), then the fine faces.
   // Every vertex of the patch is distinct; corners are not odd; midpoints are removable and either new or
   // already odd with the same parents and still open.
   std::array<VertexIndex, 6> all;
@@ -200,25 +202,38 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
     all[n++] = corner[i];
   }
   for (int i = 0; i < 3; ++i) {
+    if (!(mask >> i & 1u)) continue;
     const VertexIndex a = corner[i], b = corner[(i + 1) % 3];
-    if (!(mask >> i & 1u)) {
-      if (IsSplitPair(a, b)) return false;  // the coarse edge a-b would exist twice
-      continue;
-    }
     const VertexIndex m = mid[i];
     if (m == kInvalidVertexIndex || !removable_[m] || label_[m] == kEven) return false;
     if (label_[m] == kOdd) {
       if (!IsOddWithParents(m, a, b) || !IsOpen(m)) return false;
     } else if (on_boundary_[m] && (boundary_ends_[m][0] != a || boundary_ends_[m][1] != b)) {
       return false;  // a boundary vertex splits only the coarse boundary edge between its neighbours
-    } else if (m_.HasEdge(a, b) || IsSplitPair(a, b)) {
-      return false;  // the coarse edge a-b would exist twice (on a boundary: a hole of 2 edges)
     }
     all[n++] = m;
   }
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
       if (all[i] == all[j]) return false;
+    }
+  }
+  // A new odd vertex must be closable later: the rest of its fan is free and not too large. (A boundary
+  // vertex is closed by this patch, which holds its whole fan: its first and last face are present.)
+  for (int i = 0; i < 3; ++i) {
+    if ((mask >> i & 1u) && label_[mid[i]] == kFree && !on_boundary_[mid[i]] &&
+        !CanClose(mid[i], corner[i], corner[(i + 1) % 3])) {
+      return false;
+    }
+  }
+  // The coarse edge a-b must not exist twice: not split by another odd vertex, and where the patch
+  // splits it at a new vertex, not a fine edge either (on a boundary: a hole of 2 edges).
+  for (int i = 0; i < 3; ++i) {
+    const VertexIndex a = corner[i], b = corner[(i + 1) % 3];
+    if (!(mask >> i & 1u)) {
+      if (IsSplitPair(a, b)) return false;
+    } else if (label_[mid[i]] == kFree && (m_.HasEdge(a, b) || IsSplitPair(a, b))) {
+      return false;
     }
   }
   // The fine faces of the case must all be present and free; a 3:1 case tries both diagonals.
@@ -234,15 +249,6 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
       present = fine[k] != kInvalidFaceIndex && Usable(fine[k], final_pass);
     }
     if (!present) continue;
-    // A new odd vertex must be closable later: the rest of its fan is free and not too large. (A boundary
-    // vertex is closed by this patch, which holds its whole fan: its first and last face are present.)
-    bool closable = true;
-    for (int i = 0; i < 3 && closable; ++i) {
-      if ((mask >> i & 1u) && label_[mid[i]] == kFree && !on_boundary_[mid[i]]) {
-        closable = CanClose(mid[i], corner[i], corner[(i + 1) % 3]);
-      }
-    }
-    if (!closable) continue;
     Commit(CoarseFace{corner, mid, code}, fine, num_fine);
     return true;
   }
