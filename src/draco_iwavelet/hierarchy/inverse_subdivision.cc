@@ -106,7 +106,10 @@ class LevelBuilder {
            (final_pass || face_releases_[f] < options_.max_releases_per_face);
   }
 
-  bool TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass = false);
+  // known_fine: the fine faces of a 4:1 case in FineFaces' order, where the caller has them at hand
+  // (looking them up walks fans about vertices the caller has not touched yet).
+  bool TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass = false,
+                const std::array<FaceIndex, 4> *known_fine = nullptr);
   void Commit(const CoarseFace &face, const std::array<FaceIndex, 4> &fine, int num_fine);
   void Release(uint32_t group);
   bool FindOpenSide(VertexIndex v, OpenSide *side) const;
@@ -189,7 +192,8 @@ class LevelBuilder {
   EdgeSet removed_edges_;  // edges swapped away at this level
 };
 
-bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass) {
+bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass,
+                            const std::array<FaceIndex, 4> *known_fine) {
   if (commit_budget_ <= 0 && !final_pass) return false;
   // The checks have no side effects, so they run cheapest first: the labels, then the walks about the
   // patch's vertices (most patches tried fail at the labels or at closability), then the fine faces.
@@ -241,11 +245,11 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
   for (uint8_t diagonal = 0; diagonal < (two_split ? 2 : 1); ++diagonal) {
     const uint8_t code = CaseCode(mask, diagonal);
     std::array<Face, 4> fine_faces;
-    const int num_fine = FineFaces(code, corner, mid, &fine_faces);
+    const int num_fine = known_fine != nullptr ? 4 : FineFaces(code, corner, mid, &fine_faces);
     std::array<FaceIndex, 4> fine;
     bool present = true;
     for (int k = 0; k < num_fine && present; ++k) {
-      fine[k] = FindFace(fine_faces[k]);
+      fine[k] = known_fine != nullptr ? (*known_fine)[k] : FindFace(fine_faces[k]);
       present = fine[k] != kInvalidFaceIndex && Usable(fine[k], final_pass);
     }
     if (!present) continue;
@@ -357,13 +361,17 @@ bool LevelBuilder::TryQuadAt(FaceIndex t) {
   const Face m = m_.FaceVertices(t);
   Face corner;
   // Corner b of coarse face (a, b, c) lies across the fine edge (m0, m1), which is opposite corner 2.
+  // The fine faces in FineFaces' order: (a, m0, m2), (m0, b, m1), (m2, m1, c), t.
+  std::array<FaceIndex, 4> fine;
+  fine[3] = t;
   for (int i = 0; i < 3; ++i) {
     if (!removable_[m[i]] || label_[m[i]] == kEven) return false;
     const CornerIndex o = m_.Opposite(CornerIndex(3 * t.value() + (i + 2) % 3));
     if (o == kInvalidCornerIndex) return false;
     corner[(i + 1) % 3] = m_.Vertex(o);
+    fine[(i + 1) % 3] = FaceOf(o);
   }
-  return TryGroup(corner, m, 7);
+  return TryGroup(corner, m, 7, false, &fine);
 }
 
 bool LevelBuilder::TryCloseWithoutSwaps(VertexIndex v, const OpenSide &s) {
@@ -383,7 +391,12 @@ bool LevelBuilder::TryCloseWithoutSwaps(VertexIndex v, const OpenSide &s) {
     const VertexIndex x = m_.Vertex(Previous(s.corner[0]));
     const VertexIndex y = m_.Vertex(Previous(s.corner[1]));
     const CornerIndex across = m_.Opposite(s.corner[1]);
-    if (across != kInvalidCornerIndex && TryGroup({q, p, m_.Vertex(across)}, {v, x, y}, 7)) return true;
+    if (across != kInvalidCornerIndex) {
+      // The open side's faces (v, p, x), (v, x, y), (v, y, q) and the face (y, x, c) across x-y.
+      const std::array<FaceIndex, 4> fine = {FaceOf(s.corner[2]), FaceOf(s.corner[0]), FaceOf(across),
+                                             FaceOf(s.corner[1])};
+      if (TryGroup({q, p, m_.Vertex(across)}, {v, x, y}, 7, false, &fine)) return true;
+    }
     // 3:1: one of x, y is the coarse corner, the other splits its edge; the vertex of higher valence
     // is the likelier corner (coarse vertices gain edges under subdivision, new ones have 4 to 6).
     const bool x_first = m_.Valence(x) >= m_.Valence(y);
