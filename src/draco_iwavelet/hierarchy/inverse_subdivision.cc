@@ -398,13 +398,15 @@ bool LevelBuilder::TryCloseWithoutSwaps(VertexIndex v, const OpenSide &s) {
       if (TryGroup({q, p, m_.Vertex(across)}, {v, x, y}, 7, false, &fine)) return true;
     }
     // 3:1: one of x, y is the coarse corner, the other splits its edge; the vertex of higher valence
-    // is the likelier corner (coarse vertices gain edges under subdivision, new ones have 4 to 6).
-    const bool x_first = m_.Valence(x) >= m_.Valence(y);
+    // is the likelier corner (coarse vertices gain edges under subdivision, new ones have 4 to 6). An
+    // odd vertex cannot be the corner, so the valences matter only when neither is odd.
+    const bool x_corner = label_[x] != kOdd, y_corner = label_[y] != kOdd;
+    const bool x_first = x_corner && (!y_corner || m_.Valence(x) >= m_.Valence(y));
     for (int k = 0; k < 2; ++k) {
       if ((k == 0) == x_first) {
-        if (label_[x] != kOdd && TryGroup({q, p, x}, {v, kInvalidVertexIndex, y}, 5)) return true;
+        if (x_corner && TryGroup({q, p, x}, {v, kInvalidVertexIndex, y}, 5)) return true;
       } else {
-        if (label_[y] != kOdd && TryGroup({q, p, y}, {v, x, kInvalidVertexIndex}, 3)) return true;
+        if (y_corner && TryGroup({q, p, y}, {v, x, kInvalidVertexIndex}, 3)) return true;
       }
     }
   }
