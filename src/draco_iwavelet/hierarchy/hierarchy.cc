@@ -220,7 +220,10 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
     if (input_v.value() >= h.num_vertices) return Error("base vertex out of range");
     to_rebuilt[input_v.value()] = v;
   }
-  std::vector<uint32_t> order;
+  // The level's faces bucketed by their smallest corner (the input's vertices in CSR form: faces
+  // by_corner[bucket[v]] .. by_corner[bucket[v + 1] - 1]), for lookup from the rebuilt faces; a sort
+  // and a binary search per face were a cache miss per step on large levels.
+  std::vector<uint32_t> bucket(h.num_vertices + 1), by_corner;
   std::vector<Face> keys;
   for (size_t j = 0; j <= h.levels.size(); ++j) {
     level.level = static_cast<int>(j);
@@ -231,14 +234,20 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
     }
     const LevelCode &code = h.levels[j];
     if (code.faces.size() != level.mesh.num_faces()) return Error("level " + std::to_string(j) + ": face count differs");
-    // The level's faces sorted by their corners (smallest first) for lookup from the rebuilt faces.
     keys.resize(code.faces.size());
-    order.resize(code.faces.size());
+    by_corner.resize(code.faces.size());
+    std::fill(bucket.begin(), bucket.end(), 0);
     for (uint32_t k = 0; k < code.faces.size(); ++k) {
       keys[k] = Rotated(code.faces[k].corner, SmallestFirst(code.faces[k].corner));
-      order[k] = k;
+      if (keys[k][2].value() >= h.num_vertices || keys[k][1].value() >= h.num_vertices) {
+        return Error("level " + std::to_string(j) + ": face " + std::to_string(k) + " refers to a vertex out of range");
+      }
+      ++bucket[keys[k][0].value() + 1];
     }
-    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return Less(keys[a], keys[b]); });
+    for (uint32_t v = 0; v < h.num_vertices; ++v) bucket[v + 1] += bucket[v];
+    for (uint32_t k = 0; k < code.faces.size(); ++k) by_corner[bucket[keys[k][0].value()]++] = k;
+    for (uint32_t v = h.num_vertices; v > 0; --v) bucket[v] = bucket[v - 1];  // back to each bucket's start
+    bucket[0] = 0;
     level.codes.resize(level.mesh.num_faces());
     std::vector<std::array<int, 2>> face_frame(level.mesh.num_faces());  // (code face, rotation)
     for (uint32_t f = 0; f < level.mesh.num_faces(); ++f) {
@@ -246,16 +255,21 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
       for (VertexIndex &v : t) v = level.input_vertex[v.value()];
       const int r = SmallestFirst(t);
       const Face key = Rotated(t, r);
-      auto it = std::lower_bound(order.begin(), order.end(), key,
-                                 [&](uint32_t a, const Face &b) { return Less(keys[a], b); });
-      if (it == order.end() || keys[*it] != key) {
+      uint32_t k = 0, end = 0;  // an unknown vertex has no faces
+      if (key[0].value() < h.num_vertices) {
+        k = bucket[key[0].value()];
+        end = bucket[key[0].value() + 1];
+      }
+      while (k < end && keys[by_corner[k]] != key) ++k;
+      if (k == end) {
         return Error("level " + std::to_string(j) + ": rebuilt face " + std::to_string(f) + " is not in the code");
       }
-      const CoarseFace &cf = code.faces[*it];
+      const uint32_t code_face = by_corner[k];
+      const CoarseFace &cf = code.faces[code_face];
       // The rebuilt face is the code face rotated by s: rebuilt corner 0 is code corner s.
       int s = 0;
       while (s < 3 && cf.corner[s] != t[0]) ++s;
-      face_frame[f] = {static_cast<int>(*it), s};
+      face_frame[f] = {static_cast<int>(code_face), s};
       level.codes[f] = RotateCase(cf.code, s);
     }
     visit(level);
