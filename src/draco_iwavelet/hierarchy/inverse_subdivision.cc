@@ -107,7 +107,10 @@ class LevelBuilder {
            (final_pass || face_releases_[f] < options_.max_releases_per_face);
   }
 
-  bool TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass = false);
+  // known_fine: the fine faces of a 4:1 case in FineFaces' order, where the caller has them at hand
+  // (looking them up walks fans about vertices the caller has not touched yet).
+  bool TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass = false,
+                const std::array<FaceIndex, 4> *known_fine = nullptr);
   void Commit(const CoarseFace &face, const std::array<FaceIndex, 4> &fine, int num_fine);
   void Release(uint32_t group);
   bool FindOpenSide(VertexIndex v, OpenSide *side) const;
@@ -190,8 +193,11 @@ class LevelBuilder {
   EdgeSet removed_edges_;  // edges swapped away at this level
 };
 
-bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass) {
+bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass,
+                            const std::array<FaceIndex, 4> *known_fine) {
   if (commit_budget_ <= 0 && !final_pass) return false;
+  // The checks have no side effects, so they run cheapest first: the labels, then the walks about the
+  // patch's vertices (most patches tried fail at the labels or at closability), then the fine faces.
   // Every vertex of the patch is distinct; corners are not odd; midpoints are removable and either new or
   // already odd with the same parents and still open.
   std::array<VertexIndex, 6> all;
@@ -201,19 +207,14 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
     all[n++] = corner[i];
   }
   for (int i = 0; i < 3; ++i) {
+    if (!(mask >> i & 1u)) continue;
     const VertexIndex a = corner[i], b = corner[(i + 1) % 3];
-    if (!(mask >> i & 1u)) {
-      if (IsSplitPair(a, b)) return false;  // the coarse edge a-b would exist twice
-      continue;
-    }
     const VertexIndex m = mid[i];
     if (m == kInvalidVertexIndex || !removable_[m] || label_[m] == kEven) return false;
     if (label_[m] == kOdd) {
       if (!IsOddWithParents(m, a, b) || !IsOpen(m)) return false;
     } else if (on_boundary_[m] && (boundary_ends_[m][0] != a || boundary_ends_[m][1] != b)) {
       return false;  // a boundary vertex splits only the coarse boundary edge between its neighbours
-    } else if (m_.HasEdge(a, b) || IsSplitPair(a, b)) {
-      return false;  // the coarse edge a-b would exist twice (on a boundary: a hole of 2 edges)
     }
     all[n++] = m;
   }
@@ -222,28 +223,37 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
       if (all[i] == all[j]) return false;
     }
   }
+  // A new odd vertex must be closable later: the rest of its fan is free and not too large. (A boundary
+  // vertex is closed by this patch, which holds its whole fan: its first and last face are present.)
+  for (int i = 0; i < 3; ++i) {
+    if ((mask >> i & 1u) && label_[mid[i]] == kFree && !on_boundary_[mid[i]] &&
+        !CanClose(mid[i], corner[i], corner[(i + 1) % 3])) {
+      return false;
+    }
+  }
+  // The coarse edge a-b must not exist twice: not split by another odd vertex, and where the patch
+  // splits it at a new vertex, not a fine edge either (on a boundary: a hole of 2 edges).
+  for (int i = 0; i < 3; ++i) {
+    const VertexIndex a = corner[i], b = corner[(i + 1) % 3];
+    if (!(mask >> i & 1u)) {
+      if (IsSplitPair(a, b)) return false;
+    } else if (label_[mid[i]] == kFree && (m_.HasEdge(a, b) || IsSplitPair(a, b))) {
+      return false;
+    }
+  }
   // The fine faces of the case must all be present and free; a 3:1 case tries both diagonals.
   const bool two_split = mask == 3 || mask == 5 || mask == 6;
   for (uint8_t diagonal = 0; diagonal < (two_split ? 2 : 1); ++diagonal) {
     const uint8_t code = CaseCode(mask, diagonal);
     std::array<Face, 4> fine_faces;
-    const int num_fine = FineFaces(code, corner, mid, &fine_faces);
+    const int num_fine = known_fine != nullptr ? 4 : FineFaces(code, corner, mid, &fine_faces);
     std::array<FaceIndex, 4> fine;
     bool present = true;
     for (int k = 0; k < num_fine && present; ++k) {
-      fine[k] = FindFace(fine_faces[k]);
+      fine[k] = known_fine != nullptr ? (*known_fine)[k] : FindFace(fine_faces[k]);
       present = fine[k] != kInvalidFaceIndex && Usable(fine[k], final_pass);
     }
     if (!present) continue;
-    // A new odd vertex must be closable later: the rest of its fan is free and not too large. (A boundary
-    // vertex is closed by this patch, which holds its whole fan: its first and last face are present.)
-    bool closable = true;
-    for (int i = 0; i < 3 && closable; ++i) {
-      if ((mask >> i & 1u) && label_[mid[i]] == kFree && !on_boundary_[mid[i]]) {
-        closable = CanClose(mid[i], corner[i], corner[(i + 1) % 3]);
-      }
-    }
-    if (!closable) continue;
     Commit(CoarseFace{corner, mid, code}, fine, num_fine);
     return true;
   }
@@ -352,13 +362,17 @@ bool LevelBuilder::TryQuadAt(FaceIndex t) {
   const Face m = m_.FaceVertices(t);
   Face corner;
   // Corner b of coarse face (a, b, c) lies across the fine edge (m0, m1), which is opposite corner 2.
+  // The fine faces in FineFaces' order: (a, m0, m2), (m0, b, m1), (m2, m1, c), t.
+  std::array<FaceIndex, 4> fine;
+  fine[3] = t;
   for (int i = 0; i < 3; ++i) {
     if (!removable_[m[i]] || label_[m[i]] == kEven) return false;
     const CornerIndex o = m_.Opposite(CornerIndex(3 * t.value() + (i + 2) % 3));
     if (o == kInvalidCornerIndex) return false;
     corner[(i + 1) % 3] = m_.Vertex(o);
+    fine[(i + 1) % 3] = FaceOf(o);
   }
-  return TryGroup(corner, m, 7);
+  return TryGroup(corner, m, 7, false, &fine);
 }
 
 bool LevelBuilder::TryCloseWithoutSwaps(VertexIndex v, const OpenSide &s) {
@@ -378,15 +392,22 @@ bool LevelBuilder::TryCloseWithoutSwaps(VertexIndex v, const OpenSide &s) {
     const VertexIndex x = m_.Vertex(Previous(s.corner[0]));
     const VertexIndex y = m_.Vertex(Previous(s.corner[1]));
     const CornerIndex across = m_.Opposite(s.corner[1]);
-    if (across != kInvalidCornerIndex && TryGroup({q, p, m_.Vertex(across)}, {v, x, y}, 7)) return true;
+    if (across != kInvalidCornerIndex) {
+      // The open side's faces (v, p, x), (v, x, y), (v, y, q) and the face (y, x, c) across x-y.
+      const std::array<FaceIndex, 4> fine = {FaceOf(s.corner[2]), FaceOf(s.corner[0]), FaceOf(across),
+                                             FaceOf(s.corner[1])};
+      if (TryGroup({q, p, m_.Vertex(across)}, {v, x, y}, 7, false, &fine)) return true;
+    }
     // 3:1: one of x, y is the coarse corner, the other splits its edge; the vertex of higher valence
-    // is the likelier corner (coarse vertices gain edges under subdivision, new ones have 4 to 6).
-    const bool x_first = m_.Valence(x) >= m_.Valence(y);
+    // is the likelier corner (coarse vertices gain edges under subdivision, new ones have 4 to 6). An
+    // odd vertex cannot be the corner, so the valences matter only when neither is odd.
+    const bool x_corner = label_[x] != kOdd, y_corner = label_[y] != kOdd;
+    const bool x_first = x_corner && (!y_corner || m_.Valence(x) >= m_.Valence(y));
     for (int k = 0; k < 2; ++k) {
       if ((k == 0) == x_first) {
-        if (label_[x] != kOdd && TryGroup({q, p, x}, {v, kInvalidVertexIndex, y}, 5)) return true;
+        if (x_corner && TryGroup({q, p, x}, {v, kInvalidVertexIndex, y}, 5)) return true;
       } else {
-        if (label_[y] != kOdd && TryGroup({q, p, y}, {v, x, kInvalidVertexIndex}, 3)) return true;
+        if (y_corner && TryGroup({q, p, y}, {v, x, kInvalidVertexIndex}, 3)) return true;
       }
     }
   }
