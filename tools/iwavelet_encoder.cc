@@ -1,6 +1,7 @@
 // iwavelet_encoder: encodes a mesh into the progressive iwavelet stream, where draco_encoder is used.
 //
-//   iwavelet_encoder -i IN -o OUT [-qp N] [-cl N] [--lifting] [--coarse-levels all|auto|fewest] [--json]
+//   iwavelet_encoder -i IN -o OUT [-qp N] [-cl N] [--lifting] [--coarse-levels all|auto|fewest]
+//                    [--predictor auto|butterfly|midpoint] [--json]
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -18,7 +19,7 @@ using namespace draco_iwavelet;
 void Usage(FILE *out) {
   std::fprintf(out,
                "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-cl N] [--lifting] [--coarse-levels all|auto|fewest]\n"
-               "                        [--json]\n"
+               "                        [--predictor auto|butterfly|midpoint] [--json]\n"
                "\n"
                "Encodes the positions and triangles of a mesh (PLY, OBJ, STL, glTF, GLB: what Draco\n"
                "reads) as an irregular wavelet hierarchy: a Draco edgebreaker base mesh, then one chunk\n"
@@ -34,6 +35,10 @@ void Usage(FILE *out) {
                "             all: keep every level down to the smallest base; fewest: leave out the coarse\n"
                "             levels wherever Draco codes a finer level as the base in fewer bytes (smaller,\n"
                "             less progressive); auto (default): fewest for meshes of at most 1024 faces\n"
+               "  --predictor auto|butterfly|midpoint\n"
+               "             the wavelet's prediction of each new vertex: butterfly (smooth surfaces) or\n"
+               "             the edge midpoint (flat CAD parts, uneven sampling); auto (default): the\n"
+               "             levels are coded with both and the smaller stream is kept\n"
                "  --json     print the statistics as one JSON object\n"
                "  -h         this help\n");
 }
@@ -74,6 +79,16 @@ int main(int argc, char **argv) {
       } else {
         return Fail("--coarse-levels must be all, auto or fewest");
       }
+    } else if (arg == "--predictor" && has_value) {
+      const std::string v = argv[++i];
+      options.choose_predictor = v == "auto";
+      if (v == "butterfly") {
+        options.predictor = Predictor::kButterfly;
+      } else if (v == "midpoint") {
+        options.predictor = Predictor::kMidpoint;
+      } else if (v != "auto") {
+        return Fail("--predictor must be auto, butterfly or midpoint");
+      }
     } else if (arg == "--json") {
       json = true;
     } else {
@@ -104,6 +119,7 @@ int main(int argc, char **argv) {
     out["vertices"] = stats.vertices;
     out["faces"] = stats.faces;
     out["levels"] = stats.levels;
+    out["predictor"] = stats.predictor == Predictor::kMidpoint ? "midpoint" : "butterfly";
     out["base_vertices"] = stats.base_vertices;
     out["base_faces"] = stats.base_faces;
     out["bytes"] = {{"total", stats.total_bytes}, {"header", stats.header_bytes}, {"base", stats.base_bytes},

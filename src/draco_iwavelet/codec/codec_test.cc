@@ -502,6 +502,43 @@ TEST(CodecTest, GoldenStreamWithBoundarySplitsKeepsDecoding) {
   EXPECT_GE(decoded.value().num_levels, 3);
 }
 
+TEST(CodecTest, EncoderKeepsThePredictorOfTheSmallerStream) {
+  // Random irregular subdivision with new vertices at the edge midpoints: the midpoint predictor is
+  // (up to quantization) exact there; on a smooth sphere the butterfly wins. Either way the stream is
+  // the smaller of the two forced ones, names its predictor in the header (byte 7), and is lossless.
+  struct Case {
+    IndexedMesh mesh;
+    Predictor expected;
+  };
+  const Case cases[] = {
+      {testdata::SubdivideRandomly(testdata::Icosahedron(), 4, 0.6, 0.5, 7), Predictor::kMidpoint},
+      {testdata::SubdivideUniformly(testdata::Icosahedron(), 4, true), Predictor::kButterfly},
+  };
+  for (const Case &c : cases) {
+    const auto mesh = Generated(c.mesh);
+    auto encode = [&](bool choose, Predictor first) {
+      EncoderOptions options;
+      options.quantization_bits = 12;
+      options.predictor = first;
+      options.choose_predictor = choose;
+      auto bytes = Encode(*mesh, options, nullptr);
+      EXPECT_TRUE(bytes.ok());
+      return bytes.ok() ? bytes.value() : std::vector<uint8_t>();
+    };
+    const std::vector<uint8_t> chosen = encode(true, Predictor::kButterfly);
+    const std::vector<uint8_t> butterfly = encode(false, Predictor::kButterfly);
+    const std::vector<uint8_t> midpoint = encode(false, Predictor::kMidpoint);
+    ASSERT_GT(chosen.size(), 8u);
+    EXPECT_EQ(chosen[7], static_cast<uint8_t>(c.expected));
+    EXPECT_EQ(chosen, c.expected == Predictor::kMidpoint ? midpoint : butterfly);
+    EXPECT_LT(chosen.size(), c.expected == Predictor::kMidpoint ? butterfly.size() : midpoint.size());
+    EXPECT_EQ(encode(true, Predictor::kMidpoint), chosen) << "the choice does not depend on the first try";
+    auto decoded = Decode(chosen.data(), chosen.size(), DecoderOptions());
+    ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+    EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));
+  }
+}
+
 TEST(CodecTest, GoldenStreamOfFormat02KeepsDecoding) {
   // testdata/golden/genus3_24_qp12_v0.2.iwv was written by the first encoder of format 0.2 from the
   // genus-3 surface below at qp 12: 12 levels of irregular subdivision. Frozen: it must keep decoding to

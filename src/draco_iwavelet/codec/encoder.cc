@@ -192,25 +192,6 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   DRACO_RETURN_IF_ERROR(EncodeBase(h, values, options.compression_level, BaseLowBits(params.bits), &base_bytes,
                                    &base_low_bytes, &base));
 
-  ByteWriter out;
-  out.PutBytes(kMagic, 4);
-  out.PutU8(kVersionMajor);
-  out.PutU8(kVersionMinor);
-  out.PutU8(static_cast<uint8_t>(params.bits));
-  out.PutU8(static_cast<uint8_t>(options.predictor));
-  out.PutU8(options.lifting ? 1 : 0);
-  for (const float o : params.origin) out.PutF32(o);
-  out.PutF32(params.range);
-  // Vertices without faces are not coded (Draco drops them too).
-  uint32_t referenced = 0;
-  for (uint32_t v = 0; v < table.num_vertices(); ++v) referenced += !table.IsIsolated(VertexIndex(v));
-  out.PutVarint(referenced);
-  out.PutVarint(table.num_faces());
-  out.PutVarint(h.levels.size());
-  const size_t header_bytes = out.data().size();
-  out.PutChunk(base_bytes);
-  if (BaseLowBits(params.bits) > 0) out.PutChunk(base_low_bytes);
-
   // The levels in the decoder's numbering, from the base the decoder will see; their geometry is then
   // analysed finest first (the update step changes the coarse values each coarser level starts from),
   // and everything is written coarse to fine.
@@ -234,51 +215,97 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     coarse_codes = level.codes;
     finest_input_vertex = level.input_vertex;
   }));
-  std::vector<IntPosition> level_values(finest_input_vertex.size());
-  for (size_t v = 0; v < level_values.size(); ++v) level_values[v] = values[finest_input_vertex[v].value()];
-  std::vector<std::vector<IntPosition>> details(records.size());
-  // decoded_values[k]: the values of level k as the decoder holds them when it starts level k + 1
-  // (with the update step, the lifted values): what level k + 1's connectivity contexts and geometry coder
-  // read.
-  std::vector<std::vector<IntPosition>> decoded_values(records.size());
-  std::vector<IntPosition> predicted;
-  std::vector<IntPosition> update;
-  for (size_t j = records.size(); j-- > 0;) {
-    const LevelRecord &r = records[j];
-    AnalyzeLevel(options.predictor, r.coarse, r.parents, level_values, &details[j]);
-    level_values.resize(r.coarse.num_vertices());
-    // No update of the base vertices: their values travel in the Draco stream encoded above.
-    if (options.lifting) {
-      ComputeUpdate(r.parents, details[j], base_vertices, r.coarse.num_vertices(), &update);
-      for (size_t v = 0; v < level_values.size(); ++v) {
-        for (int i = 0; i < 3; ++i) level_values[v][i] += update[v][i];
+  // The chunks of every level with one predictor: analysis (finest first), then connectivity and details
+  // coarse to fine; level_ends[j] is where level j + 1 ends.
+  struct CodedLevels {
+    ByteWriter chunks;
+    std::vector<size_t> level_ends;
+    size_t connectivity_bytes = 0, geometry_bytes = 0;
+  };
+  std::vector<IntPosition> level_values, predicted, update;
+  std::vector<std::vector<IntPosition>> details, decoded_values;
+  auto code_levels = [&](Predictor predictor, CodedLevels *coded) -> draco::Status {
+    level_values.resize(finest_input_vertex.size());
+    for (size_t v = 0; v < level_values.size(); ++v) level_values[v] = values[finest_input_vertex[v].value()];
+    // decoded_values[j]: the values of level j as the decoder holds them when it starts level j + 1 (with
+    // the update step, the lifted values): what level j + 1's connectivity contexts and geometry coder read.
+    details.resize(records.size());
+    decoded_values.resize(records.size());
+    for (size_t j = records.size(); j-- > 0;) {
+      const LevelRecord &r = records[j];
+      AnalyzeLevel(predictor, r.coarse, r.parents, level_values, &details[j]);
+      level_values.resize(r.coarse.num_vertices());
+      // No update of the base vertices: their values travel in the Draco stream encoded above.
+      if (options.lifting) {
+        ComputeUpdate(r.parents, details[j], base_vertices, r.coarse.num_vertices(), &update);
+        for (size_t v = 0; v < level_values.size(); ++v) {
+          for (int i = 0; i < 3; ++i) level_values[v][i] += update[v][i];
+        }
       }
+      decoded_values[j] = level_values;
     }
-    decoded_values[j] = level_values;
+    GeometryCoder geometry_coder;
+    for (size_t j = 0; j < records.size(); ++j) {
+      const LevelRecord &r = records[j];
+      draco::EncoderBuffer connectivity;
+      std::vector<uint8_t> geometry;
+      const std::vector<CornerIndex> corners = MakeEdgeCorners(r.coarse, r.parents);
+      PredictLevel(predictor, r.coarse, decoded_values[j], r.parents, corners, &predicted);
+      const ConnectivityPositions level_geometry = {&decoded_values[j], &predicted, r.coarse.num_vertices()};
+      DRACO_RETURN_IF_ERROR(EncodeLevelConnectivity(features, r.coarse, r.subdivided, {r.coarse_codes, r.swap_rounds},
+                                                    level_geometry, &connectivity));
+      const std::vector<VertexIndex> edge_vertex = MakeEdgeVertex(r.coarse, corners);
+      const CornerTable &fine = j + 1 < records.size() ? records[j + 1].coarse : coarse;  // the level's own mesh
+      DRACO_RETURN_IF_ERROR(geometry_coder.Encode(
+          {&r.coarse, &decoded_values[j], &r.parents, &corners, &edge_vertex, &fine, predictor, &predicted},
+          details[j], &geometry));
+      coded->chunks.PutChunk({connectivity.data(), connectivity.data() + connectivity.size()});
+      coded->chunks.PutChunk(geometry);
+      coded->connectivity_bytes += connectivity.size();
+      coded->geometry_bytes += geometry.size();
+      coded->level_ends.push_back(coded->chunks.data().size());
+    }
+    return draco::OkStatus();
+  };
+  // The butterfly predicts smooth, evenly sampled surfaces better, the midpoint flat CAD parts and uneven
+  // sampling (qp 12: fandisk 15,508 -> 14,678 bytes, blade 5,642 -> 5,182, but camel 17,753 -> 19,528);
+  // with choose_predictor both are coded and the smaller kept (the levels are a few per cent of the
+  // encoding time).
+  Predictor predictor = options.predictor;
+  CodedLevels coded;
+  DRACO_RETURN_IF_ERROR(code_levels(predictor, &coded));
+  if (options.choose_predictor && !records.empty()) {
+    const Predictor other = predictor == Predictor::kButterfly ? Predictor::kMidpoint : Predictor::kButterfly;
+    CodedLevels other_coded;
+    DRACO_RETURN_IF_ERROR(code_levels(other, &other_coded));
+    if (other_coded.chunks.data().size() < coded.chunks.data().size()) {
+      predictor = other;
+      coded = std::move(other_coded);
+    }
   }
-  GeometryCoder geometry_coder;
-  size_t connectivity_bytes = 0, geometry_bytes = 0;
+
+  ByteWriter out;
+  out.PutBytes(kMagic, 4);
+  out.PutU8(kVersionMajor);
+  out.PutU8(kVersionMinor);
+  out.PutU8(static_cast<uint8_t>(params.bits));
+  out.PutU8(static_cast<uint8_t>(predictor));
+  out.PutU8(options.lifting ? 1 : 0);
+  for (const float o : params.origin) out.PutF32(o);
+  out.PutF32(params.range);
+  // Vertices without faces are not coded (Draco drops them too).
+  uint32_t referenced = 0;
+  for (uint32_t v = 0; v < table.num_vertices(); ++v) referenced += !table.IsIsolated(VertexIndex(v));
+  out.PutVarint(referenced);
+  out.PutVarint(table.num_faces());
+  out.PutVarint(h.levels.size());
+  const size_t header_bytes = out.data().size();
+  out.PutChunk(base_bytes);
+  if (BaseLowBits(params.bits) > 0) out.PutChunk(base_low_bytes);
   std::vector<size_t> prefix_bytes = {out.data().size()};
-  for (size_t j = 0; j < records.size(); ++j) {
-    const LevelRecord &r = records[j];
-    draco::EncoderBuffer connectivity;
-    std::vector<uint8_t> geometry;
-    const std::vector<CornerIndex> corners = MakeEdgeCorners(r.coarse, r.parents);
-    PredictLevel(options.predictor, r.coarse, decoded_values[j], r.parents, corners, &predicted);
-    const ConnectivityPositions level_geometry = {&decoded_values[j], &predicted, r.coarse.num_vertices()};
-    DRACO_RETURN_IF_ERROR(EncodeLevelConnectivity(features, r.coarse, r.subdivided, {r.coarse_codes, r.swap_rounds},
-                                                  level_geometry, &connectivity));
-    const std::vector<VertexIndex> edge_vertex = MakeEdgeVertex(r.coarse, corners);
-    const CornerTable &fine = j + 1 < records.size() ? records[j + 1].coarse : coarse;  // the level's own mesh
-    DRACO_RETURN_IF_ERROR(geometry_coder.Encode(
-        {&r.coarse, &decoded_values[j], &r.parents, &corners, &edge_vertex, &fine, options.predictor, &predicted},
-        details[j], &geometry));
-    out.PutChunk({connectivity.data(), connectivity.data() + connectivity.size()});
-    out.PutChunk(geometry);
-    connectivity_bytes += connectivity.size();
-    geometry_bytes += geometry.size();
-    prefix_bytes.push_back(out.data().size());
-  }
+  for (const size_t end : coded.level_ends) prefix_bytes.push_back(prefix_bytes.front() + end);
+  out.PutBytes(coded.chunks.data().data(), coded.chunks.data().size());
+  const size_t connectivity_bytes = coded.connectivity_bytes, geometry_bytes = coded.geometry_bytes;
 
   if (stats != nullptr) {
     stats->vertices = referenced;
@@ -292,6 +319,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     stats->geometry_bytes = geometry_bytes;
     stats->total_bytes = out.data().size();
     stats->prefix_bytes = std::move(prefix_bytes);
+    stats->predictor = predictor;
   }
   return out.data();
 }

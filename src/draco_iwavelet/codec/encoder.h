@@ -17,6 +17,8 @@ struct EncoderOptions {
   int quantization_bits = 11;  // 1..30, as draco_encoder -qp
   int compression_level = 7;   // 0..10, as draco_encoder -cl; sets Draco's effort on the base mesh
   Predictor predictor = Predictor::kButterfly;
+  // Code the levels with both predictors and keep the smaller stream; `predictor` is then the first tried.
+  bool choose_predictor = true;
   bool lifting = false;  // the update step of eq. 19-20 (measured: it does not pay for lossless coding)
   // Leave out the coarsest levels where Draco's coding of a finer level (or of the input) as the base
   // costs less than those levels (searched coarse to fine until the estimate rises twice; kept only when
@@ -34,6 +36,7 @@ struct EncodeStats {
   CleanupStats cleanup;              // what Draco's clean-up changed (see mesh/draco_cleanup.h)
   uint32_t vertices = 0, faces = 0;  // of the input as coded (after the clean-up)
   uint32_t levels = 0, base_vertices = 0, base_faces = 0;
+  Predictor predictor = Predictor::kButterfly;  // the one the stream uses
   size_t header_bytes = 0, base_bytes = 0, connectivity_bytes = 0, geometry_bytes = 0, total_bytes = 0;
   // prefix_bytes[k]: the bytes up to the end of level k (0: header and base), all a decoder reads to
   // reconstruct level k.
