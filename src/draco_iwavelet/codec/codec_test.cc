@@ -62,6 +62,17 @@ void ExpectLosslessAgainstDraco(const draco::Mesh &mesh, int qp, bool lifting = 
 
 std::unique_ptr<draco::Mesh> Generated(const IndexedMesh &m) { return ToDracoMesh(m.positions, m.faces); }
 
+// testdata/golden/<name>: its bytes (empty when it cannot be read); written first from `bytes` when
+// IWAVELET_WRITE_GOLDEN is set and bytes are given (then check the new file in).
+std::vector<uint8_t> Golden(const std::string &name, const std::vector<uint8_t> *bytes = nullptr) {
+  const std::string path = std::string(IWAVELET_SOURCE_DIR) + "/testdata/golden/" + name;
+  if (bytes != nullptr && std::getenv("IWAVELET_WRITE_GOLDEN") != nullptr) {
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char *>(bytes->data()), bytes->size());
+  }
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 TEST(LiftingTest, EveryPredictorIsExactlyInvertibleAtThirtyBits) {
   // A coarse mesh, its 1:4 subdivision, and random 30-bit values (with the extremes) on the fine vertices.
   const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
@@ -465,9 +476,7 @@ TEST(CodecTest, StreamRelabelledToAnotherVersionNeverCrashes) {
 TEST(CodecTest, GoldenStreamKeepsDecoding) {
   // testdata/golden/icosphere2_qp11.iwv was written by format 0.1 from the icosphere below; it must keep
   // decoding to Draco's round trip of the same input.
-  std::ifstream in(std::string(IWAVELET_SOURCE_DIR) + "/testdata/golden/icosphere2_qp11.iwv", std::ios::binary);
-  ASSERT_TRUE(in.good());
-  const std::vector<uint8_t> golden((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<uint8_t> golden = Golden("icosphere2_qp11.iwv");
   auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
   ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
   const auto mesh = Generated(testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true));
@@ -475,18 +484,11 @@ TEST(CodecTest, GoldenStreamKeepsDecoding) {
 }
 
 // testdata/golden/icosphere3_hole_qp11.iwv, format 0.2: the icosahedron without a face, 1:4 subdivided
-// three times (testdata::IcosphereWithHole(3)), at qp 11. Its hierarchy splits boundary edges. Written by
-// this test when IWAVELET_WRITE_GOLDEN is set (then check the new file in); otherwise frozen.
+// three times (testdata::IcosphereWithHole(3)), at qp 11, by the first encoder of format 0.2. Its
+// hierarchy splits boundary edges. Frozen.
 TEST(CodecTest, GoldenStreamWithBoundarySplitsKeepsDecoding) {
-  const std::string path = std::string(IWAVELET_SOURCE_DIR) + "/testdata/golden/icosphere3_hole_qp11.iwv";
   const auto mesh = Generated(testdata::IcosphereWithHole(3));
-  if (std::getenv("IWAVELET_WRITE_GOLDEN") != nullptr) {
-    const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 11);
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char *>(bytes.data()), bytes.size());
-  }
-  std::ifstream in(path, std::ios::binary);
-  ASSERT_TRUE(in.good());
-  const std::vector<uint8_t> golden((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<uint8_t> golden = Golden("icosphere3_hole_qp11.iwv");
   ASSERT_GT(golden.size(), 6u);
   EXPECT_EQ(golden[4], 0);
   EXPECT_EQ(golden[5], 2);
@@ -543,11 +545,8 @@ TEST(CodecTest, GoldenStreamOfFormat02KeepsDecoding) {
   // testdata/golden/genus3_24_qp12_v0.2.iwv was written by the first encoder of format 0.2 from the
   // genus-3 surface below at qp 12: 12 levels of irregular subdivision. Frozen: it must keep decoding to
   // Draco's round trip whatever the encoder writes now.
-  const std::string path = std::string(IWAVELET_SOURCE_DIR) + "/testdata/golden/genus3_24_qp12_v0.2.iwv";
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
-  std::ifstream in(path, std::ios::binary);
-  ASSERT_TRUE(in.good());
-  const std::vector<uint8_t> golden((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<uint8_t> golden = Golden("genus3_24_qp12_v0.2.iwv");
   ASSERT_GT(golden.size(), 6u);
   EXPECT_EQ(golden[5], 2) << "format 0.2";
   auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
@@ -560,19 +559,14 @@ TEST(CodecTest, EncoderWritesTheGoldenStream) {
   // change of these bytes is either a format change (a new version, and the old golden stays) or a
   // deliberate change of the encoder's choices; then rewrite it with IWAVELET_WRITE_GOLDEN set
   // (--gtest_filter=CodecTest.EncoderWritesTheGoldenStream) and say why in the commit.
-  const std::string path = std::string(IWAVELET_SOURCE_DIR) + "/testdata/golden/genus3_24_qp12_encoder.iwv";
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
-  if (std::getenv("IWAVELET_WRITE_GOLDEN") != nullptr) {
-    const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 12);
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char *>(bytes.data()), bytes.size());
-  }
-  std::ifstream in(path, std::ios::binary);
-  ASSERT_TRUE(in.good());
-  const std::vector<uint8_t> golden((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<uint8_t> encoded = EncodeOrDie(*mesh, 12);
+  const std::vector<uint8_t> golden = Golden("genus3_24_qp12_encoder.iwv", &encoded);
+  ASSERT_GT(golden.size(), 6u);
   auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
   ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
   EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));
-  EXPECT_EQ(EncodeOrDie(*mesh, 12), golden);
+  EXPECT_EQ(encoded, golden);
 }
 
 // Every mesh of the corpus manifest (boundaries, many components, non-manifold edges and vertices, flipped
