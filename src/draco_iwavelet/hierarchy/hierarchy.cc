@@ -59,6 +59,7 @@ Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &optio
   for (uint32_t v = 0; v < input.num_vertices(); ++v) to_input[v] = VertexIndex(v);
   std::vector<LevelCode> fine_to_coarse;
   std::vector<uint32_t> compact;
+  InverseSubdivisionWorkspace workspace;  // sized by the first (largest) level, reused by the coarser ones
   while (options.max_levels <= 0 || static_cast<int>(fine_to_coarse.size()) < options.max_levels) {
     // The greedy merge depends on the order it visits the mesh in; where it merges too little on a small
     // level, it is tried again with removal by swaps and in a few other orders before the hierarchy stops.
@@ -74,7 +75,7 @@ Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &optio
       // The first retry keeps the order and adds the swap-heavy removal; later ones change the order too.
       level_options.order_salt = options.level.order_salt + (attempt > 1 ? attempt * 977 : 0);
       level_options.remove_by_swaps = options.level.remove_by_swaps || attempt > 0;
-      auto code_or = InverseSubdivide(&current, level_options, guided ? &level_positions : nullptr);
+      auto code_or = InverseSubdivide(&current, level_options, guided ? &level_positions : nullptr, &workspace);
       if (!code_or.ok()) {
         h.stop_reason = code_or.status().error_msg_string();
         break;

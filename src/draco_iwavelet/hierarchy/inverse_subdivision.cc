@@ -7,6 +7,41 @@
 #include "draco_iwavelet/hierarchy/edge_set.h"
 
 namespace draco_iwavelet {
+
+// What LevelBuilder needs per vertex, per face and per patch, kept between levels (see the header).
+struct InverseSubdivisionWorkspace::Arrays {
+  template <class T>
+  using PerVertex = draco::IndexTypeVector<VertexIndex, T>;
+  template <class T>
+  using PerFace = draco::IndexTypeVector<FaceIndex, T>;
+  struct Group {
+    CoarseFace face;
+    std::array<FaceIndex, 4> fine;
+    uint8_t num_fine;
+    bool alive;
+  };
+  struct SwapUndo {
+    CornerIndex corner;  // what Swap was called with
+    FaceIndex f, g;
+    uint32_t f_rounds, g_rounds;
+  };
+  PerVertex<uint8_t> label, removable, on_boundary;
+  PerVertex<std::array<VertexIndex, 2>> boundary_ends, parents;
+  PerVertex<uint8_t> mid_refs;
+  PerVertex<uint32_t> corner_refs;
+  PerVertex<uint32_t> valence;
+  PerFace<uint32_t> face_group;
+  PerFace<uint8_t> face_releases;
+  PerFace<uint32_t> face_rounds;
+  std::vector<Group> groups;
+  std::vector<VertexIndex> queue;
+  std::vector<SwapUndo> swap_undo;
+  EdgeSet split_pairs, removed_edges;
+};
+
+InverseSubdivisionWorkspace::InverseSubdivisionWorkspace() : arrays_(new Arrays) {}
+InverseSubdivisionWorkspace::~InverseSubdivisionWorkspace() = default;
+
 namespace {
 
 enum Label : uint8_t { kFree = 0, kEven = 1, kOdd = 2 };
@@ -52,9 +87,33 @@ struct OpenSide {
 
 class LevelBuilder {
  public:
-  LevelBuilder(CornerTable *mesh, const InverseSubdivisionOptions &options)
-      : m_(*mesh), options_(options), split_pairs_(mesh->num_faces() / 2), removed_edges_(1024) {
+  // The arrays live in *workspace and are reset here (assign keeps their memory where it is large enough).
+  LevelBuilder(CornerTable *mesh, const InverseSubdivisionOptions &options, InverseSubdivisionWorkspace *workspace)
+      : m_(*mesh),
+        options_(options),
+        w_(workspace->arrays()),
+        label_(w_.label),
+        removable_(w_.removable),
+        on_boundary_(w_.on_boundary),
+        boundary_ends_(w_.boundary_ends),
+        parents_(w_.parents),
+        mid_refs_(w_.mid_refs),
+        corner_refs_(w_.corner_refs),
+        valence_(w_.valence),
+        face_group_(w_.face_group),
+        face_releases_(w_.face_releases),
+        groups_(w_.groups),
+        queue_(w_.queue),
+        swap_undo_(w_.swap_undo),
+        face_rounds_(w_.face_rounds),
+        split_pairs_(w_.split_pairs),
+        removed_edges_(w_.removed_edges) {
     const uint32_t nv = m_.num_vertices(), nf = m_.num_faces();
+    split_pairs_.Reset(nf / 2);
+    removed_edges_.Reset(1024);
+    groups_.clear();
+    queue_.clear();
+    swap_undo_.clear();
     label_.assign(nv, kFree);
     removable_.assign(nv, 0);
     on_boundary_.assign(nv, 0);
@@ -65,6 +124,8 @@ class LevelBuilder {
     face_group_.assign(nf, kNoGroup);
     face_releases_.assign(nf, 0);
     face_rounds_.assign(nf, 0);
+    valence_.assign(nv, 0);
+    for (uint32_t c = 0; c < m_.num_corners(); ++c) ++valence_[m_.Vertex(CornerIndex(c))];
     // Swaps touch interior edges only: boundary vertices and their boundary neighbours stay as they are.
     for (uint32_t v = 0; v < nv; ++v) {
       const VertexIndex vi(v);
@@ -72,6 +133,7 @@ class LevelBuilder {
       if (!removable_[vi] || !m_.IsBoundaryVertex(vi)) continue;
       removable_[vi] = options_.remove_boundary_vertices;
       on_boundary_[vi] = 1;
+      ++valence_[vi];  // a boundary fan of k faces has k + 1 edges
       CornerIndex last = kInvalidCornerIndex;
       m_.ForEachCorner(vi, [&](CornerIndex c) { last = c; });
       boundary_ends_[vi] = {m_.Vertex(Previous(last)), m_.Vertex(Next(m_.VertexCorner(vi)))};
@@ -82,12 +144,8 @@ class LevelBuilder {
   void SetPositions(const std::array<int32_t, 3> *positions) { pos_ = positions; }
 
  private:
-  struct Group {
-    CoarseFace face;
-    std::array<FaceIndex, 4> fine;
-    uint8_t num_fine;
-    bool alive;
-  };
+  using Group = InverseSubdivisionWorkspace::Arrays::Group;
+  using SwapUndo = InverseSubdivisionWorkspace::Arrays::SwapUndo;
 
   bool IsOddWithParents(VertexIndex w, VertexIndex a, VertexIndex b) const {
     return label_[w] == kOdd && ((parents_[w][0] == a && parents_[w][1] == b) ||
@@ -157,23 +215,28 @@ class LevelBuilder {
   CornerTable &m_;
   const InverseSubdivisionOptions options_;
   const std::array<int32_t, 3> *pos_ = nullptr;
+  InverseSubdivisionWorkspace::Arrays &w_;
   template <class T>
-  using PerVertex = draco::IndexTypeVector<VertexIndex, T>;
+  using PerVertex = InverseSubdivisionWorkspace::Arrays::PerVertex<T>;
   template <class T>
-  using PerFace = draco::IndexTypeVector<FaceIndex, T>;
-  PerVertex<uint8_t> label_;
-  PerVertex<uint8_t> removable_;          // vertices with faces (on a boundary, if allowed): they can split a coarse edge
-  PerVertex<uint8_t> on_boundary_;
+  using PerFace = InverseSubdivisionWorkspace::Arrays::PerFace<T>;
+  // The workspace's arrays under the builder's names.
+  PerVertex<uint8_t> &label_;
+  PerVertex<uint8_t> &removable_;          // vertices with faces (on a boundary, if allowed): they can split a coarse edge
+  PerVertex<uint8_t> &on_boundary_;
   // Of a boundary vertex: its boundary neighbours {a, b}, the ends of the coarse boundary edge a->b it
   // can split (the edge of the coarse face that covers its whole fan).
-  PerVertex<std::array<VertexIndex, 2>> boundary_ends_;
-  PerVertex<std::array<VertexIndex, 2>> parents_;
-  PerVertex<uint8_t> mid_refs_;           // live coarse faces that split an edge at the vertex (0, 1, 2)
-  PerVertex<uint32_t> corner_refs_;       // live coarse faces with the vertex as a corner
-  PerFace<uint32_t> face_group_;
-  PerFace<uint8_t> face_releases_;
-  std::vector<Group> groups_;
-  std::vector<VertexIndex> queue_;  // odd vertices to look at, read from queue_head_
+  PerVertex<std::array<VertexIndex, 2>> &boundary_ends_;
+  PerVertex<std::array<VertexIndex, 2>> &parents_;
+  PerVertex<uint8_t> &mid_refs_;           // live coarse faces that split an edge at the vertex (0, 1, 2)
+  PerVertex<uint32_t> &corner_refs_;       // live coarse faces with the vertex as a corner
+  // CornerTable::Valence of every vertex, kept up to date by DoSwap and UndoSwapsSince (the only changes
+  // to the mesh): the passes over leftover vertices read it for every vertex, a fan walk each.
+  PerVertex<uint32_t> &valence_;
+  PerFace<uint32_t> &face_group_;
+  PerFace<uint8_t> &face_releases_;
+  std::vector<Group> &groups_;
+  std::vector<VertexIndex> &queue_;  // odd vertices to look at, read from queue_head_
   size_t queue_head_ = 0;
   // Patches a single removal attempt may still make (its closing may chain through 3:1 patches); the
   // bound keeps a failing chain from running through the whole mesh again and again.
@@ -182,15 +245,10 @@ class LevelBuilder {
   // Largest open side a new odd vertex may have: 3 closes without swaps, more needs swaps.
   int max_open_faces_ = 3;
   std::vector<EdgeSwap> swaps_;
-  struct SwapUndo {
-    CornerIndex corner;  // what Swap was called with
-    FaceIndex f, g;
-    uint32_t f_rounds, g_rounds;
-  };
-  std::vector<SwapUndo> swap_undo_;
-  PerFace<uint32_t> face_rounds_;  // 1 + the round of the last swap on the face, 0 for none
-  EdgeSet split_pairs_;    // parents of every odd vertex
-  EdgeSet removed_edges_;  // edges swapped away at this level
+  std::vector<SwapUndo> &swap_undo_;
+  PerFace<uint32_t> &face_rounds_;  // 1 + the round of the last swap on the face, 0 for none
+  EdgeSet &split_pairs_;    // parents of every odd vertex
+  EdgeSet &removed_edges_;  // edges swapped away at this level
 };
 
 bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass,
@@ -402,7 +460,7 @@ bool LevelBuilder::TryCloseWithoutSwaps(VertexIndex v, const OpenSide &s) {
     // is the likelier corner (coarse vertices gain edges under subdivision, new ones have 4 to 6). An
     // odd vertex cannot be the corner, so the valences matter only when neither is odd.
     const bool x_corner = label_[x] != kOdd, y_corner = label_[y] != kOdd;
-    const bool x_first = x_corner && (!y_corner || m_.Valence(x) >= m_.Valence(y));
+    const bool x_first = x_corner && (!y_corner || valence_[x] >= valence_[y]);
     for (int k = 0; k < 2; ++k) {
       if ((k == 0) == x_first) {
         if (x_corner && TryGroup({q, p, x}, {v, kInvalidVertexIndex, y}, 5)) return true;
@@ -420,7 +478,12 @@ bool LevelBuilder::SwapAllowed(CornerIndex c, bool first_round_only) const {
   const CornerIndex o = m_.Opposite(c);
   if (o == kInvalidCornerIndex) return false;
   if (face_group_[FaceOf(c)] != kNoGroup || face_group_[FaceOf(o)] != kNoGroup) return false;
-  if (!m_.CanSwap(c) || !m_.SwapKeepsValence(c)) return false;
+  // CornerTable::SwapKeepsValence from the valences at hand: b and x each lose an edge and must keep
+  // three faces (interior, valence 3) or one (boundary, valence 2). Cheapest checks first.
+  for (const VertexIndex &v : {m_.Vertex(Next(c)), m_.Vertex(Previous(c))}) {
+    if (valence_[v] < 4u - on_boundary_[v]) return false;
+  }
+  if (!m_.CanSwap(c)) return false;
   if (first_round_only && (face_rounds_[FaceOf(c)] != 0 || face_rounds_[FaceOf(o)] != 0)) return false;
   // No swap may bring back an edge an earlier swap of this level removed: then undoing the rounds last
   // first, in any order within a round, never meets an edge that exists twice.
@@ -437,6 +500,11 @@ void LevelBuilder::DoSwap(CornerIndex c) {
   swap_undo_.push_back({c, f, g, face_rounds_[f], face_rounds_[g]});
   removed_edges_.Insert(m_.Vertex(Next(c)), m_.Vertex(Previous(c)));
   face_rounds_[f] = face_rounds_[g] = round + 1;
+  // The edge b-x becomes a-d.
+  ++valence_[m_.Vertex(c)];
+  ++valence_[m_.Vertex(o)];
+  --valence_[m_.Vertex(Next(c))];
+  --valence_[m_.Vertex(Previous(c))];
   m_.Swap(c);
 }
 
@@ -479,6 +547,10 @@ void LevelBuilder::UndoSwapsSince(size_t first) {
     m_.Unswap(undo.corner);
     const CornerIndex c = undo.corner;
     removed_edges_.Erase(m_.Vertex(Next(c)), m_.Vertex(Previous(c)));  // the edge it brought back
+    --valence_[m_.Vertex(c)];
+    --valence_[m_.Vertex(m_.Opposite(c))];
+    ++valence_[m_.Vertex(Next(c))];
+    ++valence_[m_.Vertex(Previous(c))];
   }
 }
 
@@ -579,7 +651,8 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
         const VertexIndex p = m_.Vertex(Next(fan[i])), q = m_.Vertex(Next(fan[(i + size) % n]));
         // Nearest the midpoint of its parents, where positions are known: smaller details, and edge
         // lengths that the connectivity contexts read better (-1.3 % over 13 corpus meshes at qp 12).
-        const int64_t score = pos_ != nullptr ? -MidpointDeviation(v, p, q) : m_.Valence(p) + m_.Valence(q);
+        const int64_t score =
+            pos_ != nullptr ? -MidpointDeviation(v, p, q) : static_cast<int64_t>(valence_[p] + valence_[q]);
         starts[num_starts++] = {size, score, p, q};
       }
     }
@@ -718,7 +791,7 @@ draco::StatusOr<LevelCode> LevelBuilder::Run() {
   // 1. 4:1 seeds around irregular vertices, then anywhere.
   for (uint32_t i = 0; i < nv; ++i) {
     const VertexIndex vi(vertex_order(i));
-    if (m_.IsIsolated(vi) || m_.Valence(vi) == 6) continue;
+    if (m_.IsIsolated(vi) || valence_[vi] == 6) continue;
     m_.ForEachCorner(vi, [&](CornerIndex c) {
       const CornerIndex o = m_.Opposite(c);
       if (o != kInvalidCornerIndex && TryQuadAt(FaceOf(o))) GrowQuads();
@@ -740,7 +813,7 @@ draco::StatusOr<LevelCode> LevelBuilder::Run() {
     for (uint32_t i = 0; i < nv; ++i) {
       const VertexIndex vi(vertex_order(i));
       if (label_[vi] != kFree || !removable_[vi]) continue;
-      const int valence = m_.Valence(vi);
+      const uint32_t valence = valence_[vi];
       const bool take = pass == 0 ? valence >= 6 : pass == 1 ? valence == 5 : pass == 2 ? valence == 4
                                                                                        : valence == 3;
       if (take) RemoveLeftoverVertex(vi);
@@ -769,7 +842,13 @@ draco::StatusOr<LevelCode> LevelBuilder::Run() {
 
 draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options,
                                             const GuidePositions *positions) {
-  LevelBuilder builder(fine, options);
+  InverseSubdivisionWorkspace workspace;
+  return InverseSubdivide(fine, options, positions, &workspace);
+}
+
+draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options,
+                                            const GuidePositions *positions, InverseSubdivisionWorkspace *workspace) {
+  LevelBuilder builder(fine, options, workspace);
   if (positions != nullptr && positions->size() == fine->num_vertices()) builder.SetPositions(positions->data());
   return builder.Run();
 }

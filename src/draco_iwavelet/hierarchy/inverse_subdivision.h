@@ -25,6 +25,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "draco/core/status_or.h"
@@ -80,6 +81,24 @@ using GuidePositions = std::vector<std::array<int32_t, 3>>;
 // midpoint of, and of the edges a swap may take, the one whose new edge is shortest is taken.
 draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options,
                                             const GuidePositions *positions = nullptr);
+
+// Scratch memory of InverseSubdivide (its per-vertex and per-face arrays and edge tables). A hierarchy
+// coarsens level after level, each ~1.7x smaller than the one before: passing one workspace to all of them
+// allocates (and page-faults) that memory once, at the finest level's size, instead of once per level.
+// The result does not depend on what the workspace held before.
+class InverseSubdivisionWorkspace {
+ public:
+  InverseSubdivisionWorkspace();
+  ~InverseSubdivisionWorkspace();
+  struct Arrays;  // defined in inverse_subdivision.cc
+  Arrays &arrays() { return *arrays_; }
+
+ private:
+  std::unique_ptr<Arrays> arrays_;
+};
+
+draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options,
+                                            const GuidePositions *positions, InverseSubdivisionWorkspace *workspace);
 
 }  // namespace draco_iwavelet
 
