@@ -244,6 +244,7 @@ void CornerTable::Unswap(CornerIndex c) {
 draco::Status CornerTable::Validate() const {
   const uint32_t nv = num_vertices();
   std::vector<uint32_t> corners_at(nv, 0);
+  std::vector<uint32_t> neighbor_stamp(nv, UINT32_MAX);
   for (uint32_t ci = 0; ci < num_corners(); ++ci) {
     const CornerIndex c(ci);
     const VertexIndex v = corner_vertex_[c];
@@ -277,11 +278,11 @@ draco::Status CornerTable::Validate() const {
     bool repeated = false;
     ForEachCorner(v, [&](CornerIndex cc) {
       ++count;
-      // Distinct neighbours: the next vertex of every corner of the fan appears once.
-      const VertexIndex n = corner_vertex_[Next(cc)];
-      uint32_t seen = 0;
-      ForEachCorner(v, [&](CornerIndex dd) { seen += corner_vertex_[Next(dd)] == n; });
-      repeated |= seen > 1;
+      // Distinct neighbours: the next vertex of every corner of the fan appears once (stamped with v,
+      // linear in the fan where comparing every pair was quadratic).
+      const uint32_t n = corner_vertex_[Next(cc)].value();
+      repeated |= neighbor_stamp[n] == vi;
+      neighbor_stamp[n] = vi;
     });
     if (count != corners_at[vi]) {
       return Error("vertex " + std::to_string(vi) + " is non-manifold (more than one fan)");
