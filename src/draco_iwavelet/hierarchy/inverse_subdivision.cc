@@ -172,8 +172,18 @@ class LevelBuilder {
   void Commit(const CoarseFace &face, const std::array<FaceIndex, 4> &fine, int num_fine);
   void Release(uint32_t group);
   bool FindOpenSide(VertexIndex v, OpenSide *side) const;
-  bool CanClose(VertexIndex m, VertexIndex p, VertexIndex q) const;
-  bool WalkOpenSide(VertexIndex v, VertexIndex p, VertexIndex q, OpenSide *side) const;
+  // first: the corner at m of the face holding m->p (kInvalidCornerIndex when there is none).
+  bool CanClose(VertexIndex m, VertexIndex p, VertexIndex q, CornerIndex first) const;
+  bool WalkOpenSide(VertexIndex v, VertexIndex p, VertexIndex q, OpenSide *side) const {
+    return WalkOpenSideFrom(m_.FindHalfEdge(v, p), p, q, side);
+  }
+  // The walk from `first`, the corner at v of the face holding v->p, where the caller knows it.
+  bool WalkOpenSideFrom(CornerIndex first, VertexIndex p, VertexIndex q, OpenSide *side) const;
+  // The corner of face f at v, which f holds.
+  CornerIndex CornerAt(FaceIndex f, VertexIndex v) const {
+    const CornerIndex c = FirstCorner(f);
+    return m_.Vertex(c) == v ? c : m_.Vertex(c + 1) == v ? c + 1 : c + 2;
+  }
   bool TryQuadAt(FaceIndex center);
   bool TryCloseWithoutSwaps(VertexIndex v, const OpenSide &side);
   bool TrySwapOnOpenSide(VertexIndex v, const OpenSide &side);
@@ -283,11 +293,13 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
   }
   // A new odd vertex must be closable later: the rest of its fan is free and not too large. (A boundary
   // vertex is closed by this patch, which holds its whole fan: its first and last face are present.)
+  // Fine face i of a 4:1 case holds corner[i]->mid[i]: the open side of mid[i] starts across that edge,
+  // with no fan walk to find it.
   for (int i = 0; i < 3; ++i) {
-    if ((mask >> i & 1u) && label_[mid[i]] == kFree && !on_boundary_[mid[i]] &&
-        !CanClose(mid[i], corner[i], corner[(i + 1) % 3])) {
-      return false;
-    }
+    if (!(mask >> i & 1u) || label_[mid[i]] != kFree || on_boundary_[mid[i]]) continue;
+    const CornerIndex first = known_fine != nullptr ? m_.SwingCcw(CornerAt((*known_fine)[i], mid[i]))
+                                                    : m_.FindHalfEdge(mid[i], corner[i]);
+    if (!CanClose(mid[i], corner[i], corner[(i + 1) % 3], first)) return false;
   }
   // The coarse edge a-b must not exist twice: not split by another odd vertex, and where the patch
   // splits it at a new vertex, not a fine edge either (on a boundary: a hole of 2 edges).
@@ -318,11 +330,11 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
   return false;
 }
 
-bool LevelBuilder::CanClose(VertexIndex m, VertexIndex p, VertexIndex q) const {
+bool LevelBuilder::CanClose(VertexIndex m, VertexIndex p, VertexIndex q, CornerIndex first) const {
   // m would split the coarse edge p->q of a new patch; its other side must admit one of the patches
   // that TryCloseWithoutSwaps tries, or be small enough to be swapped down to one.
   OpenSide s;
-  if (!WalkOpenSide(m, p, q, &s) || s.num_faces < 2) return false;
+  if (!WalkOpenSideFrom(first, p, q, &s) || s.num_faces < 2) return false;
   if (s.num_faces > 3) return s.num_faces <= max_open_faces_;
   auto is = [&](VertexIndex w, uint8_t l) { return label_[w] == l; };
   const VertexIndex x = m_.Vertex(Previous(s.corner[0]));
@@ -340,11 +352,11 @@ bool LevelBuilder::CanClose(VertexIndex m, VertexIndex p, VertexIndex q) const {
   return !is(y, kOdd) && !is(x, kEven) && (!is(x, kOdd) || IsOddWithParents(x, p, y));
 }
 
-bool LevelBuilder::WalkOpenSide(VertexIndex v, VertexIndex p, VertexIndex q, OpenSide *side) const {
+bool LevelBuilder::WalkOpenSideFrom(CornerIndex first, VertexIndex p, VertexIndex q, OpenSide *side) const {
   side->p = p;
   side->q = q;
   side->num_faces = 0;
-  CornerIndex c = m_.FindHalfEdge(v, p);
+  CornerIndex c = first;
   while (c != kInvalidCornerIndex) {
     if (side->num_faces == kMaxOpenFaces || face_group_[FaceOf(c)] != kNoGroup) return false;
     side->corner[side->num_faces++] = c;
