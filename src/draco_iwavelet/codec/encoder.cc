@@ -225,10 +225,10 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   CornerTable coarse;
   std::vector<uint8_t> coarse_codes;
   const uint32_t base_vertices = base.mesh.num_vertices();
-  DRACO_RETURN_IF_ERROR(RebuildLevels(h, std::move(base), [&](const RebuiltLevel &level) {
+  DRACO_RETURN_IF_ERROR(RebuildLevels(h, std::move(base), [&](RebuiltLevel &level) {
     if (level.level > 0) {
-      records.push_back({std::move(coarse), level.subdivided, std::move(coarse_codes), level.parents,
-                         level.swap_rounds});
+      records.push_back({std::move(coarse), std::move(level.subdivided), std::move(coarse_codes),
+                         std::move(level.parents), std::move(level.swap_rounds)});
     }
     coarse = level.mesh;
     coarse_codes = level.codes;

@@ -149,7 +149,7 @@ RebuiltLevel BaseInFirstUseOrder(const Hierarchy &h) {
   return base;
 }
 
-draco::Status RebuildLevels(const Hierarchy &h, const std::function<void(const RebuiltLevel &)> &visit) {
+draco::Status RebuildLevels(const Hierarchy &h, const std::function<void(RebuiltLevel &)> &visit) {
   for (const Face &t : h.base_faces) {
     for (const VertexIndex &v : t) {
       if (v.value() >= h.num_vertices) return Error("base face refers to a vertex out of range");
@@ -161,7 +161,7 @@ draco::Status RebuildLevels(const Hierarchy &h, const std::function<void(const R
 }
 
 draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
-                            const std::function<void(const RebuiltLevel &)> &visit) {
+                            const std::function<void(RebuiltLevel &)> &visit) {
   std::vector<uint32_t> to_rebuilt(h.num_vertices, UINT32_MAX);
   for (uint32_t v = 0; v < level.input_vertex.size(); ++v) {
     const VertexIndex input_v = level.input_vertex[v];

@@ -68,12 +68,14 @@ std::vector<Face> InputFaces(const RebuiltLevel &level);
 
 // Rebuilds every level from the base, coarse to fine, by forward subdivision with the codes put into
 // decoder face order, then undoing the swaps; calls visit(level) for each, base first. Fails when the
-// hierarchy is inconsistent (a face or swap of a level that the rebuilt mesh does not have).
-draco::Status RebuildLevels(const Hierarchy &hierarchy, const std::function<void(const RebuiltLevel &)> &visit);
+// hierarchy is inconsistent (a face or swap of a level that the rebuilt mesh does not have). visit may
+// move parents, subdivided and swap_rounds out of the level (they are not read again, which saves copying
+// them per level); mesh, input_vertex and codes it must leave as they are.
+draco::Status RebuildLevels(const Hierarchy &hierarchy, const std::function<void(RebuiltLevel &)> &visit);
 // The same from a base in any numbering (base.mesh and base.input_vertex set), as an encoder does from
 // the base its embedded Draco stream decodes to.
 draco::Status RebuildLevels(const Hierarchy &hierarchy, RebuiltLevel base,
-                            const std::function<void(const RebuiltLevel &)> &visit);
+                            const std::function<void(RebuiltLevel &)> &visit);
 
 // Per-level statistics of a hierarchy, level 0 (base) first.
 struct LevelStats {
