@@ -69,6 +69,20 @@ void BM_BuildHierarchy(benchmark::State &state) {
 }
 BENCHMARK(BM_BuildHierarchy)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
+// As the encoder builds it: guided by the positions (here in units of 1/4096).
+void BM_BuildHierarchyGuided(benchmark::State &state) {
+  const IndexedMesh &m = Mesh(static_cast<int>(state.range(0)));
+  const CornerTable input = Table(m);
+  GuidePositions guide(m.positions.size());
+  for (size_t v = 0; v < guide.size(); ++v) {
+    for (int i = 0; i < 3; ++i) guide[v][i] = static_cast<int32_t>(std::lround(m.positions[v][i] * 4096.0f));
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(BuildHierarchy(input, HierarchyOptions(), &guide));
+  state.SetLabel(kNames[state.range(0)]);
+  state.SetItemsProcessed(state.iterations() * input.num_faces());
+}
+BENCHMARK(BM_BuildHierarchyGuided)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
 // Forward subdivision and swap undo of every level, as a decoder does it.
 void BM_RebuildLevels(benchmark::State &state) {
   const CornerTable input = Table(Mesh(static_cast<int>(state.range(0))));
