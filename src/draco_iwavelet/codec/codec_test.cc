@@ -1,7 +1,9 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -175,6 +177,28 @@ TEST(QuantizationTest, EqualsDracosOwnRoundTrip) {
   }
   EXPECT_FALSE(ComputeQuantization(*mesh, 0).ok());
   EXPECT_FALSE(ComputeQuantization(*mesh, 31).ok());
+}
+
+TEST(QuantizationTest, NonFinitePositionsAreRefusedByName) {
+  // Draco quantizes NaN to garbage and then crashes coding it; this codec refuses NaN and infinity with
+  // the position's index, in the quantizer and in the encoder.
+  for (const float bad : {std::nanf(""), std::numeric_limits<float>::infinity()}) {
+    IndexedMesh m = testdata::Icosahedron();
+    m.positions[5][1] = bad;
+    const auto mesh = ToDracoMesh(m.positions, m.faces);
+    auto params = ComputeQuantization(*mesh, 11);
+    ASSERT_FALSE(params.ok());
+    EXPECT_NE(params.status().error_msg_string().find("position 5 is not a finite number"), std::string::npos)
+        << params.status().error_msg_string();
+    QuantizationParams fine;
+    fine.bits = 11;
+    fine.range = 1;
+    EXPECT_FALSE(Quantize(fine, m.positions).ok());
+    EncoderOptions options;
+    auto bytes = Encode(*mesh, options, nullptr);
+    ASSERT_FALSE(bytes.ok());
+    EXPECT_NE(bytes.status().error_msg_string().find("not a finite number"), std::string::npos);
+  }
 }
 
 TEST(EntropyTest, DetailsRoundTripIncludingEscapes) {

@@ -1,5 +1,6 @@
 #include "draco_iwavelet/wavelet/quantization.h"
 
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -44,6 +45,14 @@ draco::StatusOr<QuantizationParams> ComputeQuantization(const draco::Mesh &mesh,
   if (bits < 1 || bits > 30) return Error("quantization bits must be 1 to 30, not " + std::to_string(bits));
   const draco::PointAttribute *pos = mesh.GetNamedAttribute(draco::GeometryAttribute::POSITION);
   if (pos == nullptr || pos->size() == 0) return Error("the mesh has no positions");
+  // Draco quantizes NaN to garbage and then crashes coding it (draco_encoder too): refused here.
+  for (uint32_t i = 0; i < pos->size(); ++i) {
+    float v[3];
+    if (!pos->ConvertValue<float, 3>(draco::AttributeValueIndex(i), v) || !std::isfinite(v[0]) ||
+        !std::isfinite(v[1]) || !std::isfinite(v[2])) {
+      return Error("position " + std::to_string(i) + " is not a finite number (NaN or infinity)");
+    }
+  }
   draco::AttributeQuantizationTransform t;
   if (!t.ComputeParameters(*pos, bits)) return Error("Draco cannot quantize these positions");
   QuantizationParams params;
@@ -57,6 +66,11 @@ draco::StatusOr<std::vector<IntPosition>> Quantize(const QuantizationParams &par
                                                    const std::vector<Position> &positions) {
   draco::AttributeQuantizationTransform t;
   if (!SetTransform(params, &t)) return Error("invalid quantization parameters");
+  for (size_t i = 0; i < positions.size(); ++i) {
+    for (const float x : positions[i]) {
+      if (!std::isfinite(x)) return Error("position " + std::to_string(i) + " is not a finite number (NaN or infinity)");
+    }
+  }
   const auto source = AttributeOf(draco::DT_FLOAT32, positions);
   auto target = AttributeOf(draco::DT_INT32, std::vector<IntPosition>(positions.size()));
   if (!t.TransformAttribute(*source, {}, target.get())) return Error("quantization failed");
