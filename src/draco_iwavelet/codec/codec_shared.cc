@@ -163,6 +163,39 @@ int LengthClass(const CornerTable &m, const std::vector<IntPosition> &v, CornerI
   return length >= (longest >> 2) ? 1 : 0;                   // at least a quarter
 }
 
+// The models of one level's split flags and their contexts: split edges nearby (0..4) x length class
+// (0..3), and from 0.3 on also x the faces about the edge's two ends together (at most 9, 11, 13, or more):
+// an edge between vertices of many faces is split more often, its ends being coarse vertices about which
+// the level's new vertices gather. Measured at qp 12: connectivity -2.4 % on 13 corpus meshes, -4.0 % on
+// mc_gyroid_ball, -1.5 % on dragon_vrip. Fresh models every level.
+constexpr int kFanClasses = 4;
+class SplitFlagModels {
+ public:
+  SplitFlagModels(const FormatFeatures &features, const CornerTable &coarse, const std::vector<IntPosition> &values)
+      : coarse_(coarse), values_(values), fans_(features.fan_split_contexts),
+        models_(kSplitNeighbourContexts * kLengthClasses * (fans_ ? kFanClasses : 1)) {
+    if (!fans_) return;
+    faces_.assign(coarse.num_vertices(), 0);
+    for (uint32_t c = 0; c < coarse.num_corners(); ++c) ++faces_[coarse.Vertex(CornerIndex(c)).value()];
+  }
+  // The model of the split flag of edge i of face f (opposite corner c).
+  BitModel *For(const SplitContext &context, uint32_t f, int i, CornerIndex c) {
+    int k = context.SplitNeighbours(f, i, c) * kLengthClasses + LengthClass(coarse_, values_, c);
+    if (fans_) {
+      const uint64_t n = uint64_t{faces_[coarse_.Vertex(Next(c)).value()]} + faces_[coarse_.Vertex(Previous(c)).value()];
+      k = k * kFanClasses + (n <= 9 ? 0 : n <= 11 ? 1 : n <= 13 ? 2 : 3);
+    }
+    return &models_[k];
+  }
+
+ private:
+  const CornerTable &coarse_;
+  const std::vector<IntPosition> &values_;
+  const bool fans_;
+  std::vector<uint32_t> faces_;  // per coarse vertex, the faces about it
+  std::vector<BitModel> models_;
+};
+
 // The context of the swap flag of the interior edge opposite corner c (a swap undone turns edge a-b into
 // x-y, x and y the corners opposite it): how many of a, b are new vertices of the level (0..2), how many
 // of x, y (0..2), and whether the undo shortens the edge (no / by less than half / by more, squared), with
@@ -222,23 +255,24 @@ draco::StatusOr<FormatFeatures> FeaturesOfVersion(uint8_t major, uint8_t minor) 
   features.split_boundary_edges = minor >= 2;
   features.geometric_contexts = minor >= 2;
   features.context_geometry = minor >= 2;
+  features.fan_split_contexts = minor >= 3;
   return features;
 }
 
 namespace {
 
-// 0.2 codes: split flags (contexts: split edges nearby x length class), then diagonal flags, one
-// range-coded section.
+// 0.2 codes: split flags (contexts: SplitFlagModels), then diagonal flags, one range-coded section.
 draco::Status EncodeCodesWithContexts(const FormatFeatures &features, const CornerTable &coarse,
                                       const std::vector<uint8_t> &codes, const std::vector<IntPosition> &values,
                                       draco::EncoderBuffer *out) {
   std::vector<uint8_t> bytes;
   RangeEncoder coder(&bytes);
-  BitModel splits[kSplitNeighbourContexts * kLengthClasses], diagonal;
+  SplitFlagModels splits(features, coarse, values);
+  BitModel diagonal;
   SplitContext context(coarse);
   ForEachSplitFlagEdge(features, coarse, [&](uint32_t f, int i, CornerIndex c) {
     const bool split = (SplitMask(codes[f]) >> i & 1u) != 0;
-    coder.EncodeBit(&splits[context.SplitNeighbours(f, i, c) * kLengthClasses + LengthClass(coarse, values, c)], split);
+    coder.EncodeBit(splits.For(context, f, i, c), split);
     context.Record(f, i, c, split);
   });
   for (const uint8_t code : codes) {
@@ -350,10 +384,10 @@ draco::Status DecodeCodes(const FormatFeatures &features, const CornerTable &coa
     size_t size;
     DRACO_RETURN_IF_ERROR(GetSection(in, "split flags", &data, &size));
     RangeDecoder coder(data, size);
-    BitModel splits[kSplitNeighbourContexts * kLengthClasses], diagonal;
+    SplitFlagModels splits(features, coarse, *geometry.coarse_values);
+    BitModel diagonal;
     ForEachSplitFlagEdge(features, coarse, [&](uint32_t f, int i, CornerIndex c) {
-      const int k = context.SplitNeighbours(f, i, c) * kLengthClasses + LengthClass(coarse, *geometry.coarse_values, c);
-      const bool split = coder.DecodeBit(&splits[k]) != 0;
+      const bool split = coder.DecodeBit(splits.For(context, f, i, c)) != 0;
       context.Record(f, i, c, split);
       if (split) record(f, i, c);
     });

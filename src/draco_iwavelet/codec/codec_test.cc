@@ -350,7 +350,7 @@ TEST(CodecTest, MustFailStreamsFailCleanly) {
   auto wrong_version = corrupt(4, 9);
   ASSERT_FALSE(wrong_version.ok());
   EXPECT_NE(wrong_version.status().error_msg_string().find("version"), std::string::npos);
-  for (const uint8_t minor : {0, 3}) {
+  for (const uint8_t minor : {0, kVersionMinor + 1}) {
     auto wrong_minor = corrupt(5, minor);
     ASSERT_FALSE(wrong_minor.ok());
     EXPECT_NE(wrong_minor.status().error_msg_string().find("version"), std::string::npos);
@@ -397,6 +397,40 @@ TEST(CodecTest, MustFailStreamsFailCleanly) {
   for (size_t at = 0; at < bytes.size(); ++at) (void)corrupt(at, static_cast<uint8_t>(bytes[at] ^ 0x5A));
 }
 
+TEST(CodecTest, SplitFlagsCountTheFansFromVersionThreeOn) {
+  // Random irregular splits of a sphere: 0.2 and 0.3 both round-trip their own split flags, and 0.3's
+  // extra context (the faces about the edge's ends) changes the code.
+  const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 3, true);
+  const CornerTable coarse = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
+  LevelConnectivity level;
+  level.codes = testdata::RandomSubdivisionCodes(coarse, 0.5, 0.5, 11);
+  const SubdivisionResult sub = Subdivide(coarse, level.codes).value();
+  std::vector<IntPosition> values;
+  for (const Position &p : m.positions) {
+    values.push_back({static_cast<int32_t>(1000 * (p[0] + 1)), static_cast<int32_t>(1000 * (p[1] + 1)),
+                      static_cast<int32_t>(1000 * (p[2] + 1))});
+  }
+  std::vector<IntPosition> fine = values;
+  fine.resize(sub.mesh.num_vertices());
+  const ConnectivityPositions geometry = {&values, &fine, coarse.num_vertices()};
+  const FormatFeatures v02 = FeaturesOfVersion(0, 2).value(), v03 = FeaturesOfVersion(0, 3).value();
+  EXPECT_FALSE(v02.fan_split_contexts);
+  EXPECT_TRUE(v03.fan_split_contexts);
+  std::vector<uint8_t> bytes[2];
+  int k = 0;
+  for (const FormatFeatures &features : {v02, v03}) {
+    draco::EncoderBuffer out;
+    ASSERT_TRUE(EncodeLevelConnectivity(features, coarse, sub.mesh, level, geometry, &out).ok());
+    draco::DecoderBuffer in;
+    in.Init(out.data(), out.size(), draco::kDracoMeshBitstreamVersion);
+    std::vector<uint8_t> codes;
+    ASSERT_TRUE(DecodeCodes(features, coarse, geometry, &in, &codes).ok());
+    EXPECT_EQ(codes, level.codes);
+    bytes[k++].assign(out.data(), out.data() + out.size());
+  }
+  EXPECT_NE(bytes[0], bytes[1]);
+}
+
 TEST(CodecTest, BoundarySplitsAreCodedFromVersionTwoOn) {
   // An open mesh whose hierarchy splits boundary edges: format 0.2 codes it, 0.1 refuses to.
   const IndexedMesh m = testdata::IcosphereWithHole(2);
@@ -435,7 +469,7 @@ TEST(CodecTest, BoundarySplitsAreCodedFromVersionTwoOn) {
   EXPECT_FALSE(DecodeCodes(v02, coarse, ConnectivityPositions(), &in, &codes).ok());
   in.Init(out02.data(), 3, draco::kDracoMeshBitstreamVersion);
   EXPECT_FALSE(DecodeCodes(v02, coarse, geometry, &in, &codes).ok());
-  for (const uint8_t minor : {0, 3}) EXPECT_FALSE(FeaturesOfVersion(0, minor).ok());
+  for (const uint8_t minor : {0, kVersionMinor + 1}) EXPECT_FALSE(FeaturesOfVersion(0, minor).ok());
   EXPECT_FALSE(FeaturesOfVersion(1, 2).ok());
 }
 
@@ -565,17 +599,20 @@ TEST(CodecTest, EncoderKeepsThePredictorOfTheSmallerStream) {
   }
 }
 
-TEST(CodecTest, GoldenStreamOfFormat02KeepsDecoding) {
-  // testdata/golden/genus3_24_qp12_v0.2.iwv was written by the first encoder of format 0.2 from the
-  // genus-3 surface below at qp 12: 12 levels of irregular subdivision. Frozen: it must keep decoding to
-  // Draco's round trip whatever the encoder writes now.
+TEST(CodecTest, GoldenStreamsOfFormat02KeepDecoding) {
+  // Written from the genus-3 surface below at qp 12 by format 0.2's encoders: genus3_24_qp12_v0.2.iwv by
+  // the first (butterfly, 12 levels), genus3_24_qp12_v0.2_midpoint.iwv by the last (the position-guided
+  // hierarchy and the midpoint predictor). Frozen: they must keep decoding to Draco's round trip.
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
-  const std::vector<uint8_t> golden = Golden("genus3_24_qp12_v0.2.iwv");
-  ASSERT_GT(golden.size(), 6u);
-  EXPECT_EQ(golden[5], 2) << "format 0.2";
-  auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
-  ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
-  EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));
+  for (const char *name : {"genus3_24_qp12_v0.2.iwv", "genus3_24_qp12_v0.2_midpoint.iwv"}) {
+    SCOPED_TRACE(name);
+    const std::vector<uint8_t> golden = Golden(name);
+    ASSERT_GT(golden.size(), 8u);
+    EXPECT_EQ(golden[5], 2) << "format 0.2";
+    auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
+    ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+    EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));
+  }
 }
 
 TEST(CodecTest, EncoderWritesTheGoldenStream) {
