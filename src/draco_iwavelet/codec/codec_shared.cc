@@ -261,7 +261,7 @@ draco::StatusOr<FormatFeatures> FeaturesOfVersion(uint8_t major, uint8_t minor) 
 
 namespace {
 
-// 0.2 codes: split flags (contexts: SplitFlagModels), then diagonal flags, one range-coded section.
+// 0.2 on: split flags (contexts: SplitFlagModels), then diagonal flags, one range-coded section.
 draco::Status EncodeCodesWithContexts(const FormatFeatures &features, const CornerTable &coarse,
                                       const std::vector<uint8_t> &codes, const std::vector<IntPosition> &values,
                                       draco::EncoderBuffer *out) {
