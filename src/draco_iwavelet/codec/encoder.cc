@@ -269,8 +269,8 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   };
   // The butterfly predicts smooth, evenly sampled surfaces better, the midpoint flat CAD parts and uneven
   // sampling (qp 12: fandisk 15,508 -> 14,678 bytes, blade 5,642 -> 5,182, but camel 17,753 -> 19,528);
-  // with choose_predictor both are coded and the smaller kept (the levels are a few per cent of the
-  // encoding time).
+  // with choose_predictor both are coded and the smaller kept (the second coding adds about 10 % to the
+  // encoding time: bunny_closed 28 ms, dragon_vrip 0.5 s).
   Predictor predictor = options.predictor;
   CodedLevels coded;
   DRACO_RETURN_IF_ERROR(code_levels(predictor, &coded));
