@@ -224,6 +224,14 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   };
   std::vector<IntPosition> level_values, predicted, update;
   std::vector<std::vector<IntPosition>> details, decoded_values;
+  // Per level, the corner of each new vertex's coarse edge and the new vertex of each coarse corner's edge:
+  // the same for either predictor, so found once.
+  std::vector<std::vector<CornerIndex>> level_corners(records.size());
+  std::vector<std::vector<VertexIndex>> level_edge_vertex(records.size());
+  for (size_t j = 0; j < records.size(); ++j) {
+    level_corners[j] = MakeEdgeCorners(records[j].coarse, records[j].parents);
+    level_edge_vertex[j] = MakeEdgeVertex(records[j].coarse, level_corners[j]);
+  }
   auto code_levels = [&](Predictor predictor, CodedLevels *coded) -> draco::Status {
     level_values.resize(finest_input_vertex.size());
     for (size_t v = 0; v < level_values.size(); ++v) level_values[v] = values[finest_input_vertex[v].value()];
@@ -249,12 +257,12 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       const LevelRecord &r = records[j];
       draco::EncoderBuffer connectivity;
       std::vector<uint8_t> geometry;
-      const std::vector<CornerIndex> corners = MakeEdgeCorners(r.coarse, r.parents);
+      const std::vector<CornerIndex> &corners = level_corners[j];
       PredictLevel(predictor, r.coarse, decoded_values[j], r.parents, corners, &predicted);
       const ConnectivityPositions level_geometry = {&decoded_values[j], &predicted, r.coarse.num_vertices()};
       DRACO_RETURN_IF_ERROR(EncodeLevelConnectivity(features, r.coarse, r.subdivided, {r.coarse_codes, r.swap_rounds},
                                                     level_geometry, &connectivity));
-      const std::vector<VertexIndex> edge_vertex = MakeEdgeVertex(r.coarse, corners);
+      const std::vector<VertexIndex> &edge_vertex = level_edge_vertex[j];
       const CornerTable &fine = j + 1 < records.size() ? records[j + 1].coarse : coarse;  // the level's own mesh
       DRACO_RETURN_IF_ERROR(geometry_coder.Encode(
           {&r.coarse, &decoded_values[j], &r.parents, &corners, &edge_vertex, &fine, predictor, &predicted},
