@@ -196,6 +196,9 @@ class LevelBuilder {
   void CloseAll();
   void RemoveLeftoverVertex(VertexIndex v);
   void RemoveBoundaryVertex(VertexIndex v);
+  // Starts a removal attempt at v (resets the commit budget): true when v's fan is free, whose faces then
+  // get a fresh release budget; *faces gets the number of faces about v.
+  bool BeginAttempt(VertexIndex v, int *faces);
   bool SwapsSinceOnFreeFaces(size_t first) const;
   static constexpr int kMaxFan = 16;
   int ReadRing(VertexIndex v, std::array<CornerIndex, kMaxFan> *fan) const;
@@ -211,9 +214,8 @@ class LevelBuilder {
     }
     return sum;
   }
-  // |2 v - p - q|^2: how far v lies from the midpoint of p and q (0 without positions).
+  // |2 v - p - q|^2 in the guiding positions (which must be set): how far v lies from the midpoint of p, q.
   int64_t MidpointDeviation(VertexIndex v, VertexIndex p, VertexIndex q) const {
-    if (pos_ == nullptr) return 0;
     int64_t sum = 0;
     for (int i = 0; i < 3; ++i) {
       const int64_t e = 2 * int64_t{pos_[v.value()][i]} - pos_[p.value()][i] - pos_[q.value()][i];
@@ -609,17 +611,8 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
     RemoveBoundaryVertex(v);
     return;
   }
-  // The attempts at v are bounded here, so v's own faces start with a fresh release budget; the budget
-  // still bounds the closing cascades beyond them.
-  bool free_fan = true;
-  int valence = 0;
-  m_.ForEachCorner(v, [&](CornerIndex c) {
-    free_fan &= face_group_[FaceOf(c)] == kNoGroup;
-    ++valence;
-  });
-  if (free_fan) m_.ForEachCorner(v, [&](CornerIndex c) { face_releases_[FaceOf(c)] = 0; });
-  commit_budget_ = kCommitsPerAttempt;
-  if (!free_fan) return;
+  int valence;  // the faces about v, which is interior
+  if (!BeginAttempt(v, &valence)) return;
   const size_t first_swap = swaps_.size();
   const bool raised = valence == 3;
   if (raised) {
@@ -684,20 +677,27 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
   if (raised && label_[v] == kFree && swaps_.size() == first_swap + 1) UndoSwapsSince(first_swap);
 }
 
+bool LevelBuilder::BeginAttempt(VertexIndex v, int *faces) {
+  // The attempts at v are bounded by their callers, so v's own faces start with a fresh release budget;
+  // the commit budget still bounds the closing cascades beyond them.
+  bool free_fan = true;
+  *faces = 0;
+  m_.ForEachCorner(v, [&](CornerIndex c) {
+    free_fan &= face_group_[FaceOf(c)] == kNoGroup;
+    ++*faces;
+  });
+  if (free_fan) m_.ForEachCorner(v, [&](CornerIndex c) { face_releases_[FaceOf(c)] = 0; });
+  commit_budget_ = kCommitsPerAttempt;
+  return free_fan;
+}
+
 void LevelBuilder::RemoveBoundaryVertex(VertexIndex v) {
   // v's whole fan is the one side of the coarse boundary edge between its boundary neighbours: it gets a
   // 2:1, 3:1 or 4:1 patch as an odd vertex's open side does, after swaps of its interior edges where it
   // holds more than 3 faces (never fewer than 2: an ear cannot split an edge). Then the patch's other new
   // odd vertices are closed as usual.
-  bool free_fan = true;
-  int faces = 0;
-  m_.ForEachCorner(v, [&](CornerIndex c) {
-    free_fan &= face_group_[FaceOf(c)] == kNoGroup;
-    ++faces;
-  });
-  if (free_fan) m_.ForEachCorner(v, [&](CornerIndex c) { face_releases_[FaceOf(c)] = 0; });
-  commit_budget_ = kCommitsPerAttempt;
-  if (!free_fan || faces < 2) return;
+  int faces;
+  if (!BeginAttempt(v, &faces) || faces < 2) return;
   const VertexIndex q = boundary_ends_[v][0], p = boundary_ends_[v][1];
   const size_t first_swap = swaps_.size();
   OpenSide side;
