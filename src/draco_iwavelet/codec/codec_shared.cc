@@ -34,22 +34,28 @@ void ForEachSplitFlagEdge(const FormatFeatures &features, const CornerTable &m, 
   }
 }
 
-// One flag per interior edge of `mesh` (canonical order): set for the edges of `edges` (vertex pairs).
-draco::Status MarkEdges(const CornerTable &mesh, const std::vector<std::array<VertexIndex, 2>> &edges,
-                        std::vector<uint8_t> *marked_corner) {
-  marked_corner->assign(mesh.num_corners(), 0);
+// The keys 3 f + i of `edges` (vertex pairs) in `mesh`, edge i of face f as ForEachInteriorEdge numbers
+// it (f the lower of the edge's two faces), sorted, each once.
+draco::Status EdgeKeys(const CornerTable &mesh, const std::vector<std::array<VertexIndex, 2>> &edges,
+                       std::vector<uint32_t> *keys) {
+  keys->clear();
   for (const auto &e : edges) {
-    const CornerIndex c = mesh.FindHalfEdge(e[0], e[1]);
-    if (c == kInvalidCornerIndex) return Error("swapped edge not in the mesh");
-    const CornerIndex p = Previous(c);  // opposite the edge
-    (*marked_corner)[p.value()] = 1;
-    if (mesh.Opposite(p) != kInvalidCornerIndex) (*marked_corner)[mesh.Opposite(p).value()] = 1;
+    const CornerIndex h = mesh.FindHalfEdge(e[0], e[1]);
+    if (h == kInvalidCornerIndex) return Error("swapped edge not in the mesh");
+    CornerIndex c = Previous(h);  // opposite the edge
+    const CornerIndex o = mesh.Opposite(c);
+    if (o == kInvalidCornerIndex) return Error("swapped edge on the boundary");
+    if (o.value() / 3 < c.value() / 3) c = o;
+    keys->push_back(c.value() / 3 * 3 + (c.value() % 3 + 1) % 3);
   }
+  std::sort(keys->begin(), keys->end());
+  keys->erase(std::unique(keys->begin(), keys->end()), keys->end());
   return draco::OkStatus();
 }
 
-// Sorted distinct keys as a count and Rice-coded gaps (gap = key - previous key - 1, the Rice parameter
-// b chosen from the mean gap): a varint count, a byte b, then a Draco DirectBitEncoder stream.
+// The corner of the key 3 f + i (EdgeKeys): the one opposite edge i of face f.
+CornerIndex CornerOfKey(uint32_t key) { return CornerIndex(key - key % 3 + (key % 3 + 2) % 3); }
+
 void EncodeSortedKeys(const std::vector<uint32_t> &keys, draco::EncoderBuffer *out) {
   draco::EncodeVarint<uint32_t>(static_cast<uint32_t>(keys.size()), out);
   if (keys.empty()) return;
@@ -326,35 +332,46 @@ draco::Status EncodeLevelConnectivity(const FormatFeatures &features, const Corn
   std::vector<uint32_t> keys;
   int flag_rounds = 0;
   for (size_t r = level.swap_rounds.size(); r-- > 0;) {
-    DRACO_RETURN_IF_ERROR(MarkEdges(mesh, level.swap_rounds[r], &marked));
     // Either mode; the smaller one is written. Flags: one bit per interior edge (0.2: range-coded with
     // fresh models of SwapContext each round). List: the sorted keys 3 f + i of the flagged edges (edge i
     // of face f, f the lower of its two faces), Rice-coded gaps.
+    DRACO_RETURN_IF_ERROR(EdgeKeys(mesh, level.swap_rounds[r], &keys));
     draco::EncoderBuffer as_flags, as_list;
-    keys.clear();
-    if (features.geometric_contexts) {
+    EncodeSortedKeys(keys, &as_list);
+    // Flags only when they save a byte per kFlagPassEdgesPerByte edges (0.1 took the smaller one), so
+    // where the list is no longer than that saving the flags cannot win and are not coded at all (most
+    // later rounds: their swaps are few).
+    const size_t threshold = features.geometric_contexts ? mesh.num_faces() * 3 / 2 / kFlagPassEdgesPerByte : 0;
+    const bool flags_may_win = as_list.size() > threshold && flag_rounds < kMaxFlagRoundsPerLevel;
+    if (flags_may_win) {
+      marked.resize(mesh.num_corners(), 0);  // all 0 between rounds
+      for (const uint32_t key : keys) {
+        const CornerIndex c = CornerOfKey(key);
+        marked[c.value()] = marked[mesh.Opposite(c).value()] = 1;
+      }
+    }
+    if (flags_may_win && features.geometric_contexts) {
       std::vector<uint8_t> bytes;
       RangeEncoder coder(&bytes);
       BitModel models[kSwapContexts];
-      ForEachInteriorEdge(mesh, [&](uint32_t f, int i, CornerIndex c) {
+      ForEachInteriorEdge(mesh, [&](uint32_t, int, CornerIndex c) {
         coder.EncodeBit(&models[SwapContext(mesh, geometry, c)], marked[c.value()] != 0);
-        if (marked[c.value()]) keys.push_back(3 * f + static_cast<uint32_t>(i));
       });
       coder.Finish();
       PutSection(bytes, &as_flags);
-    } else {
+    } else if (flags_may_win) {
       draco::RAnsBitEncoder swaps;
       swaps.StartEncoding();
-      ForEachInteriorEdge(mesh, [&](uint32_t f, int i, CornerIndex c) {
-        swaps.EncodeBit(marked[c.value()] != 0);
-        if (marked[c.value()]) keys.push_back(3 * f + static_cast<uint32_t>(i));
-      });
+      ForEachInteriorEdge(mesh, [&](uint32_t, int, CornerIndex c) { swaps.EncodeBit(marked[c.value()] != 0); });
       swaps.EndEncoding(&as_flags);
     }
-    EncodeSortedKeys(keys, &as_list);
-    // Flags only when they save a byte per kFlagPassEdgesPerByte edges (0.1 took the smaller one).
-    const size_t threshold = features.geometric_contexts ? mesh.num_faces() * 3 / 2 / kFlagPassEdgesPerByte : 0;
-    const bool list = as_list.size() <= as_flags.size() + threshold || flag_rounds >= kMaxFlagRoundsPerLevel;
+    if (flags_may_win) {
+      for (const uint32_t key : keys) {
+        const CornerIndex c = CornerOfKey(key);
+        marked[c.value()] = marked[mesh.Opposite(c).value()] = 0;
+      }
+    }
+    const bool list = !flags_may_win || as_list.size() <= as_flags.size() + threshold;
     flag_rounds += list ? 0 : 1;
     out->Encode(static_cast<uint8_t>(list ? 1 : 0));
     const draco::EncoderBuffer &chosen = list ? as_list : as_flags;
