@@ -262,6 +262,7 @@ draco::StatusOr<FormatFeatures> FeaturesOfVersion(uint8_t major, uint8_t minor) 
   features.geometric_contexts = minor >= 2;
   features.context_geometry = minor >= 2;
   features.fan_split_contexts = minor >= 3;
+  features.rounding_contexts = minor >= 4;
   return features;
 }
 

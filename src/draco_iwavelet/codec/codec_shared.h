@@ -20,8 +20,8 @@ namespace draco_iwavelet {
 
 constexpr char kMagic[4] = {'I', 'W', 'V', 'L'};
 constexpr uint8_t kVersionMajor = 0;
-// The version the encoder writes. A decoder reads 0.1 to 0.3 (FeaturesOfVersion).
-constexpr uint8_t kVersionMinor = 3;
+// The version the encoder writes. A decoder reads 0.1 to 0.4 (FeaturesOfVersion).
+constexpr uint8_t kVersionMinor = 4;
 constexpr uint8_t kOldestVersionMinor = 1;
 constexpr uint32_t kMaxLevels = 64;
 // The embedded Draco base stream carries positions at no more than this many bits (Draco's symbol coder
@@ -46,6 +46,9 @@ struct FormatFeatures {
   bool context_geometry = true;
   // 0.3 on: the split flags' contexts also count the faces about the edge's ends (SplitFlagModels).
   bool fan_split_contexts = true;
+  // 0.4 on: the details' bit lengths and signs in the context of the prediction's rounding bit
+  // (GeometryCoder's rounding_contexts).
+  bool rounding_contexts = true;
 };
 // The features of version major.minor; an error naming the version for one this decoder does not read.
 draco::StatusOr<FormatFeatures> FeaturesOfVersion(uint8_t major, uint8_t minor);

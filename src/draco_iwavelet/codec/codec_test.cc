@@ -131,6 +131,42 @@ TEST(LiftingTest, FastPathEqualsTheSparseMatrixReference) {
   }
 }
 
+TEST(LiftingTest, RoundingBitsAreTheHalfBitOfTheReferencePrediction) {
+  // RoundingBits(ScaledPredictAtCorner) against the sparse-matrix reference in sixteenths: bit i is bit 3
+  // of P16 C (the fraction the floor drops is at least 1/2), and RoundDown is floor(P16 C / 16).
+  const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
+  for (const size_t cut : {size_t{0}, size_t{4}}) {
+    const std::vector<Face> faces(m.faces.begin() + cut, m.faces.end());
+    const CornerTable coarse = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), faces).value();
+    const SubdivisionResult sub = Subdivide(coarse, testdata::RandomSubdivisionCodes(coarse, 0.6, 7)).value();
+    std::mt19937 rng(7);
+    std::vector<IntPosition> values(coarse.num_vertices());
+    for (IntPosition &v : values) {
+      for (int32_t &x : v) x = static_cast<int32_t>(rng() % (uint32_t{1} << 30)) - (1 << 29);
+    }
+    for (const Predictor predictor : {Predictor::kMidpoint, Predictor::kButterfly}) {
+      const Eigen::SparseMatrix<int64_t, Eigen::RowMajor> p16 = PredictionMatrix16(predictor, coarse, sub);
+      int set = 0;
+      for (size_t k = 0; k < sub.parents.size(); ++k) {
+        const ScaledPrediction p =
+            ScaledPredictAtCorner(predictor, coarse, values, sub.parents[k][0], sub.parents[k][1], sub.parent_corner[k]);
+        const uint8_t bits = RoundingBits(p);
+        for (int i = 0; i < 3; ++i) {
+          int64_t sum16 = 0;
+          for (Eigen::SparseMatrix<int64_t, Eigen::RowMajor>::InnerIterator it(p16, static_cast<Eigen::Index>(k)); it; ++it) {
+            sum16 += it.value() * values[it.col()][i];
+          }
+          EXPECT_EQ(bits >> i & 1, (sum16 >> 3) & 1) << "vertex " << k << " axis " << i;
+          EXPECT_EQ(RoundDown(p)[i], sum16 >> 4);
+          set += bits >> i & 1;
+        }
+      }
+      EXPECT_GT(set, 0);
+      EXPECT_LT(set, static_cast<int>(3 * sub.parents.size()));
+    }
+  }
+}
+
 TEST(LiftingTest, SynthesisFromCornersEqualsSynthesisBySearch) {
   // The decoder's synthesis takes each new vertex's corner from the subdivision instead of searching.
   const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
@@ -599,16 +635,19 @@ TEST(CodecTest, EncoderKeepsThePredictorOfTheSmallerStream) {
   }
 }
 
-TEST(CodecTest, GoldenStreamsOfFormat02KeepDecoding) {
-  // Written from the genus-3 surface below at qp 12 by format 0.2's encoders: genus3_24_qp12_v0.2.iwv by
-  // the first (butterfly, 12 levels), genus3_24_qp12_v0.2_midpoint.iwv by the last (the position-guided
-  // hierarchy and the midpoint predictor). Frozen: they must keep decoding to Draco's round trip.
+TEST(CodecTest, GoldenStreamsOfFormats02And03KeepDecoding) {
+  // Written from the genus-3 surface below at qp 12 by earlier encoders: genus3_24_qp12_v0.2.iwv by format
+  // 0.2's first (butterfly, 12 levels), genus3_24_qp12_v0.2_midpoint.iwv by its last (the position-guided
+  // hierarchy and the midpoint predictor), genus3_24_qp12_v0.3.iwv by the last of format 0.3. Frozen: they
+  // must keep decoding to Draco's round trip.
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
-  for (const char *name : {"genus3_24_qp12_v0.2.iwv", "genus3_24_qp12_v0.2_midpoint.iwv"}) {
+  const std::pair<const char *, uint8_t> goldens[] = {
+      {"genus3_24_qp12_v0.2.iwv", 2}, {"genus3_24_qp12_v0.2_midpoint.iwv", 2}, {"genus3_24_qp12_v0.3.iwv", 3}};
+  for (const auto &[name, minor] : goldens) {
     SCOPED_TRACE(name);
     const std::vector<uint8_t> golden = Golden(name);
     ASSERT_GT(golden.size(), 8u);
-    EXPECT_EQ(golden[5], 2) << "format 0.2";
+    EXPECT_EQ(golden[5], minor) << "format 0." << int{minor};
     auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
     ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
     EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));

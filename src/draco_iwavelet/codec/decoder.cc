@@ -151,7 +151,7 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
   std::vector<IntPosition> details, update, predicted;
   // 0.2 reads the new level's predictions twice, for the swap contexts and in the geometry coder.
   const bool uses_predictions = header.features.geometric_contexts || header.features.context_geometry;
-  GeometryCoder geometry_coder;
+  GeometryCoder geometry_coder(header.features.rounding_contexts);
   for (int j = 0; j < last; ++j) {
     const std::string where = "level " + std::to_string(j + 1) + ": ";
     if (!in.GetChunk(&chunk, &chunk_size)) return Error(where + "truncated connectivity chunk");

@@ -252,7 +252,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       }
       decoded_values[j] = level_values;
     }
-    GeometryCoder geometry_coder;
+    GeometryCoder geometry_coder(features.rounding_contexts);
     for (size_t j = 0; j < records.size(); ++j) {
       const LevelRecord &r = records[j];
       draco::EncoderBuffer connectivity;

@@ -142,28 +142,38 @@ struct DecodeSide {
   RangeDecoder rc;
 };
 
+// The models one value is coded with.
+struct ValueModels {
+  BitModel *tree;      // the bit-length tree's nodes 1..7
+  BitModel *zero_one;  // in place of tree[4], the node that tells bit length 0 from 1
+  BitModel *extra;     // the unary bins beyond bit length 7
+  BitModel *mantissa;  // per bit length, the bit below the leading one
+  BitModel *sign_one;  // the sign of magnitude 1; nullptr: a direct bit
+  BitModel *sign_more; // the sign of larger magnitudes; nullptr: a direct bit
+};
+
 // One signed value: its magnitude's bit length L (0..39) as S = min(L, 7) in a three-level binary tree
 // (most significant bit first, node models tree[1..7]: node 1, then 2 + first bit, then 4 + first two
-// bits), for S = 7 then L - 7 in unary (bin i: "L > 7 + i", models extra[min(i, 7)]); for L >= 2 the
-// bit below the leading one with mantissa[L] and the L - 2 bits below it direct in runs of at most 16
-// (the first run the top ((L - 3) mod 16) + 1 bits); then for a nonzero value its sign (1: negative).
-inline void EncodeValue(RangeEncoder *rc, BitModel *tree, BitModel *extra, BitModel *mantissa, BitModel *sign,
-                        int64_t value, int flip = 0) {
+// bits; node 4 is zero_one), for S = 7 then L - 7 in unary (bin i: "L > 7 + i", models extra[min(i, 7)]);
+// for L >= 2 the bit below the leading one with mantissa[L] and the L - 2 bits below it direct in runs of
+// at most 16 (the first run the top ((L - 3) mod 16) + 1 bits); then for a nonzero value its sign (1:
+// negative, xor flip).
+inline void EncodeValue(RangeEncoder *rc, const ValueModels &models, int64_t value, int flip = 0) {
   const uint64_t m = Abs64(value);
   const int len = BitLength(m);
   const int sym = len < 7 ? len : 7;
   int node = 1;
   for (int b = 2; b >= 0; --b) {
     const int bit = (sym >> b) & 1;
-    rc->EncodeBit(&tree[node], bit);
+    rc->EncodeBit(node == 4 ? models.zero_one : &models.tree[node], bit);
     node = 2 * node + bit;
   }
   if (sym == 7) {
-    for (int i = 0; 7 + i <= len; ++i) rc->EncodeBit(&extra[i < 7 ? i : 7], 7 + i < len ? 1 : 0);
+    for (int i = 0; 7 + i <= len; ++i) rc->EncodeBit(&models.extra[i < 7 ? i : 7], 7 + i < len ? 1 : 0);
   }
   if (len >= 2) {
     const int below = len - 2;
-    rc->EncodeBit(&mantissa[len], static_cast<int>((m >> below) & 1u));
+    rc->EncodeBit(&models.mantissa[len], static_cast<int>((m >> below) & 1u));
     for (int left = below; left > 0;) {
       const int run = left > 16 ? left - 16 * ((left - 1) / 16) : left;
       left -= run;
@@ -171,6 +181,7 @@ inline void EncodeValue(RangeEncoder *rc, BitModel *tree, BitModel *extra, BitMo
     }
   }
   if (m != 0) {
+    BitModel *sign = m == 1 ? models.sign_one : models.sign_more;
     if (sign != nullptr) {
       rc->EncodeBit(sign, (value < 0 ? 1 : 0) ^ flip);
     } else {
@@ -180,22 +191,21 @@ inline void EncodeValue(RangeEncoder *rc, BitModel *tree, BitModel *extra, BitMo
 }
 
 // What EncodeValue wrote; false on a bit length of kMaxBitLength or more (the terminating 0 never came).
-inline bool DecodeValue(RangeDecoder *rc, BitModel *tree, BitModel *extra, BitModel *mantissa, BitModel *sign,
-                        int64_t *out, int flip = 0) {
+inline bool DecodeValue(RangeDecoder *rc, const ValueModels &models, int64_t *out, int flip = 0) {
   int node = 1;
-  node = 2 * node + rc->DecodeBit(&tree[node]);
-  node = 2 * node + rc->DecodeBit(&tree[node]);
-  node = 2 * node + rc->DecodeBit(&tree[node]);
+  node = 2 * node + rc->DecodeBit(&models.tree[node]);
+  node = 2 * node + rc->DecodeBit(&models.tree[node]);
+  node = 2 * node + rc->DecodeBit(node == 4 ? models.zero_one : &models.tree[node]);
   int len = node - 8;
   if (len == 7) {
-    for (int i = 0; rc->DecodeBit(&extra[i < 7 ? i : 7]); ++i) {
+    for (int i = 0; rc->DecodeBit(&models.extra[i < 7 ? i : 7]); ++i) {
       if (++len == GeometryCoder::kMaxBitLength) return false;
     }
   }
   uint64_t mag = static_cast<uint64_t>(len);  // 0 or 1 when len < 2
   if (len >= 2) {
     const int below = len - 2;
-    const uint64_t top = static_cast<uint64_t>(rc->DecodeBit(&mantissa[len]));
+    const uint64_t top = static_cast<uint64_t>(rc->DecodeBit(&models.mantissa[len]));
     uint64_t rest = 0;
     if (below <= 16) {
       if (below > 0) rest = rc->DecodeDirectBits(below);
@@ -208,6 +218,7 @@ inline bool DecodeValue(RangeDecoder *rc, BitModel *tree, BitModel *extra, BitMo
     }
     mag = (uint64_t{1} << (len - 1)) | (top << below) | rest;
   }
+  BitModel *sign = mag == 1 ? models.sign_one : models.sign_more;
   const int negative = mag == 0 ? 0 : sign != nullptr ? rc->DecodeBit(sign) ^ flip : rc->DecodeDirectBit();
   *out = negative ? -static_cast<int64_t>(mag) : static_cast<int64_t>(mag);
   return true;
@@ -313,12 +324,34 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, Side *side, std::vecto
       t[f.axis[2]] = TangentPrediction(f, t[f.axis[0]], t[f.axis[1]]);
       for (int i = 0; i < 3; ++i) s[i] += t[i];
     }
+    // The models of each role; with rounding contexts (0.4 on) by the rounding bit h of the prediction on
+    // the role's axis: the bit-length node of 0 against 1, and the sign of magnitude 1 (else roles 0 and 1
+    // code signs as direct bits).
+    ValueModels models[3];
+    for (int role = 0; role < 3; ++role) {
+      BitModel *tree = tree_[role][f.length_class];
+      models[role] = {tree, &tree[4], extra_[role], mantissa_[role], nullptr, nullptr};
+    }
+    models[2].sign_one = models[2].sign_more = &sign_[f.convex];
+    if (rounding_contexts_) {
+      const uint8_t bits = RoundingBits(ScaledPredictAtCorner(level.predictor, coarse, values, coarse.Vertex(c),
+                                                              coarse.Vertex(Next(c)), c));
+      for (int role = 0; role < 3; ++role) {
+        const int h = bits >> f.axis[role] & 1;
+        models[role].zero_one = &rounded_zero_one_[role][h][f.length_class];
+        if (role < 2) {
+          models[role].sign_one = &plane_sign_one_[role][h];
+          models[role].sign_more = &plane_sign_more_[role];
+        } else {
+          models[role].sign_one = &convex_sign_one_[f.convex][h];
+        }
+      }
+    }
     IntPosition &d = (*details)[k];
     if constexpr (Side::kDecoding) {
       int64_t x, y, r;
-      if (!DecodeValue(&side->rc, tree_[0][f.length_class], extra_[0], mantissa_[0], nullptr, &x) ||
-          !DecodeValue(&side->rc, tree_[1][f.length_class], extra_[1], mantissa_[1], nullptr, &y) ||
-          !DecodeValue(&side->rc, tree_[2][f.length_class], extra_[2], mantissa_[2], &sign_[f.convex], &r, f.flip)) {
+      if (!DecodeValue(&side->rc, models[0], &x) || !DecodeValue(&side->rc, models[1], &y) ||
+          !DecodeValue(&side->rc, models[2], &r, f.flip)) {
         return false;
       }
       const int64_t u = x + s[f.axis[0]], v = y + s[f.axis[1]], z = TangentPrediction(f, x, y) + r + s[f.axis[2]];
@@ -330,9 +363,9 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, Side *side, std::vecto
       d[f.axis[2]] = static_cast<int32_t>(z);
     } else {
       const int64_t x = d[f.axis[0]] - s[f.axis[0]], y = d[f.axis[1]] - s[f.axis[1]];
-      EncodeValue(&side->rc, tree_[0][f.length_class], extra_[0], mantissa_[0], nullptr, x);
-      EncodeValue(&side->rc, tree_[1][f.length_class], extra_[1], mantissa_[1], nullptr, y);
-      EncodeValue(&side->rc, tree_[2][f.length_class], extra_[2], mantissa_[2], &sign_[f.convex],
+      EncodeValue(&side->rc, models[0], x);
+      EncodeValue(&side->rc, models[1], y);
+      EncodeValue(&side->rc, models[2],
                   d[f.axis[2]] - s[f.axis[2]] - TangentPrediction(f, x, y), f.flip);
     }
   }

@@ -1,6 +1,6 @@
-// The geometry code of format 0.2: the details of each level through an adaptive binary range coder
+// The geometry code of formats 0.2 to 0.4: the details of each level through an adaptive binary range coder
 // (entropy/range_coder.h), in a per-vertex order taken from the coarse mesh, which the decoder has before
-// it reads them. Specified in docs/bitstream.md ("Geometry chunk, format 0.2").
+// it reads them. Specified in docs/bitstream.md ("Geometry chunk").
 //
 // The butterfly's error on a smooth surface is mostly tangential (measured on bunny_closed at qp 12: mean
 // |component| 14 along the split edge, 15 across it, 4.5 along the normal), so per new vertex, with n the
@@ -56,6 +56,13 @@ std::vector<CornerIndex> MakeEdgeCorners(const CornerTable &coarse, const std::v
 // 1, 2, ... in order by the encoder and the decoder alike.
 class GeometryCoder {
  public:
+  // rounding_contexts (format 0.4 on): the bit lengths and the signs of every role are coded in the
+  // context of the rounding bit of the wavelet's prediction on the role's axis (RoundingBits), and the
+  // signs of roles 0 and 1 through models instead of direct bits. A prediction rounded down by half a
+  // unit or more leaves a detail that leans positive: on blade (a subdivision surface whose new vertices
+  // sit at the rounded midpoints) the detail is 0 where a + b is even and 0 or 1 where it is odd.
+  explicit GeometryCoder(bool rounding_contexts = false) : rounding_contexts_(rounding_contexts) {}
+
   // Appends the range-coded details of one level to *out. Fails on a level whose tables do not match.
   draco::Status Encode(const LevelGeometry &level, const std::vector<IntPosition> &details, std::vector<uint8_t> *out);
   // Reads exactly `size` bytes: the details of one level, one per parent. Safe for untrusted input:
@@ -71,10 +78,18 @@ class GeometryCoder {
   template <class Side>
   bool CodeLevel(const LevelGeometry &level, Side *side, std::vector<IntPosition> *details);
 
+  const bool rounding_contexts_;
   BitModel tree_[kRoles][kLengthClasses][8];  // bit-length tree nodes 1..7
   BitModel extra_[kRoles][8];                 // unary bins of bit lengths beyond 7
   BitModel mantissa_[kRoles][kMaxBitLength + 1];
-  BitModel sign_[2];  // of role 2, on a concave / convex edge (roles 0 and 1: direct bits)
+  BitModel sign_[2];  // of role 2, on a concave / convex edge
+  // With rounding contexts (else unused): in place of tree node 4, [role][rounding bit][length class]; the
+  // sign of magnitude 1 of roles 0 and 1 [role][rounding bit] and of role 2 [convex][rounding bit]; the
+  // sign of larger magnitudes of roles 0 and 1 (without: direct bits).
+  BitModel rounded_zero_one_[kRoles][2][kLengthClasses];
+  BitModel plane_sign_one_[2][2];
+  BitModel convex_sign_one_[2][2];
+  BitModel plane_sign_more_[2];
   std::vector<IntPosition> own_predicted_;  // PredictLevel, when the caller gives none
   const IntPosition *predicted_ = nullptr;  // the coarse values, then the new vertices' predictions
 };

@@ -47,8 +47,9 @@ Level MakeLevel(uint32_t seed, int bits, size_t cut, Detail detail) {
   return level;
 }
 
-std::vector<uint8_t> EncodeLevels(const std::vector<Level> &levels) {
-  GeometryCoder coder;
+// rounding: the coder of format 0.4 on (rounding contexts), else that of 0.2 and 0.3.
+std::vector<uint8_t> EncodeLevels(const std::vector<Level> &levels, bool rounding) {
+  GeometryCoder coder(rounding);
   std::vector<uint8_t> bytes;
   for (const Level &level : levels) {
     std::vector<uint8_t> chunk;
@@ -60,9 +61,9 @@ std::vector<uint8_t> EncodeLevels(const std::vector<Level> &levels) {
   return bytes;
 }
 
-draco::Status DecodeLevels(const std::vector<Level> &levels, const std::vector<uint8_t> &bytes,
+draco::Status DecodeLevels(const std::vector<Level> &levels, const std::vector<uint8_t> &bytes, bool rounding,
                            std::vector<std::vector<IntPosition>> *out) {
-  GeometryCoder coder;
+  GeometryCoder coder(rounding);
   out->assign(levels.size(), {});
   size_t at = 0;
   for (size_t j = 0; j < levels.size(); ++j) {
@@ -79,12 +80,15 @@ draco::Status DecodeLevels(const std::vector<Level> &levels, const std::vector<u
 }
 
 void ExpectRoundTrip(const std::vector<Level> &levels) {
-  const std::vector<uint8_t> bytes = EncodeLevels(levels);
-  std::vector<std::vector<IntPosition>> back;
-  const draco::Status status = DecodeLevels(levels, bytes, &back);
-  ASSERT_TRUE(status.ok()) << status.error_msg_string();
-  for (size_t j = 0; j < levels.size(); ++j) EXPECT_EQ(back[j], levels[j].details) << "level " << j;
-  EXPECT_EQ(bytes, EncodeLevels(levels)) << "the encoder is deterministic";
+  for (const bool rounding : {false, true}) {
+    SCOPED_TRACE(rounding ? "rounding contexts" : "without rounding contexts");
+    const std::vector<uint8_t> bytes = EncodeLevels(levels, rounding);
+    std::vector<std::vector<IntPosition>> back;
+    const draco::Status status = DecodeLevels(levels, bytes, rounding, &back);
+    ASSERT_TRUE(status.ok()) << status.error_msg_string();
+    for (size_t j = 0; j < levels.size(); ++j) EXPECT_EQ(back[j], levels[j].details) << "level " << j;
+    EXPECT_EQ(bytes, EncodeLevels(levels, rounding)) << "the encoder is deterministic";
+  }
 }
 
 TEST(GeometryCoderTest, SmallDetailsRoundTripOverLevelsWithBoundaries) {
@@ -117,38 +121,40 @@ TEST(GeometryCoderTest, TruncatedAndCorruptChunksFailCleanly) {
   std::vector<Level> levels = {MakeLevel(21, 12, 0, [](std::mt19937 &rng) {
     return static_cast<int32_t>(rng() % 200) - 100;
   })};
-  const std::vector<uint8_t> bytes = EncodeLevels(levels);
-  std::vector<std::vector<IntPosition>> back;
-  ASSERT_TRUE(DecodeLevels(levels, bytes, &back).ok());
-  GeometryCoder coder;
-  const std::vector<uint8_t> chunk(bytes.begin() + 2, bytes.end());
-  for (size_t n = 0; n < chunk.size(); ++n) {
-    GeometryCoder fresh;
-    const std::vector<uint8_t> prefix(chunk.begin(), chunk.begin() + n);
-    EXPECT_FALSE(fresh.Decode(levels[0].View(), prefix.data(), prefix.size(), &back[0]).ok()) << "prefix of " << n;
+  for (const bool rounding : {false, true}) {
+    SCOPED_TRACE(rounding ? "rounding contexts" : "without rounding contexts");
+    const std::vector<uint8_t> bytes = EncodeLevels(levels, rounding);
+    std::vector<std::vector<IntPosition>> back;
+    ASSERT_TRUE(DecodeLevels(levels, bytes, rounding, &back).ok());
+    const std::vector<uint8_t> chunk(bytes.begin() + 2, bytes.end());
+    for (size_t n = 0; n < chunk.size(); ++n) {
+      GeometryCoder fresh(rounding);
+      const std::vector<uint8_t> prefix(chunk.begin(), chunk.begin() + n);
+      EXPECT_FALSE(fresh.Decode(levels[0].View(), prefix.data(), prefix.size(), &back[0]).ok()) << "prefix of " << n;
+    }
+    std::vector<uint8_t> longer = chunk;
+    longer.push_back(0);
+    EXPECT_FALSE(GeometryCoder(rounding).Decode(levels[0].View(), longer.data(), longer.size(), &back[0]).ok());
+    // Every byte flipped: an error or other details, never a crash. (A flip in the last bytes of the flush
+    // may leave the code inside the final interval, so those may pass unnoticed.)
+    int failed = 0;
+    for (size_t at = 0; at < chunk.size(); ++at) {
+      std::vector<uint8_t> bad = chunk;
+      bad[at] ^= 0x5A;
+      GeometryCoder fresh(rounding);
+      const draco::Status status = fresh.Decode(levels[0].View(), bad.data(), bad.size(), &back[0]);
+      failed += !status.ok() || back[0] != levels[0].details;
+    }
+    EXPECT_GE(failed + 4, static_cast<int>(chunk.size())) << "corruption before the flush changes the result or fails";
+    // All 0xFF bytes (the longest unary codes): fails, bounded work.
+    const std::vector<uint8_t> ones(chunk.size(), 0xFF);
+    EXPECT_FALSE(GeometryCoder(rounding).Decode(levels[0].View(), ones.data(), ones.size(), &back[0]).ok());
+    // Tables that do not fit each other are refused, not followed.
+    LevelGeometry wrong = levels[0].View();
+    const std::vector<CornerIndex> short_corners(3);
+    wrong.corners = &short_corners;
+    EXPECT_FALSE(GeometryCoder(rounding).Decode(wrong, chunk.data(), chunk.size(), &back[0]).ok());
   }
-  std::vector<uint8_t> longer = chunk;
-  longer.push_back(0);
-  EXPECT_FALSE(GeometryCoder().Decode(levels[0].View(), longer.data(), longer.size(), &back[0]).ok());
-  // Every byte flipped: an error or other details, never a crash. (A flip in the last bytes of the flush
-  // may leave the code inside the final interval, so those may pass unnoticed.)
-  int failed = 0;
-  for (size_t at = 0; at < chunk.size(); ++at) {
-    std::vector<uint8_t> bad = chunk;
-    bad[at] ^= 0x5A;
-    GeometryCoder fresh;
-    const draco::Status status = fresh.Decode(levels[0].View(), bad.data(), bad.size(), &back[0]);
-    failed += !status.ok() || back[0] != levels[0].details;
-  }
-  EXPECT_GE(failed + 4, static_cast<int>(chunk.size())) << "corruption before the flush changes the result or fails";
-  // All 0xFF bytes (the longest unary codes): fails, bounded work.
-  const std::vector<uint8_t> ones(chunk.size(), 0xFF);
-  EXPECT_FALSE(GeometryCoder().Decode(levels[0].View(), ones.data(), ones.size(), &back[0]).ok());
-  // Tables that do not fit each other are refused, not followed.
-  LevelGeometry wrong = levels[0].View();
-  const std::vector<CornerIndex> short_corners(3);
-  wrong.corners = &short_corners;
-  EXPECT_FALSE(GeometryCoder().Decode(wrong, chunk.data(), chunk.size(), &back[0]).ok());
 }
 
 }  // namespace

@@ -10,28 +10,48 @@ IntPosition Predict(Predictor predictor, const CornerTable &coarse, const std::v
   return PredictAtCorner(predictor, coarse, values, a, b, coarse.FindHalfEdge(a, b));
 }
 
-IntPosition PredictAtCorner(Predictor predictor, const CornerTable &coarse, const std::vector<IntPosition> &values,
-                            VertexIndex a, VertexIndex b, CornerIndex ca) {
+ScaledPrediction ScaledPredictAtCorner(Predictor predictor, const CornerTable &coarse,
+                                       const std::vector<IntPosition> &values, VertexIndex a, VertexIndex b,
+                                       CornerIndex ca) {
   const IntPosition &va = values[a.value()], &vb = values[b.value()];
-  if (predictor == Predictor::kMidpoint) return PredictMidpoint(va, vb);
+  ScaledPrediction p;
+  auto midpoint = [&] {
+    for (int i = 0; i < 3; ++i) p.sum[i] = int64_t{va[i]} + vb[i];
+    p.shift = 1;
+    return p;
+  };
+  if (predictor == Predictor::kMidpoint) return midpoint();
   // Face (a, b, c) holds a->b; face (d, b, a) holds b->a.
-  if (ca == kInvalidCornerIndex) return PredictMidpoint(va, vb);
+  if (ca == kInvalidCornerIndex) return midpoint();
   const CornerIndex od = coarse.Opposite(Previous(ca));
-  if (od == kInvalidCornerIndex) return PredictMidpoint(va, vb);
+  if (od == kInvalidCornerIndex) return midpoint();
   const CornerIndex wings[4] = {coarse.Opposite(ca), coarse.Opposite(Next(ca)), coarse.Opposite(Next(od)),
                                 coarse.Opposite(Previous(od))};
   for (const CornerIndex &w : wings) {
-    if (w == kInvalidCornerIndex) return PredictMidpoint(va, vb);
+    if (w == kInvalidCornerIndex) return midpoint();
   }
   const IntPosition &vc = values[coarse.Vertex(Previous(ca)).value()], &vd = values[coarse.Vertex(od).value()];
-  IntPosition p;
   for (int i = 0; i < 3; ++i) {
     int64_t sum = 8 * (int64_t{va[i]} + vb[i]) + 2 * (int64_t{vc[i]} + vd[i]);
     for (const CornerIndex &w : wings) sum -= values[coarse.Vertex(w).value()][i];
-    const int64_t q = sum >> 4;  // floor division by 16 (arithmetic shift)
-    p[i] = static_cast<int32_t>(q < INT32_MIN ? INT32_MIN : q > INT32_MAX ? INT32_MAX : q);
+    p.sum[i] = sum;
   }
+  p.shift = 4;
   return p;
+}
+
+IntPosition RoundDown(const ScaledPrediction &p) {
+  IntPosition r;
+  for (int i = 0; i < 3; ++i) {
+    const int64_t q = p.sum[i] >> p.shift;  // floor division (arithmetic shift)
+    r[i] = static_cast<int32_t>(q < INT32_MIN ? INT32_MIN : q > INT32_MAX ? INT32_MAX : q);
+  }
+  return r;
+}
+
+IntPosition PredictAtCorner(Predictor predictor, const CornerTable &coarse, const std::vector<IntPosition> &values,
+                            VertexIndex a, VertexIndex b, CornerIndex ca) {
+  return RoundDown(ScaledPredictAtCorner(predictor, coarse, values, a, b, ca));
 }
 
 void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,

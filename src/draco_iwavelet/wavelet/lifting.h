@@ -35,6 +35,25 @@ enum class Predictor : uint8_t {
 IntPosition Predict(Predictor predictor, const CornerTable &coarse, const std::vector<IntPosition> &values,
                     VertexIndex a, VertexIndex b);
 
+// A prediction before its rounding: the exact value is sum / 2^shift per coordinate (shift 1 for the
+// midpoint, 4 for the butterfly); the predictions below are its floor.
+struct ScaledPrediction {
+  std::array<int64_t, 3> sum;
+  int shift;
+};
+ScaledPrediction ScaledPredictAtCorner(Predictor predictor, const CornerTable &coarse,
+                                       const std::vector<IntPosition> &values, VertexIndex a, VertexIndex b,
+                                       CornerIndex ca);
+// floor(sum / 2^shift), clamped to 32 bits.
+IntPosition RoundDown(const ScaledPrediction &p);
+// Bit i set where the floor took half a unit or more off coordinate i (the fraction below it is >= 1/2):
+// there the detail leans to the positive side (format 0.4's rounding contexts).
+inline uint8_t RoundingBits(const ScaledPrediction &p) {
+  uint8_t bits = 0;
+  for (int i = 0; i < 3; ++i) bits |= static_cast<uint8_t>((static_cast<uint64_t>(p.sum[i]) >> (p.shift - 1) & 1u) << i);
+  return bits;
+}
+
 // The prediction from the corner at a of the face holding the directed coarse edge a->b (what
 // coarse.FindHalfEdge(a, b) returns), or the midpoint of a and b when ca is kInvalidCornerIndex: the
 // same as Predict without the search.
