@@ -1,7 +1,7 @@
 // iwavelet_encoder: encodes a mesh into the progressive iwavelet stream, where draco_encoder is used.
 //
-//   iwavelet_encoder -i IN -o OUT [-qp N] [-cl N] [--lifting] [--coarse-levels all|auto|fewest]
-//                    [--predictor auto|butterfly|midpoint] [--json]
+//   iwavelet_encoder -i IN -o OUT [-qp N] [-cl N|auto] [--lifting] [--coarse-levels all|auto|fewest]
+//                    [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always] [--json]
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -18,8 +18,9 @@ using namespace draco_iwavelet;
 
 void Usage(FILE *out) {
   std::fprintf(out,
-               "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-cl N] [--lifting] [--coarse-levels all|auto|fewest]\n"
-               "                        [--predictor auto|butterfly|midpoint] [--json]\n"
+               "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-cl N|auto] [--lifting] [--coarse-levels all|auto|fewest]\n"
+               "                        [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]\n"
+               "                        [--json]\n"
                "\n"
                "Encodes the positions and triangles of a mesh (PLY, OBJ, STL, glTF, GLB: what Draco\n"
                "reads) as an irregular wavelet hierarchy: a Draco edgebreaker base mesh, then one chunk\n"
@@ -28,7 +29,8 @@ void Usage(FILE *out) {
                "  -i IN      input mesh\n"
                "  -o OUT     output stream (written only when complete)\n"
                "  -qp N      position quantization bits, 1 to 30 (default 11, as draco_encoder)\n"
-               "  -cl N      compression level 0 to 10 (default 7); Draco's effort on the base mesh\n"
+               "  -cl N|auto Draco's compression level 0 to 10 for the base mesh; auto (default): the\n"
+               "             smaller of Draco's streams at 7 and at 10\n"
                "  --lifting  add the wavelet update step (eq. 19-20): smoother coarse levels; for\n"
                "             lossless size it does not pay (measured +0.01 percent), so it is off by default\n"
                "  --coarse-levels all|auto|fewest\n"
@@ -39,6 +41,12 @@ void Usage(FILE *out) {
                "             the wavelet's prediction of each new vertex: butterfly (smooth surfaces) or\n"
                "             the edge midpoint (flat CAD parts, uneven sampling); auto (default): the\n"
                "             levels are coded with both and the smaller stream is kept\n"
+               "  --near-midpoints auto|never|always\n"
+               "             always: a vertex splits an edge of the coarser level only near its midpoint\n"
+               "             (within 1/16 of its length), else it stays in a coarser level or the base;\n"
+               "             never: anywhere; auto (default): where at least 8 percent of the splits lie\n"
+               "             outside the sphere over their edge (CAD parts), both are coded and the\n"
+               "             smaller stream is kept\n"
                "  --json     print the statistics as one JSON object\n"
                "  -h         this help\n");
 }
@@ -64,7 +72,12 @@ int main(int argc, char **argv) {
     } else if (arg == "-qp" && has_value) {
       if (!tools::ParseInt(argv[++i], 1, 30, &options.quantization_bits)) return Fail("-qp must be 1 to 30");
     } else if (arg == "-cl" && has_value) {
-      if (!tools::ParseInt(argv[++i], 0, 10, &options.compression_level)) return Fail("-cl must be 0 to 10");
+      const std::string v = argv[++i];
+      if (v == "auto") {
+        options.compression_level = EncoderOptions::kAutoCompressionLevel;
+      } else if (!tools::ParseInt(v.c_str(), 0, 10, &options.compression_level)) {
+        return Fail("-cl must be 0 to 10 or auto");
+      }
     } else if (arg == "--lifting") {
       options.lifting = true;
     } else if (arg == "--coarse-levels" && has_value) {
@@ -88,6 +101,18 @@ int main(int argc, char **argv) {
         options.predictor = Predictor::kMidpoint;
       } else if (v != "auto") {
         return Fail("--predictor must be auto, butterfly or midpoint");
+      }
+    } else if (arg == "--near-midpoints" && has_value) {
+      const std::string v = argv[++i];
+      using Near = EncoderOptions::NearMidpoints;
+      if (v == "auto") {
+        options.near_midpoints = Near::kAuto;
+      } else if (v == "never") {
+        options.near_midpoints = Near::kNever;
+      } else if (v == "always") {
+        options.near_midpoints = Near::kAlways;
+      } else {
+        return Fail("--near-midpoints must be auto, never or always");
       }
     } else if (arg == "--json") {
       json = true;
@@ -115,7 +140,14 @@ int main(int argc, char **argv) {
     out["input"] = input;
     out["output"] = output;
     out["qp"] = options.quantization_bits;
-    out["cl"] = options.compression_level;
+    if (options.compression_level == EncoderOptions::kAutoCompressionLevel) {
+      out["cl"] = "auto";
+    } else {
+      out["cl"] = options.compression_level;
+    }
+    out["base_cl"] = stats.base_compression_level;
+    out["far_split_percent"] = stats.far_split_percent;
+    out["near_midpoints"] = stats.near_midpoints;
     out["vertices"] = stats.vertices;
     out["faces"] = stats.faces;
     out["levels"] = stats.levels;
@@ -135,13 +167,16 @@ int main(int argc, char **argv) {
     out["peak_memory_bytes"] = tools::PeakMemoryBytes();
     std::printf("%s\n", out.dump(2).c_str());
   } else {
-    std::printf("Encoder options:\n  Compression level = %d\n  Positions: Quantization = %d bits\n\n",
-                options.compression_level, options.quantization_bits);
+    std::printf("Encoder options:\n  Compression level = %d%s (base mesh)\n  Positions: Quantization = %d bits\n\n",
+                stats.base_compression_level,
+                options.compression_level == EncoderOptions::kAutoCompressionLevel ? " (auto)" : "",
+                options.quantization_bits);
     std::printf("Encoded mesh saved to %s (%.0f ms to encode).\n", output.c_str(), 1000 * seconds);
     std::printf("Encoded size = %zu bytes (%.2f bits per vertex: base %zu, connectivity %zu, geometry %zu, "
-                "header %zu; %u levels, base %u faces)\n",
+                "header %zu; %u levels, base %u faces%s)\n",
                 stats.total_bytes, 8.0 * stats.total_bytes / stats.vertices, stats.base_bytes,
-                stats.connectivity_bytes, stats.geometry_bytes, stats.header_bytes, stats.levels, stats.base_faces);
+                stats.connectivity_bytes, stats.geometry_bytes, stats.header_bytes, stats.levels, stats.base_faces,
+                stats.near_midpoints ? "; splits near midpoints only" : "");
     const CleanupStats &c = stats.cleanup;
     if (c.dropped_faces + c.unreferenced_values + c.split_vertices > 0) {
       std::printf("As Draco's edgebreaker does: dropped %u faces with a repeated vertex and %u unused positions, "

@@ -635,6 +635,62 @@ TEST(CodecTest, EncoderKeepsThePredictorOfTheSmallerStream) {
   }
 }
 
+// m with one vertex in three moved by up to `edges` mean edge lengths per axis (seeded).
+IndexedMesh Jittered(IndexedMesh m, float edges, uint32_t seed) {
+  double length = 0;
+  for (const Face &f : m.faces) {
+    for (int k = 0; k < 3; ++k) length += std::abs(m.positions[f[0].value()][k] - m.positions[f[1].value()][k]);
+  }
+  const float jitter = edges * static_cast<float>(length / (3.0 * m.faces.size()));
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> offset(-jitter, jitter);
+  for (auto &p : m.positions) {
+    if (rng() % 3 != 0) continue;
+    for (float &x : p) x += offset(rng);
+  }
+  return m;
+}
+
+TEST(CodecTest, NearMidpointHierarchyIsTriedWhereManySplitsLieFar) {
+  // A smooth surface: few splits far from their edge's midpoint, so auto codes only the first hierarchy.
+  // The same with vertices moved off the surface: at least kFarSplitPercent of the splits far, so auto
+  // keeps the smaller of the two hierarchies' streams. Every stream is lossless.
+  const IndexedMesh cases[] = {testdata::Blob(24), Jittered(testdata::Blob(24), 4, 3)};
+  for (size_t k = 0; k < 2; ++k) {
+    SCOPED_TRACE(k == 0 ? "smooth" : "jittered");
+    const auto mesh = Generated(cases[k]);
+    const IndexedMesh reference = DracoRoundTrip(*mesh, 12);
+    auto encode = [&](EncoderOptions::NearMidpoints near, EncodeStats *stats) {
+      EncoderOptions options;
+      options.quantization_bits = 12;
+      options.near_midpoints = near;
+      auto bytes = Encode(*mesh, options, stats);
+      EXPECT_TRUE(bytes.ok()) << bytes.status().error_msg_string();
+      if (!bytes.ok()) return std::vector<uint8_t>();
+      auto decoded = Decode(bytes.value().data(), bytes.value().size(), DecoderOptions());
+      EXPECT_TRUE(decoded.ok() && Triangles(decoded.value().mesh) == Triangles(reference));
+      return bytes.value();
+    };
+    using Near = EncoderOptions::NearMidpoints;
+    EncodeStats never_stats, always_stats, auto_stats;
+    const std::vector<uint8_t> never = encode(Near::kNever, &never_stats);
+    const std::vector<uint8_t> always = encode(Near::kAlways, &always_stats);
+    const std::vector<uint8_t> chosen = encode(Near::kAuto, &auto_stats);
+    EXPECT_FALSE(never_stats.near_midpoints);
+    EXPECT_TRUE(always_stats.near_midpoints);
+    EXPECT_NE(never, always);
+    EXPECT_EQ(auto_stats.far_split_percent, never_stats.far_split_percent);
+    if (k == 0) {
+      EXPECT_LT(auto_stats.far_split_percent, EncoderOptions::kFarSplitPercent);
+      EXPECT_EQ(chosen, never);
+    } else {
+      EXPECT_GE(auto_stats.far_split_percent, EncoderOptions::kFarSplitPercent);
+      EXPECT_EQ(chosen, always.size() < never.size() ? always : never);
+      EXPECT_EQ(auto_stats.near_midpoints, always.size() < never.size());
+    }
+  }
+}
+
 TEST(CodecTest, GoldenStreamsOfFormats02And03KeepDecoding) {
   // Written from the genus-3 surface below at qp 12 by earlier encoders: genus3_24_qp12_v0.2.iwv by format
   // 0.2's first (butterfly, 12 levels), genus3_24_qp12_v0.2_midpoint.iwv by its last (the position-guided

@@ -19,6 +19,19 @@ draco::Status Error(const std::string &message) {
   return draco::Status(draco::Status::DRACO_ERROR, message);
 }
 
+// Draco's edgebreaker stream of a base mesh at `compression_level`, or for kAutoCompressionLevel the
+// smaller of those at 7 and 10; *used gets the level of the stream returned.
+draco::StatusOr<std::vector<char>> EncodeBaseWithDraco(const draco::Mesh &mesh, int compression_level, int *used) {
+  if (compression_level != EncoderOptions::kAutoCompressionLevel) {
+    *used = compression_level;
+    return EncodeWithDraco(mesh, compression_level, draco::MESH_EDGEBREAKER_ENCODING);
+  }
+  DRACO_ASSIGN_OR_RETURN(std::vector<char> at7, EncodeWithDraco(mesh, 7, draco::MESH_EDGEBREAKER_ENCODING));
+  DRACO_ASSIGN_OR_RETURN(std::vector<char> at10, EncodeWithDraco(mesh, 10, draco::MESH_EDGEBREAKER_ENCODING));
+  *used = at10.size() < at7.size() ? 10 : 7;
+  return at10.size() < at7.size() ? at10 : at7;
+}
+
 // Where Draco's decoder puts each base vertex: decoded point p is base vertex (*order)[p]. Draco's
 // edgebreaker numbers points by connectivity alone, so an index stand-in with the same faces and options
 // tells; the real stream must then decode to the same faces and to each vertex's own position (checked,
@@ -52,9 +65,9 @@ bool LearnPointOrder(const std::vector<char> &bytes, const std::vector<IntPositi
 
 // The base mesh as an embedded Draco edgebreaker stream, and the base as its decoder will number it
 // (LearnPointOrder). Should that ever fail, the sequential coder, which keeps the order, is used instead.
-draco::Status EncodeBase(const Hierarchy &h, const std::vector<IntPosition> &values, int compression_level,
+draco::Status EncodeBase(const Hierarchy &h, const std::vector<IntPosition> &values, int requested_level,
                          int low_bits, std::vector<uint8_t> *bytes, std::vector<uint8_t> *low_bytes,
-                         RebuiltLevel *base) {
+                         RebuiltLevel *base, int *compression_level_used) {
   const RebuiltLevel first_use = BaseInFirstUseOrder(h);
   const uint32_t n = static_cast<uint32_t>(first_use.input_vertex.size());
   std::vector<IntPosition> base_values(n);
@@ -63,7 +76,9 @@ draco::Status EncodeBase(const Hierarchy &h, const std::vector<IntPosition> &val
   }
   const std::vector<Face> base_faces = first_use.mesh.Faces();
   const std::unique_ptr<draco::Mesh> mesh = ToIntegerDracoMesh(base_values, base_faces);
-  DRACO_ASSIGN_OR_RETURN(std::vector<char> buffer, EncodeWithDraco(*mesh, compression_level, draco::MESH_EDGEBREAKER_ENCODING));
+  int compression_level = 0;
+  DRACO_ASSIGN_OR_RETURN(std::vector<char> buffer, EncodeBaseWithDraco(*mesh, requested_level, &compression_level));
+  *compression_level_used = compression_level;
   std::vector<uint32_t> order;
   if (!LearnPointOrder(buffer, base_values, base_faces, compression_level, &order)) {
     DRACO_ASSIGN_OR_RETURN(buffer, EncodeWithDraco(*mesh, compression_level, draco::MESH_SEQUENTIAL_ENCODING));
@@ -128,8 +143,9 @@ draco::StatusOr<size_t> BaseBytesEstimate(const std::vector<Face> &faces, const 
       v = VertexIndex(compact[v.value()]);
     }
   }
-  DRACO_ASSIGN_OR_RETURN(const std::vector<char> bytes, EncodeWithDraco(*ToIntegerDracoMesh(base_values, base_faces), compression_level,
-                                                                   draco::MESH_EDGEBREAKER_ENCODING));
+  int used = 0;
+  DRACO_ASSIGN_OR_RETURN(const std::vector<char> bytes,
+                         EncodeBaseWithDraco(*ToIntegerDracoMesh(base_values, base_faces), compression_level, &used));
   return bytes.size() + (3 * base_values.size() * low_bits + 7) / 8;
 }
 
@@ -189,8 +205,9 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
                                                       EncodeStats *stats) {
   std::vector<uint8_t> base_bytes, base_low_bytes;
   RebuiltLevel base;
+  int base_compression_level = 0;
   DRACO_RETURN_IF_ERROR(EncodeBase(h, values, options.compression_level, BaseLowBits(params.bits), &base_bytes,
-                                   &base_low_bytes, &base));
+                                   &base_low_bytes, &base, &base_compression_level));
 
   // The levels in the decoder's numbering, from the base the decoder will see; their geometry is then
   // analysed finest first (the update step changes the coarse values each coarser level starts from),
@@ -328,6 +345,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     stats->total_bytes = out.data().size();
     stats->prefix_bytes = std::move(prefix_bytes);
     stats->predictor = predictor;
+    stats->base_compression_level = base_compression_level;
   }
   return out.data();
 }
@@ -336,8 +354,9 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
 
 draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const EncoderOptions &options,
                                              EncodeStats *stats) {
-  if (options.compression_level < 0 || options.compression_level > 10) {
-    return Error("compression level must be 0 to 10");
+  if ((options.compression_level < 0 || options.compression_level > 10) &&
+      options.compression_level != EncoderOptions::kAutoCompressionLevel) {
+    return Error("compression level must be 0 to 10 (or automatic)");
   }
   // What Draco's edgebreaker keeps of the input (faces with a repeated vertex dropped, non-manifold places
   // split), quantized over the input's own range as Draco quantizes it.
@@ -350,28 +369,45 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   const CornerTable table = std::move(table_or).value();
 
   DRACO_ASSIGN_OR_RETURN(const FormatFeatures features, FeaturesOfVersion(kVersionMajor, kVersionMinor));
-  const Hierarchy h = BuildHierarchy(table, options.hierarchy, &values);
-  EncodeStats local;
-  EncodeStats &out_stats = stats != nullptr ? *stats : local;
-  DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, EncodeHierarchy(h, table, params, values, features, options, &out_stats));
-  out_stats.cleanup = cleanup;
   using Drop = EncoderOptions::DropCoarseLevels;
   const bool try_dropping = options.drop_costly_coarse_levels == Drop::kAlways ||
-                    (options.drop_costly_coarse_levels == Drop::kSmallMeshes &&
-                     table.num_faces() <= EncoderOptions::kSmallMeshFaces);
-  if (!try_dropping) return bytes;
-  // Drop coarse levels that cost more than they save on the base; kept only when the stream is smaller.
-  DRACO_ASSIGN_OR_RETURN(const size_t drop, CoarseLevelsToDrop(h, table, values, options, BaseLowBits(params.bits), out_stats));
-  if (drop > 0) {
+                            (options.drop_costly_coarse_levels == Drop::kSmallMeshes &&
+                             table.num_faces() <= EncoderOptions::kSmallMeshFaces);
+  // The stream of one hierarchy, without the coarse levels that cost more than they save on the base
+  // where try_dropping (kept only when the stream gets smaller).
+  auto encode_hierarchy = [&](const Hierarchy &h, EncodeStats *out) -> draco::StatusOr<std::vector<uint8_t>> {
+    DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, EncodeHierarchy(h, table, params, values, features, options, out));
+    if (!try_dropping) return bytes;
+    DRACO_ASSIGN_OR_RETURN(const size_t drop, CoarseLevelsToDrop(h, table, values, options, BaseLowBits(params.bits), *out));
+    if (drop == 0) return bytes;
     EncodeStats shorter_stats;
     DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> shorter, EncodeHierarchy(WithoutCoarsestLevels(h, drop, table), table, params,
                                                                          values, features, options, &shorter_stats));
-    if (shorter.size() < bytes.size()) {
-      bytes = std::move(shorter);
-      shorter_stats.cleanup = cleanup;
-      out_stats = std::move(shorter_stats);
+    if (shorter.size() >= bytes.size()) return bytes;
+    *out = std::move(shorter_stats);
+    return shorter;
+  };
+  using Near = EncoderOptions::NearMidpoints;
+  HierarchyOptions near_options = options.hierarchy;
+  near_options.level.split_offset_limit = EncoderOptions::kNearMidpointLimit;
+  EncodeStats local;
+  EncodeStats &out_stats = stats != nullptr ? *stats : local;
+  const Hierarchy h = BuildHierarchy(table, options.near_midpoints == Near::kAlways ? near_options : options.hierarchy, &values);
+  const uint32_t far_split_percent = FarSplitPercent(h, values);
+  DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, encode_hierarchy(h, &out_stats));
+  out_stats.near_midpoints = options.near_midpoints == Near::kAlways;
+  if (options.near_midpoints == Near::kAuto && far_split_percent >= EncoderOptions::kFarSplitPercent) {
+    EncodeStats near_stats;
+    DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> near_bytes,
+                           encode_hierarchy(BuildHierarchy(table, near_options, &values), &near_stats));
+    if (near_bytes.size() < bytes.size()) {
+      bytes = std::move(near_bytes);
+      out_stats = std::move(near_stats);
+      out_stats.near_midpoints = true;
     }
   }
+  out_stats.cleanup = cleanup;
+  out_stats.far_split_percent = far_split_percent;
   return bytes;
 }
 

@@ -15,7 +15,11 @@ namespace draco_iwavelet {
 
 struct EncoderOptions {
   int quantization_bits = 11;  // 1..30, as draco_encoder -qp
-  int compression_level = 7;   // 0..10, as draco_encoder -cl; sets Draco's effort on the base mesh
+  // 0..10, as draco_encoder -cl: Draco's effort on the base mesh. kAutoCompressionLevel (the default):
+  // the smaller of Draco's streams at 7 (parallelogram prediction) and 10 (constrained multi-parallelogram),
+  // which differ little on a small base but by up to 20 % on a large one.
+  static constexpr int kAutoCompressionLevel = -1;
+  int compression_level = kAutoCompressionLevel;
   Predictor predictor = Predictor::kButterfly;
   // Code the levels with both predictors and keep the smaller stream; `predictor` is then the first tried.
   bool choose_predictor = true;
@@ -29,6 +33,18 @@ struct EncoderOptions {
   enum class DropCoarseLevels : uint8_t { kNever, kSmallMeshes, kAlways };
   static constexpr uint32_t kSmallMeshFaces = 1024;
   DropCoarseLevels drop_costly_coarse_levels = DropCoarseLevels::kSmallMeshes;
+  // Which hierarchy: where many new vertices lie far from the midpoint of the edge they split (CAD parts
+  // and their long thin triangles, uneven sampling), they cost more as wavelet details than Draco's
+  // prediction costs for them in the base; a hierarchy that splits edges only near their midpoints
+  // (hierarchy.level.split_offset_limit = kNearMidpointLimit: within 1/16 of the edge's length) then
+  // leaves them in coarser levels or the base. kAuto: when at least kFarSplitPercent of the splits of the
+  // first hierarchy have their new vertex outside the sphere over the edge (FarSplitPercent), the bounded
+  // hierarchy is coded too and the smaller stream kept. Measured at qp 12 (see docs/hierarchy.md):
+  // cheese 37,515 -> 24,997 bytes, featuretype 8,060 -> 6,159, no change on smooth meshes.
+  enum class NearMidpoints : uint8_t { kNever, kAuto, kAlways };
+  static constexpr uint32_t kNearMidpointLimit = 16;
+  static constexpr uint32_t kFarSplitPercent = 8;
+  NearMidpoints near_midpoints = NearMidpoints::kAuto;
   HierarchyOptions hierarchy;
 };
 
@@ -37,6 +53,9 @@ struct EncodeStats {
   uint32_t vertices = 0, faces = 0;  // of the input as coded (after the clean-up)
   uint32_t levels = 0, base_vertices = 0, base_faces = 0;
   Predictor predictor = Predictor::kButterfly;  // the one the stream uses
+  int base_compression_level = 0;               // Draco's, for the base mesh
+  uint32_t far_split_percent = 0;               // FarSplitPercent of the first hierarchy
+  bool near_midpoints = false;                  // whether the stream's hierarchy is the bounded one
   size_t header_bytes = 0, base_bytes = 0, connectivity_bytes = 0, geometry_bytes = 0, total_bytes = 0;
   // prefix_bytes[k]: the bytes up to the end of level k (0: header and base), all a decoder reads to
   // reconstruct level k.

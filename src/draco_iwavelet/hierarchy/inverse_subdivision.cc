@@ -215,13 +215,21 @@ class LevelBuilder {
     return sum;
   }
   // |2 v - p - q|^2 in the guiding positions (which must be set): how far v lies from the midpoint of p, q.
-  int64_t MidpointDeviation(VertexIndex v, VertexIndex p, VertexIndex q) const {
-    int64_t sum = 0;
+  // Below 3 x 2^62 for positions of up to 30 bits, hence unsigned.
+  uint64_t MidpointDeviation(VertexIndex v, VertexIndex p, VertexIndex q) const {
+    uint64_t sum = 0;
     for (int i = 0; i < 3; ++i) {
       const int64_t e = 2 * int64_t{pos_[v.value()][i]} - pos_[p.value()][i] - pos_[q.value()][i];
-      sum += e * e;
+      sum += static_cast<uint64_t>(e * e);
     }
     return sum;
+  }
+  // Whether v may split the coarse edge p-q under options.split_offset_limit.
+  bool NearEnoughMidpoint(VertexIndex v, VertexIndex p, VertexIndex q) const {
+    if (pos_ == nullptr || options_.split_offset_limit == 0) return true;
+    __extension__ typedef unsigned __int128 u128;  // products of up to 96 bits (GCC and Clang)
+    return u128{MidpointDeviation(v, p, q)} * 1024 <=
+           u128{options_.split_offset_limit} * static_cast<uint64_t>(SquaredDistance(p, q));
   }
 
   CornerTable &m_;
@@ -285,6 +293,8 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
       if (!IsOddWithParents(m, a, b) || !IsOpen(m)) return false;
     } else if (on_boundary_[m] && (boundary_ends_[m][0] != a || boundary_ends_[m][1] != b)) {
       return false;  // a boundary vertex splits only the coarse boundary edge between its neighbours
+    } else if (!NearEnoughMidpoint(m, a, b)) {
+      return false;
     }
     all[n++] = m;
   }
@@ -641,7 +651,7 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
   // usual. Closing may swap edges of v, so each start is checked against the fan as it is then.
   struct Start {
     int size;
-    int64_t score;
+    uint64_t score;  // higher first
     VertexIndex p, q;
   };
   std::array<Start, 2 * kMaxFan> starts;
@@ -656,8 +666,9 @@ void LevelBuilder::RemoveLeftoverVertex(VertexIndex v) {
         const VertexIndex p = m_.Vertex(Next(fan[i])), q = m_.Vertex(Next(fan[(i + size) % n]));
         // Nearest the midpoint of its parents, where positions are known: smaller details, and edge
         // lengths that the connectivity contexts read better (-1.3 % over 13 corpus meshes at qp 12).
-        const int64_t score =
-            pos_ != nullptr ? -MidpointDeviation(v, p, q) : static_cast<int64_t>(valence_[p] + valence_[q]);
+        if (!NearEnoughMidpoint(v, p, q)) continue;  // the patch would be refused
+        const uint64_t score =
+            pos_ != nullptr ? UINT64_MAX - MidpointDeviation(v, p, q) : uint64_t{valence_[p]} + valence_[q];
         starts[num_starts++] = {size, score, p, q};
       }
     }
@@ -699,6 +710,7 @@ void LevelBuilder::RemoveBoundaryVertex(VertexIndex v) {
   int faces;
   if (!BeginAttempt(v, &faces) || faces < 2) return;
   const VertexIndex q = boundary_ends_[v][0], p = boundary_ends_[v][1];
+  if (!NearEnoughMidpoint(v, q, p)) return;
   const size_t first_swap = swaps_.size();
   OpenSide side;
   while (WalkOpenSide(v, p, q, &side)) {
@@ -778,7 +790,10 @@ bool LevelBuilder::RemoveBySwaps(VertexIndex v) {
     for (int j = i + 2; j < n; ++j) {
       if (j - i > n - 2) continue;
       const VertexIndex p = ring[i], q = ring[j];
-      if (label_[p] == kOdd || label_[q] == kOdd || m_.HasEdge(p, q) || IsSplitPair(p, q)) continue;
+      if (label_[p] == kOdd || label_[q] == kOdd || !NearEnoughMidpoint(v, p, q) || m_.HasEdge(p, q) ||
+          IsSplitPair(p, q)) {
+        continue;
+      }
       const size_t first = swaps_.size();
       commit_budget_ = kCommitsPerAttempt;
       if (ReduceToFour(v, p, q)) {

@@ -69,6 +69,12 @@ struct InverseSubdivisionOptions {
   // Boundary vertices may be removed (split boundary edges, format 0.2); false keeps every boundary vertex
   // as a coarse corner, as format 0.1's encoder did.
   bool remove_boundary_vertices = true;
+  // With positions: a vertex may become the new vertex of the coarse edge a-b only where
+  // |2 v - a - b|^2 <= split_offset_limit / 1024 x |a - b|^2, that is where it lies within
+  // sqrt(split_offset_limit / 1024) / 2 of the edge's length from its midpoint; 0: anywhere. A vertex far
+  // from the midpoint of the edge it would split costs more as a wavelet detail than Draco's prediction
+  // costs for it in the base mesh (CAD meshes: see codec/encoder.h, EncoderOptions::near_midpoints).
+  uint32_t split_offset_limit = 0;
 };
 
 // Positions per vertex (quantized), which guide the choices the connectivity leaves open.

@@ -1,6 +1,7 @@
 #include "draco_iwavelet/hierarchy/inverse_subdivision.h"
 
 #include <cmath>
+#include <random>
 
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
@@ -264,6 +265,63 @@ TEST(InverseSubdivisionTest, PositionsPutNewVerticesNearerTheMidpointsOfTheirPar
   const Hierarchy guided = Exact(input, HierarchyOptions(), &guide);
   const Hierarchy blind = Exact(input, HierarchyOptions(), nullptr);
   EXPECT_LT(deviation(guided), 0.9 * deviation(blind));  // measured: 0.67
+}
+
+TEST(InverseSubdivisionTest, SplitOffsetLimitBoundsEverySplit) {
+  // With split_offset_limit L, every split coarse edge (a, b) at m has |2 m - a - b|^2 <= L / 1024 |a - b|^2,
+  // boundary splits included; without it some do not. FarSplitPercent against the same count made here.
+  // One vertex in three is moved by up to a few edge lengths, so that many splits lie far from their
+  // edge's midpoint.
+  for (const IndexedMesh &m : {testdata::Blob(40), testdata::IcosphereWithHole(4)}) {
+    const CornerTable input = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
+    GuidePositions guide = Guide(m);
+    double edge = 0;  // the mean |x| of an edge vector's components
+    for (const Face &f : m.faces) {
+      for (int k = 0; k < 3; ++k) edge += std::abs(guide[f[0].value()][k] - guide[f[1].value()][k]);
+    }
+    const uint32_t jitter = 4 * static_cast<uint32_t>(edge / (3.0 * m.faces.size())) + 1;
+    std::mt19937 rng(5);
+    for (auto &p : guide) {
+      if (rng() % 3 != 0) continue;
+      for (int32_t &x : p) x += static_cast<int32_t>(rng() % (2 * jitter + 1)) - static_cast<int32_t>(jitter);
+    }
+    struct Count {
+      uint64_t splits = 0, over_limit = 0, outside_sphere = 0;
+    };
+    auto count = [&](const Hierarchy &h, uint64_t limit) {
+      Count n;
+      for (const LevelCode &level : h.levels) {
+        for (const CoarseFace &cf : level.faces) {
+          for (int i = 0; i < 3; ++i) {
+            if (!(SplitMask(cf.code) >> i & 1u)) continue;
+            const auto &a = guide[cf.corner[i].value()], &b = guide[cf.corner[(i + 1) % 3].value()];
+            const auto &mid = guide[cf.midpoint[i].value()];
+            int64_t offset = 0, length = 0;
+            for (int k = 0; k < 3; ++k) {
+              offset += (2 * int64_t{mid[k]} - a[k] - b[k]) * (2 * int64_t{mid[k]} - a[k] - b[k]);
+              length += (int64_t{b[k]} - a[k]) * (int64_t{b[k]} - a[k]);
+            }
+            ++n.splits;
+            n.over_limit += offset * 1024 > static_cast<int64_t>(limit) * length;
+            n.outside_sphere += offset > length;
+          }
+        }
+      }
+      return n;
+    };
+    HierarchyOptions bounded;
+    bounded.level.split_offset_limit = 16;
+    const Hierarchy near = Exact(input, bounded, &guide);
+    const Hierarchy anywhere = Exact(input, HierarchyOptions(), &guide);
+    const Count n = count(near, 16), any = count(anywhere, 16);
+    ASSERT_GT(n.splits, 100u);
+    EXPECT_EQ(n.over_limit, 0u);
+    EXPECT_GT(any.over_limit, 0u);
+    EXPECT_GT(any.splits, n.splits);  // the bound leaves vertices in coarser levels
+    EXPECT_EQ(FarSplitPercent(near, guide), 0u);
+    EXPECT_GT(any.outside_sphere * 100, any.splits) << "a case where the count is not 0";
+    EXPECT_EQ(FarSplitPercent(anywhere, guide), any.outside_sphere * 100 / any.splits);
+  }
 }
 
 TEST(InverseSubdivisionTest, MostSwapsAreInTheFirstRound) {
