@@ -292,51 +292,66 @@ draco::Status EncodeCodesWithContexts(const FormatFeatures &features, const Corn
 
 }  // namespace
 
-draco::Status EncodeLevelConnectivity(const FormatFeatures &features, const CornerTable &coarse,
-                                      const CornerTable &subdivided, const LevelConnectivity &level,
-                                      const ConnectivityPositions &geometry, draco::EncoderBuffer *out) {
-  if (level.codes.size() != coarse.num_faces()) return Error("one case code per coarse face expected");
+draco::Status EncodeLevelCodes(const FormatFeatures &features, const CornerTable &coarse,
+                               const std::vector<uint8_t> &codes, const std::vector<IntPosition> *coarse_values,
+                               draco::EncoderBuffer *out) {
+  if (codes.size() != coarse.num_faces()) return Error("one case code per coarse face expected");
   if (!features.split_boundary_edges) {
     for (uint32_t c = 0; c < coarse.num_corners(); ++c) {
       // Edge e_i of a face is opposite its corner i + 2.
       if (coarse.Opposite(CornerIndex(c)) == kInvalidCornerIndex &&
-          (SplitMask(level.codes[c / 3]) >> ((c % 3 + 1) % 3) & 1u)) {
+          (SplitMask(codes[c / 3]) >> ((c % 3 + 1) % 3) & 1u)) {
         return Error("a boundary edge is split, which format 0.1 cannot code");
       }
     }
   }
   if (features.geometric_contexts) {
-    if (geometry.coarse_values == nullptr || geometry.coarse_values->size() < coarse.num_vertices() ||
-        geometry.fine_values == nullptr || geometry.fine_values->size() < subdivided.num_vertices()) {
+    if (coarse_values == nullptr || coarse_values->size() < coarse.num_vertices()) {
       return Error("the connectivity contexts need the level's positions");
     }
-    DRACO_RETURN_IF_ERROR(EncodeCodesWithContexts(features, coarse, level.codes, *geometry.coarse_values, out));
-  } else {
-    draco::RAnsBitEncoder splits[kSplitContexts], diagonals;
-    for (auto &coder : splits) coder.StartEncoding();
-    SplitContext context(coarse);
-    ForEachSplitFlagEdge(features, coarse, [&](uint32_t f, int i, CornerIndex c) {
-      const bool split = (SplitMask(level.codes[f]) >> i & 1u) != 0;
-      splits[context.Of(f, i, c)].EncodeBit(split);
-      context.Record(f, i, c, split);
-    });
-    for (auto &coder : splits) coder.EndEncoding(out);
-    diagonals.StartEncoding();
-    for (const uint8_t code : level.codes) {
-      if (NumFineFaces(code) == 3) diagonals.EncodeBit(Diagonal(code) != 0);
-    }
-    diagonals.EndEncoding(out);
+    return EncodeCodesWithContexts(features, coarse, codes, *coarse_values, out);
   }
-  draco::EncodeVarint<uint32_t>(static_cast<uint32_t>(level.swap_rounds.size()), out);
+  draco::RAnsBitEncoder splits[kSplitContexts], diagonals;
+  for (auto &coder : splits) coder.StartEncoding();
+  SplitContext context(coarse);
+  ForEachSplitFlagEdge(features, coarse, [&](uint32_t f, int i, CornerIndex c) {
+    const bool split = (SplitMask(codes[f]) >> i & 1u) != 0;
+    splits[context.Of(f, i, c)].EncodeBit(split);
+    context.Record(f, i, c, split);
+  });
+  for (auto &coder : splits) coder.EndEncoding(out);
+  diagonals.StartEncoding();
+  for (const uint8_t code : codes) {
+    if (NumFineFaces(code) == 3) diagonals.EncodeBit(Diagonal(code) != 0);
+  }
+  diagonals.EndEncoding(out);
+  return draco::OkStatus();
+}
+
+draco::Status EncodeLevelConnectivity(const FormatFeatures &features, const CornerTable &coarse,
+                                      const CornerTable &subdivided, const LevelConnectivity &level,
+                                      const ConnectivityPositions &geometry, draco::EncoderBuffer *out) {
+  DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, coarse, level.codes, geometry.coarse_values, out));
+  return EncodeLevelSwaps(features, subdivided, level.swap_rounds, geometry, out);
+}
+
+draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable &subdivided,
+                               const std::vector<std::vector<std::array<VertexIndex, 2>>> &swap_rounds,
+                               const ConnectivityPositions &geometry, draco::EncoderBuffer *out) {
+  if (features.geometric_contexts &&
+      (geometry.fine_values == nullptr || geometry.fine_values->size() < subdivided.num_vertices())) {
+    return Error("the connectivity contexts need the level's positions");
+  }
+  draco::EncodeVarint<uint32_t>(static_cast<uint32_t>(swap_rounds.size()), out);
   CornerTable mesh = subdivided;
   std::vector<uint8_t> marked;
   std::vector<uint32_t> keys;
   int flag_rounds = 0;
-  for (size_t r = level.swap_rounds.size(); r-- > 0;) {
+  for (size_t r = swap_rounds.size(); r-- > 0;) {
     // Either mode; the smaller one is written. Flags: one bit per interior edge (0.2: range-coded with
     // fresh models of SwapContext each round). List: the sorted keys 3 f + i of the flagged edges (edge i
     // of face f, f the lower of its two faces), Rice-coded gaps.
-    DRACO_RETURN_IF_ERROR(EdgeKeys(mesh, level.swap_rounds[r], &keys));
+    DRACO_RETURN_IF_ERROR(EdgeKeys(mesh, swap_rounds[r], &keys));
     draco::EncoderBuffer as_flags, as_list;
     EncodeSortedKeys(keys, &as_list);
     // Flags only when they save a byte per kFlagPassEdgesPerByte edges (0.1 took the smaller one), so
@@ -377,7 +392,7 @@ draco::Status EncodeLevelConnectivity(const FormatFeatures &features, const Corn
     out->Encode(static_cast<uint8_t>(list ? 1 : 0));
     const draco::EncoderBuffer &chosen = list ? as_list : as_flags;
     out->Encode(chosen.data(), chosen.size());
-    DRACO_RETURN_IF_ERROR(UndoSwapRound(level.swap_rounds[r], &mesh));
+    DRACO_RETURN_IF_ERROR(UndoSwapRound(swap_rounds[r], &mesh));
   }
   return draco::OkStatus();
 }

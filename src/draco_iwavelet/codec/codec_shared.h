@@ -99,6 +99,14 @@ struct ConnectivityPositions {
 draco::Status EncodeLevelConnectivity(const FormatFeatures &features, const CornerTable &coarse,
                                       const CornerTable &subdivided, const LevelConnectivity &level,
                                       const ConnectivityPositions &geometry, draco::EncoderBuffer *out);
+// Its two parts: the split and diagonal flags (which read only the coarse values, so an encoder that
+// codes the levels twice with the same coarse values can code them once), then the swap rounds.
+draco::Status EncodeLevelCodes(const FormatFeatures &features, const CornerTable &coarse,
+                               const std::vector<uint8_t> &codes, const std::vector<IntPosition> *coarse_values,
+                               draco::EncoderBuffer *out);
+draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable &subdivided,
+                               const std::vector<std::vector<std::array<VertexIndex, 2>>> &swap_rounds,
+                               const ConnectivityPositions &geometry, draco::EncoderBuffer *out);
 
 // Reads what EncodeLevelConnectivity wrote for `coarse` with the same features: first the codes
 // (DecodeCodes; one per face, their split flags consistent across interior edges by construction), then,

@@ -249,6 +249,10 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     level_corners[j] = MakeEdgeCorners(records[j].coarse, records[j].parents);
     level_edge_vertex[j] = MakeEdgeVertex(records[j].coarse, level_corners[j]);
   }
+  // The split and diagonal flags of a level read only its coarse values, which without the update step
+  // do not depend on the predictor: then they are coded once for both.
+  std::vector<std::vector<uint8_t>> level_codes(records.size());
+  std::vector<uint8_t> level_codes_known(records.size(), 0);
   auto code_levels = [&](Predictor predictor, CodedLevels *coded) -> draco::Status {
     level_values.resize(finest_input_vertex.size());
     for (size_t v = 0; v < level_values.size(); ++v) level_values[v] = values[finest_input_vertex[v].value()];
@@ -258,7 +262,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     decoded_values.resize(records.size());
     for (size_t j = records.size(); j-- > 0;) {
       const LevelRecord &r = records[j];
-      AnalyzeLevel(predictor, r.coarse, r.parents, level_values, &details[j]);
+      AnalyzeLevel(predictor, r.coarse, r.parents, level_corners[j], level_values, &details[j]);
       level_values.resize(r.coarse.num_vertices());
       // No update of the base vertices: their values travel in the Draco stream encoded above.
       if (options.lifting) {
@@ -277,8 +281,14 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       const std::vector<CornerIndex> &corners = level_corners[j];
       PredictLevel(predictor, r.coarse, decoded_values[j], r.parents, corners, &predicted);
       const ConnectivityPositions level_geometry = {&decoded_values[j], &predicted, r.coarse.num_vertices()};
-      DRACO_RETURN_IF_ERROR(EncodeLevelConnectivity(features, r.coarse, r.subdivided, {r.coarse_codes, r.swap_rounds},
-                                                    level_geometry, &connectivity));
+      if (options.lifting || !level_codes_known[j]) {
+        draco::EncoderBuffer codes;
+        DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, r.coarse, r.coarse_codes, &decoded_values[j], &codes));
+        level_codes[j].assign(codes.data(), codes.data() + codes.size());
+        level_codes_known[j] = 1;
+      }
+      connectivity.Encode(level_codes[j].data(), level_codes[j].size());
+      DRACO_RETURN_IF_ERROR(EncodeLevelSwaps(features, r.subdivided, r.swap_rounds, level_geometry, &connectivity));
       const std::vector<VertexIndex> &edge_vertex = level_edge_vertex[j];
       const CornerTable &fine = j + 1 < records.size() ? records[j + 1].coarse : coarse;  // the level's own mesh
       DRACO_RETURN_IF_ERROR(geometry_coder.Encode(

@@ -66,6 +66,18 @@ void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
   }
 }
 
+void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
+                  const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<CornerIndex> &corners,
+                  const std::vector<IntPosition> &values, std::vector<IntPosition> *details) {
+  const uint32_t first_new = coarse.num_vertices();
+  details->resize(parents.size());
+  for (size_t k = 0; k < parents.size(); ++k) {
+    const IntPosition p = PredictAtCorner(predictor, coarse, values, parents[k][0], parents[k][1], corners[k]);
+    const IntPosition &v = values[first_new + k];
+    for (int i = 0; i < 3; ++i) (*details)[k][i] = static_cast<int32_t>(int64_t{v[i]} - p[i]);
+  }
+}
+
 bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
                      const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &details,
                      std::vector<IntPosition> *values) {

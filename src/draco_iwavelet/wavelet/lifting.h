@@ -73,6 +73,10 @@ void PredictLevel(Predictor predictor, const CornerTable &coarse, const std::vec
 void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
                   const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &values,
                   std::vector<IntPosition> *details);
+// As above, with corners[k] = coarse.FindHalfEdge(parents[k][0], parents[k][1]) given (no search).
+void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
+                  const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<CornerIndex> &corners,
+                  const std::vector<IntPosition> &values, std::vector<IntPosition> *details);
 // Synthesis: values[first_new + k] from the details and the coarse values (values must hold the coarse
 // vertices and room for the new ones). Fails on bad parents or a value that would leave 32 bits.
 bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
