@@ -149,6 +149,7 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
   const int last = options.max_level < 0 ? out.num_levels : std::min(options.max_level, out.num_levels);
   std::vector<uint8_t> codes;
   std::vector<IntPosition> details, update, predicted;
+  std::vector<uint8_t> rounding;
   // 0.2 reads the new level's predictions twice, for the swap contexts and in the geometry coder.
   const bool uses_predictions = header.features.geometric_contexts || header.features.context_geometry;
   GeometryCoder geometry_coder(header.features.rounding_contexts);
@@ -169,12 +170,16 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
     SubdivisionResult sub = std::move(sub_or).value();
     if (sub.mesh.num_vertices() > header.num_vertices) return Error(where + "more vertices than declared");
     // The swaps, with contexts from the coarse positions and the predictions of the new vertices.
-    if (uses_predictions) PredictLevel(header.predictor, mesh, values, sub.parents, sub.parent_corner, &predicted);
+    if (uses_predictions) {
+      PredictLevel(header.predictor, mesh, values, sub.parents, sub.parent_corner, &predicted,
+                   header.features.rounding_contexts ? &rounding : nullptr);
+    }
     level_geometry.fine_values = uses_predictions ? &predicted : nullptr;
     const draco::Status swaps = DecodeAndUndoSwaps(header.features, level_geometry, &connectivity, &sub.mesh);
     if (!swaps.ok()) return Error(where + swaps.error_msg_string());
     const draco::Status detail_status = DecodeLevelDetails(header, {&mesh, &values, &sub.parents, &sub.parent_corner, &sub.edge_vertex, &sub.mesh, header.predictor,
-                                                                     uses_predictions ? &predicted : nullptr},
+                                                                     uses_predictions ? &predicted : nullptr,
+                                                                     uses_predictions ? &rounding : nullptr},
                                                            geometry, geometry_size, &geometry_coder, &details);
     if (!detail_status.ok()) return Error(where + detail_status.error_msg_string());
     if (header.lifting) {

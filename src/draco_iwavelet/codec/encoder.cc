@@ -240,6 +240,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     size_t connectivity_bytes = 0, geometry_bytes = 0;
   };
   std::vector<IntPosition> level_values, predicted, update;
+  std::vector<uint8_t> rounding;
   std::vector<std::vector<IntPosition>> details, decoded_values;
   // Per level, the corner of each new vertex's coarse edge and the new vertex of each coarse corner's edge:
   // the same for either predictor, so found once.
@@ -279,7 +280,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       draco::EncoderBuffer connectivity;
       std::vector<uint8_t> geometry;
       const std::vector<CornerIndex> &corners = level_corners[j];
-      PredictLevel(predictor, r.coarse, decoded_values[j], r.parents, corners, &predicted);
+      PredictLevel(predictor, r.coarse, decoded_values[j], r.parents, corners, &predicted, &rounding);
       const ConnectivityPositions level_geometry = {&decoded_values[j], &predicted, r.coarse.num_vertices()};
       if (options.lifting || !level_codes_known[j]) {
         draco::EncoderBuffer codes;
@@ -292,7 +293,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       const std::vector<VertexIndex> &edge_vertex = level_edge_vertex[j];
       const CornerTable &fine = j + 1 < records.size() ? records[j + 1].coarse : coarse;  // the level's own mesh
       DRACO_RETURN_IF_ERROR(geometry_coder.Encode(
-          {&r.coarse, &decoded_values[j], &r.parents, &corners, &edge_vertex, &fine, predictor, &predicted},
+          {&r.coarse, &decoded_values[j], &r.parents, &corners, &edge_vertex, &fine, predictor, &predicted, &rounding},
           details[j], &geometry));
       coded->chunks.PutChunk({connectivity.data(), connectivity.data() + connectivity.size()});
       coded->chunks.PutChunk(geometry);

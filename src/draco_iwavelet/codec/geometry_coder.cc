@@ -260,14 +260,19 @@ draco::Status GeometryCoder::Prepare(const LevelGeometry &level, size_t num_deta
   }
   // The values of the coarse vertices, then the predictions of the new ones: the fine mesh's vertices
   // as far as they are known before the level's details.
-  if (level.predicted != nullptr) {
-    if (level.predicted->size() != uint64_t{coarse.num_vertices()} + num_details) {
+  const bool given = level.predicted != nullptr && (!rounding_contexts_ || level.rounding != nullptr);
+  if (given) {
+    if (level.predicted->size() != uint64_t{coarse.num_vertices()} + num_details ||
+        (rounding_contexts_ && level.rounding->size() != num_details)) {
       return Error("geometry: the level's tables do not match");
     }
     predicted_ = level.predicted->data();
+    rounding_ = rounding_contexts_ ? level.rounding->data() : nullptr;
   } else {
-    PredictLevel(level.predictor, coarse, *level.values, *level.parents, *level.corners, &own_predicted_);
+    PredictLevel(level.predictor, coarse, *level.values, *level.parents, *level.corners, &own_predicted_,
+                 rounding_contexts_ ? &own_rounding_ : nullptr);
     predicted_ = own_predicted_.data();
+    rounding_ = rounding_contexts_ ? own_rounding_.data() : nullptr;
   }
   return draco::OkStatus();
 }
@@ -334,8 +339,7 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, Side *side, std::vecto
     }
     models[2].sign_one = models[2].sign_more = &sign_[f.convex];
     if (rounding_contexts_) {
-      const uint8_t bits = RoundingBits(ScaledPredictAtCorner(level.predictor, coarse, values, coarse.Vertex(c),
-                                                              coarse.Vertex(Next(c)), c));
+      const uint8_t bits = rounding_[k];
       for (int role = 0; role < 3; ++role) {
         const int h = bits >> f.axis[role] & 1;
         models[role].zero_one = &rounded_zero_one_[role][h][f.length_class];

@@ -44,6 +44,8 @@ struct LevelGeometry {
   // Optional: PredictLevel of the above (the coarse values, then the new vertices' predictions) when the
   // caller has it already; the coder computes it otherwise.
   const std::vector<IntPosition> *predicted = nullptr;
+  // Optional, with `predicted` (and read only with rounding contexts): PredictLevel's rounding bits of it.
+  const std::vector<uint8_t> *rounding = nullptr;
 };
 
 // edge_vertex as Subdivide returns it, from the corners of the new vertices (for the encoder).
@@ -91,7 +93,9 @@ class GeometryCoder {
   BitModel convex_sign_one_[2][2];
   BitModel plane_sign_more_[2];
   std::vector<IntPosition> own_predicted_;  // PredictLevel, when the caller gives none
+  std::vector<uint8_t> own_rounding_;       // its rounding bits, likewise
   const IntPosition *predicted_ = nullptr;  // the coarse values, then the new vertices' predictions
+  const uint8_t *rounding_ = nullptr;       // per new vertex, RoundingBits of its prediction
 };
 
 }  // namespace draco_iwavelet

@@ -145,12 +145,17 @@ void ComputeUpdate(const std::vector<std::array<VertexIndex, 2>> &parents, const
 
 void PredictLevel(Predictor predictor, const CornerTable &coarse, const std::vector<IntPosition> &coarse_values,
                   const std::vector<std::array<VertexIndex, 2>> &parents,
-                  const std::vector<CornerIndex> &parent_corners, std::vector<IntPosition> *out) {
+                  const std::vector<CornerIndex> &parent_corners, std::vector<IntPosition> *out,
+                  std::vector<uint8_t> *rounding) {
   out->resize(coarse_values.size() + parents.size());
   std::copy(coarse_values.begin(), coarse_values.end(), out->begin());
   IntPosition *p = out->data() + coarse_values.size();
+  if (rounding != nullptr) rounding->resize(parents.size());
   for (size_t k = 0; k < parents.size(); ++k) {
-    p[k] = PredictAtCorner(predictor, coarse, coarse_values, parents[k][0], parents[k][1], parent_corners[k]);
+    const ScaledPrediction s =
+        ScaledPredictAtCorner(predictor, coarse, coarse_values, parents[k][0], parents[k][1], parent_corners[k]);
+    p[k] = RoundDown(s);
+    if (rounding != nullptr) (*rounding)[k] = RoundingBits(s);
   }
 }
 

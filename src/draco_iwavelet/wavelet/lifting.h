@@ -64,9 +64,11 @@ IntPosition PredictAtCorner(Predictor predictor, const CornerTable &coarse, cons
 // PredictAtCorner of each new vertex (parents[k] the edge it splits, parent_corners[k] the corner at
 // parents[k][0] of the face holding parents[k][0] -> parents[k][1], as SubdivisionResult::parent_corner).
 // What the swap contexts and the geometry coder of format 0.2 read.
+// With `rounding`, also RoundingBits of each new vertex's prediction (rounding[k] for new vertex k).
 void PredictLevel(Predictor predictor, const CornerTable &coarse, const std::vector<IntPosition> &coarse_values,
                   const std::vector<std::array<VertexIndex, 2>> &parents,
-                  const std::vector<CornerIndex> &parent_corners, std::vector<IntPosition> *out);
+                  const std::vector<CornerIndex> &parent_corners, std::vector<IntPosition> *out,
+                  std::vector<uint8_t> *rounding = nullptr);
 
 // Analysis of one level: details[k] = value - prediction for the new vertex first_new + k with
 // parents[k] (first_new = coarse.num_vertices()).
