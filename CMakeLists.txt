@@ -138,6 +138,7 @@ if(IWAVELET_BUILD_BENCHMARKS)
   target_compile_options(iwavelet_bench PRIVATE ${IWAVELET_WARNINGS})
   add_executable(iwavelet_codec_table bench/codec_table.cc)
   target_link_libraries(iwavelet_codec_table PRIVATE iwavelet)
+  target_include_directories(iwavelet_codec_table PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(iwavelet_codec_table PRIVATE ${IWAVELET_WARNINGS})
   target_compile_definitions(iwavelet_bench PRIVATE
     IWAVELET_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/corpus")

@@ -16,6 +16,7 @@
 #include "draco/io/mesh_io.h"
 #include "draco_iwavelet/codec/decoder.h"
 #include "draco_iwavelet/codec/encoder.h"
+#include "tools/tool_common.h"
 
 namespace {
 
@@ -37,6 +38,7 @@ double MedianSeconds(Fn fn) {
 }  // namespace
 
 int main(int argc, char **argv) {
+  draco_iwavelet::tools::KeepFreedMemoryForReuse();
   int qp = 12;
   bool lifting = false, drop_coarse_levels = false, keep_boundary = false;
   std::vector<std::string> paths;

@@ -33,6 +33,7 @@ int Fail(const std::string &message) { return tools::Fail("iwavelet_decoder", me
 }  // namespace
 
 int main(int argc, char **argv) {
+  draco_iwavelet::tools::KeepFreedMemoryForReuse();
   std::string input, output;
   bool json = false;
   DecoderOptions options;

@@ -56,6 +56,7 @@ int Fail(const std::string &message) { return tools::Fail("iwavelet_encoder", me
 }  // namespace
 
 int main(int argc, char **argv) {
+  draco_iwavelet::tools::KeepFreedMemoryForReuse();
   std::string input, output;
   bool json = false;
   EncoderOptions options;

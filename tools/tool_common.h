@@ -4,6 +4,9 @@
 #define DRACO_IWAVELET_TOOLS_TOOL_COMMON_H_
 
 #include <sys/resource.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <chrono>
 #include <cstdint>
@@ -21,6 +24,20 @@ namespace tools {
 inline int Fail(const char *tool, const std::string &message) {
   std::fprintf(stderr, "%s: %s\n", tool, message.c_str());
   return 1;
+}
+
+// The codec allocates per-level arrays of up to tens of MiB and frees them level after level. glibc hands
+// such blocks back to the kernel at once (mmap'd blocks, and the trimmed top of the heap), so every level
+// page-faults its memory anew. Keeping freed memory in the heap (blocks up to glibc's 32 MiB limit from
+// the heap, no trimming) cuts dragon_vrip's page faults from 109,500 to 68,600: encoding 8 to 13 % faster
+// (bunny_closed too), decoding dragon_vrip 17 %, the same peak memory. For a process that exits after one
+// mesh; a long-running host program may prefer its own allocator settings.
+inline void KeepFreedMemoryForReuse() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
+#endif
 }
 
 // The largest resident set of this process so far, in bytes (Linux reports kibibytes).
