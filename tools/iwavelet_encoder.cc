@@ -82,37 +82,23 @@ int main(int argc, char **argv) {
     } else if (arg == "--lifting") {
       options.lifting = true;
     } else if (arg == "--coarse-levels" && has_value) {
-      const std::string v = argv[++i];
       using Drop = EncoderOptions::DropCoarseLevels;
-      if (v == "all") {
-        options.drop_costly_coarse_levels = Drop::kNever;
-      } else if (v == "auto") {
-        options.drop_costly_coarse_levels = Drop::kSmallMeshes;
-      } else if (v == "fewest") {
-        options.drop_costly_coarse_levels = Drop::kAlways;
-      } else {
+      if (!tools::ParseChoice(argv[++i], {{"all", Drop::kNever}, {"auto", Drop::kSmallMeshes}, {"fewest", Drop::kAlways}},
+                              &options.drop_costly_coarse_levels)) {
         return Fail("--coarse-levels must be all, auto or fewest");
       }
     } else if (arg == "--predictor" && has_value) {
       const std::string v = argv[++i];
-      options.choose_predictor = v == "auto";
-      if (v == "butterfly") {
-        options.predictor = Predictor::kButterfly;
-      } else if (v == "midpoint") {
-        options.predictor = Predictor::kMidpoint;
-      } else if (v != "auto") {
+      options.choose_predictor = v == "auto";  // both coded, the default (butterfly) first
+      if (!options.choose_predictor &&
+          !tools::ParseChoice(v, {{"butterfly", Predictor::kButterfly}, {"midpoint", Predictor::kMidpoint}},
+                              &options.predictor)) {
         return Fail("--predictor must be auto, butterfly or midpoint");
       }
     } else if (arg == "--near-midpoints" && has_value) {
-      const std::string v = argv[++i];
       using Near = EncoderOptions::NearMidpoints;
-      if (v == "auto") {
-        options.near_midpoints = Near::kAuto;
-      } else if (v == "never") {
-        options.near_midpoints = Near::kNever;
-      } else if (v == "always") {
-        options.near_midpoints = Near::kAlways;
-      } else {
+      if (!tools::ParseChoice(argv[++i], {{"auto", Near::kAuto}, {"never", Near::kNever}, {"always", Near::kAlways}},
+                              &options.near_midpoints)) {
         return Fail("--near-midpoints must be auto, never or always");
       }
     } else if (arg == "--json") {

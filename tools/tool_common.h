@@ -13,8 +13,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace draco_iwavelet {
@@ -58,6 +60,19 @@ inline bool ParseInt(const char *text, int lo, int hi, int *out) {
   if (end == text || *end != '\0' || v < lo || v > hi) return false;
   *out = static_cast<int>(v);
   return true;
+}
+
+// One of a fixed set of named values, e.g. ParseChoice(v, {{"all", A}, {"auto", B}}, &out); false (and no
+// change) for any other text.
+template <class T>
+bool ParseChoice(const std::string &text, std::initializer_list<std::pair<const char *, T>> choices, T *out) {
+  for (const auto &choice : choices) {
+    if (text == choice.first) {
+      *out = choice.second;
+      return true;
+    }
+  }
+  return false;
 }
 
 inline bool ReadFile(const std::string &path, std::vector<uint8_t> *bytes) {

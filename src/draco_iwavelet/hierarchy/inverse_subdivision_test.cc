@@ -242,6 +242,18 @@ Hierarchy Exact(const CornerTable &input, const HierarchyOptions &options, const
   return h;
 }
 
+// fn(a, b, m) for the split coarse edge a-b at m of each coarse face of every level (input indices).
+template <class Fn>
+void ForEachSplit(const Hierarchy &h, Fn fn) {
+  for (const LevelCode &level : h.levels) {
+    for (const CoarseFace &cf : level.faces) {
+      for (int i = 0; i < 3; ++i) {
+        if (SplitMask(cf.code) >> i & 1u) fn(cf.corner[i], cf.corner[(i + 1) % 3], cf.midpoint[i]);
+      }
+    }
+  }
+}
+
 TEST(InverseSubdivisionTest, PositionsPutNewVerticesNearerTheMidpointsOfTheirParents) {
   // Sum over every level of |2 m - a - b|^2 for each split coarse edge (a, b) at m: guided by positions,
   // the vertices removed on their own get the parents they lie nearest the midpoint of.
@@ -250,16 +262,9 @@ TEST(InverseSubdivisionTest, PositionsPutNewVerticesNearerTheMidpointsOfTheirPar
   const GuidePositions guide = Guide(m);
   auto deviation = [&](const Hierarchy &h) {
     double sum = 0;
-    for (const LevelCode &level : h.levels) {
-      for (const CoarseFace &cf : level.faces) {
-        for (int i = 0; i < 3; ++i) {
-          if (!(SplitMask(cf.code) >> i & 1u)) continue;
-          const auto &a = guide[cf.corner[i].value()], &b = guide[cf.corner[(i + 1) % 3].value()];
-          const auto &mid = guide[cf.midpoint[i].value()];
-          for (int k = 0; k < 3; ++k) sum += std::pow(2.0 * mid[k] - a[k] - b[k], 2);
-        }
-      }
-    }
+    ForEachSplit(h, [&](VertexIndex a, VertexIndex b, VertexIndex mid) {
+      for (int k = 0; k < 3; ++k) sum += std::pow(2.0 * guide[mid.value()][k] - guide[a.value()][k] - guide[b.value()][k], 2);
+    });
     return sum;
   };
   const Hierarchy guided = Exact(input, HierarchyOptions(), &guide);
@@ -290,23 +295,18 @@ TEST(InverseSubdivisionTest, SplitOffsetLimitBoundsEverySplit) {
     };
     auto count = [&](const Hierarchy &h, uint64_t limit) {
       Count n;
-      for (const LevelCode &level : h.levels) {
-        for (const CoarseFace &cf : level.faces) {
-          for (int i = 0; i < 3; ++i) {
-            if (!(SplitMask(cf.code) >> i & 1u)) continue;
-            const auto &a = guide[cf.corner[i].value()], &b = guide[cf.corner[(i + 1) % 3].value()];
-            const auto &mid = guide[cf.midpoint[i].value()];
-            int64_t offset = 0, length = 0;
-            for (int k = 0; k < 3; ++k) {
-              offset += (2 * int64_t{mid[k]} - a[k] - b[k]) * (2 * int64_t{mid[k]} - a[k] - b[k]);
-              length += (int64_t{b[k]} - a[k]) * (int64_t{b[k]} - a[k]);
-            }
-            ++n.splits;
-            n.over_limit += offset * 1024 > static_cast<int64_t>(limit) * length;
-            n.outside_sphere += offset > length;
-          }
+      ForEachSplit(h, [&](VertexIndex a, VertexIndex b, VertexIndex mid) {
+        int64_t offset = 0, length = 0;
+        for (int k = 0; k < 3; ++k) {
+          const int64_t o = 2 * int64_t{guide[mid.value()][k]} - guide[a.value()][k] - guide[b.value()][k];
+          const int64_t e = int64_t{guide[b.value()][k]} - guide[a.value()][k];
+          offset += o * o;
+          length += e * e;
         }
-      }
+        ++n.splits;
+        n.over_limit += offset * 1024 > static_cast<int64_t>(limit) * length;
+        n.outside_sphere += offset > length;
+      });
       return n;
     };
     HierarchyOptions bounded;
