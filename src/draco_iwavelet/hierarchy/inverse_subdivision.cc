@@ -309,6 +309,11 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
   // with no fan walk to find it.
   for (int i = 0; i < 3; ++i) {
     if (!(mask >> i & 1u) || label_[mid[i]] != kFree || on_boundary_[mid[i]]) continue;
+    // A 4:1 patch holds 3 faces of each midpoint, a 2:1 patch 2 (a 3:1 one 2 or 3, by its diagonal), so
+    // the open side holds the valence less those, which must be 2 to kMaxOpenFaces: the valence tells
+    // before the walk (most tries end here).
+    const uint32_t held = mask == 7 ? 3 : (mask == 1 || mask == 2 || mask == 4) ? 2 : 0;
+    if (held != 0 && (valence_[mid[i]] < held + 2 || valence_[mid[i]] > held + kMaxOpenFaces)) return false;
     const CornerIndex first = known_fine != nullptr ? m_.SwingCcw(CornerAt((*known_fine)[i], mid[i]))
                                                     : m_.FindHalfEdge(mid[i], corner[i]);
     if (!CanClose(mid[i], corner[i], corner[(i + 1) % 3], first)) return false;
