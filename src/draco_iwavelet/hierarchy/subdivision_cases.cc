@@ -2,34 +2,6 @@
 
 namespace draco_iwavelet {
 
-uint8_t SplitMask(uint8_t code) {
-  if (code == 0) return 0;
-  if (code <= 3) return static_cast<uint8_t>(1u << (code - 1));
-  if (code <= 9) return static_cast<uint8_t>(7u & ~(1u << ((code - 4) / 2)));
-  return 7;
-}
-
-uint8_t Diagonal(uint8_t code) { return code >= 4 && code <= 9 ? (code - 4) % 2 : 0; }
-
-uint8_t CaseCode(uint8_t split_mask, uint8_t diagonal) {
-  switch (split_mask & 7u) {
-    case 0: return 0;
-    case 1: return 1;
-    case 2: return 2;
-    case 4: return 3;
-    case 7: return 10;
-    default: {
-      const int unsplit = (split_mask & 1u) == 0 ? 0 : (split_mask & 2u) == 0 ? 1 : 2;
-      return static_cast<uint8_t>(4 + 2 * unsplit + (diagonal & 1u));
-    }
-  }
-}
-
-int NumFineFaces(uint8_t code) {
-  const uint8_t mask = SplitMask(code);
-  return 1 + ((mask & 1u) != 0) + ((mask >> 1 & 1u) != 0) + ((mask >> 2 & 1u) != 0);
-}
-
 uint8_t RotateCase(uint8_t code, int r) {
   // New edge i is old edge (i + r) % 3.
   const uint8_t mask = SplitMask(code);

@@ -23,14 +23,36 @@ namespace draco_iwavelet {
 
 constexpr int kNumSubdivisionCases = 11;
 
-// Bit i set when edge e_i is split.
-uint8_t SplitMask(uint8_t code);
+// These four run per face and edge in the decoder's and the level builder's inner loops, so they are
+// inline here.
+// Bit i set when edge e_i is split (codes above 9 read as 4:1).
+constexpr uint8_t SplitMask(uint8_t code) {
+  return code == 0   ? 0
+         : code <= 3 ? static_cast<uint8_t>(1u << (code - 1))
+         : code <= 9 ? static_cast<uint8_t>(7u & ~(1u << ((code - 4) / 2)))
+                     : 7;
+}
 // Diagonal bit of a 3:1 case, 0 otherwise.
-uint8_t Diagonal(uint8_t code);
+constexpr uint8_t Diagonal(uint8_t code) { return code >= 4 && code <= 9 ? (code - 4) % 2 : 0; }
 // Code from a split mask and a diagonal bit (ignored unless exactly two edges are split).
-uint8_t CaseCode(uint8_t split_mask, uint8_t diagonal);
+constexpr uint8_t CaseCode(uint8_t split_mask, uint8_t diagonal) {
+  switch (split_mask & 7u) {
+    case 0: return 0;
+    case 1: return 1;
+    case 2: return 2;
+    case 4: return 3;
+    case 7: return 10;
+    default: {
+      const int unsplit = (split_mask & 1u) == 0 ? 0 : (split_mask & 2u) == 0 ? 1 : 2;
+      return static_cast<uint8_t>(4 + 2 * unsplit + (diagonal & 1u));
+    }
+  }
+}
 // Number of fine faces: 1, 2, 3 or 4.
-int NumFineFaces(uint8_t code);
+constexpr int NumFineFaces(uint8_t code) {
+  const uint8_t mask = SplitMask(code);
+  return 1 + ((mask & 1u) != 0) + ((mask >> 1 & 1u) != 0) + ((mask >> 2 & 1u) != 0);
+}
 // The code of the same subdivision seen from a frame whose corner 0 is this frame's corner r.
 uint8_t RotateCase(uint8_t code, int r);
 
