@@ -298,17 +298,26 @@ TEST(CodecTest, DroppingCostlyCoarseLevelsIsLosslessAndNeverLarger) {
 }
 
 TEST(CodecTest, ThirtyBitsRoundTripExactly) {
-  // Draco's own encoder takes minutes at 30 bits, so the reference here is Draco's quantizer itself.
+  // Draco's own encoder takes minutes at 30 bits, so the reference here is Draco's quantizer itself. Also
+  // the near-midpoint hierarchy, whose bound multiplies squared 30-bit lengths.
   const IndexedMesh m = testdata::GenusSurface(3, 40);
   const auto mesh = Generated(m);
-  for (const bool lifting : {false, true}) {
-    const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 30, lifting);
-    auto decoded = Decode(bytes.data(), bytes.size(), DecoderOptions());
+  using Near = EncoderOptions::NearMidpoints;
+  for (const auto &[lifting, near] : {std::pair{false, Near::kAuto}, std::pair{true, Near::kAuto},
+                                      std::pair{false, Near::kAlways}}) {
+    EncoderOptions options;
+    options.quantization_bits = 30;
+    options.lifting = lifting;
+    options.near_midpoints = near;
+    auto bytes = Encode(*mesh, options, nullptr);
+    ASSERT_TRUE(bytes.ok()) << bytes.status().error_msg_string();
+    auto decoded = Decode(bytes.value().data(), bytes.value().size(), DecoderOptions());
     ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
     const QuantizationParams params = ComputeQuantization(*mesh, 30).value();
     IndexedMesh expected = m;
     expected.positions = Dequantize(params, Quantize(params, m.positions).value()).value();
-    EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(expected)) << "lifting " << lifting;
+    EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(expected))
+        << "lifting " << lifting << ", near midpoints " << int(near);
   }
 }
 
