@@ -359,12 +359,16 @@ draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable
     // later rounds: their swaps are few).
     const size_t threshold = features.geometric_contexts ? mesh.num_faces() * 3 / 2 / kFlagPassEdgesPerByte : 0;
     const bool flags_may_win = as_list.size() > threshold && flag_rounds < kMaxFlagRoundsPerLevel;
-    if (flags_may_win) {
-      marked.resize(mesh.num_corners(), 0);  // all 0 between rounds
+    // The flagged edges' corners, marked for the flags pass and cleared after it (all 0 between rounds).
+    auto mark = [&](uint8_t value) {
       for (const uint32_t key : keys) {
         const CornerIndex c = CornerOfKey(key);
-        marked[c.value()] = marked[mesh.Opposite(c).value()] = 1;
+        marked[c.value()] = marked[mesh.Opposite(c).value()] = value;
       }
+    };
+    if (flags_may_win) {
+      marked.resize(mesh.num_corners(), 0);
+      mark(1);
     }
     if (flags_may_win && features.geometric_contexts) {
       std::vector<uint8_t> bytes;
@@ -381,12 +385,7 @@ draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable
       ForEachInteriorEdge(mesh, [&](uint32_t, int, CornerIndex c) { swaps.EncodeBit(marked[c.value()] != 0); });
       swaps.EndEncoding(&as_flags);
     }
-    if (flags_may_win) {
-      for (const uint32_t key : keys) {
-        const CornerIndex c = CornerOfKey(key);
-        marked[c.value()] = marked[mesh.Opposite(c).value()] = 0;
-      }
-    }
+    if (flags_may_win) mark(0);
     const bool list = !flags_may_win || as_list.size() <= as_flags.size() + threshold;
     flag_rounds += list ? 0 : 1;
     out->Encode(static_cast<uint8_t>(list ? 1 : 0));

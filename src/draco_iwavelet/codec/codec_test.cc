@@ -108,12 +108,18 @@ TEST(LiftingTest, EveryPredictorIsExactlyInvertibleAtThirtyBits) {
   }
 }
 
+// A coarse level for the lifting tests: the icosphere subdivided twice, closed (cut 0) or with a hole
+// (its first `cut` faces left out).
+CornerTable CutIcosphere(size_t cut) {
+  const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
+  const std::vector<Face> faces(m.faces.begin() + cut, m.faces.end());
+  return CornerTable::Create(static_cast<uint32_t>(m.positions.size()), faces).value();
+}
+
 TEST(LiftingTest, FastPathEqualsTheSparseMatrixReference) {
   // Irregular levels: random consistent subdivisions of a closed mesh and of one with a hole.
-  const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
   for (const size_t cut : {size_t{0}, size_t{4}}) {
-    const std::vector<Face> faces(m.faces.begin() + cut, m.faces.end());
-    const CornerTable coarse = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), faces).value();
+    const CornerTable coarse = CutIcosphere(cut);
     for (uint32_t seed = 1; seed <= 5; ++seed) {
       const SubdivisionResult sub = Subdivide(coarse, testdata::RandomSubdivisionCodes(coarse, 0.6, seed)).value();
       std::mt19937 rng(seed);
@@ -122,8 +128,10 @@ TEST(LiftingTest, FastPathEqualsTheSparseMatrixReference) {
         for (int32_t &x : v) x = static_cast<int32_t>(rng() % (uint32_t{1} << 30));
       }
       for (const Predictor predictor : {Predictor::kMidpoint, Predictor::kButterfly}) {
-        std::vector<IntPosition> fast;
+        std::vector<IntPosition> fast, from_corners;
         AnalyzeLevel(predictor, coarse, sub.parents, values, &fast);
+        AnalyzeLevel(predictor, coarse, sub.parents, sub.parent_corner, values, &from_corners);
+        EXPECT_EQ(from_corners, fast) << "the analysis from known corners (the encoder's)";
         EXPECT_EQ(fast, ReferenceDetails(PredictionMatrix16(predictor, coarse, sub), values, coarse.num_vertices()))
             << "predictor " << int(predictor) << " seed " << seed << " cut " << cut;
       }
@@ -134,10 +142,8 @@ TEST(LiftingTest, FastPathEqualsTheSparseMatrixReference) {
 TEST(LiftingTest, RoundingBitsAreTheHalfBitOfTheReferencePrediction) {
   // RoundingBits(ScaledPredictAtCorner) against the sparse-matrix reference in sixteenths: bit i is bit 3
   // of P16 C (the fraction the floor drops is at least 1/2), and RoundDown is floor(P16 C / 16).
-  const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
   for (const size_t cut : {size_t{0}, size_t{4}}) {
-    const std::vector<Face> faces(m.faces.begin() + cut, m.faces.end());
-    const CornerTable coarse = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), faces).value();
+    const CornerTable coarse = CutIcosphere(cut);
     const SubdivisionResult sub = Subdivide(coarse, testdata::RandomSubdivisionCodes(coarse, 0.6, 7)).value();
     std::mt19937 rng(7);
     std::vector<IntPosition> values(coarse.num_vertices());
@@ -169,10 +175,8 @@ TEST(LiftingTest, RoundingBitsAreTheHalfBitOfTheReferencePrediction) {
 
 TEST(LiftingTest, SynthesisFromCornersEqualsSynthesisBySearch) {
   // The decoder's synthesis takes each new vertex's corner from the subdivision instead of searching.
-  const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
   for (const size_t cut : {size_t{0}, size_t{4}}) {
-    const std::vector<Face> faces(m.faces.begin() + cut, m.faces.end());
-    const CornerTable coarse = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), faces).value();
+    const CornerTable coarse = CutIcosphere(cut);
     const SubdivisionResult sub = Subdivide(coarse, testdata::RandomSubdivisionCodes(coarse, 0.6, 9)).value();
     const std::vector<CornerIndex> &corners = sub.parent_corner;
     ASSERT_EQ(corners.size(), sub.parents.size());

@@ -251,9 +251,8 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     level_edge_vertex[j] = MakeEdgeVertex(records[j].coarse, level_corners[j]);
   }
   // The split and diagonal flags of a level read only its coarse values, which without the update step
-  // do not depend on the predictor: then they are coded once for both.
+  // do not depend on the predictor: then they are coded once for both (a coded section is never empty).
   std::vector<std::vector<uint8_t>> level_codes(records.size());
-  std::vector<uint8_t> level_codes_known(records.size(), 0);
   auto code_levels = [&](Predictor predictor, CodedLevels *coded) -> draco::Status {
     level_values.resize(finest_input_vertex.size());
     for (size_t v = 0; v < level_values.size(); ++v) level_values[v] = values[finest_input_vertex[v].value()];
@@ -282,11 +281,10 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       const std::vector<CornerIndex> &corners = level_corners[j];
       PredictLevel(predictor, r.coarse, decoded_values[j], r.parents, corners, &predicted, &rounding);
       const ConnectivityPositions level_geometry = {&decoded_values[j], &predicted, r.coarse.num_vertices()};
-      if (options.lifting || !level_codes_known[j]) {
+      if (options.lifting || level_codes[j].empty()) {
         draco::EncoderBuffer codes;
         DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, r.coarse, r.coarse_codes, &decoded_values[j], &codes));
         level_codes[j].assign(codes.data(), codes.data() + codes.size());
-        level_codes_known[j] = 1;
       }
       connectivity.Encode(level_codes[j].data(), level_codes[j].size());
       DRACO_RETURN_IF_ERROR(EncodeLevelSwaps(features, r.subdivided, r.swap_rounds, level_geometry, &connectivity));

@@ -286,15 +286,8 @@ uint32_t FarSplitPercent(const Hierarchy &h, const GuidePositions &positions) {
         const VertexIndex m = face.midpoint[i];
         if (m == kInvalidVertexIndex) continue;
         const auto &a = positions[face.corner[i].value()], &b = positions[face.corner[(i + 1) % 3].value()];
-        const auto &v = positions[m.value()];
-        uint64_t offset = 0, length = 0;  // below 3 x 2^62 and 3 x 2^60 for positions of up to 30 bits
-        for (int k = 0; k < 3; ++k) {
-          const int64_t o = 2 * int64_t{v[k]} - a[k] - b[k], e = int64_t{b[k]} - a[k];
-          offset += static_cast<uint64_t>(o * o);
-          length += static_cast<uint64_t>(e * e);
-        }
         ++splits;
-        far += offset > length ? 1 : 0;
+        far += GuideMidpointOffset(positions[m.value()], a, b) > GuideSquaredDistance(a, b) ? 1 : 0;
       }
     }
   }

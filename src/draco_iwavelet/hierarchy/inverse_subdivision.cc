@@ -205,24 +205,13 @@ class LevelBuilder {
   bool ReduceToFour(VertexIndex v, VertexIndex p, VertexIndex q);
   bool RemoveBySwaps(VertexIndex v);
 
-  // |p - q|^2 in the guiding positions (which must be set).
+  // |p - q|^2 in the guiding positions (which must be set); below 2^63.
   int64_t SquaredDistance(VertexIndex p, VertexIndex q) const {
-    int64_t sum = 0;
-    for (int i = 0; i < 3; ++i) {
-      const int64_t e = int64_t{pos_[p.value()][i]} - pos_[q.value()][i];
-      sum += e * e;
-    }
-    return sum;
+    return static_cast<int64_t>(GuideSquaredDistance(pos_[p.value()], pos_[q.value()]));
   }
   // |2 v - p - q|^2 in the guiding positions (which must be set): how far v lies from the midpoint of p, q.
-  // Below 3 x 2^62 for positions of up to 30 bits, hence unsigned.
   uint64_t MidpointDeviation(VertexIndex v, VertexIndex p, VertexIndex q) const {
-    uint64_t sum = 0;
-    for (int i = 0; i < 3; ++i) {
-      const int64_t e = 2 * int64_t{pos_[v.value()][i]} - pos_[p.value()][i] - pos_[q.value()][i];
-      sum += static_cast<uint64_t>(e * e);
-    }
-    return sum;
+    return GuideMidpointOffset(pos_[v.value()], pos_[p.value()], pos_[q.value()]);
   }
   // Whether v may split the coarse edge p-q under options.split_offset_limit.
   bool NearEnoughMidpoint(VertexIndex v, VertexIndex p, VertexIndex q) const {

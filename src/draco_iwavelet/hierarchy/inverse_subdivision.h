@@ -80,6 +80,26 @@ struct InverseSubdivisionOptions {
 // Positions per vertex (quantized), which guide the choices the connectivity leaves open.
 using GuidePositions = std::vector<std::array<int32_t, 3>>;
 
+// |p - q|^2 and |2 v - p - q|^2 of guide positions (v's offset from the midpoint of p and q, doubled):
+// below 3 x 2^60 and 3 x 2^62 for positions of up to 30 bits, so exact in unsigned 64 bits.
+inline uint64_t GuideSquaredDistance(const std::array<int32_t, 3> &p, const std::array<int32_t, 3> &q) {
+  uint64_t sum = 0;
+  for (int i = 0; i < 3; ++i) {
+    const int64_t e = int64_t{p[i]} - q[i];
+    sum += static_cast<uint64_t>(e * e);
+  }
+  return sum;
+}
+inline uint64_t GuideMidpointOffset(const std::array<int32_t, 3> &v, const std::array<int32_t, 3> &p,
+                                    const std::array<int32_t, 3> &q) {
+  uint64_t sum = 0;
+  for (int i = 0; i < 3; ++i) {
+    const int64_t e = 2 * int64_t{v[i]} - p[i] - q[i];
+    sum += static_cast<uint64_t>(e * e);
+  }
+  return sum;
+}
+
 // Coarsens `fine` by one level. The swaps are applied to *fine in place, which afterwards is exactly the
 // subdivision of the returned coarse faces (up to the numbering of faces). Fails only on an internal
 // inconsistency (the coarse mesh not being valid), which callers treat as "stop here". With positions

@@ -54,28 +54,41 @@ IntPosition PredictAtCorner(Predictor predictor, const CornerTable &coarse, cons
   return RoundDown(ScaledPredictAtCorner(predictor, coarse, values, a, b, ca));
 }
 
-void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
-                  const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &values,
-                  std::vector<IntPosition> *details) {
+namespace {
+
+// details[k] = value - prediction of new vertex k, the prediction from the corner corner_of(k).
+template <class CornerOf>
+void AnalyzeLevelAt(Predictor predictor, const CornerTable &coarse,
+                    const std::vector<std::array<VertexIndex, 2>> &parents, CornerOf corner_of,
+                    const std::vector<IntPosition> &values, std::vector<IntPosition> *details) {
   const uint32_t first_new = coarse.num_vertices();
   details->resize(parents.size());
   for (size_t k = 0; k < parents.size(); ++k) {
-    const IntPosition p = Predict(predictor, coarse, values, parents[k][0], parents[k][1]);
+    const IntPosition p = PredictAtCorner(predictor, coarse, values, parents[k][0], parents[k][1], corner_of(k));
     const IntPosition &v = values[first_new + k];
     for (int i = 0; i < 3; ++i) (*details)[k][i] = static_cast<int32_t>(int64_t{v[i]} - p[i]);
   }
 }
 
+}  // namespace
+
+void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
+                  const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &values,
+                  std::vector<IntPosition> *details) {
+  // The midpoint needs no corner; the butterfly finds it.
+  AnalyzeLevelAt(
+      predictor, coarse, parents,
+      [&](size_t k) {
+        return predictor == Predictor::kMidpoint ? kInvalidCornerIndex
+                                                 : coarse.FindHalfEdge(parents[k][0], parents[k][1]);
+      },
+      values, details);
+}
+
 void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
                   const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<CornerIndex> &corners,
                   const std::vector<IntPosition> &values, std::vector<IntPosition> *details) {
-  const uint32_t first_new = coarse.num_vertices();
-  details->resize(parents.size());
-  for (size_t k = 0; k < parents.size(); ++k) {
-    const IntPosition p = PredictAtCorner(predictor, coarse, values, parents[k][0], parents[k][1], corners[k]);
-    const IntPosition &v = values[first_new + k];
-    for (int i = 0; i < 3; ++i) (*details)[k][i] = static_cast<int32_t>(int64_t{v[i]} - p[i]);
-  }
+  AnalyzeLevelAt(predictor, coarse, parents, [&](size_t k) { return corners[k]; }, values, details);
 }
 
 bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
