@@ -150,6 +150,8 @@ int main(int argc, char **argv) {
                       {"unreferenced_positions", stats.cleanup.unreferenced_values},
                       {"split_vertices", stats.cleanup.split_vertices}};
     out["encode_seconds"] = seconds;
+    out["stage_seconds"] = {{"cleanup", stats.cleanup_seconds}, {"hierarchy", stats.hierarchy_seconds},
+                            {"coding", stats.coding_seconds}};
     out["read_seconds"] = read_seconds;
     out["peak_memory_bytes"] = tools::PeakMemoryBytes();
     std::printf("%s\n", out.dump(2).c_str());

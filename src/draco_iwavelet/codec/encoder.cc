@@ -1,5 +1,6 @@
 #include "draco_iwavelet/codec/encoder.h"
 
+#include <chrono>
 #include <string>
 
 #include "draco/compression/bit_coders/direct_bit_encoder.h"
@@ -17,6 +18,11 @@ namespace {
 
 draco::Status Error(const std::string &message) {
   return draco::Status(draco::Status::DRACO_ERROR, message);
+}
+
+using Clock = std::chrono::steady_clock;
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 // Draco's edgebreaker stream of a base mesh at `compression_level`, or for kAutoCompressionLevel the
@@ -369,6 +375,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   }
   // What Draco's edgebreaker keeps of the input (faces with a repeated vertex dropped, non-manifold places
   // split), quantized over the input's own range as Draco quantizes it.
+  Clock::time_point start = Clock::now();
   CleanupStats cleanup;
   DRACO_ASSIGN_OR_RETURN(const IndexedMesh mesh, CleanUpAsDraco(input, &cleanup));
   DRACO_ASSIGN_OR_RETURN(const QuantizationParams params, ComputeQuantization(input, options.quantization_bits));
@@ -376,6 +383,8 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   auto table_or = CornerTable::Create(static_cast<uint32_t>(mesh.positions.size()), mesh.faces);
   if (!table_or.ok()) return Error("Draco's clean-up left a mesh this codec cannot take: " + table_or.status().error_msg_string());
   const CornerTable table = std::move(table_or).value();
+  const double cleanup_seconds = SecondsSince(start);
+  double hierarchy_seconds = 0, coding_seconds = 0;
 
   DRACO_ASSIGN_OR_RETURN(const FormatFeatures features, FeaturesOfVersion(kVersionMajor, kVersionMinor));
   using Drop = EncoderOptions::DropCoarseLevels;
@@ -401,14 +410,22 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   near_options.level.split_offset_limit = EncoderOptions::kNearMidpointLimit;
   EncodeStats local;
   EncodeStats &out_stats = stats != nullptr ? *stats : local;
+  start = Clock::now();
   const Hierarchy h = BuildHierarchy(table, options.near_midpoints == Near::kAlways ? near_options : options.hierarchy, &values);
   const uint32_t far_split_percent = FarSplitPercent(h, values);
+  hierarchy_seconds += SecondsSince(start);
+  start = Clock::now();
   DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, encode_hierarchy(h, &out_stats));
+  coding_seconds += SecondsSince(start);
   out_stats.near_midpoints = options.near_midpoints == Near::kAlways;
   if (options.near_midpoints == Near::kAuto && far_split_percent >= EncoderOptions::kFarSplitPercent) {
+    start = Clock::now();
+    const Hierarchy near = BuildHierarchy(table, near_options, &values);
+    hierarchy_seconds += SecondsSince(start);
+    start = Clock::now();
     EncodeStats near_stats;
-    DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> near_bytes,
-                           encode_hierarchy(BuildHierarchy(table, near_options, &values), &near_stats));
+    DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> near_bytes, encode_hierarchy(near, &near_stats));
+    coding_seconds += SecondsSince(start);
     if (near_bytes.size() < bytes.size()) {
       bytes = std::move(near_bytes);
       out_stats = std::move(near_stats);
@@ -417,6 +434,9 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   }
   out_stats.cleanup = cleanup;
   out_stats.far_split_percent = far_split_percent;
+  out_stats.cleanup_seconds = cleanup_seconds;
+  out_stats.hierarchy_seconds = hierarchy_seconds;
+  out_stats.coding_seconds = coding_seconds;
   return bytes;
 }
 

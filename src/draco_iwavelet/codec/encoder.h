@@ -60,6 +60,9 @@ struct EncodeStats {
   // prefix_bytes[k]: the bytes up to the end of level k (0: header and base), all a decoder reads to
   // reconstruct level k.
   std::vector<size_t> prefix_bytes;
+  // Wall time of the encoder's stages: the clean-up (Draco's round trip of the stand-in, quantization,
+  // corner table), building the hierarchies, and coding them (base, levels, both predictors).
+  double cleanup_seconds = 0, hierarchy_seconds = 0, coding_seconds = 0;
 };
 
 // Encodes the positions and triangles of `mesh` as Draco's edgebreaker round trip at the same quantization

@@ -269,6 +269,10 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
   // already odd with the same parents and still open.
   std::array<VertexIndex, 6> all;
   int n = 0;
+  // A new odd vertex's open side holds its valence less the patch's faces at it (a 4:1 patch holds 3, a
+  // 2:1 patch 2, a 3:1 one 2 or 3 by its diagonal), which must be 2 to kMaxOpenFaces: the valence tells
+  // before the walk below (most tries end at this test or the labels).
+  const uint32_t held = mask == 7 ? 3 : (mask == 1 || mask == 2 || mask == 4) ? 2 : 0;
   for (int i = 0; i < 3; ++i) {
     if (corner[i] == kInvalidVertexIndex || label_[corner[i]] == kOdd) return false;
     all[n++] = corner[i];
@@ -282,6 +286,8 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
       if (!IsOddWithParents(m, a, b) || !IsOpen(m)) return false;
     } else if (on_boundary_[m] && (boundary_ends_[m][0] != a || boundary_ends_[m][1] != b)) {
       return false;  // a boundary vertex splits only the coarse boundary edge between its neighbours
+    } else if (!on_boundary_[m] && held != 0 && (valence_[m] < held + 2 || valence_[m] > held + kMaxOpenFaces)) {
+      return false;
     } else if (!NearEnoughMidpoint(m, a, b)) {
       return false;
     }
@@ -298,11 +304,6 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
   // with no fan walk to find it.
   for (int i = 0; i < 3; ++i) {
     if (!(mask >> i & 1u) || label_[mid[i]] != kFree || on_boundary_[mid[i]]) continue;
-    // A 4:1 patch holds 3 faces of each midpoint, a 2:1 patch 2 (a 3:1 one 2 or 3, by its diagonal), so
-    // the open side holds the valence less those, which must be 2 to kMaxOpenFaces: the valence tells
-    // before the walk (most tries end here).
-    const uint32_t held = mask == 7 ? 3 : (mask == 1 || mask == 2 || mask == 4) ? 2 : 0;
-    if (held != 0 && (valence_[mid[i]] < held + 2 || valence_[mid[i]] > held + kMaxOpenFaces)) return false;
     const CornerIndex first = known_fine != nullptr ? m_.SwingCcw(CornerAt((*known_fine)[i], mid[i]))
                                                     : m_.FindHalfEdge(mid[i], corner[i]);
     if (!CanClose(mid[i], corner[i], corner[(i + 1) % 3], first)) return false;
@@ -443,6 +444,13 @@ bool LevelBuilder::TryQuadAt(FaceIndex t) {
   fine[3] = t;
   for (int i = 0; i < 3; ++i) {
     if (!removable_[m[i]] || label_[m[i]] == kEven) return false;
+    // TryGroup's valence test for a new midpoint (3 faces in the patch, 2 or 3 on the open side), before
+    // the walks across the edges: most seeds tried end here.
+    if (label_[m[i]] == kFree && !on_boundary_[m[i]] && (valence_[m[i]] < 5 || valence_[m[i]] > 3 + kMaxOpenFaces)) {
+      return false;
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
     const CornerIndex o = m_.Opposite(CornerIndex(3 * t.value() + (i + 2) % 3));
     if (o == kInvalidCornerIndex) return false;
     corner[(i + 1) % 3] = m_.Vertex(o);
@@ -852,9 +860,16 @@ draco::StatusOr<LevelCode> LevelBuilder::Run() {
   }
   LevelCode code;
   code.swaps = std::move(swaps_);
+  // The coarse faces in the order of their first fine face (step 4 left every fine face in a group): the
+  // fine level's locality carries over to the coarse one, whose vertices BuildHierarchy numbers by first
+  // use, and which the next level's builder walks (dragon_vrip: hierarchy -9 %; in commit order the
+  // faces of the later passes lay scattered).
   code.faces.reserve(groups_.size());
-  for (const Group &g : groups_) {
-    if (g.alive) code.faces.push_back(g.face);
+  for (uint32_t f = 0; f < nf; ++f) {
+    Group &g = groups_[face_group_[FaceIndex(f)]];
+    if (!g.alive) continue;
+    code.faces.push_back(g.face);
+    g.alive = false;
   }
   return code;
 }
