@@ -168,10 +168,11 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
     if (input_v.value() >= h.num_vertices) return Error("base vertex out of range");
     to_rebuilt[input_v.value()] = v;
   }
-  // The level's faces bucketed by their smallest corner (the input's vertices in CSR form: faces
-  // by_corner[bucket[v]] .. by_corner[bucket[v + 1] - 1]), for lookup from the rebuilt faces; a sort
-  // and a binary search per face were a cache miss per step on large levels.
-  std::vector<uint32_t> bucket(h.num_vertices + 1), by_corner;
+  // The level's faces bucketed by their smallest corner in the level's own numbering (CSR form: faces
+  // by_corner[bucket[v]] .. by_corner[bucket[v + 1] - 1]), for lookup from the rebuilt faces; a sort and
+  // a binary search per face were a cache miss per step on large levels, and buckets over the input's
+  // vertices cost every level the input's size.
+  std::vector<uint32_t> bucket, by_corner;
   std::vector<Face> keys;
   for (size_t j = 0; j <= h.levels.size(); ++j) {
     level.level = static_cast<int>(j);
@@ -181,33 +182,34 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
       break;
     }
     const LevelCode &code = h.levels[j];
+    const uint32_t num_vertices = level.mesh.num_vertices();
     if (code.faces.size() != level.mesh.num_faces()) return Error("level " + std::to_string(j) + ": face count differs");
     keys.resize(code.faces.size());
     by_corner.resize(code.faces.size());
-    std::fill(bucket.begin(), bucket.end(), 0);
+    bucket.assign(num_vertices + 1, 0);
     for (uint32_t k = 0; k < code.faces.size(); ++k) {
-      keys[k] = Rotated(code.faces[k].corner, SmallestFirst(code.faces[k].corner));
-      if (keys[k][2].value() >= h.num_vertices || keys[k][1].value() >= h.num_vertices) {
-        return Error("level " + std::to_string(j) + ": face " + std::to_string(k) + " refers to a vertex out of range");
+      Face t;
+      for (int i = 0; i < 3; ++i) {
+        const uint32_t v = code.faces[k].corner[i].value();
+        if (v >= h.num_vertices || to_rebuilt[v] >= num_vertices) {
+          return Error("level " + std::to_string(j) + ": face " + std::to_string(k) + " refers to a vertex the level does not have");
+        }
+        t[i] = VertexIndex(to_rebuilt[v]);
       }
+      keys[k] = Rotated(t, SmallestFirst(t));
       ++bucket[keys[k][0].value() + 1];
     }
-    for (uint32_t v = 0; v < h.num_vertices; ++v) bucket[v + 1] += bucket[v];
+    for (uint32_t v = 0; v < num_vertices; ++v) bucket[v + 1] += bucket[v];
     for (uint32_t k = 0; k < code.faces.size(); ++k) by_corner[bucket[keys[k][0].value()]++] = k;
-    for (uint32_t v = h.num_vertices; v > 0; --v) bucket[v] = bucket[v - 1];  // back to each bucket's start
+    for (uint32_t v = num_vertices; v > 0; --v) bucket[v] = bucket[v - 1];  // back to each bucket's start
     bucket[0] = 0;
     level.codes.resize(level.mesh.num_faces());
     std::vector<std::array<int, 2>> face_frame(level.mesh.num_faces());  // (code face, rotation)
     for (uint32_t f = 0; f < level.mesh.num_faces(); ++f) {
-      Face t = level.mesh.FaceVertices(FaceIndex(f));
-      for (VertexIndex &v : t) v = level.input_vertex[v.value()];
-      const int r = SmallestFirst(t);
-      const Face key = Rotated(t, r);
-      uint32_t k = 0, end = 0;  // an unknown vertex has no faces
-      if (key[0].value() < h.num_vertices) {
-        k = bucket[key[0].value()];
-        end = bucket[key[0].value() + 1];
-      }
+      const Face t = level.mesh.FaceVertices(FaceIndex(f));
+      const Face key = Rotated(t, SmallestFirst(t));
+      uint32_t k = bucket[key[0].value()];
+      const uint32_t end = bucket[key[0].value() + 1];
       while (k < end && keys[by_corner[k]] != key) ++k;
       if (k == end) {
         return Error("level " + std::to_string(j) + ": rebuilt face " + std::to_string(f) + " is not in the code");
@@ -216,7 +218,7 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
       const CoarseFace &cf = code.faces[code_face];
       // The rebuilt face is the code face rotated by s: rebuilt corner 0 is code corner s.
       int s = 0;
-      while (s < 3 && cf.corner[s] != t[0]) ++s;
+      while (s < 3 && cf.corner[s] != level.input_vertex[t[0].value()]) ++s;
       face_frame[f] = {static_cast<int>(code_face), s};
       level.codes[f] = RotateCase(cf.code, s);
     }
@@ -234,6 +236,13 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
         if (nv == kInvalidVertexIndex) continue;
         const VertexIndex input_v = cf.midpoint[(i + face_frame[f][1]) % 3];
         if (input_v.value() >= h.num_vertices) return Error("level " + std::to_string(j) + ": bad midpoint");
+        // A split edge is seen from both its faces: they must name the same new vertex, and it must be new.
+        const bool named = level.input_vertex[nv.value()] != kInvalidVertexIndex;
+        if ((named && level.input_vertex[nv.value()] != input_v) ||
+            (!named && to_rebuilt[input_v.value()] != UINT32_MAX)) {
+          return Error("level " + std::to_string(j) + ": midpoint " + std::to_string(input_v.value()) +
+                       " is not one new vertex");
+        }
         level.input_vertex[nv.value()] = input_v;
         to_rebuilt[input_v.value()] = nv.value();
       }
