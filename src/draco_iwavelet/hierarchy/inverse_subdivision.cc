@@ -165,10 +165,27 @@ class LevelBuilder {
            (final_pass || face_releases_[f] < options_.max_releases_per_face);
   }
 
-  // known_fine: the fine faces of a 4:1 case in FineFaces' order, where the caller has them at hand
-  // (looking them up walks fans about vertices the caller has not touched yet).
+  // The fine faces the caller has at hand (looking them up walks fans about vertices the caller has not
+  // touched yet): of a 4:1 case all four in FineFaces' order; of other cases any of them, in any order,
+  // matched by their vertices.
+  struct KnownFaces {
+    std::array<FaceIndex, 4> face;
+    int count;
+    bool in_case_order;  // face[k] is fine face k of a 4:1 case
+  };
   bool TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass = false,
-                const std::array<FaceIndex, 4> *known_fine = nullptr);
+                const KnownFaces *known = nullptr);
+  // The face with the vertices of t (up to rotation): one of known's when it is there, else looked up.
+  FaceIndex FindFace(const Face &t, const KnownFaces *known) const {
+    for (int k = 0; known != nullptr && k < known->count; ++k) {
+      const FaceIndex f = known->face[k];
+      const Face u = m_.FaceVertices(f);
+      for (int r = 0; r < 3; ++r) {
+        if (u[r] == t[0] && u[(r + 1) % 3] == t[1] && u[(r + 2) % 3] == t[2]) return f;
+      }
+    }
+    return FindFace(t);
+  }
   void Commit(const CoarseFace &face, const std::array<FaceIndex, 4> &fine, int num_fine);
   void Release(uint32_t group);
   bool FindOpenSide(VertexIndex v, OpenSide *side) const;
@@ -261,7 +278,8 @@ class LevelBuilder {
 };
 
 bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass,
-                            const std::array<FaceIndex, 4> *known_fine) {
+                            const KnownFaces *known) {
+  const bool known_quad = known != nullptr && known->in_case_order;
   if (commit_budget_ <= 0 && !final_pass) return false;
   // The checks have no side effects, so they run cheapest first: the labels, then the walks about the
   // patch's vertices (most patches tried fail at the labels or at closability), then the fine faces.
@@ -304,7 +322,7 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
   // with no fan walk to find it.
   for (int i = 0; i < 3; ++i) {
     if (!(mask >> i & 1u) || label_[mid[i]] != kFree || on_boundary_[mid[i]]) continue;
-    const CornerIndex first = known_fine != nullptr ? m_.SwingCcw(CornerAt((*known_fine)[i], mid[i]))
+    const CornerIndex first = known_quad ? m_.SwingCcw(CornerAt(known->face[i], mid[i]))
                                                     : m_.FindHalfEdge(mid[i], corner[i]);
     if (!CanClose(mid[i], corner[i], corner[(i + 1) % 3], first)) return false;
   }
@@ -323,11 +341,11 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
   for (uint8_t diagonal = 0; diagonal < (two_split ? 2 : 1); ++diagonal) {
     const uint8_t code = CaseCode(mask, diagonal);
     std::array<Face, 4> fine_faces;
-    const int num_fine = known_fine != nullptr ? 4 : FineFaces(code, corner, mid, &fine_faces);
+    const int num_fine = known_quad ? 4 : FineFaces(code, corner, mid, &fine_faces);
     std::array<FaceIndex, 4> fine;
     bool present = true;
     for (int k = 0; k < num_fine && present; ++k) {
-      fine[k] = known_fine != nullptr ? (*known_fine)[k] : FindFace(fine_faces[k]);
+      fine[k] = known_quad ? known->face[k] : FindFace(fine_faces[k], known);
       present = fine[k] != kInvalidFaceIndex && Usable(fine[k], final_pass);
     }
     if (!present) continue;
@@ -440,8 +458,8 @@ bool LevelBuilder::TryQuadAt(FaceIndex t) {
   Face corner;
   // Corner b of coarse face (a, b, c) lies across the fine edge (m0, m1), which is opposite corner 2.
   // The fine faces in FineFaces' order: (a, m0, m2), (m0, b, m1), (m2, m1, c), t.
-  std::array<FaceIndex, 4> fine;
-  fine[3] = t;
+  KnownFaces fine{{}, 4, true};
+  fine.face[3] = t;
   for (int i = 0; i < 3; ++i) {
     if (!removable_[m[i]] || label_[m[i]] == kEven) return false;
     // TryGroup's valence test for a new midpoint (3 faces in the patch, 2 or 3 on the open side), before
@@ -454,21 +472,24 @@ bool LevelBuilder::TryQuadAt(FaceIndex t) {
     const CornerIndex o = m_.Opposite(CornerIndex(3 * t.value() + (i + 2) % 3));
     if (o == kInvalidCornerIndex) return false;
     corner[(i + 1) % 3] = m_.Vertex(o);
-    fine[(i + 1) % 3] = FaceOf(o);
+    fine.face[(i + 1) % 3] = FaceOf(o);
   }
   return TryGroup(corner, m, 7, false, &fine);
 }
 
 bool LevelBuilder::TryCloseWithoutSwaps(VertexIndex v, const OpenSide &s) {
   const VertexIndex p = s.p, q = s.q;
+  // Every patch tried holds the open side's faces.
+  KnownFaces side{{}, s.num_faces, false};
+  for (int k = 0; k < s.num_faces; ++k) side.face[k] = FaceOf(s.corner[k]);
   if (s.num_faces == 2) {
     const VertexIndex x = m_.Vertex(Previous(s.corner[0]));
-    if (label_[x] != kOdd) return TryGroup({q, p, x}, {v, kInvalidVertexIndex, kInvalidVertexIndex}, 1);
+    if (label_[x] != kOdd) return TryGroup({q, p, x}, {v, kInvalidVertexIndex, kInvalidVertexIndex}, 1, false, &side);
     // x already splits an edge: of (p, c) or of (c, q); the patch is then 3:1.
     for (int e = 0; e < 2; ++e) {
       const VertexIndex a = parents_[x][e], c = parents_[x][1 - e];
-      if (a == p && TryGroup({q, p, c}, {v, x, kInvalidVertexIndex}, 3)) return true;
-      if (a == q && TryGroup({q, p, c}, {v, kInvalidVertexIndex, x}, 5)) return true;
+      if (a == p && TryGroup({q, p, c}, {v, x, kInvalidVertexIndex}, 3, false, &side)) return true;
+      if (a == q && TryGroup({q, p, c}, {v, kInvalidVertexIndex, x}, 5, false, &side)) return true;
     }
     return false;
   }
@@ -478,8 +499,7 @@ bool LevelBuilder::TryCloseWithoutSwaps(VertexIndex v, const OpenSide &s) {
     const CornerIndex across = m_.Opposite(s.corner[1]);
     if (across != kInvalidCornerIndex) {
       // The open side's faces (v, p, x), (v, x, y), (v, y, q) and the face (y, x, c) across x-y.
-      const std::array<FaceIndex, 4> fine = {FaceOf(s.corner[2]), FaceOf(s.corner[0]), FaceOf(across),
-                                             FaceOf(s.corner[1])};
+      const KnownFaces fine{{FaceOf(s.corner[2]), FaceOf(s.corner[0]), FaceOf(across), FaceOf(s.corner[1])}, 4, true};
       if (TryGroup({q, p, m_.Vertex(across)}, {v, x, y}, 7, false, &fine)) return true;
     }
     // 3:1: one of x, y is the coarse corner, the other splits its edge; the vertex of higher valence
@@ -489,9 +509,9 @@ bool LevelBuilder::TryCloseWithoutSwaps(VertexIndex v, const OpenSide &s) {
     const bool x_first = x_corner && (!y_corner || valence_[x] >= valence_[y]);
     for (int k = 0; k < 2; ++k) {
       if ((k == 0) == x_first) {
-        if (x_corner && TryGroup({q, p, x}, {v, kInvalidVertexIndex, y}, 5)) return true;
+        if (x_corner && TryGroup({q, p, x}, {v, kInvalidVertexIndex, y}, 5, false, &side)) return true;
       } else {
-        if (y_corner && TryGroup({q, p, y}, {v, x, kInvalidVertexIndex}, 3)) return true;
+        if (y_corner && TryGroup({q, p, y}, {v, x, kInvalidVertexIndex}, 3, false, &side)) return true;
       }
     }
   }
@@ -802,7 +822,9 @@ bool LevelBuilder::RemoveBySwaps(VertexIndex v) {
         // The face (v, p, c) and the next one (v, c, q) form the 2:1 patch (q, p, c) split at v.
         const CornerIndex cp = m_.FindHalfEdge(v, p);
         const VertexIndex c = m_.Vertex(Previous(cp));
-        if (TryGroup({q, p, c}, {v, kInvalidVertexIndex, kInvalidVertexIndex}, 1)) {
+        const CornerIndex cc = m_.SwingCcw(cp);  // in (v, c, q); v is interior
+        const KnownFaces at_v{{FaceOf(cp), cc != kInvalidCornerIndex ? FaceOf(cc) : FaceOf(cp)}, 2, false};
+        if (TryGroup({q, p, c}, {v, kInvalidVertexIndex, kInvalidVertexIndex}, 1, false, &at_v)) {
           CloseAll();
           if (label_[v] == kOdd && !IsOpen(v)) return true;
         }
@@ -853,7 +875,8 @@ draco::StatusOr<LevelCode> LevelBuilder::Run() {
     const FaceIndex fi(f);
     if (face_group_[fi] != kNoGroup) continue;
     const Face t = m_.FaceVertices(fi);
-    if (!TryGroup(t, {kInvalidVertexIndex, kInvalidVertexIndex, kInvalidVertexIndex}, 0, true)) {
+    const KnownFaces itself{{fi}, 1, false};
+    if (!TryGroup(t, {kInvalidVertexIndex, kInvalidVertexIndex, kInvalidVertexIndex}, 0, true, &itself)) {
       return draco::Status(draco::Status::DRACO_ERROR,
                            "inverse subdivision: fine face " + std::to_string(f) + " cannot be kept 1:1");
     }
