@@ -46,7 +46,9 @@ add_library(iwavelet::iwavelet ALIAS iwavelet)
 target_include_directories(iwavelet PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(iwavelet PUBLIC iwavelet_third_party::draco)
+# The encoder codes the two predictors on two threads.
+find_package(Threads REQUIRED)
+target_link_libraries(iwavelet PUBLIC iwavelet_third_party::draco Threads::Threads)
 target_compile_options(iwavelet PRIVATE ${IWAVELET_WARNINGS})
 
 # Mesh generators shared by tests, benchmarks and tools (icosphere, torus, genus-n, marching cubes).

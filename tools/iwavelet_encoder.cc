@@ -1,7 +1,8 @@
 // iwavelet_encoder: encodes a mesh into the progressive iwavelet stream, where draco_encoder is used.
 //
 //   iwavelet_encoder -i IN -o OUT [-qp N] [-cl N|auto] [--lifting] [--coarse-levels all|auto|fewest]
-//                    [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always] [--json]
+//                    [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]
+//                    [--threads N] [--json]
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -20,7 +21,7 @@ void Usage(FILE *out) {
   std::fprintf(out,
                "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-cl N|auto] [--lifting] [--coarse-levels all|auto|fewest]\n"
                "                        [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]\n"
-               "                        [--json]\n"
+               "                        [--threads N] [--json]\n"
                "\n"
                "Encodes the positions and triangles of a mesh (PLY, OBJ, STL, glTF, GLB: what Draco\n"
                "reads) as an irregular wavelet hierarchy: a Draco edgebreaker base mesh, then one chunk\n"
@@ -47,6 +48,8 @@ void Usage(FILE *out) {
                "             never: anywhere; auto (default): where at least 8 percent of the splits lie\n"
                "             outside the sphere over their edge (CAD parts), both are coded and the\n"
                "             smaller stream is kept\n"
+               "  --threads N  threads to use, 1 to 64 (default 2): with --predictor auto the two\n"
+               "             predictors' codings run on two threads; the stream is the same for any N\n"
                "  --json     print the statistics as one JSON object\n"
                "  -h         this help\n");
 }
@@ -101,6 +104,8 @@ int main(int argc, char **argv) {
                               &options.near_midpoints)) {
         return Fail("--near-midpoints must be auto, never or always");
       }
+    } else if (arg == "--threads" && has_value) {
+      if (!tools::ParseInt(argv[++i], 1, 64, &options.threads)) return Fail("--threads must be 1 to 64");
     } else if (arg == "--json") {
       json = true;
     } else {
@@ -133,6 +138,7 @@ int main(int argc, char **argv) {
       out["cl"] = options.compression_level;
     }
     out["base_cl"] = stats.base_compression_level;
+    out["threads"] = options.threads;
     out["far_split_percent"] = stats.far_split_percent;
     out["near_midpoints"] = stats.near_midpoints;
     out["vertices"] = stats.vertices;

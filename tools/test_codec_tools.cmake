@@ -131,3 +131,13 @@ if(NOT clused_7 EQUAL 7 OR NOT clused_10 EQUAL 10 OR NOT clbytes_auto EQUAL clby
   message(FATAL_ERROR "-cl auto: ${clbytes_auto} bytes at ${clused_auto}; 7: ${clbytes_7}, 10: ${clbytes_10}")
 endif()
 expect_bad_option(-cl 11)
+# --threads: the stream is the same for 1 and 2 threads and the JSON says how many; 0 fails.
+foreach(n 1 2)
+  encode_json(threads_${n} out --threads ${n})
+  string(JSON tused_${n} GET "${out}" threads)
+  file(READ "${OUT}/threads_${n}.iwv" tbytes_${n} HEX)
+endforeach()
+if(NOT tused_1 EQUAL 1 OR NOT tused_2 EQUAL 2 OR NOT tbytes_1 STREQUAL tbytes_2)
+  message(FATAL_ERROR "--threads 1 and 2 must write the same stream (threads reported: ${tused_1}, ${tused_2})")
+endif()
+expect_bad_option(--threads 0)

@@ -340,6 +340,27 @@ TEST(CodecTest, EncodingIsDeterministic) {
   EXPECT_EQ(EncodeOrDie(*mesh, 11), EncodeOrDie(*mesh, 11));
 }
 
+TEST(CodecTest, StreamDoesNotDependOnTheThreads) {
+  // The two predictors' codings run on two threads by default; one thread, or many, give the same bytes,
+  // with and without the update step (whose coarse values differ by predictor).
+  const auto mesh = Generated(testdata::Blob(32));
+  for (const bool lifting : {false, true}) {
+    auto encode = [&](int threads) {
+      EncoderOptions options;
+      options.quantization_bits = 12;
+      options.lifting = lifting;
+      options.threads = threads;
+      auto bytes = Encode(*mesh, options, nullptr);
+      EXPECT_TRUE(bytes.ok()) << bytes.status().error_msg_string();
+      return bytes.ok() ? bytes.value() : std::vector<uint8_t>();
+    };
+    const std::vector<uint8_t> one = encode(1);
+    ASSERT_GT(one.size(), 8u);
+    EXPECT_EQ(encode(2), one) << (lifting ? "with lifting" : "without lifting");
+    EXPECT_EQ(encode(8), one) << (lifting ? "with lifting" : "without lifting");
+  }
+}
+
 TEST(CodecTest, EveryPrefixLevelDecodesToAValidCoarserMesh) {
   const auto mesh = Generated(testdata::GenusSurface(3, 40));
   const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 12);

@@ -1,7 +1,10 @@
 #include "draco_iwavelet/codec/encoder.h"
 
 #include <chrono>
+#include <new>
 #include <string>
+#include <system_error>
+#include <thread>
 
 #include "draco/compression/bit_coders/direct_bit_encoder.h"
 #include "draco/core/encoder_buffer.h"
@@ -18,6 +21,40 @@ namespace {
 
 draco::Status Error(const std::string &message) {
   return draco::Status(draco::Status::DRACO_ERROR, message);
+}
+
+// Runs a and b, on two threads when threads > 1 (b on a new one), else, or when no thread can be
+// started, one after the other on the calling thread. Each reports its own errors; an allocation failure
+// on the new thread is caught there and reported through *b_out_of_memory instead of ending the process.
+template <class A, class B>
+void RunBoth(int threads, A a, B b, bool *b_out_of_memory) {
+  *b_out_of_memory = false;
+  std::thread other;
+  if (threads > 1) {
+    try {
+      other = std::thread([&] {
+        try {
+          b();
+        } catch (const std::bad_alloc &) {
+          *b_out_of_memory = true;
+        }
+      });
+    } catch (const std::system_error &) {
+      // No thread to be had: both run here.
+    }
+  }
+  if (!other.joinable()) {
+    a();
+    b();
+    return;
+  }
+  try {
+    a();
+  } catch (...) {
+    other.join();
+    throw;
+  }
+  other.join();
 }
 
 using Clock = std::chrono::steady_clock;
@@ -238,16 +275,12 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     coarse_codes = level.codes;
     finest_input_vertex = level.input_vertex;
   }));
-  // The chunks of every level with one predictor: analysis (finest first), then connectivity and details
-  // coarse to fine; level_ends[j] is where level j + 1 ends.
+  // The chunks of every level coded with one predictor; level_ends[j] is where level j + 1 ends.
   struct CodedLevels {
     ByteWriter chunks;
     std::vector<size_t> level_ends;
     size_t connectivity_bytes = 0, geometry_bytes = 0;
   };
-  std::vector<IntPosition> level_values, predicted, update;
-  std::vector<uint8_t> rounding;
-  std::vector<std::vector<IntPosition>> details, decoded_values;
   // Per level, the corner of each new vertex's coarse edge and the new vertex of each coarse corner's edge:
   // the same for either predictor, so found once.
   std::vector<std::vector<CornerIndex>> level_corners(records.size());
@@ -256,30 +289,50 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     level_corners[j] = MakeEdgeCorners(records[j].coarse, records[j].parents);
     level_edge_vertex[j] = MakeEdgeVertex(records[j].coarse, level_corners[j]);
   }
-  // The split and diagonal flags of a level read only its coarse values, which without the update step
-  // do not depend on the predictor: then they are coded once for both (a coded section is never empty).
-  std::vector<std::vector<uint8_t>> level_codes(records.size());
+  std::vector<IntPosition> finest_values(finest_input_vertex.size());
+  for (size_t v = 0; v < finest_values.size(); ++v) finest_values[v] = values[finest_input_vertex[v].value()];
+  // Without the update step the values of every level are the input's, the same for either predictor,
+  // and so are the split and diagonal flags, which read only the coarse values: both found once here
+  // (a coded section is never empty). Each level numbers its vertices first, so level j's values are
+  // the first ones of the finest level's.
+  std::vector<std::vector<IntPosition>> input_level_values;
+  std::vector<std::vector<uint8_t>> input_level_codes;
+  if (!options.lifting) {
+    input_level_values.resize(records.size());
+    input_level_codes.resize(records.size());
+    for (size_t j = 0; j < records.size(); ++j) {
+      const LevelRecord &r = records[j];
+      input_level_values[j].assign(finest_values.begin(), finest_values.begin() + r.coarse.num_vertices());
+      draco::EncoderBuffer codes;
+      DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, r.coarse, r.coarse_codes, &input_level_values[j], &codes));
+      input_level_codes[j].assign(codes.data(), codes.data() + codes.size());
+    }
+  }
+  // The chunks of every level with one predictor: analysis (finest first), then connectivity and details
+  // coarse to fine. Reads only what is above and its own scratch, so the two predictors can be coded at
+  // the same time.
   auto code_levels = [&](Predictor predictor, CodedLevels *coded) -> draco::Status {
-    level_values.resize(finest_input_vertex.size());
-    for (size_t v = 0; v < level_values.size(); ++v) level_values[v] = values[finest_input_vertex[v].value()];
-    // decoded_values[j]: the values of level j as the decoder holds them when it starts level j + 1 (with
-    // the update step, the lifted values): what level j + 1's connectivity contexts and geometry coder read.
-    details.resize(records.size());
-    decoded_values.resize(records.size());
+    std::vector<IntPosition> level_values = finest_values, predicted, update;
+    std::vector<uint8_t> rounding;
+    std::vector<std::vector<IntPosition>> details(records.size());
+    // With the update step, lifted[j]: the values of level j as the decoder holds them when it starts
+    // level j + 1, what level j + 1's connectivity contexts and geometry coder read.
+    std::vector<std::vector<IntPosition>> lifted(options.lifting ? records.size() : 0);
     for (size_t j = records.size(); j-- > 0;) {
       const LevelRecord &r = records[j];
       AnalyzeLevel(predictor, r.coarse, r.parents, level_corners[j], level_values, &details[j]);
+      if (!options.lifting) continue;  // level_values stay the finest level's, whose first ones are level j's
       level_values.resize(r.coarse.num_vertices());
       // No update of the base vertices: their values travel in the Draco stream encoded above.
-      if (options.lifting) {
-        ComputeUpdate(r.parents, details[j], base_vertices, r.coarse.num_vertices(), &update);
-        for (size_t v = 0; v < level_values.size(); ++v) {
-          for (int i = 0; i < 3; ++i) level_values[v][i] += update[v][i];
-        }
+      ComputeUpdate(r.parents, details[j], base_vertices, r.coarse.num_vertices(), &update);
+      for (size_t v = 0; v < level_values.size(); ++v) {
+        for (int i = 0; i < 3; ++i) level_values[v][i] += update[v][i];
       }
-      decoded_values[j] = level_values;
+      lifted[j] = level_values;
     }
+    const std::vector<std::vector<IntPosition>> &decoded_values = options.lifting ? lifted : input_level_values;
     GeometryCoder geometry_coder(features.rounding_contexts);
+    std::vector<uint8_t> lifted_codes;
     for (size_t j = 0; j < records.size(); ++j) {
       const LevelRecord &r = records[j];
       draco::EncoderBuffer connectivity;
@@ -287,12 +340,13 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       const std::vector<CornerIndex> &corners = level_corners[j];
       PredictLevel(predictor, r.coarse, decoded_values[j], r.parents, corners, &predicted, &rounding);
       const ConnectivityPositions level_geometry = {&decoded_values[j], &predicted, r.coarse.num_vertices()};
-      if (options.lifting || level_codes[j].empty()) {
+      if (options.lifting) {
         draco::EncoderBuffer codes;
         DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, r.coarse, r.coarse_codes, &decoded_values[j], &codes));
-        level_codes[j].assign(codes.data(), codes.data() + codes.size());
+        lifted_codes.assign(codes.data(), codes.data() + codes.size());
       }
-      connectivity.Encode(level_codes[j].data(), level_codes[j].size());
+      const std::vector<uint8_t> &level_codes = options.lifting ? lifted_codes : input_level_codes[j];
+      connectivity.Encode(level_codes.data(), level_codes.size());
       DRACO_RETURN_IF_ERROR(EncodeLevelSwaps(features, r.subdivided, r.swap_rounds, level_geometry, &connectivity));
       const std::vector<VertexIndex> &edge_vertex = level_edge_vertex[j];
       const CornerTable &fine = j + 1 < records.size() ? records[j + 1].coarse : coarse;  // the level's own mesh
@@ -309,19 +363,26 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   };
   // The butterfly predicts smooth, evenly sampled surfaces better, the midpoint flat CAD parts and uneven
   // sampling (qp 12: fandisk 15,508 -> 14,678 bytes, blade 5,642 -> 5,182, but camel 17,753 -> 19,528);
-  // with choose_predictor both are coded and the smaller kept (the second coding adds about 10 % to the
-  // encoding time: bunny_closed 28 ms, dragon_vrip 0.5 s).
+  // with choose_predictor both are coded and the smaller kept, on two threads where options.threads
+  // allows (the same bytes either way).
   Predictor predictor = options.predictor;
   CodedLevels coded;
-  DRACO_RETURN_IF_ERROR(code_levels(predictor, &coded));
   if (options.choose_predictor && !records.empty()) {
     const Predictor other = predictor == Predictor::kButterfly ? Predictor::kMidpoint : Predictor::kButterfly;
     CodedLevels other_coded;
-    DRACO_RETURN_IF_ERROR(code_levels(other, &other_coded));
+    draco::Status status, other_status;
+    bool out_of_memory = false;
+    RunBoth(options.threads, [&] { status = code_levels(predictor, &coded); },
+            [&] { other_status = code_levels(other, &other_coded); }, &out_of_memory);
+    if (out_of_memory) return Error("out of memory while coding the levels");
+    DRACO_RETURN_IF_ERROR(status);
+    DRACO_RETURN_IF_ERROR(other_status);
     if (other_coded.chunks.data().size() < coded.chunks.data().size()) {
       predictor = other;
       coded = std::move(other_coded);
     }
+  } else {
+    DRACO_RETURN_IF_ERROR(code_levels(predictor, &coded));
   }
 
   ByteWriter out;
