@@ -16,9 +16,11 @@ class EdgeSet {
   // Room for about `expected` edges before the table grows.
   explicit EdgeSet(size_t expected = 16) { Reset(expected); }
 
-  void Reset(size_t expected) {
+  // Empties the set, with room for about `expected` edges and, where `num_vertices` is given, two slots
+  // for each vertex (see Hash).
+  void Reset(size_t expected, size_t num_vertices = 0) {
     size_t capacity = 16;
-    while (capacity < 2 * expected) capacity *= 2;
+    while (capacity < 2 * expected || capacity < 2 * num_vertices) capacity *= 2;
     slots_.assign(capacity, kEmpty);
     used_ = 0;
   }
@@ -65,13 +67,14 @@ class EdgeSet {
     if (b < a) std::swap(a, b);
     return uint64_t{a.value()} << 32 | b.value();
   }
-  // The edges at 4 consecutive smaller vertices share a line of 8 slots (64 bytes), 2 per vertex, and the
-  // lines are spread at random: the builder visits the mesh in index order, and nearby vertices mostly
-  // have nearby indices, so on large meshes lookups hit cached lines instead of one random slot each.
+  // The edges at the smaller vertex a start at slots 2 a and 2 a + 1, in vertex order: the builder
+  // visits the mesh in index order and nearby vertices mostly have nearby indices, so on large meshes the
+  // lookups about the part it works on stay in a few cached lines (with the lines spread at random, most
+  // lookups of dragon_vrip's first levels missed the cache). The sets hold far fewer edges than slots,
+  // so a vertex's edges rarely run into its neighbours' slots.
   size_t Hash(uint64_t key) const {
     const uint64_t a = key >> 32, b = key & 0xffffffffu;
-    const uint64_t line = ((a >> 2) * 0x9E3779B97F4A7C15ull) >> 20;
-    return static_cast<size_t>(line << 3 | (a & 3) << 1 | (b & 1)) & (slots_.size() - 1);
+    return static_cast<size_t>(a << 1 | (b & 1)) & (slots_.size() - 1);
   }
   void Grow() {
     std::vector<uint64_t> old;

@@ -109,7 +109,7 @@ class LevelBuilder {
         split_pairs_(w_.split_pairs),
         removed_edges_(w_.removed_edges) {
     const uint32_t nv = m_.num_vertices(), nf = m_.num_faces();
-    split_pairs_.Reset(nf / 2);
+    split_pairs_.Reset(nf / 2, nv);
     removed_edges_.Reset(1024);
     groups_.clear();
     queue_.clear();
