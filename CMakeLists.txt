@@ -81,6 +81,7 @@ if(IWAVELET_BUILD_TESTS)
   add_executable(iwavelet_tests
     src/draco_iwavelet/mesh/corner_table_test.cc
     src/draco_iwavelet/mesh/draco_conversion_test.cc
+    src/draco_iwavelet/hierarchy/edge_set_test.cc
     src/draco_iwavelet/hierarchy/subdivision_cases_test.cc
     src/draco_iwavelet/hierarchy/inverse_subdivision_test.cc
     src/draco_iwavelet/hierarchy/hierarchy_test.cc

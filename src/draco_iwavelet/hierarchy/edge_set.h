@@ -26,7 +26,8 @@ class EdgeSet {
   }
   bool Contains(VertexIndex a, VertexIndex b) const {
     const uint64_t key = Key(a, b);
-    for (size_t i = Hash(key);; i = (i + 1) & (slots_.size() - 1)) {
+    const size_t step = Step(key);
+    for (size_t i = Hash(key);; i = (i + step) & (slots_.size() - 1)) {
       if (slots_[i] == key) return true;
       if (slots_[i] == kEmpty) return false;
     }
@@ -34,8 +35,9 @@ class EdgeSet {
   void Insert(VertexIndex a, VertexIndex b) {
     if (2 * (used_ + 1) > slots_.size()) Grow();
     const uint64_t key = Key(a, b);
+    const size_t step = Step(key);
     size_t tomb = SIZE_MAX;
-    for (size_t i = Hash(key);; i = (i + 1) & (slots_.size() - 1)) {
+    for (size_t i = Hash(key);; i = (i + step) & (slots_.size() - 1)) {
       if (slots_[i] == key) return;
       if (slots_[i] == kTomb && tomb == SIZE_MAX) tomb = i;
       if (slots_[i] == kEmpty) {
@@ -51,7 +53,8 @@ class EdgeSet {
   }
   void Erase(VertexIndex a, VertexIndex b) {
     const uint64_t key = Key(a, b);
-    for (size_t i = Hash(key);; i = (i + 1) & (slots_.size() - 1)) {
+    const size_t step = Step(key);
+    for (size_t i = Hash(key);; i = (i + step) & (slots_.size() - 1)) {
       if (slots_[i] == key) {
         slots_[i] = kTomb;
         return;
@@ -67,15 +70,18 @@ class EdgeSet {
     if (b < a) std::swap(a, b);
     return uint64_t{a.value()} << 32 | b.value();
   }
-  // The edges at the smaller vertex a start at slots 2 a and 2 a + 1, in vertex order: the builder
-  // visits the mesh in index order and nearby vertices mostly have nearby indices, so on large meshes the
-  // lookups about the part it works on stay in a few cached lines (with the lines spread at random, most
-  // lookups of dragon_vrip's first levels missed the cache). The sets hold far fewer edges than slots,
-  // so a vertex's edges rarely run into its neighbours' slots.
+  // The first probe for an edge at the smaller vertex a is slot 2 a or 2 a + 1, in vertex order: the
+  // builder visits the mesh in index order and nearby vertices mostly have nearby indices, so on large
+  // meshes the lookups about the part it works on stay in a few cached lines (with the slots spread at
+  // random, most lookups of dragon_vrip's first levels missed the cache). The sets hold far fewer edges
+  // than slots, so most lookups end there. Later probes step by an odd stride drawn from the whole edge
+  // (every slot is reached): the edges of a vertex with many, which all start at its two slots, then
+  // scatter instead of piling up into one run that every lookup would have to walk.
   size_t Hash(uint64_t key) const {
     const uint64_t a = key >> 32, b = key & 0xffffffffu;
     return static_cast<size_t>(a << 1 | (b & 1)) & (slots_.size() - 1);
   }
+  static size_t Step(uint64_t key) { return static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> 33) | 1; }
   void Grow() {
     std::vector<uint64_t> old;
     old.swap(slots_);
