@@ -220,6 +220,23 @@ IndexedMesh Grid(int n) {
   return m;
 }
 
+IndexedMesh DoubleCone(int n) {
+  IndexedMesh m;
+  for (int i = 0; i < n; ++i) {
+    const double a = 6.283185307179586 * i / n;  // 2 pi i / n
+    m.positions.push_back({static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), 0.0f});
+  }
+  m.positions.push_back({0.0f, 0.0f, 1.0f});
+  m.positions.push_back({0.0f, 0.0f, -1.0f});
+  const uint32_t top = static_cast<uint32_t>(n), bottom = top + 1;
+  for (int i = 0; i < n; ++i) {
+    const uint32_t a = static_cast<uint32_t>(i), b = static_cast<uint32_t>((i + 1) % n);
+    m.faces.push_back(F(a, b, top));
+    m.faces.push_back(F(b, a, bottom));
+  }
+  return m;
+}
+
 IndexedMesh Blob(int cells) {
   auto field = [](float x, float y, float z) {
     auto ball = [&](float cx, float cy, float cz, float r) {

@@ -48,6 +48,9 @@ IndexedMesh IcosphereWithHole(int times);
 // A flat n x n grid of quads over [0, 1]^2, each cut along the same diagonal: 2 n^2 faces, one boundary
 // loop of 4 n edges.
 IndexedMesh Grid(int n);
+// Two apexes joined to a ring of n vertices in the plane z = 0: 2 n faces, closed, the apexes of valence n
+// (the hubs that make fan walks and per-vertex buckets quadratic).
+IndexedMesh DoubleCone(int n);
 
 // A genus-0 metaball blob (three merged balls), irregular.
 IndexedMesh Blob(int cells);

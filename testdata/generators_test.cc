@@ -60,6 +60,18 @@ TEST(GeneratorsTest, TorusIsRegularGenusOne) {
   for (uint32_t v = 0; v < 96; ++v) EXPECT_EQ(t.value().Valence(VertexIndex(v)), 6);
 }
 
+TEST(GeneratorsTest, DoubleConeHasTwoApexesOfValenceN) {
+  const IndexedMesh m = DoubleCone(100);
+  EXPECT_EQ(m.positions.size(), 102u);
+  EXPECT_EQ(m.faces.size(), 200u);
+  EXPECT_EQ(EulerCharacteristic(m), 2);
+  ExpectClosedValid(m);
+  auto t = CornerTable::Create(102, m.faces);
+  for (uint32_t v = 0; v < 100; ++v) EXPECT_EQ(t.value().Valence(VertexIndex(v)), 4);
+  EXPECT_EQ(t.value().Valence(VertexIndex(100)), 100);
+  EXPECT_EQ(t.value().Valence(VertexIndex(101)), 100);
+}
+
 TEST(GeneratorsTest, MarchingTetrahedraSurfacesAreClosedWithTheirGenus) {
   const IndexedMesh blob = Blob(24);
   EXPECT_GT(blob.faces.size(), 1000u);

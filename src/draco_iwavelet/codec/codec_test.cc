@@ -325,6 +325,21 @@ TEST(CodecTest, ThirtyBitsRoundTripExactly) {
   }
 }
 
+TEST(CodecTest, VerticesOfVeryHighValenceAreLossless) {
+  // Two apexes of valence 6000: every level's faces about them fill one lookup bucket of the rebuild
+  // (searched, not scanned: scanned, the 256k-face cone took 2.9 s to code instead of 0.2).
+  const auto mesh = Generated(testdata::DoubleCone(6000));
+  EncoderOptions options;
+  options.quantization_bits = 12;
+  EncodeStats stats;
+  auto bytes = Encode(*mesh, options, &stats);
+  ASSERT_TRUE(bytes.ok()) << bytes.status().error_msg_string();
+  EXPECT_GT(stats.levels, 5u);
+  auto decoded = Decode(bytes.value().data(), bytes.value().size(), DecoderOptions());
+  ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+  EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));
+}
+
 TEST(CodecTest, UnreferencedVerticesAreDroppedAsDracoDrops) {
   IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
   m.positions.push_back({5, 5, 5});  // referenced by no face

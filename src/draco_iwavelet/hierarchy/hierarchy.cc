@@ -169,9 +169,11 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
     to_rebuilt[input_v.value()] = v;
   }
   // The level's faces bucketed by their smallest corner in the level's own numbering (CSR form: faces
-  // by_corner[bucket[v]] .. by_corner[bucket[v + 1] - 1]), for lookup from the rebuilt faces; a sort and
-  // a binary search per face were a cache miss per step on large levels, and buckets over the input's
-  // vertices cost every level the input's size.
+  // by_corner[bucket[v]] .. by_corner[bucket[v + 1] - 1]), each bucket sorted by the next corner (one
+  // face a half-edge), for lookup from the rebuilt faces: a scan of a small bucket, a binary search of a
+  // large one (a vertex with many faces; a scan made that quadratic). A sort and a binary search of all
+  // faces were a cache miss per step on large levels, and buckets over the input's vertices cost every
+  // level the input's size.
   std::vector<uint32_t> bucket, by_corner;
   std::vector<Face> keys;
   for (size_t j = 0; j <= h.levels.size(); ++j) {
@@ -203,6 +205,10 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
     for (uint32_t k = 0; k < code.faces.size(); ++k) by_corner[bucket[keys[k][0].value()]++] = k;
     for (uint32_t v = num_vertices; v > 0; --v) bucket[v] = bucket[v - 1];  // back to each bucket's start
     bucket[0] = 0;
+    const auto by_next = [&](uint32_t a, uint32_t b) { return keys[a][1] < keys[b][1]; };
+    for (uint32_t v = 0; v < num_vertices; ++v) {
+      if (bucket[v + 1] - bucket[v] > 1) std::sort(by_corner.begin() + bucket[v], by_corner.begin() + bucket[v + 1], by_next);
+    }
     level.codes.resize(level.mesh.num_faces());
     std::vector<std::array<int, 2>> face_frame(level.mesh.num_faces());  // (code face, rotation)
     for (uint32_t f = 0; f < level.mesh.num_faces(); ++f) {
@@ -210,7 +216,16 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
       const Face key = Rotated(t, SmallestFirst(t));
       uint32_t k = bucket[key[0].value()];
       const uint32_t end = bucket[key[0].value() + 1];
-      while (k < end && keys[by_corner[k]] != key) ++k;
+      constexpr uint32_t kScanned = 8;
+      if (end - k > kScanned) {
+        k = static_cast<uint32_t>(
+            std::lower_bound(by_corner.begin() + k, by_corner.begin() + end, key[1],
+                             [&](uint32_t face, VertexIndex next) { return keys[face][1] < next; }) -
+            by_corner.begin());
+        if (k < end && keys[by_corner[k]] != key) k = end;
+      } else {
+        while (k < end && keys[by_corner[k]] != key) ++k;
+      }
       if (k == end) {
         return Error("level " + std::to_string(j) + ": rebuilt face " + std::to_string(f) + " is not in the code");
       }
