@@ -36,24 +36,15 @@ void ForEachSplitFlagEdge(const FormatFeatures &features, const CornerTable &m, 
 
 // The keys 3 f + i of `edges` (vertex pairs) in `mesh`, edge i of face f as ForEachInteriorEdge numbers
 // it (f the lower of the edge's two faces), sorted, each once.
-draco::Status EdgeKeys(const CornerTable &mesh, const std::vector<std::array<VertexIndex, 2>> &edges,
-                       std::vector<uint32_t> *keys) {
+// The sorted keys 3 f + i of a round's edges (edge i of face f) from the corners they are swapped at,
+// each in the lower of its edge's two faces (UndoSwapRound picks that one).
+void KeysOfCorners(const std::vector<CornerIndex> &corners, std::vector<uint32_t> *keys) {
   keys->clear();
-  for (const auto &e : edges) {
-    const CornerIndex h = mesh.FindHalfEdge(e[0], e[1]);
-    if (h == kInvalidCornerIndex) return Error("swapped edge not in the mesh");
-    CornerIndex c = Previous(h);  // opposite the edge
-    const CornerIndex o = mesh.Opposite(c);
-    if (o == kInvalidCornerIndex) return Error("swapped edge on the boundary");
-    if (o.value() / 3 < c.value() / 3) c = o;
-    keys->push_back(c.value() / 3 * 3 + (c.value() % 3 + 1) % 3);
-  }
+  for (const CornerIndex &c : corners) keys->push_back(c.value() / 3 * 3 + (c.value() % 3 + 1) % 3);
   std::sort(keys->begin(), keys->end());
-  keys->erase(std::unique(keys->begin(), keys->end()), keys->end());
-  return draco::OkStatus();
 }
 
-// The corner of the key 3 f + i (EdgeKeys): the one opposite edge i of face f.
+// The corner of the key 3 f + i (KeysOfCorners): the one opposite edge i of face f.
 CornerIndex CornerOfKey(uint32_t key) { return CornerIndex(key - key % 3 + (key % 3 + 2) % 3); }
 
 void EncodeSortedKeys(const std::vector<uint32_t> &keys, draco::EncoderBuffer *out) {
@@ -338,27 +329,49 @@ draco::Status EncodeLevelConnectivity(const FormatFeatures &features, const Corn
 draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable &subdivided,
                                const std::vector<std::vector<std::array<VertexIndex, 2>>> &swap_rounds,
                                const ConnectivityPositions &geometry, draco::EncoderBuffer *out) {
+  CornerTable mesh = subdivided;
+  std::vector<std::vector<CornerIndex>> corners(swap_rounds.size());
+  for (size_t r = swap_rounds.size(); r-- > 0;) DRACO_RETURN_IF_ERROR(UndoSwapRound(swap_rounds[r], &mesh, &corners[r]));
+  return EncodeLevelSwaps(features, subdivided, corners, geometry, out);
+}
+
+draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable &subdivided,
+                               const std::vector<std::vector<CornerIndex>> &swap_corners,
+                               const ConnectivityPositions &geometry, draco::EncoderBuffer *out) {
   if (features.geometric_contexts &&
       (geometry.fine_values == nullptr || geometry.fine_values->size() < subdivided.num_vertices())) {
     return Error("the connectivity contexts need the level's positions");
   }
-  draco::EncodeVarint<uint32_t>(static_cast<uint32_t>(swap_rounds.size()), out);
-  CornerTable mesh = subdivided;
+  draco::EncodeVarint<uint32_t>(static_cast<uint32_t>(swap_corners.size()), out);
+  // The mesh as a round's flags see it, made only for rounds whose flags are coded: rounds from
+  // undone_from on are undone on it.
+  CornerTable mesh;
+  size_t undone_from = swap_corners.size() + 1;  // mesh not made yet
   std::vector<uint8_t> marked;
   std::vector<uint32_t> keys;
   int flag_rounds = 0;
-  for (size_t r = swap_rounds.size(); r-- > 0;) {
+  for (size_t r = swap_corners.size(); r-- > 0;) {
     // Either mode; the smaller one is written. Flags: one bit per interior edge (0.2: range-coded with
     // fresh models of SwapContext each round). List: the sorted keys 3 f + i of the flagged edges (edge i
     // of face f, f the lower of its two faces), Rice-coded gaps.
-    DRACO_RETURN_IF_ERROR(EdgeKeys(mesh, swap_rounds[r], &keys));
+    KeysOfCorners(swap_corners[r], &keys);
     draco::EncoderBuffer as_flags, as_list;
     EncodeSortedKeys(keys, &as_list);
     // Flags only when they save a byte per kFlagPassEdgesPerByte edges (0.1 took the smaller one), so
     // where the list is no longer than that saving the flags cannot win and are not coded at all (most
     // later rounds: their swaps are few).
-    const size_t threshold = features.geometric_contexts ? mesh.num_faces() * 3 / 2 / kFlagPassEdgesPerByte : 0;
+    const size_t threshold = features.geometric_contexts ? subdivided.num_faces() * 3 / 2 / kFlagPassEdgesPerByte : 0;
     const bool flags_may_win = as_list.size() > threshold && flag_rounds < kMaxFlagRoundsPerLevel;
+    if (flags_may_win) {
+      if (undone_from > swap_corners.size()) {
+        mesh = subdivided;
+        undone_from = swap_corners.size();
+      }
+      // The rounds after r, undone as the rebuild undid them (the corners are from it: no checks).
+      for (; undone_from > r + 1; --undone_from) {
+        for (const CornerIndex &c : swap_corners[undone_from - 1]) mesh.Swap(c);
+      }
+    }
     // The flagged edges' corners, marked for the flags pass and cleared after it (all 0 between rounds).
     auto mark = [&](uint8_t value) {
       for (const uint32_t key : keys) {
@@ -391,7 +404,6 @@ draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable
     out->Encode(static_cast<uint8_t>(list ? 1 : 0));
     const draco::EncoderBuffer &chosen = list ? as_list : as_flags;
     out->Encode(chosen.data(), chosen.size());
-    DRACO_RETURN_IF_ERROR(UndoSwapRound(swap_rounds[r], &mesh));
   }
   return draco::OkStatus();
 }

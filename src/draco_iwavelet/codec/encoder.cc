@@ -259,7 +259,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     CornerTable coarse, subdivided;
     std::vector<uint8_t> coarse_codes;
     std::vector<std::array<VertexIndex, 2>> parents;
-    std::vector<std::vector<std::array<VertexIndex, 2>>> swap_rounds;
+    std::vector<std::vector<CornerIndex>> swap_corners;
   };
   std::vector<LevelRecord> records;
   std::vector<VertexIndex> finest_input_vertex;
@@ -269,7 +269,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   DRACO_RETURN_IF_ERROR(RebuildLevels(h, std::move(base), [&](RebuiltLevel &level) {
     if (level.level > 0) {
       records.push_back({std::move(coarse), std::move(level.subdivided), std::move(coarse_codes),
-                         std::move(level.parents), std::move(level.swap_rounds)});
+                         std::move(level.parents), std::move(level.swap_corners)});
     }
     coarse = level.mesh;
     coarse_codes = level.codes;
@@ -347,7 +347,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       }
       const std::vector<uint8_t> &level_codes = options.lifting ? lifted_codes : input_level_codes[j];
       connectivity.Encode(level_codes.data(), level_codes.size());
-      DRACO_RETURN_IF_ERROR(EncodeLevelSwaps(features, r.subdivided, r.swap_rounds, level_geometry, &connectivity));
+      DRACO_RETURN_IF_ERROR(EncodeLevelSwaps(features, r.subdivided, r.swap_corners, level_geometry, &connectivity));
       const std::vector<VertexIndex> &edge_vertex = level_edge_vertex[j];
       const CornerTable &fine = j + 1 < records.size() ? records[j + 1].coarse : coarse;  // the level's own mesh
       DRACO_RETURN_IF_ERROR(geometry_coder.Encode(

@@ -277,17 +277,20 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
           {VertexIndex(to_rebuilt[edge[0].value()]), VertexIndex(to_rebuilt[edge[1].value()])});
     }
     level.subdivided = result.mesh;
+    level.swap_corners.assign(level.swap_rounds.size(), {});
     for (size_t r = level.swap_rounds.size(); r-- > 0;) {
-      DRACO_RETURN_IF_ERROR(UndoSwapRound(level.swap_rounds[r], &result.mesh));
+      DRACO_RETURN_IF_ERROR(UndoSwapRound(level.swap_rounds[r], &result.mesh, &level.swap_corners[r]));
     }
     level.mesh = std::move(result.mesh);
   }
   return draco::OkStatus();
 }
 
-draco::Status UndoSwapRound(const std::vector<std::array<VertexIndex, 2>> &edges, CornerTable *mesh) {
+draco::Status UndoSwapRound(const std::vector<std::array<VertexIndex, 2>> &edges, CornerTable *mesh,
+                            std::vector<CornerIndex> *corners) {
   // The swaps of a round share no face; each is checked against the mesh as it is (edge there, interior,
   // the other diagonal not an edge yet).
+  if (corners != nullptr) corners->clear();
   for (const auto &edge : edges) {
     if (edge[0].value() >= mesh->num_vertices() || edge[1].value() >= mesh->num_vertices()) {
       return Error("swapped edge out of range");
@@ -297,7 +300,11 @@ draco::Status UndoSwapRound(const std::vector<std::array<VertexIndex, 2>> &edges
       return Error("swapped edge " + std::to_string(edge[0].value()) + "-" + std::to_string(edge[1].value()) +
                    " not found or not swappable");
     }
-    mesh->Swap(Previous(c));
+    // Either face's corner swaps the edge the same way; the lower face's names the edge's key in a stream.
+    CornerIndex s = Previous(c);
+    if (mesh->Opposite(s).value() / 3 < s.value() / 3) s = mesh->Opposite(s);
+    mesh->Swap(s);
+    if (corners != nullptr) corners->push_back(s);
   }
   return draco::OkStatus();
 }

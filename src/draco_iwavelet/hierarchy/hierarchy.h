@@ -54,14 +54,19 @@ struct RebuiltLevel {
   std::vector<std::array<VertexIndex, 2>> parents;
   CornerTable subdivided;
   std::vector<std::vector<std::array<VertexIndex, 2>>> swap_rounds;
+  // The same swaps as the corners they were undone at (CornerTable::Swap's argument), each on the mesh as
+  // its round found it: from `subdivided`, Swap of these corners round by round, the last round first,
+  // gives `mesh` with no lookups.
+  std::vector<std::vector<CornerIndex>> swap_corners;
 };
 
 // The base in the numbering RebuildLevels uses by default: vertices in order of first use.
 RebuiltLevel BaseInFirstUseOrder(const Hierarchy &hierarchy);
 
 // Undoes one round of swaps: each edge (vertex pair) is swapped back; they share no face. Fails on an
-// edge that is not there or cannot be swapped.
-draco::Status UndoSwapRound(const std::vector<std::array<VertexIndex, 2>> &edges, CornerTable *mesh);
+// edge that is not there or cannot be swapped. corners, when given, gets the corner of each swap.
+draco::Status UndoSwapRound(const std::vector<std::array<VertexIndex, 2>> &edges, CornerTable *mesh,
+                            std::vector<CornerIndex> *corners = nullptr);
 
 // The faces of a rebuilt level in the input's vertex indices.
 std::vector<Face> InputFaces(const RebuiltLevel &level);
@@ -69,7 +74,7 @@ std::vector<Face> InputFaces(const RebuiltLevel &level);
 // Rebuilds every level from the base, coarse to fine, by forward subdivision with the codes put into
 // decoder face order, then undoing the swaps; calls visit(level) for each, base first. Fails when the
 // hierarchy is inconsistent (a face or swap of a level that the rebuilt mesh does not have). visit may
-// move parents, subdivided and swap_rounds out of the level (they are not read again, which saves copying
+// move parents, subdivided, swap_rounds and swap_corners out of the level (they are not read again, which saves copying
 // them per level); mesh, input_vertex and codes it must leave as they are.
 draco::Status RebuildLevels(const Hierarchy &hierarchy, const std::function<void(RebuiltLevel &)> &visit);
 // The same from a base in any numbering (base.mesh and base.input_vertex set), as an encoder does from
