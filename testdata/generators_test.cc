@@ -1,5 +1,6 @@
 #include "testdata/generators.h"
 
+#include <map>
 #include <set>
 #include <utility>
 
@@ -62,14 +63,15 @@ TEST(GeneratorsTest, TorusIsRegularGenusOne) {
 
 TEST(GeneratorsTest, DoubleConeHasTwoApexesOfValenceN) {
   const IndexedMesh m = DoubleCone(100);
-  EXPECT_EQ(m.positions.size(), 102u);
+  ASSERT_EQ(m.positions.size(), 102u);
   EXPECT_EQ(m.faces.size(), 200u);
   EXPECT_EQ(EulerCharacteristic(m), 2);
   ExpectClosedValid(m);
-  auto t = CornerTable::Create(102, m.faces);
-  for (uint32_t v = 0; v < 100; ++v) EXPECT_EQ(t.value().Valence(VertexIndex(v)), 4);
-  EXPECT_EQ(t.value().Valence(VertexIndex(100)), 100);
-  EXPECT_EQ(t.value().Valence(VertexIndex(101)), 100);
+  const auto table = CornerTable::Create(102, m.faces);
+  ASSERT_TRUE(table.ok());
+  std::map<int, int> vertices_of_valence;
+  for (uint32_t v = 0; v < 102; ++v) ++vertices_of_valence[table.value().Valence(VertexIndex(v))];
+  EXPECT_EQ(vertices_of_valence, (std::map<int, int>{{4, 100}, {100, 2}}));
 }
 
 TEST(GeneratorsTest, MarchingTetrahedraSurfacesAreClosedWithTheirGenus) {

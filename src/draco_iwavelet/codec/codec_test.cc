@@ -41,13 +41,17 @@ IndexedMesh DracoRoundTrip(const draco::Mesh &mesh, int qp) {
   return decoded.ok() ? std::move(decoded).value() : IndexedMesh();
 }
 
+std::vector<uint8_t> EncodeOrDie(const draco::Mesh &mesh, const EncoderOptions &options) {
+  auto bytes = Encode(mesh, options, nullptr);
+  EXPECT_TRUE(bytes.ok()) << bytes.status().error_msg_string();
+  return bytes.ok() ? bytes.value() : std::vector<uint8_t>();
+}
+
 std::vector<uint8_t> EncodeOrDie(const draco::Mesh &mesh, int qp, bool lifting = false) {
   EncoderOptions options;
   options.quantization_bits = qp;
   options.lifting = lifting;
-  auto bytes = Encode(mesh, options, nullptr);
-  EXPECT_TRUE(bytes.ok()) << bytes.status().error_msg_string();
-  return bytes.ok() ? bytes.value() : std::vector<uint8_t>();
+  return EncodeOrDie(mesh, options);
 }
 
 void ExpectLosslessAgainstDraco(const draco::Mesh &mesh, int qp, bool lifting = false) {
@@ -365,9 +369,7 @@ TEST(CodecTest, StreamDoesNotDependOnTheThreads) {
       options.quantization_bits = 12;
       options.lifting = lifting;
       options.threads = threads;
-      auto bytes = Encode(*mesh, options, nullptr);
-      EXPECT_TRUE(bytes.ok()) << bytes.status().error_msg_string();
-      return bytes.ok() ? bytes.value() : std::vector<uint8_t>();
+      return EncodeOrDie(*mesh, options);
     };
     const std::vector<uint8_t> one = encode(1);
     ASSERT_GT(one.size(), 8u);
@@ -666,9 +668,7 @@ TEST(CodecTest, EncoderKeepsThePredictorOfTheSmallerStream) {
       options.quantization_bits = 12;
       options.predictor = first;
       options.choose_predictor = choose;
-      auto bytes = Encode(*mesh, options, nullptr);
-      EXPECT_TRUE(bytes.ok());
-      return bytes.ok() ? bytes.value() : std::vector<uint8_t>();
+      return EncodeOrDie(*mesh, options);
     };
     const std::vector<uint8_t> chosen = encode(true, Predictor::kButterfly);
     const std::vector<uint8_t> butterfly = encode(false, Predictor::kButterfly);
