@@ -376,6 +376,11 @@ TEST(CodecTest, StreamDoesNotDependOnTheThreads) {
     EXPECT_EQ(encode(2), one) << (lifting ? "with lifting" : "without lifting");
     EXPECT_EQ(encode(8), one) << (lifting ? "with lifting" : "without lifting");
   }
+  EncoderOptions none;
+  none.threads = 0;
+  const auto refused = Encode(*mesh, none, nullptr);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.status().error_msg_string().find("threads"), std::string::npos);
 }
 
 TEST(CodecTest, EveryPrefixLevelDecodesToAValidCoarserMesh) {

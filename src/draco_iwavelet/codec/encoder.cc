@@ -292,9 +292,8 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   std::vector<IntPosition> finest_values(finest_input_vertex.size());
   for (size_t v = 0; v < finest_values.size(); ++v) finest_values[v] = values[finest_input_vertex[v].value()];
   // Without the update step the values of every level are the input's, the same for either predictor,
-  // and so are the split and diagonal flags, which read only the coarse values: both found once here
-  // (a coded section is never empty). Each level numbers its vertices first, so level j's values are
-  // the first ones of the finest level's.
+  // and so are the split and diagonal flags, which read only the coarse values: both found once here.
+  // Each level numbers its vertices first, so level j's values are the first ones of the finest level's.
   std::vector<std::vector<IntPosition>> input_level_values;
   std::vector<std::vector<uint8_t>> input_level_codes;
   if (!options.lifting) {
@@ -434,6 +433,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
       options.compression_level != EncoderOptions::kAutoCompressionLevel) {
     return Error("compression level must be 0 to 10 (or automatic)");
   }
+  if (options.threads < 1) return Error("threads must be 1 or more");
   // What Draco's edgebreaker keeps of the input (faces with a repeated vertex dropped, non-manifold places
   // split), quantized over the input's own range as Draco quantizes it.
   Clock::time_point start = Clock::now();
