@@ -48,8 +48,9 @@ void Usage(FILE *out) {
                "             never: anywhere; auto (default): where at least 8 percent of the splits lie\n"
                "             outside the sphere over their edge (CAD parts), both are coded and the\n"
                "             smaller stream is kept\n"
-               "  --threads N  threads to use, 1 to 64 (default 2): with --predictor auto the two\n"
-               "             predictors' codings run on two threads; the stream is the same for any N\n"
+               "  --threads N  1 to 64 (default 2): 1 runs on one thread; 2 or more code the levels\n"
+               "             with each predictor on a thread of its own while the levels are rebuilt;\n"
+               "             the stream is the same for any N\n"
                "  --json     print the statistics as one JSON object\n"
                "  -h         this help\n");
 }

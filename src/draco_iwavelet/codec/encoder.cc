@@ -1,6 +1,9 @@
 #include "draco_iwavelet/codec/encoder.h"
 
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <new>
 #include <string>
 #include <system_error>
@@ -23,38 +26,46 @@ draco::Status Error(const std::string &message) {
   return draco::Status(draco::Status::DRACO_ERROR, message);
 }
 
-// Runs a and b, on two threads when threads > 1 (b on a new one), else, or when no thread can be
-// started, one after the other on the calling thread. Each reports its own errors; an allocation failure
-// on the new thread is caught there and reported through *b_out_of_memory instead of ending the process.
-template <class A, class B>
-void RunBoth(int threads, A a, B b, bool *b_out_of_memory) {
-  *b_out_of_memory = false;
-  std::thread other;
+// Runs main_task on the calling thread and a and b on two new ones when threads > 1; else, or for a task
+// no thread can be started for, main_task, a and b one after the other here. A task that waits for
+// main_task must also stop waiting when main_task ends early or throws (main_task's to signal). An
+// allocation failure on a new thread is caught there and reported through *out_of_memory instead of
+// ending the process.
+template <class Main, class A, class B>
+void RunAlongside(int threads, Main main_task, A a, B b, bool *out_of_memory) {
+  std::atomic<bool> failed_allocation{false};
+  const auto guarded = [&failed_allocation](auto task) {
+    return [&failed_allocation, task] {
+      try {
+        task();
+      } catch (const std::bad_alloc &) {
+        failed_allocation = true;
+      }
+    };
+  };
+  std::thread thread_a, thread_b;
   if (threads > 1) {
     try {
-      other = std::thread([&] {
-        try {
-          b();
-        } catch (const std::bad_alloc &) {
-          *b_out_of_memory = true;
-        }
-      });
+      thread_a = std::thread(guarded(a));
+      thread_b = std::thread(guarded(b));
     } catch (const std::system_error &) {
-      // No thread to be had: both run here.
+      // No thread to be had: what did not start runs here.
     }
   }
-  if (!other.joinable()) {
-    a();
-    b();
-    return;
-  }
+  const auto join = [&] {
+    if (thread_a.joinable()) thread_a.join();
+    if (thread_b.joinable()) thread_b.join();
+  };
   try {
-    a();
+    main_task();
+    if (!thread_a.joinable()) a();
+    if (!thread_b.joinable()) b();
   } catch (...) {
-    other.join();
+    join();
     throw;
   }
-  other.join();
+  join();
+  *out_of_memory = failed_allocation;
 }
 
 using Clock = std::chrono::steady_clock;
@@ -252,136 +263,183 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   DRACO_RETURN_IF_ERROR(EncodeBase(h, values, options.compression_level, BaseLowBits(params.bits), &base_bytes,
                                    &base_low_bytes, &base, &base_compression_level));
 
-  // The levels in the decoder's numbering, from the base the decoder will see; their geometry is then
-  // analysed finest first (the update step changes the coarse values each coarser level starts from),
-  // and everything is written coarse to fine.
+  // The levels in the decoder's numbering, from the base the decoder will see. records[j] takes level j
+  // to level j + 1; the rebuild makes them coarse to fine, and without the update step each level can be
+  // coded as soon as it and the next exist: the two predictors' codings then follow the rebuild on their
+  // own threads. With the update step the geometry is analysed finest first (the update changes the
+  // coarse values each coarser level starts from), after the whole rebuild.
   struct LevelRecord {
     CornerTable coarse, subdivided;
     std::vector<uint8_t> coarse_codes;
     std::vector<std::array<VertexIndex, 2>> parents;
     std::vector<std::vector<CornerIndex>> swap_corners;
+    // The corner of each new vertex's coarse edge and the new vertex of each coarse corner's edge.
+    std::vector<CornerIndex> corners;
+    std::vector<VertexIndex> edge_vertex;
+    // The coarse level's values (the input's, in this numbering), and without the update step its split
+    // and diagonal flags as coded: neither depends on the predictor (a coded section is never empty).
+    std::vector<IntPosition> coarse_values;
+    std::vector<uint8_t> codes;
   };
-  std::vector<LevelRecord> records;
-  std::vector<VertexIndex> finest_input_vertex;
-  CornerTable coarse;
-  std::vector<uint8_t> coarse_codes;
+  const size_t num_levels = h.levels.size();
+  std::vector<LevelRecord> records(num_levels);
+  CornerTable finest;                      // the input in this numbering
+  std::vector<IntPosition> finest_values;  // and its values
   const uint32_t base_vertices = base.mesh.num_vertices();
-  DRACO_RETURN_IF_ERROR(RebuildLevels(h, std::move(base), [&](RebuiltLevel &level) {
-    if (level.level > 0) {
-      records.push_back({std::move(coarse), std::move(level.subdivided), std::move(coarse_codes),
-                         std::move(level.parents), std::move(level.swap_corners)});
+  // Items 0 .. num_levels - 1 are the records, item num_levels the finest level; `ready` of them are
+  // complete, and `done` says the rebuild has ended (when early, it failed).
+  std::mutex mutex;
+  std::condition_variable changed;
+  size_t ready = 0;
+  bool done = false;
+  auto publish = [&](size_t items, bool finished) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      ready = items;
+      done = finished;
     }
-    coarse = level.mesh;
-    coarse_codes = level.codes;
-    finest_input_vertex = level.input_vertex;
-  }));
+    changed.notify_all();
+  };
+  auto wait_for = [&](size_t items) {
+    std::unique_lock<std::mutex> lock(mutex);
+    changed.wait(lock, [&] { return ready >= items || done; });
+    return ready >= items;
+  };
+  // Each level as the rebuild visits it completes the record below it (and the finest level its own).
+  draco::Status rebuild_status, codes_status;
+  std::vector<uint8_t> previous_codes;
+  auto visit_level = [&](RebuiltLevel &level) {
+    if (!codes_status.ok()) return;
+    const auto values_of = [&](uint32_t n, std::vector<IntPosition> *out) {
+      out->resize(n);
+      for (uint32_t v = 0; v < n; ++v) (*out)[v] = values[level.input_vertex[v].value()];
+    };
+    if (level.level > 0) {
+      LevelRecord &r = records[level.level - 1];
+      r.coarse = std::move(level.previous);
+      r.subdivided = std::move(level.subdivided);
+      r.coarse_codes = std::move(previous_codes);
+      r.parents = std::move(level.parents);
+      r.swap_corners = std::move(level.swap_corners);
+      r.corners = MakeEdgeCorners(r.coarse, r.parents);
+      r.edge_vertex = MakeEdgeVertex(r.coarse, r.corners);
+      values_of(r.coarse.num_vertices(), &r.coarse_values);  // each level numbers its vertices first
+      if (!options.lifting) {
+        draco::EncoderBuffer codes;
+        codes_status = EncodeLevelCodes(features, r.coarse, r.coarse_codes, &r.coarse_values, &codes);
+        r.codes.assign(codes.data(), codes.data() + codes.size());
+      }
+    }
+    previous_codes = level.codes;
+    if (static_cast<size_t>(level.level) == num_levels) {
+      values_of(level.mesh.num_vertices(), &finest_values);
+      finest = std::move(level.mesh);
+    }
+    if (codes_status.ok()) publish(level.level, false);
+  };
+  auto rebuild = [&]() {
+    try {
+      rebuild_status = RebuildLevels(h, std::move(base), visit_level);
+    } catch (...) {
+      publish(ready, true);  // the codings stop waiting
+      throw;
+    }
+    if (rebuild_status.ok()) rebuild_status = codes_status;
+    publish(rebuild_status.ok() ? num_levels + 1 : ready, true);
+  };
+
   // The chunks of every level coded with one predictor; level_ends[j] is where level j + 1 ends.
   struct CodedLevels {
     ByteWriter chunks;
     std::vector<size_t> level_ends;
     size_t connectivity_bytes = 0, geometry_bytes = 0;
   };
-  // Per level, the corner of each new vertex's coarse edge and the new vertex of each coarse corner's edge:
-  // the same for either predictor, so found once.
-  std::vector<std::vector<CornerIndex>> level_corners(records.size());
-  std::vector<std::vector<VertexIndex>> level_edge_vertex(records.size());
-  for (size_t j = 0; j < records.size(); ++j) {
-    level_corners[j] = MakeEdgeCorners(records[j].coarse, records[j].parents);
-    level_edge_vertex[j] = MakeEdgeVertex(records[j].coarse, level_corners[j]);
-  }
-  std::vector<IntPosition> finest_values(finest_input_vertex.size());
-  for (size_t v = 0; v < finest_values.size(); ++v) finest_values[v] = values[finest_input_vertex[v].value()];
-  // Without the update step the values of every level are the input's, the same for either predictor,
-  // and so are the split and diagonal flags, which read only the coarse values: both found once here.
-  // Each level numbers its vertices first, so level j's values are the first ones of the finest level's.
-  std::vector<std::vector<IntPosition>> input_level_values;
-  std::vector<std::vector<uint8_t>> input_level_codes;
-  if (!options.lifting) {
-    input_level_values.resize(records.size());
-    input_level_codes.resize(records.size());
-    for (size_t j = 0; j < records.size(); ++j) {
-      const LevelRecord &r = records[j];
-      input_level_values[j].assign(finest_values.begin(), finest_values.begin() + r.coarse.num_vertices());
-      draco::EncoderBuffer codes;
-      DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, r.coarse, r.coarse_codes, &input_level_values[j], &codes));
-      input_level_codes[j].assign(codes.data(), codes.data() + codes.size());
+  // Level j's analysis, connectivity and details, appended to *coded; decoded_values: level j's values as
+  // the decoder holds them when it starts level j + 1, fine_values those of level j + 1 (the input's).
+  auto code_level = [&](size_t j, Predictor predictor, const std::vector<IntPosition> &decoded_values,
+                        const std::vector<IntPosition> *fine_values, const std::vector<IntPosition> *known_details,
+                        const std::vector<uint8_t> &codes, GeometryCoder *geometry_coder,
+                        std::vector<IntPosition> *details, std::vector<IntPosition> *predicted,
+                        std::vector<uint8_t> *rounding, CodedLevels *coded) -> draco::Status {
+    const LevelRecord &r = records[j];
+    if (known_details == nullptr) {
+      AnalyzeLevel(predictor, r.coarse, r.parents, r.corners, *fine_values, details);
+      known_details = details;
     }
-  }
-  // The chunks of every level with one predictor: analysis (finest first), then connectivity and details
-  // coarse to fine. Reads only what is above and its own scratch, so the two predictors can be coded at
-  // the same time.
+    PredictLevel(predictor, r.coarse, decoded_values, r.parents, r.corners, predicted, rounding);
+    draco::EncoderBuffer connectivity;
+    connectivity.Encode(codes.data(), codes.size());
+    const ConnectivityPositions level_geometry = {&decoded_values, predicted, r.coarse.num_vertices()};
+    DRACO_RETURN_IF_ERROR(EncodeLevelSwaps(features, r.subdivided, r.swap_corners, level_geometry, &connectivity));
+    const CornerTable &fine = j + 1 < num_levels ? records[j + 1].coarse : finest;  // the level's own mesh
+    std::vector<uint8_t> geometry;
+    DRACO_RETURN_IF_ERROR(geometry_coder->Encode(
+        {&r.coarse, &decoded_values, &r.parents, &r.corners, &r.edge_vertex, &fine, predictor, predicted, rounding},
+        *known_details, &geometry));
+    coded->chunks.PutChunk({connectivity.data(), connectivity.data() + connectivity.size()});
+    coded->chunks.PutChunk(geometry);
+    coded->connectivity_bytes += connectivity.size();
+    coded->geometry_bytes += geometry.size();
+    coded->level_ends.push_back(coded->chunks.data().size());
+    return draco::OkStatus();
+  };
+  // Every level with one predictor, coarse to fine, each as soon as the rebuild has it and the next.
   auto code_levels = [&](Predictor predictor, CodedLevels *coded) -> draco::Status {
-    std::vector<IntPosition> level_values = finest_values, predicted, update;
+    std::vector<IntPosition> details, predicted;
     std::vector<uint8_t> rounding;
-    std::vector<std::vector<IntPosition>> details(records.size());
-    // With the update step, lifted[j]: the values of level j as the decoder holds them when it starts
-    // level j + 1, what level j + 1's connectivity contexts and geometry coder read.
-    std::vector<std::vector<IntPosition>> lifted(options.lifting ? records.size() : 0);
-    for (size_t j = records.size(); j-- > 0;) {
+    GeometryCoder geometry_coder(features.rounding_contexts);
+    if (!options.lifting) {
+      for (size_t j = 0; j < num_levels; ++j) {
+        if (!wait_for(j + 2)) return Error("the levels could not be rebuilt");
+        const std::vector<IntPosition> &fine_values = j + 1 < num_levels ? records[j + 1].coarse_values : finest_values;
+        DRACO_RETURN_IF_ERROR(code_level(j, predictor, records[j].coarse_values, &fine_values, nullptr, records[j].codes,
+                                         &geometry_coder, &details, &predicted, &rounding, coded));
+      }
+      return draco::OkStatus();
+    }
+    if (!wait_for(num_levels + 1)) return Error("the levels could not be rebuilt");
+    // lifted[j]: level j's values after the update steps of the levels above it.
+    std::vector<std::vector<IntPosition>> level_details(num_levels), lifted(num_levels);
+    std::vector<IntPosition> level_values = finest_values, update;
+    for (size_t j = num_levels; j-- > 0;) {
       const LevelRecord &r = records[j];
-      AnalyzeLevel(predictor, r.coarse, r.parents, level_corners[j], level_values, &details[j]);
-      if (!options.lifting) continue;  // level_values stay the finest level's, whose first ones are level j's
+      AnalyzeLevel(predictor, r.coarse, r.parents, r.corners, level_values, &level_details[j]);
       level_values.resize(r.coarse.num_vertices());
       // No update of the base vertices: their values travel in the Draco stream encoded above.
-      ComputeUpdate(r.parents, details[j], base_vertices, r.coarse.num_vertices(), &update);
+      ComputeUpdate(r.parents, level_details[j], base_vertices, r.coarse.num_vertices(), &update);
       for (size_t v = 0; v < level_values.size(); ++v) {
         for (int i = 0; i < 3; ++i) level_values[v][i] += update[v][i];
       }
       lifted[j] = level_values;
     }
-    const std::vector<std::vector<IntPosition>> &decoded_values = options.lifting ? lifted : input_level_values;
-    GeometryCoder geometry_coder(features.rounding_contexts);
-    std::vector<uint8_t> lifted_codes;
-    for (size_t j = 0; j < records.size(); ++j) {
-      const LevelRecord &r = records[j];
-      draco::EncoderBuffer connectivity;
-      std::vector<uint8_t> geometry;
-      const std::vector<CornerIndex> &corners = level_corners[j];
-      PredictLevel(predictor, r.coarse, decoded_values[j], r.parents, corners, &predicted, &rounding);
-      const ConnectivityPositions level_geometry = {&decoded_values[j], &predicted, r.coarse.num_vertices()};
-      if (options.lifting) {
-        draco::EncoderBuffer codes;
-        DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, r.coarse, r.coarse_codes, &decoded_values[j], &codes));
-        lifted_codes.assign(codes.data(), codes.data() + codes.size());
-      }
-      const std::vector<uint8_t> &level_codes = options.lifting ? lifted_codes : input_level_codes[j];
-      connectivity.Encode(level_codes.data(), level_codes.size());
-      DRACO_RETURN_IF_ERROR(EncodeLevelSwaps(features, r.subdivided, r.swap_corners, level_geometry, &connectivity));
-      const std::vector<VertexIndex> &edge_vertex = level_edge_vertex[j];
-      const CornerTable &fine = j + 1 < records.size() ? records[j + 1].coarse : coarse;  // the level's own mesh
-      DRACO_RETURN_IF_ERROR(geometry_coder.Encode(
-          {&r.coarse, &decoded_values[j], &r.parents, &corners, &edge_vertex, &fine, predictor, &predicted, &rounding},
-          details[j], &geometry));
-      coded->chunks.PutChunk({connectivity.data(), connectivity.data() + connectivity.size()});
-      coded->chunks.PutChunk(geometry);
-      coded->connectivity_bytes += connectivity.size();
-      coded->geometry_bytes += geometry.size();
-      coded->level_ends.push_back(coded->chunks.data().size());
+    for (size_t j = 0; j < num_levels; ++j) {
+      draco::EncoderBuffer codes;
+      DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, records[j].coarse, records[j].coarse_codes, &lifted[j], &codes));
+      const std::vector<uint8_t> lifted_codes(codes.data(), codes.data() + codes.size());
+      DRACO_RETURN_IF_ERROR(code_level(j, predictor, lifted[j], nullptr, &level_details[j], lifted_codes,
+                                       &geometry_coder, &details, &predicted, &rounding, coded));
     }
     return draco::OkStatus();
   };
   // The butterfly predicts smooth, evenly sampled surfaces better, the midpoint flat CAD parts and uneven
   // sampling (qp 12: fandisk 15,508 -> 14,678 bytes, blade 5,642 -> 5,182, but camel 17,753 -> 19,528);
-  // with choose_predictor both are coded and the smaller kept, on two threads where options.threads
-  // allows (the same bytes either way).
+  // with choose_predictor both are coded and the smaller kept. With options.threads > 1 they are coded
+  // on two threads while this one rebuilds the levels (the same bytes either way).
   Predictor predictor = options.predictor;
-  CodedLevels coded;
-  if (options.choose_predictor && !records.empty()) {
-    const Predictor other = predictor == Predictor::kButterfly ? Predictor::kMidpoint : Predictor::kButterfly;
-    CodedLevels other_coded;
-    draco::Status status, other_status;
-    bool out_of_memory = false;
-    RunBoth(options.threads, [&] { status = code_levels(predictor, &coded); },
-            [&] { other_status = code_levels(other, &other_coded); }, &out_of_memory);
-    if (out_of_memory) return Error("out of memory while coding the levels");
-    DRACO_RETURN_IF_ERROR(status);
-    DRACO_RETURN_IF_ERROR(other_status);
-    if (other_coded.chunks.data().size() < coded.chunks.data().size()) {
-      predictor = other;
-      coded = std::move(other_coded);
-    }
-  } else {
-    DRACO_RETURN_IF_ERROR(code_levels(predictor, &coded));
+  const Predictor other = predictor == Predictor::kButterfly ? Predictor::kMidpoint : Predictor::kButterfly;
+  const bool both = options.choose_predictor && num_levels > 0;
+  CodedLevels coded, other_coded;
+  draco::Status status, other_status;
+  bool out_of_memory = false;
+  RunAlongside(options.threads, rebuild, [&] { status = code_levels(predictor, &coded); },
+               [&] { other_status = both ? code_levels(other, &other_coded) : draco::OkStatus(); }, &out_of_memory);
+  DRACO_RETURN_IF_ERROR(rebuild_status);
+  if (out_of_memory) return Error("out of memory while coding the levels");
+  DRACO_RETURN_IF_ERROR(status);
+  DRACO_RETURN_IF_ERROR(other_status);
+  if (both && other_coded.chunks.data().size() < coded.chunks.data().size()) {
+    predictor = other;
+    coded = std::move(other_coded);
   }
 
   ByteWriter out;

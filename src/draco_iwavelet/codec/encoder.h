@@ -45,8 +45,9 @@ struct EncoderOptions {
   static constexpr uint32_t kNearMidpointLimit = 16;
   static constexpr uint32_t kFarSplitPercent = 8;
   NearMidpoints near_midpoints = NearMidpoints::kAuto;
-  // Threads the encoder may use, 1 or more: with choose_predictor the two predictors' codings of the
-  // levels run on two threads when this is 2 or more. The stream is the same for any number.
+  // 1: everything on the calling thread. 2 or more: the levels' codings with each predictor run on two
+  // threads of their own, each following the calling thread's rebuild of the levels level by level.
+  // The stream is the same for any number.
   int threads = 2;
   HierarchyOptions hierarchy;
 };
