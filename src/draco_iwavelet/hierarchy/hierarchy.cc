@@ -205,9 +205,11 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
     for (uint32_t k = 0; k < code.faces.size(); ++k) by_corner[bucket[keys[k][0].value()]++] = k;
     for (uint32_t v = num_vertices; v > 0; --v) bucket[v] = bucket[v - 1];  // back to each bucket's start
     bucket[0] = 0;
+    // Buckets up to kScanned faces are scanned; larger ones sorted and searched.
+    constexpr uint32_t kScanned = 8;
     const auto by_next = [&](uint32_t a, uint32_t b) { return keys[a][1] < keys[b][1]; };
     for (uint32_t v = 0; v < num_vertices; ++v) {
-      if (bucket[v + 1] - bucket[v] > 1) std::sort(by_corner.begin() + bucket[v], by_corner.begin() + bucket[v + 1], by_next);
+      if (bucket[v + 1] - bucket[v] > kScanned) std::sort(by_corner.begin() + bucket[v], by_corner.begin() + bucket[v + 1], by_next);
     }
     level.codes.resize(level.mesh.num_faces());
     std::vector<std::array<int, 2>> face_frame(level.mesh.num_faces());  // (code face, rotation)
@@ -216,7 +218,6 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
       const Face key = Rotated(t, SmallestFirst(t));
       uint32_t k = bucket[key[0].value()];
       const uint32_t end = bucket[key[0].value() + 1];
-      constexpr uint32_t kScanned = 8;
       if (end - k > kScanned) {
         k = static_cast<uint32_t>(
             std::lower_bound(by_corner.begin() + k, by_corner.begin() + end, key[1],
