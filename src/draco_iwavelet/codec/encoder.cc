@@ -273,12 +273,15 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     std::vector<uint8_t> coarse_codes;
     std::vector<std::array<VertexIndex, 2>> parents;
     std::vector<std::vector<CornerIndex>> swap_corners;
-    // The corner of each new vertex's coarse edge and the new vertex of each coarse corner's edge.
+    // The coarse level's values (the input's, in this numbering).
+    std::vector<IntPosition> coarse_values;
+    // Made by the first coding to need them (the same for either predictor): the corner of each new
+    // vertex's coarse edge, the new vertex of each coarse corner's edge, and without the update step the
+    // split and diagonal flags as coded (a coded section is never empty).
+    std::once_flag prepared;
+    draco::Status prepare_status;
     std::vector<CornerIndex> corners;
     std::vector<VertexIndex> edge_vertex;
-    // The coarse level's values (the input's, in this numbering), and without the update step its split
-    // and diagonal flags as coded: neither depends on the predictor (a coded section is never empty).
-    std::vector<IntPosition> coarse_values;
     std::vector<uint8_t> codes;
   };
   const size_t num_levels = h.levels.size();
@@ -306,10 +309,9 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     return ready >= items;
   };
   // Each level as the rebuild visits it completes the record below it (and the finest level its own).
-  draco::Status rebuild_status, codes_status;
+  draco::Status rebuild_status;
   std::vector<uint8_t> previous_codes;
   auto visit_level = [&](RebuiltLevel &level) {
-    if (!codes_status.ok()) return;
     const auto values_of = [&](uint32_t n, std::vector<IntPosition> *out) {
       out->resize(n);
       for (uint32_t v = 0; v < n; ++v) (*out)[v] = values[level.input_vertex[v].value()];
@@ -321,21 +323,14 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       r.coarse_codes = std::move(previous_codes);
       r.parents = std::move(level.parents);
       r.swap_corners = std::move(level.swap_corners);
-      r.corners = MakeEdgeCorners(r.coarse, r.parents);
-      r.edge_vertex = MakeEdgeVertex(r.coarse, r.corners);
       values_of(r.coarse.num_vertices(), &r.coarse_values);  // each level numbers its vertices first
-      if (!options.lifting) {
-        draco::EncoderBuffer codes;
-        codes_status = EncodeLevelCodes(features, r.coarse, r.coarse_codes, &r.coarse_values, &codes);
-        r.codes.assign(codes.data(), codes.data() + codes.size());
-      }
     }
     previous_codes = level.codes;
     if (static_cast<size_t>(level.level) == num_levels) {
       values_of(level.mesh.num_vertices(), &finest_values);
       finest = std::move(level.mesh);
     }
-    if (codes_status.ok()) publish(level.level, false);
+    publish(level.level, false);
   };
   auto rebuild = [&]() {
     try {
@@ -344,7 +339,6 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       publish(ready, true);  // the codings stop waiting
       throw;
     }
-    if (rebuild_status.ok()) rebuild_status = codes_status;
     publish(rebuild_status.ok() ? num_levels + 1 : ready, true);
   };
 
@@ -354,21 +348,36 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     std::vector<size_t> level_ends;
     size_t connectivity_bytes = 0, geometry_bytes = 0;
   };
+  // The rest of record j, made once by whichever coding needs it first.
+  auto prepare = [&](size_t j) -> draco::Status {
+    LevelRecord &r = records[j];
+    std::call_once(r.prepared, [&] {
+      r.corners = MakeEdgeCorners(r.coarse, r.parents);
+      r.edge_vertex = MakeEdgeVertex(r.coarse, r.corners);
+      if (options.lifting) return;
+      draco::EncoderBuffer buffer;
+      r.prepare_status = EncodeLevelCodes(features, r.coarse, r.coarse_codes, &r.coarse_values, &buffer);
+      r.codes.assign(buffer.data(), buffer.data() + buffer.size());
+    });
+    return r.prepare_status;
+  };
   // Level j's analysis, connectivity and details, appended to *coded; decoded_values: level j's values as
   // the decoder holds them when it starts level j + 1, fine_values those of level j + 1 (the input's).
   auto code_level = [&](size_t j, Predictor predictor, const std::vector<IntPosition> &decoded_values,
                         const std::vector<IntPosition> *fine_values, const std::vector<IntPosition> *known_details,
-                        const std::vector<uint8_t> &codes, GeometryCoder *geometry_coder,
+                        const std::vector<uint8_t> *codes, GeometryCoder *geometry_coder,
                         std::vector<IntPosition> *details, std::vector<IntPosition> *predicted,
                         std::vector<uint8_t> *rounding, CodedLevels *coded) -> draco::Status {
     const LevelRecord &r = records[j];
+    DRACO_RETURN_IF_ERROR(prepare(j));
     if (known_details == nullptr) {
       AnalyzeLevel(predictor, r.coarse, r.parents, r.corners, *fine_values, details);
       known_details = details;
     }
     PredictLevel(predictor, r.coarse, decoded_values, r.parents, r.corners, predicted, rounding);
     draco::EncoderBuffer connectivity;
-    connectivity.Encode(codes.data(), codes.size());
+    if (codes == nullptr) codes = &r.codes;
+    connectivity.Encode(codes->data(), codes->size());
     const ConnectivityPositions level_geometry = {&decoded_values, predicted, r.coarse.num_vertices()};
     DRACO_RETURN_IF_ERROR(EncodeLevelSwaps(features, r.subdivided, r.swap_corners, level_geometry, &connectivity));
     const CornerTable &fine = j + 1 < num_levels ? records[j + 1].coarse : finest;  // the level's own mesh
@@ -392,7 +401,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       for (size_t j = 0; j < num_levels; ++j) {
         if (!wait_for(j + 2)) return Error("the levels could not be rebuilt");
         const std::vector<IntPosition> &fine_values = j + 1 < num_levels ? records[j + 1].coarse_values : finest_values;
-        DRACO_RETURN_IF_ERROR(code_level(j, predictor, records[j].coarse_values, &fine_values, nullptr, records[j].codes,
+        DRACO_RETURN_IF_ERROR(code_level(j, predictor, records[j].coarse_values, &fine_values, nullptr, nullptr,
                                          &geometry_coder, &details, &predicted, &rounding, coded));
       }
       return draco::OkStatus();
@@ -403,6 +412,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     std::vector<IntPosition> level_values = finest_values, update;
     for (size_t j = num_levels; j-- > 0;) {
       const LevelRecord &r = records[j];
+      DRACO_RETURN_IF_ERROR(prepare(j));
       AnalyzeLevel(predictor, r.coarse, r.parents, r.corners, level_values, &level_details[j]);
       level_values.resize(r.coarse.num_vertices());
       // No update of the base vertices: their values travel in the Draco stream encoded above.
@@ -416,7 +426,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       draco::EncoderBuffer codes;
       DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, records[j].coarse, records[j].coarse_codes, &lifted[j], &codes));
       const std::vector<uint8_t> lifted_codes(codes.data(), codes.data() + codes.size());
-      DRACO_RETURN_IF_ERROR(code_level(j, predictor, lifted[j], nullptr, &level_details[j], lifted_codes,
+      DRACO_RETURN_IF_ERROR(code_level(j, predictor, lifted[j], nullptr, &level_details[j], &lifted_codes,
                                        &geometry_coder, &details, &predicted, &rounding, coded));
     }
     return draco::OkStatus();
