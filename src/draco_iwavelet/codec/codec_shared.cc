@@ -1,6 +1,7 @@
 #include "draco_iwavelet/codec/codec_shared.h"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 
 #include "draco/compression/bit_coders/direct_bit_decoder.h"
@@ -34,8 +35,6 @@ void ForEachSplitFlagEdge(const FormatFeatures &features, const CornerTable &m, 
   }
 }
 
-// The keys 3 f + i of `edges` (vertex pairs) in `mesh`, edge i of face f as ForEachInteriorEdge numbers
-// it (f the lower of the edge's two faces), sorted, each once.
 // The sorted keys 3 f + i of a round's edges (edge i of face f) from the corners they are swapped at,
 // each in the lower of its edge's two faces (UndoSwapRound picks that one).
 void KeysOfCorners(const std::vector<CornerIndex> &corners, std::vector<uint32_t> *keys) {
@@ -345,8 +344,8 @@ draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable
   draco::EncodeVarint<uint32_t>(static_cast<uint32_t>(swap_corners.size()), out);
   // The mesh as a round's flags see it, made only for rounds whose flags are coded: rounds from
   // undone_from on are undone on it.
-  CornerTable mesh;
-  size_t undone_from = swap_corners.size() + 1;  // mesh not made yet
+  std::optional<CornerTable> mesh;
+  size_t undone_from = swap_corners.size();
   std::vector<uint8_t> marked;
   std::vector<uint32_t> keys;
   int flag_rounds = 0;
@@ -363,42 +362,37 @@ draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable
     const size_t threshold = features.geometric_contexts ? subdivided.num_faces() * 3 / 2 / kFlagPassEdgesPerByte : 0;
     const bool flags_may_win = as_list.size() > threshold && flag_rounds < kMaxFlagRoundsPerLevel;
     if (flags_may_win) {
-      if (undone_from > swap_corners.size()) {
-        mesh = subdivided;
-        undone_from = swap_corners.size();
-      }
+      if (!mesh) mesh = subdivided;
       // The rounds after r, undone as the rebuild undid them (the corners are from it: no checks).
       for (; undone_from > r + 1; --undone_from) {
-        for (const CornerIndex &c : swap_corners[undone_from - 1]) mesh.Swap(c);
+        for (const CornerIndex &c : swap_corners[undone_from - 1]) mesh->Swap(c);
       }
-    }
-    // The flagged edges' corners, marked for the flags pass and cleared after it (all 0 between rounds).
-    auto mark = [&](uint8_t value) {
-      for (const uint32_t key : keys) {
-        const CornerIndex c = CornerOfKey(key);
-        marked[c.value()] = marked[mesh.Opposite(c).value()] = value;
-      }
-    };
-    if (flags_may_win) {
-      marked.resize(mesh.num_corners(), 0);
+      // The flagged edges' corners, marked for the flags pass and cleared after it (all 0 between rounds).
+      auto mark = [&](uint8_t value) {
+        for (const uint32_t key : keys) {
+          const CornerIndex c = CornerOfKey(key);
+          marked[c.value()] = marked[mesh->Opposite(c).value()] = value;
+        }
+      };
+      marked.resize(mesh->num_corners(), 0);
       mark(1);
+      if (features.geometric_contexts) {
+        std::vector<uint8_t> bytes;
+        RangeEncoder coder(&bytes);
+        BitModel models[kSwapContexts];
+        ForEachInteriorEdge(*mesh, [&](uint32_t, int, CornerIndex c) {
+          coder.EncodeBit(&models[SwapContext(*mesh, geometry, c)], marked[c.value()] != 0);
+        });
+        coder.Finish();
+        PutSection(bytes, &as_flags);
+      } else {
+        draco::RAnsBitEncoder swaps;
+        swaps.StartEncoding();
+        ForEachInteriorEdge(*mesh, [&](uint32_t, int, CornerIndex c) { swaps.EncodeBit(marked[c.value()] != 0); });
+        swaps.EndEncoding(&as_flags);
+      }
+      mark(0);
     }
-    if (flags_may_win && features.geometric_contexts) {
-      std::vector<uint8_t> bytes;
-      RangeEncoder coder(&bytes);
-      BitModel models[kSwapContexts];
-      ForEachInteriorEdge(mesh, [&](uint32_t, int, CornerIndex c) {
-        coder.EncodeBit(&models[SwapContext(mesh, geometry, c)], marked[c.value()] != 0);
-      });
-      coder.Finish();
-      PutSection(bytes, &as_flags);
-    } else if (flags_may_win) {
-      draco::RAnsBitEncoder swaps;
-      swaps.StartEncoding();
-      ForEachInteriorEdge(mesh, [&](uint32_t, int, CornerIndex c) { swaps.EncodeBit(marked[c.value()] != 0); });
-      swaps.EndEncoding(&as_flags);
-    }
-    if (flags_may_win) mark(0);
     const bool list = !flags_may_win || as_list.size() <= as_flags.size() + threshold;
     flag_rounds += list ? 0 : 1;
     out->Encode(static_cast<uint8_t>(list ? 1 : 0));

@@ -361,30 +361,24 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     });
     return r.prepare_status;
   };
-  // Level j's analysis, connectivity and details, appended to *coded; decoded_values: level j's values as
-  // the decoder holds them when it starts level j + 1, fine_values those of level j + 1 (the input's).
+  // Level j's connectivity and details (of the prepared record j), appended to *coded; decoded_values:
+  // level j's values as the decoder holds them when it starts level j + 1; codes its split and diagonal
+  // flags as coded.
   auto code_level = [&](size_t j, Predictor predictor, const std::vector<IntPosition> &decoded_values,
-                        const std::vector<IntPosition> *fine_values, const std::vector<IntPosition> *known_details,
-                        const std::vector<uint8_t> *codes, GeometryCoder *geometry_coder,
-                        std::vector<IntPosition> *details, std::vector<IntPosition> *predicted,
+                        const std::vector<IntPosition> &details, const std::vector<uint8_t> &codes,
+                        GeometryCoder *geometry_coder, std::vector<IntPosition> *predicted,
                         std::vector<uint8_t> *rounding, CodedLevels *coded) -> draco::Status {
     const LevelRecord &r = records[j];
-    DRACO_RETURN_IF_ERROR(prepare(j));
-    if (known_details == nullptr) {
-      AnalyzeLevel(predictor, r.coarse, r.parents, r.corners, *fine_values, details);
-      known_details = details;
-    }
     PredictLevel(predictor, r.coarse, decoded_values, r.parents, r.corners, predicted, rounding);
     draco::EncoderBuffer connectivity;
-    if (codes == nullptr) codes = &r.codes;
-    connectivity.Encode(codes->data(), codes->size());
+    connectivity.Encode(codes.data(), codes.size());
     const ConnectivityPositions level_geometry = {&decoded_values, predicted, r.coarse.num_vertices()};
     DRACO_RETURN_IF_ERROR(EncodeLevelSwaps(features, r.subdivided, r.swap_corners, level_geometry, &connectivity));
     const CornerTable &fine = j + 1 < num_levels ? records[j + 1].coarse : finest;  // the level's own mesh
     std::vector<uint8_t> geometry;
     DRACO_RETURN_IF_ERROR(geometry_coder->Encode(
         {&r.coarse, &decoded_values, &r.parents, &r.corners, &r.edge_vertex, &fine, predictor, predicted, rounding},
-        *known_details, &geometry));
+        details, &geometry));
     coded->chunks.PutChunk({connectivity.data(), connectivity.data() + connectivity.size()});
     coded->chunks.PutChunk(geometry);
     coded->connectivity_bytes += connectivity.size();
@@ -400,9 +394,12 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     if (!options.lifting) {
       for (size_t j = 0; j < num_levels; ++j) {
         if (!wait_for(j + 2)) return Error("the levels could not be rebuilt");
+        DRACO_RETURN_IF_ERROR(prepare(j));
+        const LevelRecord &r = records[j];
         const std::vector<IntPosition> &fine_values = j + 1 < num_levels ? records[j + 1].coarse_values : finest_values;
-        DRACO_RETURN_IF_ERROR(code_level(j, predictor, records[j].coarse_values, &fine_values, nullptr, nullptr,
-                                         &geometry_coder, &details, &predicted, &rounding, coded));
+        AnalyzeLevel(predictor, r.coarse, r.parents, r.corners, fine_values, &details);
+        DRACO_RETURN_IF_ERROR(code_level(j, predictor, r.coarse_values, details, r.codes, &geometry_coder,
+                                         &predicted, &rounding, coded));
       }
       return draco::OkStatus();
     }
@@ -426,8 +423,8 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       draco::EncoderBuffer codes;
       DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, records[j].coarse, records[j].coarse_codes, &lifted[j], &codes));
       const std::vector<uint8_t> lifted_codes(codes.data(), codes.data() + codes.size());
-      DRACO_RETURN_IF_ERROR(code_level(j, predictor, lifted[j], nullptr, &level_details[j], &lifted_codes,
-                                       &geometry_coder, &details, &predicted, &rounding, coded));
+      DRACO_RETURN_IF_ERROR(code_level(j, predictor, lifted[j], level_details[j], lifted_codes, &geometry_coder,
+                                       &predicted, &rounding, coded));
     }
     return draco::OkStatus();
   };

@@ -103,12 +103,12 @@ struct LevelStats {
 };
 std::vector<LevelStats> ComputeLevelStats(const Hierarchy &hierarchy);
 
-// True when the two face lists hold the same oriented triangles (each up to rotation of its corners).
 // The share in percent (rounded down) of the splits of `hierarchy` (each split edge of each coarse face,
 // so a new vertex counts once per coarse face about its edge) whose new vertex v lies outside the sphere
 // over its edge a-b, |2 v - a - b| > |a - b|, in `positions` (one per input vertex). 0 for no split.
 uint32_t FarSplitPercent(const Hierarchy &hierarchy, const GuidePositions &positions);
 
+// True when the two face lists hold the same oriented triangles (each up to rotation of its corners).
 bool SameOrientedTriangles(std::vector<Face> a, std::vector<Face> b);
 
 }  // namespace draco_iwavelet

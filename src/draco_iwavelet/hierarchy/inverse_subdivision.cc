@@ -160,6 +160,11 @@ class LevelBuilder {
     if (c == kInvalidCornerIndex || m_.Vertex(Previous(c)) != t[2]) return kInvalidFaceIndex;
     return FaceOf(c);
   }
+  // Whether a new, interior odd vertex m, of whose faces a patch holds `held` (0: not known), can leave
+  // an open side of 2 to kMaxOpenFaces faces: its valence tells before any walk.
+  bool OpenSideCanFit(VertexIndex m, uint32_t held) const {
+    return held == 0 || (valence_[m] >= held + 2 && valence_[m] <= held + kMaxOpenFaces);
+  }
   bool Usable(FaceIndex f, bool final_pass) const {
     return face_group_[f] == kNoGroup &&
            (final_pass || face_releases_[f] < options_.max_releases_per_face);
@@ -304,7 +309,7 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
       if (!IsOddWithParents(m, a, b) || !IsOpen(m)) return false;
     } else if (on_boundary_[m] && (boundary_ends_[m][0] != a || boundary_ends_[m][1] != b)) {
       return false;  // a boundary vertex splits only the coarse boundary edge between its neighbours
-    } else if (!on_boundary_[m] && held != 0 && (valence_[m] < held + 2 || valence_[m] > held + kMaxOpenFaces)) {
+    } else if (!on_boundary_[m] && !OpenSideCanFit(m, held)) {
       return false;
     } else if (!NearEnoughMidpoint(m, a, b)) {
       return false;
@@ -464,9 +469,7 @@ bool LevelBuilder::TryQuadAt(FaceIndex t) {
     if (!removable_[m[i]] || label_[m[i]] == kEven) return false;
     // TryGroup's valence test for a new midpoint (3 faces in the patch, 2 or 3 on the open side), before
     // the walks across the edges: most seeds tried end here.
-    if (label_[m[i]] == kFree && !on_boundary_[m[i]] && (valence_[m[i]] < 5 || valence_[m[i]] > 3 + kMaxOpenFaces)) {
-      return false;
-    }
+    if (label_[m[i]] == kFree && !on_boundary_[m[i]] && !OpenSideCanFit(m[i], 3)) return false;
   }
   for (int i = 0; i < 3; ++i) {
     const CornerIndex o = m_.Opposite(CornerIndex(3 * t.value() + (i + 2) % 3));
@@ -823,7 +826,7 @@ bool LevelBuilder::RemoveBySwaps(VertexIndex v) {
         const CornerIndex cp = m_.FindHalfEdge(v, p);
         const VertexIndex c = m_.Vertex(Previous(cp));
         const CornerIndex cc = m_.SwingCcw(cp);  // in (v, c, q); v is interior
-        const KnownFaces at_v{{FaceOf(cp), cc != kInvalidCornerIndex ? FaceOf(cc) : FaceOf(cp)}, 2, false};
+        const KnownFaces at_v{{FaceOf(cp), FaceOf(cc)}, cc != kInvalidCornerIndex ? 2 : 1, false};
         if (TryGroup({q, p, c}, {v, kInvalidVertexIndex, kInvalidVertexIndex}, 1, false, &at_v)) {
           CloseAll();
           if (label_[v] == kOdd && !IsOpen(v)) return true;
