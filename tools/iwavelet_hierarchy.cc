@@ -1,6 +1,6 @@
 // iwavelet_hierarchy: builds the irregular subdivision hierarchy of a mesh and prints its levels.
 //
-//   iwavelet_hierarchy -i IN [-o PREFIX] [--json] [--max-levels N] [--no-swaps] [-qp N]
+//   iwavelet_hierarchy -i IN [-o PREFIX] [--json] [--max-levels N] [--no-swaps] [-qp N] [--encoder-stop]
 //   iwavelet_hierarchy --generate NAME [...]     (icosphere5, torus, genus3, blob instead of -i)
 #include <chrono>
 #include <cstdio>
@@ -10,8 +10,9 @@
 
 #include "draco/compression/encode.h"
 #include "draco/io/mesh_io.h"
-#include "draco_iwavelet/mesh/draco_cleanup.h"
+#include "draco_iwavelet/codec/encoder.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
+#include "draco_iwavelet/mesh/draco_cleanup.h"
 #include "draco_iwavelet/mesh/corner_table.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "draco_iwavelet/wavelet/quantization.h"
@@ -26,6 +27,7 @@ using namespace draco_iwavelet;
 void Usage(FILE *out) {
   std::fprintf(out,
                "Usage: iwavelet_hierarchy -i IN [-o PREFIX] [--json] [--max-levels N] [--no-swaps] [-qp N]\n"
+               "                          [--encoder-stop]\n"
                "       iwavelet_hierarchy --generate icosphere5|torus|genus3|blob|gyroid2m [options]\n"
                "\n"
                "Builds the irregular subdivision hierarchy of a triangle mesh (any file Draco reads:\n"
@@ -42,6 +44,9 @@ void Usage(FILE *out) {
                "  --no-swaps       do not swap edges while merging\n"
                "  -qp N            the merge follows the positions quantized to N bits, as the encoder's\n"
                "                   does at -qp N (default 11, as iwavelet_encoder); 0: connectivity only\n"
+               "  --encoder-stop   stop where iwavelet_encoder stops: at the first level that would remove\n"
+               "                   fewer than a fifth of its faces, without retrying it (default: as deep\n"
+               "                   as the merge goes, retrying small stalled levels)\n"
                "  --generate NAME  use a generated mesh instead of -i (gyroid2m: 2M faces, the large-mesh test's)\n"
                "  --write-input OUT  write the input as the hierarchy sees it (after Draco's clean-up) to OUT\n"
                "                   (.ply or .obj), e.g. to save a generated mesh\n"
@@ -78,6 +83,10 @@ int main(int argc, char **argv) {
       json = true;
     } else if (arg == "--no-swaps") {
       options.level.allow_swaps = false;
+    } else if (arg == "--encoder-stop") {
+      const HierarchyOptions encoder = CodecHierarchyOptions();
+      options.min_merged_fraction = encoder.min_merged_fraction;
+      options.stall_retries = encoder.stall_retries;
     } else if (arg == "--max-levels") {
       const char *v = value("--max-levels");
       char *end = nullptr;

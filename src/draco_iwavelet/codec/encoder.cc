@@ -492,6 +492,13 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
 
 }  // namespace
 
+HierarchyOptions CodecHierarchyOptions() {
+  HierarchyOptions options;
+  options.min_merged_fraction = 0.2;
+  options.stall_retries = 0;
+  return options;
+}
+
 draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const EncoderOptions &options,
                                              EncodeStats *stats) {
   if ((options.compression_level < 0 || options.compression_level > 10) &&

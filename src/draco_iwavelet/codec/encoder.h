@@ -13,6 +13,16 @@
 
 namespace draco_iwavelet {
 
+// The hierarchy the encoder builds: it keeps a level only when the level removes at least a fifth of its
+// faces (coarsening ratio 1.25), and does not retry stalled levels. A level that coarsens less costs more
+// bits in its code and details than Draco's coding of its faces in the base, and adds almost nothing to
+// the ladder of levels of detail. Measured at qp 12, total bytes of the 38 corpus meshes: HierarchyOptions'
+// default (0.5 %, four retries) 1,889,358; without retries 1,885,714; then at 5 % 1,883,988, 10 %
+// 1,880,965, 20 % 1,879,418 (no mesh larger than at the default), 30 % 1,877,204 with bases half as large
+// again, 40 % 1,879,673, and at 50 % the irregular meshes keep no level at all. It also bounds the work:
+// each level is at most 4/5 of the one before, so all of them together are at most 5 x the input.
+HierarchyOptions CodecHierarchyOptions();
+
 struct EncoderOptions {
   int quantization_bits = 11;  // 1..30, as draco_encoder -qp
   // 0..10, as draco_encoder -cl: Draco's effort on the base mesh. kAutoCompressionLevel (the default):
@@ -49,7 +59,7 @@ struct EncoderOptions {
   // threads of their own, each following the calling thread's rebuild of the levels level by level.
   // The stream is the same for any number.
   int threads = 2;
-  HierarchyOptions hierarchy;
+  HierarchyOptions hierarchy = CodecHierarchyOptions();
 };
 
 struct EncodeStats {

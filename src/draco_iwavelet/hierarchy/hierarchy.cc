@@ -33,11 +33,6 @@ double BinaryEntropyBits(uint64_t ones, uint64_t total) {
 
 namespace {
 
-// Stalls that other visiting orders get past happen on the small, irregular coarse levels; on large
-// levels a retry would cost more than it could win.
-constexpr uint32_t kStallRetries = 4;
-constexpr uint32_t kStallRetryMaxFaces = 4096;
-
 // Undoes the swaps InverseSubdivide applied to `mesh`, last first.
 void UndoSwaps(const LevelCode &code, CornerTable *mesh) {
   for (auto it = code.swaps.rbegin(); it != code.swaps.rend(); ++it) {
@@ -65,7 +60,9 @@ Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &optio
     // level, it is tried again with removal by swaps and in a few other orders before the hierarchy stops.
     LevelCode code;
     bool merged = false;
-    const uint32_t retries = current.num_faces() <= kStallRetryMaxFaces ? kStallRetries : 0;
+    // (Stalls that other visiting orders get past happen on the small, irregular coarse levels; on large
+    // levels a retry would cost more than it could win.)
+    const uint32_t retries = current.num_faces() <= options.stall_retry_max_faces ? options.stall_retries : 0;
     if (guided) {
       level_positions.resize(current.num_vertices());
       for (uint32_t v = 0; v < current.num_vertices(); ++v) level_positions[v] = (*positions)[to_input[v].value()];

@@ -21,8 +21,14 @@ struct HierarchyOptions {
   // Stop after this many levels (0: no limit but the mesh's own).
   int max_levels = 0;
   // Stop at a level that would remove fewer than this fraction of the faces (and always at one that
-  // removes none): such a level costs a full code for almost no coarsening.
+  // removes none). The default builds as deep as the merge goes; the encoder stops sooner
+  // (CodecHierarchyOptions in codec/encoder.h).
   double min_merged_fraction = 0.005;
+  // A level of at most stall_retry_max_faces faces that removes too few is tried again up to this many
+  // times before the hierarchy stops: first with the swap-based removal
+  // (InverseSubdivisionOptions::remove_by_swaps), then also in other visiting orders.
+  uint32_t stall_retries = 4;
+  uint32_t stall_retry_max_faces = 4096;
 };
 
 struct Hierarchy {

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "draco_iwavelet/codec/encoder.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "gtest/gtest.h"
 #include "testdata/corpus.h"
@@ -167,6 +168,36 @@ TEST(HierarchyTest, NoSwapsStillExact) {
   const Hierarchy h = BuildHierarchy(input, options);
   for (const LevelCode &level : h.levels) EXPECT_TRUE(level.swaps.empty());
   ExpectExactRebuild(h, input);
+}
+
+TEST(HierarchyTest, EncoderStopKeepsTheLevelsThatRemoveAFifth) {
+  // The encoder's options stop at the first level that would remove less than a fifth of its faces;
+  // without retries, the deepest default's fraction builds on through it. Both make the same finest levels.
+  HierarchyOptions deeper;
+  deeper.stall_retries = 0;
+  int shorter = 0;
+  for (const IndexedMesh &m : {testdata::GenusSurface(3, 56), testdata::Blob(40), testdata::Torus(48, 24, 1.0f, 0.35f)}) {
+    const CornerTable input = Table(m);
+    ASSERT_GT(input.num_faces(), 0u);
+    const Hierarchy codec = BuildHierarchy(input, CodecHierarchyOptions());
+    const Hierarchy deep = BuildHierarchy(input, deeper);
+    ExpectExactRebuild(codec, input);
+    const std::vector<LevelStats> kept = ComputeLevelStats(codec), all = ComputeLevelStats(deep);
+    const size_t levels = codec.levels.size(), skipped = deep.levels.size() - levels;
+    ASSERT_LE(levels, deep.levels.size());
+    std::printf("%u faces: %zu levels, base %zu (deeper: %zu levels, base %zu)\n", input.num_faces(), levels,
+                codec.base_faces.size(), deep.levels.size(), deep.base_faces.size());
+    for (size_t j = 0; j < levels; ++j) {
+      EXPECT_LE(5 * uint64_t{kept[j].faces}, 4 * uint64_t{kept[j + 1].faces}) << "level " << j;
+      EXPECT_EQ(kept[j].faces, all[skipped + j].faces) << "level " << j;
+      EXPECT_EQ(kept[j].swaps, all[skipped + j].swaps) << "level " << j;
+    }
+    if (skipped == 0) continue;
+    ++shorter;
+    // The level the encoder refused removes less than a fifth.
+    EXPECT_GT(5 * uint64_t{all[skipped - 1].faces}, 4 * uint64_t{all[skipped].faces});
+  }
+  EXPECT_GT(shorter, 0);
 }
 
 TEST(HierarchyTest, CorruptHierarchiesFailCleanly) {
