@@ -38,7 +38,7 @@ double MedianSeconds(Fn fn) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  draco_iwavelet::tools::KeepFreedMemoryForReuse();
+  draco_iwavelet::tools::TuneMemory(argv);
   int qp = 12;
   bool lifting = false, drop_coarse_levels = false, keep_boundary = false;
   std::vector<std::string> paths;

@@ -103,7 +103,7 @@ bool CorpusMeshes(const std::string &dir, std::vector<std::string> *paths) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  draco_iwavelet::tools::KeepFreedMemoryForReuse();
+  draco_iwavelet::tools::TuneMemory(argv);
   CompareOptions options;
   std::string out_dir = "compare_report";
   std::vector<std::string> paths;

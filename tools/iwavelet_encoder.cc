@@ -60,7 +60,7 @@ int Fail(const std::string &message) { return tools::Fail("iwavelet_encoder", me
 }  // namespace
 
 int main(int argc, char **argv) {
-  draco_iwavelet::tools::KeepFreedMemoryForReuse();
+  draco_iwavelet::tools::TuneMemory(argv);
   std::string input, output;
   bool json = false;
   EncoderOptions options;

@@ -58,7 +58,7 @@ int Fail(const std::string &message) { return tools::Fail("iwavelet_hierarchy", 
 }  // namespace
 
 int main(int argc, char **argv) {
-  draco_iwavelet::tools::KeepFreedMemoryForReuse();
+  draco_iwavelet::tools::TuneMemory(argv);
   std::string input, prefix, generate, write_input;
   bool json = false;
   int qp = 11;

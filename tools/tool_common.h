@@ -7,11 +7,15 @@
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
+#if defined(__linux__)
+#include <unistd.h>
+#endif
 
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <initializer_list>
 #include <iterator>
@@ -28,17 +32,38 @@ inline int Fail(const char *tool, const std::string &message) {
   return 1;
 }
 
-// The codec allocates per-level arrays of up to tens of MiB and frees them level after level. glibc hands
-// such blocks back to the kernel at once (mmap'd blocks, and the trimmed top of the heap), so every level
-// page-faults its memory anew. Keeping freed memory in the heap (blocks up to glibc's 32 MiB limit from
-// the heap, no trimming) cuts dragon_vrip's page faults from 109,500 to 68,600: encoding 8 to 13 % faster
-// (bunny_closed too), decoding dragon_vrip 17 %, the same peak memory. For a process that exits after one
-// mesh; a long-running host program may prefer its own allocator settings.
-inline void KeepFreedMemoryForReuse() {
-#if defined(__GLIBC__)
+// How the tools set up the C library's allocator, first thing in main. For a process that exits after one
+// mesh; a program embedding the library keeps its own allocator settings.
+//
+// Huge pages: the codec's per-level arrays are read at scattered places (a vertex's neighbours, the faces
+// about it), and every first touch of a 4 KiB page is a page fault. Linux backs memory with 2 MiB pages
+// only where asked (transparent_hugepage "madvise", Debian's default), and glibc asks for its heap only
+// with the tunable glibc.malloc.hugetlb=1, read at start-up; so the tool runs itself again once with it
+// set. Measured here (README, "Large meshes"): page faults encoding dragon_vrip 81,924 -> 842, encoding
+// 10 to 25 % faster, decoding 15 to 35 %, peak memory +1 to +4 MiB. A GLIBC_TUNABLES that already names
+// glibc.malloc.hugetlb (=0 turns it off) is left as it is, and a failed exec just goes on without.
+//
+// Freed memory kept: the codec allocates per-level arrays of up to tens of MiB and frees them level after
+// level. glibc hands such blocks back to the kernel at once (mmap'd blocks, and the trimmed top of the
+// heap), so every level page-faults its memory anew. Keeping freed memory in the heap (blocks up to
+// glibc's 32 MiB limit from the heap, no trimming) cut dragon_vrip's page faults from 109,500 to 68,600
+// (4 KiB pages): encoding 8 to 13 % faster (bunny_closed too), decoding dragon_vrip 17 %, the same peak.
+inline void TuneMemory(char **argv) {
+#if defined(__GLIBC__) && defined(__linux__)
+  const char *tunables = std::getenv("GLIBC_TUNABLES");
+  if (tunables == nullptr || std::strstr(tunables, "glibc.malloc.hugetlb") == nullptr) {
+    const std::string value =
+        tunables != nullptr && *tunables != '\0' ? std::string(tunables) + ":glibc.malloc.hugetlb=1" : "glibc.malloc.hugetlb=1";
+    if (setenv("GLIBC_TUNABLES", value.c_str(), 1) == 0) {
+      execv("/proc/self/exe", argv);  // returns only when it failed
+      if (tunables != nullptr) setenv("GLIBC_TUNABLES", tunables, 1); else unsetenv("GLIBC_TUNABLES");
+    }
+  }
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_TOP_PAD, 64 << 20);
+#else
+  (void)argv;
 #endif
 }
 
