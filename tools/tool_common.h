@@ -41,7 +41,8 @@ inline int Fail(const char *tool, const std::string &message) {
 // with the tunable glibc.malloc.hugetlb=1, read at start-up; so the tool runs itself again once with it
 // set. Measured here (README, "Large meshes"): page faults encoding dragon_vrip 81,924 -> 842, encoding
 // 10 to 25 % faster, decoding 15 to 35 %, peak memory +1 to +4 MiB. A GLIBC_TUNABLES that already names
-// glibc.malloc.hugetlb (=0 turns it off) is left as it is, and a failed exec just goes on without.
+// glibc.malloc.hugetlb (=0 turns it off) is left as it is, so is a run under valgrind, and a failed exec
+// just goes on without.
 //
 // Freed memory kept: the codec allocates per-level arrays of up to tens of MiB and frees them level after
 // level. glibc hands such blocks back to the kernel at once (mmap'd blocks, and the trimmed top of the
@@ -51,12 +52,22 @@ inline int Fail(const char *tool, const std::string &message) {
 inline void TuneMemory(char **argv) {
 #if defined(__GLIBC__) && defined(__linux__)
   const char *tunables = std::getenv("GLIBC_TUNABLES");
-  if (tunables == nullptr || std::strstr(tunables, "glibc.malloc.hugetlb") == nullptr) {
+  const char *preload = std::getenv("LD_PRELOAD");
+  // Not under valgrind (its preload): there the program is valgrind's, and an exec would leave it.
+  const bool under_valgrind = preload != nullptr && std::strstr(preload, "vgpreload") != nullptr;
+  if (!under_valgrind && (tunables == nullptr || std::strstr(tunables, "glibc.malloc.hugetlb") == nullptr)) {
+    char self[4096];
+    const ssize_t length = readlink("/proc/self/exe", self, sizeof(self) - 1);
     const std::string value =
         tunables != nullptr && *tunables != '\0' ? std::string(tunables) + ":glibc.malloc.hugetlb=1" : "glibc.malloc.hugetlb=1";
-    if (setenv("GLIBC_TUNABLES", value.c_str(), 1) == 0) {
-      execv("/proc/self/exe", argv);  // returns only when it failed
-      if (tunables != nullptr) setenv("GLIBC_TUNABLES", tunables, 1); else unsetenv("GLIBC_TUNABLES");
+    if (length > 0 && setenv("GLIBC_TUNABLES", value.c_str(), 1) == 0) {
+      self[length] = '\0';
+      execv(self, argv);  // returns only when it failed
+      if (tunables != nullptr) {
+        setenv("GLIBC_TUNABLES", tunables, 1);
+      } else {
+        unsetenv("GLIBC_TUNABLES");
+      }
     }
   }
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
