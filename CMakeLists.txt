@@ -110,6 +110,7 @@ if(IWAVELET_BUILD_TESTS)
               -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_iwavelet_hierarchy.cmake)
     add_test(NAME tool_codec_round_trip
       COMMAND ${CMAKE_COMMAND} -DENCODER=$<TARGET_FILE:iwavelet_encoder> -DDECODER=$<TARGET_FILE:iwavelet_decoder>
+              -DHIERARCHY=$<TARGET_FILE:iwavelet_hierarchy>
               -DMESH=${CMAKE_CURRENT_SOURCE_DIR}/testdata/blob.ply -DOUT=${CMAKE_CURRENT_BINARY_DIR}/codec_tool_test
               -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_codec_tools.cmake)
     # The comparison report on the bundled mesh, plus corpus meshes with normals, texture coordinates and

@@ -35,9 +35,12 @@ void Usage(FILE *out) {
                "  --lifting  add the wavelet update step (eq. 19-20): smoother coarse levels; for\n"
                "             lossless size it does not pay (measured +0.01 percent), so it is off by default\n"
                "  --coarse-levels all|auto|fewest\n"
-               "             all: keep every level down to the smallest base; fewest: leave out the coarse\n"
-               "             levels wherever Draco codes a finer level as the base in fewer bytes (smaller,\n"
-               "             less progressive); auto (default): fewest for meshes of at most 1024 faces\n"
+               "             all: every level the merge finds, down to the smallest base (small stalled\n"
+               "             levels retried); otherwise the hierarchy stops at the first level that removes\n"
+               "             less than a fifth of its faces (such levels cost more than they save); fewest:\n"
+               "             also leave out the coarse levels wherever Draco codes a finer level as the\n"
+               "             base in fewer bytes (smaller, less progressive); auto (default): fewest for\n"
+               "             meshes of at most 1024 faces\n"
                "  --predictor auto|butterfly|midpoint\n"
                "             the wavelet's prediction of each new vertex: butterfly (smooth surfaces) or\n"
                "             the edge midpoint (flat CAD parts, uneven sampling); auto (default): the\n"
@@ -90,6 +93,12 @@ int main(int argc, char **argv) {
       if (!tools::ParseChoice(argv[++i], {{"all", Drop::kNever}, {"auto", Drop::kSmallMeshes}, {"fewest", Drop::kAlways}},
                               &options.drop_costly_coarse_levels)) {
         return Fail("--coarse-levels must be all, auto or fewest");
+      }
+      if (options.drop_costly_coarse_levels == Drop::kNever) {
+        // Every level the merge finds: the hierarchy's deepest stop, not the encoder's (a fifth).
+        const HierarchyOptions deepest;
+        options.hierarchy.min_merged_fraction = deepest.min_merged_fraction;
+        options.hierarchy.stall_retries = deepest.stall_retries;
       }
     } else if (arg == "--predictor" && has_value) {
       const std::string v = argv[++i];

@@ -80,15 +80,34 @@ function(expect_bad_option option value)
     message(FATAL_ERROR "${option} ${value} must fail (${rc}): ${err}")
   endif()
 endfunction()
-# --coarse-levels: fewest is never larger than all (it keeps the shorter stream); a bad value fails.
-foreach(mode all fewest)
+# --coarse-levels: fewest is never larger than auto, which on this mesh of more than 1024 faces leaves no
+# level out (fewest keeps the shorter stream of the same hierarchy); a bad value fails.
+foreach(mode auto fewest)
   encode_json(${mode} out --coarse-levels ${mode})
   string(JSON bytes_${mode} GET "${out}" bytes total)
 endforeach()
-if(bytes_fewest GREATER bytes_all)
-  message(FATAL_ERROR "--coarse-levels fewest (${bytes_fewest} bytes) is larger than all (${bytes_all})")
+if(bytes_fewest GREATER bytes_auto)
+  message(FATAL_ERROR "--coarse-levels fewest (${bytes_fewest} bytes) is larger than auto (${bytes_auto})")
 endif()
 expect_bad_option(--coarse-levels some)
+# --coarse-levels all builds every level the merge finds; the default stops at the first level that
+# removes less than a fifth of its faces: on a generated genus-3 surface that leaves out levels.
+execute_process(COMMAND "${HIERARCHY}" --generate genus3 --max-levels 1 --write-input "${OUT}/genus3.ply"
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "writing the generated genus-3 surface failed (${rc}): ${err}")
+endif()
+foreach(mode all auto)
+  execute_process(COMMAND "${ENCODER}" -i "${OUT}/genus3.ply" -o "${OUT}/genus3_${mode}.iwv" -qp 12 --coarse-levels ${mode} --json
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "--coarse-levels ${mode} on genus3 failed (${rc}): ${err}")
+  endif()
+  string(JSON levels_${mode} GET "${out}" levels)
+endforeach()
+if(NOT levels_auto LESS levels_all)
+  message(FATAL_ERROR "--coarse-levels all kept ${levels_all} levels, the default ${levels_auto}: all must go deeper")
+endif()
 # --predictor: auto keeps the smaller of butterfly and midpoint and says which; a bad value fails.
 foreach(mode auto butterfly midpoint)
   encode_json(pred_${mode} out --predictor ${mode})
