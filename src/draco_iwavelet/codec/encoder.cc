@@ -89,9 +89,11 @@ draco::StatusOr<std::vector<char>> EncodeBaseWithDraco(const draco::Mesh &mesh, 
 // Where Draco's decoder puts each base vertex: decoded point p is base vertex (*order)[p]. Draco's
 // edgebreaker numbers points by connectivity alone, so an index stand-in with the same faces and options
 // tells; the real stream must then decode to the same faces and to each vertex's own position (checked,
-// so that base vertices sharing a position are placed right too). False when it does not.
+// so that base vertices sharing a position are placed right too), and *decoded is that decode. False when
+// it does not.
 bool LearnPointOrder(const std::vector<char> &bytes, const std::vector<IntPosition> &base_values,
-                     const std::vector<Face> &faces, int compression_level, std::vector<uint32_t> *order) {
+                     const std::vector<Face> &faces, int compression_level, std::vector<uint32_t> *order,
+                     std::unique_ptr<draco::Mesh> *decoded) {
   const uint32_t n = static_cast<uint32_t>(base_values.size());
   auto stand_in_bytes = EncodeWithDraco(*IndexStandIn(n, faces), compression_level, draco::MESH_EDGEBREAKER_ENCODING);
   if (!stand_in_bytes.ok()) return false;
@@ -114,6 +116,7 @@ bool LearnPointOrder(const std::vector<char> &bytes, const std::vector<IntPositi
     if (value != base_values[sources.value()[p]]) return false;
   }
   *order = std::move(sources).value();
+  *decoded = std::move(real).value();
   return true;
 }
 
@@ -134,16 +137,17 @@ draco::Status EncodeBase(const Hierarchy &h, const std::vector<IntPosition> &val
   DRACO_ASSIGN_OR_RETURN(std::vector<char> buffer, EncodeBaseWithDraco(*mesh, requested_level, &compression_level));
   *compression_level_used = compression_level;
   std::vector<uint32_t> order;
-  if (!LearnPointOrder(buffer, base_values, base_faces, compression_level, &order)) {
+  std::unique_ptr<draco::Mesh> decoded_base;  // the embedded stream decoded, as the decoder will see it
+  if (!LearnPointOrder(buffer, base_values, base_faces, compression_level, &order, &decoded_base)) {
     DRACO_ASSIGN_OR_RETURN(buffer, EncodeWithDraco(*mesh, compression_level, draco::MESH_SEQUENTIAL_ENCODING));
     order.resize(n);
     for (uint32_t p = 0; p < n; ++p) order[p] = p;
+    auto decoded_or = DecodeWithDraco(buffer);
+    if (!decoded_or.ok()) return Error("the embedded base mesh does not decode: " + decoded_or.status().error_msg_string());
+    decoded_base = std::move(decoded_or).value();
   }
   bytes->assign(buffer.begin(), buffer.end());
-
-  auto decoded_or = DecodeWithDraco(buffer);
-  if (!decoded_or.ok()) return Error("the embedded base mesh does not decode: " + decoded_or.status().error_msg_string());
-  const draco::Mesh &decoded = *decoded_or.value();
+  const draco::Mesh &decoded = *decoded_base;
   const draco::PointAttribute *pos = decoded.GetNamedAttribute(draco::GeometryAttribute::POSITION);
   if (pos == nullptr || decoded.num_points() != n || decoded.num_faces() != mesh->num_faces()) {
     return Error("the embedded base mesh decodes to another mesh");
