@@ -39,8 +39,8 @@ inline int Fail(const char *tool, const std::string &message) {
 // about it), and every first touch of a 4 KiB page is a page fault. Linux backs memory with 2 MiB pages
 // only where asked (transparent_hugepage "madvise", Debian's default), and glibc asks for its heap only
 // with the tunable glibc.malloc.hugetlb=1, read at start-up; so the tool runs itself again once with it
-// set. Measured here (README, "Large meshes"): page faults encoding dragon_vrip 81,924 -> 842, encoding
-// 10 to 25 % faster, decoding 15 to 35 %, peak memory +1 to +4 MiB. A GLIBC_TUNABLES that already names
+// set. Measured here (README, "Large meshes"): page faults encoding dragon_vrip 81,718 -> 710, encoding
+// 10 to 29 % faster, decoding 17 to 36 %, peak memory +1 to +4 MiB. A GLIBC_TUNABLES that already names
 // glibc.malloc.hugetlb (=0 turns it off) is left as it is, so is a run under valgrind, and a failed exec
 // just goes on without.
 //

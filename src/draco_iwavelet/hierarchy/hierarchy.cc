@@ -60,8 +60,8 @@ Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &optio
     // level, it is tried again with removal by swaps and in a few other orders before the hierarchy stops.
     LevelCode code;
     bool merged = false;
-    // (Stalls that other visiting orders get past happen on the small, irregular coarse levels; on large
-    // levels a retry would cost more than it could win.)
+    // Stalls that other visiting orders get past happen on the small, irregular coarse levels; on large
+    // levels a retry would cost more than it could win.
     const uint32_t retries = current.num_faces() <= options.stall_retry_max_faces ? options.stall_retries : 0;
     if (guided) {
       level_positions.resize(current.num_vertices());
