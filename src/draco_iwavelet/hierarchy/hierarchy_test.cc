@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <utility>
 
 #include "draco_iwavelet/codec/encoder.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
@@ -16,7 +17,12 @@ namespace draco_iwavelet {
 namespace {
 
 CornerTable Table(const IndexedMesh &m) {
-  return CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
+  auto table = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces);
+  if (!table.ok()) {
+    ADD_FAILURE() << "the test mesh is no manifold table: " << table.status().error_msg_string();
+    return CornerTable();
+  }
+  return std::move(table).value();
 }
 
 // Fewest faces of a closed surface of genus g: 2 (v + 2g - 2) with v = ceil((7 + sqrt(1 + 48 g)) / 2).
@@ -178,7 +184,6 @@ TEST(HierarchyTest, EncoderStopKeepsTheLevelsThatRemoveAFifth) {
   int shorter = 0;
   for (const IndexedMesh &m : {testdata::GenusSurface(3, 56), testdata::Blob(40), testdata::Torus(48, 24, 1.0f, 0.35f)}) {
     const CornerTable input = Table(m);
-    ASSERT_GT(input.num_faces(), 0u);
     const Hierarchy codec = BuildHierarchy(input, CodecHierarchyOptions());
     const Hierarchy deep = BuildHierarchy(input, deeper);
     ExpectExactRebuild(codec, input);
