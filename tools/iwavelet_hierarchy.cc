@@ -28,7 +28,7 @@ void Usage(FILE *out) {
   std::fprintf(out,
                "Usage: iwavelet_hierarchy -i IN [-o PREFIX] [--json] [--max-levels N] [--no-swaps] [-qp N]\n"
                "                          [--encoder-stop]\n"
-               "       iwavelet_hierarchy --generate icosphere5|torus|genus3|blob|gyroid2m [options]\n"
+               "       iwavelet_hierarchy --generate icosphere5|torus|genus3|blob|gyroid2m|gyroidN [options]\n"
                "\n"
                "Builds the irregular subdivision hierarchy of a triangle mesh (any file Draco reads:\n"
                "PLY, OBJ, STL, glTF, GLB) down to a base mesh and prints, per level K (0 = base), its\n"
@@ -47,7 +47,8 @@ void Usage(FILE *out) {
                "  --encoder-stop   stop where iwavelet_encoder stops: at the first level that would remove\n"
                "                   fewer than a fifth of its faces, without retrying it (default: as deep\n"
                "                   as the merge goes, retrying small stalled levels)\n"
-               "  --generate NAME  use a generated mesh instead of -i (gyroid2m: 2M faces, the large-mesh test's)\n"
+               "  --generate NAME  use a generated mesh instead of -i (gyroid2m: 2M faces, the large-mesh test's;\n"
+               "                   gyroidN: the same gyroid ball on a grid of N cells a side, 8 to 400)\n"
                "  --write-input OUT  write the input as the hierarchy sees it (after Draco's clean-up) to OUT\n"
                "                   (.ply or .obj), e.g. to save a generated mesh\n"
                "  -h, --help       this help\n");
@@ -123,6 +124,12 @@ int main(int argc, char **argv) {
       mesh = testdata::Blob(48);
     } else if (generate == "gyroid2m") {
       mesh = testdata::GyroidBall(testdata::kGyroid2mCells, 2.0f);
+    } else if (generate.rfind("gyroid", 0) == 0) {
+      int cells = 0;
+      if (!tools::ParseInt(generate.c_str() + 6, 8, 400, &cells)) {
+        return Fail("bad generated mesh '" + generate + "': gyroidN takes N from 8 to 400 (or gyroid2m)");
+      }
+      mesh = testdata::GyroidBall(cells, 2.0f);
     } else {
       return Fail("unknown generated mesh '" + generate + "'");
     }
