@@ -108,14 +108,31 @@ IndexedMesh MarchingTetrahedra(const std::function<float(float, float, float)> &
     edge_vertex.emplace(key, id);
     return id;
   };
-  auto emit = [&](uint32_t a, uint32_t b, uint32_t c, size_t outside) {
-    // Orient so that the normal points towards the outside grid point.
-    const Position &pa = m.positions[a], &pb = m.positions[b], &pc = m.positions[c];
-    const float u[3] = {pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]};
-    const float v[3] = {pc[0] - pa[0], pc[1] - pa[1], pc[2] - pa[2]};
-    const float nrm[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    const Position po = point(outside);
-    const float d = nrm[0] * (po[0] - pa[0]) + nrm[1] * (po[1] - pa[1]) + nrm[2] * (po[2] - pa[2]);
+  // Twice the grid coordinates of the midpoint of grid edge (a, b), exact in integers.
+  auto doubled_midpoint = [&](size_t a, size_t b) {
+    std::array<int64_t, 3> m2{};
+    for (const size_t g : {a, b}) {
+      m2[0] += static_cast<int64_t>(g % n);
+      m2[1] += static_cast<int64_t>(g / n % n);
+      m2[2] += static_cast<int64_t>(g / n / n);
+    }
+    return m2;
+  };
+  // The face over grid edges e0, e1, e2 (inside point first), oriented so that its normal points towards
+  // the outside grid point. The orientation is decided on the edges' midpoints, in integers: the
+  // interpolated vertices give the same answer wherever they are not nearly collinear, and near a grid
+  // value close to zero they are, where a floating-point test flipped faces.
+  // (The callers make the vertices as they always did: in the one-vertex case as emit's arguments, whose
+  // order of evaluation C++ leaves to the compiler (GCC: last first). The generated meshes, and the golden
+  // streams made from them, depend on it.)
+  using Edge = std::array<size_t, 2>;
+  auto emit = [&](uint32_t a, uint32_t b, uint32_t c, Edge e0, Edge e1, Edge e2, size_t outside) {
+    const std::array<int64_t, 3> pa = doubled_midpoint(e0[0], e0[1]), pb = doubled_midpoint(e1[0], e1[1]),
+                                 pc = doubled_midpoint(e2[0], e2[1]), po = doubled_midpoint(outside, outside);
+    const int64_t u[3] = {pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]};
+    const int64_t v[3] = {pc[0] - pa[0], pc[1] - pa[1], pc[2] - pa[2]};
+    const int64_t nrm[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const int64_t d = nrm[0] * (po[0] - pa[0]) + nrm[1] * (po[1] - pa[1]) + nrm[2] * (po[2] - pa[2]);
     m.faces.push_back(d >= 0 ? F(a, b, c) : F(a, c, b));
   };
   const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
@@ -139,12 +156,14 @@ IndexedMesh MarchingTetrahedra(const std::function<float(float, float, float)> &
             const size_t lone = lone_inside ? in[0] : out[0];
             const size_t *rest = lone_inside ? out : in;
             const size_t outside = lone_inside ? rest[0] : lone;
-            emit(vertex_on(lone, rest[0]), vertex_on(lone, rest[1]), vertex_on(lone, rest[2]), outside);
+            emit(vertex_on(lone, rest[0]), vertex_on(lone, rest[1]), vertex_on(lone, rest[2]), {lone, rest[0]},
+                 {lone, rest[1]}, {lone, rest[2]}, outside);
           } else {
             const uint32_t a = vertex_on(in[0], out[0]), b = vertex_on(in[0], out[1]);
             const uint32_t c2 = vertex_on(in[1], out[1]), d = vertex_on(in[1], out[0]);
-            emit(a, b, c2, out[0]);
-            emit(a, c2, d, out[0]);
+            const Edge ea{in[0], out[0]}, eb{in[0], out[1]}, ec{in[1], out[1]}, ed{in[1], out[0]};
+            emit(a, b, c2, ea, eb, ec, out[0]);
+            emit(a, c2, d, ea, ec, ed, out[0]);
           }
         }
       }
