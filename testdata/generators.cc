@@ -118,7 +118,7 @@ IndexedMesh MarchingTetrahedra(const std::function<float(float, float, float)> &
     }
     return m2;
   };
-  // The face over grid edges e0, e1, e2 (inside point first), oriented so that its normal points towards
+  // The face over grid edges e0, e1, e2 (its vertices a, b, c), oriented so that its normal points towards
   // the outside grid point. The orientation is decided on the edges' midpoints, in integers: the
   // interpolated vertices give the same answer wherever they are not nearly collinear, and near a grid
   // value close to zero they are, where a floating-point test flipped faces.
