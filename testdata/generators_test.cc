@@ -84,6 +84,19 @@ TEST(GeneratorsTest, MarchingTetrahedraSurfacesAreClosedWithTheirGenus) {
   ExpectClosedValid(genus3);
 }
 
+// Also at resolutions where grid values lie next to zero (an even grid puts the gyroid's zero at a grid
+// point): faces are oriented by the grid, not by the nearly collinear interpolated vertices, which
+// flipped faces of these four.
+TEST(GeneratorsTest, MarchingTetrahedraSurfacesAreClosedAtAnyResolution) {
+  for (const int cells : {24, 40, 60}) {
+    SCOPED_TRACE(cells);
+    ExpectClosedValid(GyroidBall(cells, 2.0f));
+  }
+  const IndexedMesh genus2 = GenusSurface(2, 40);
+  EXPECT_EQ(EulerCharacteristic(genus2), 2 - 2 * 2);
+  ExpectClosedValid(genus2);
+}
+
 TEST(GeneratorsTest, RandomSubdivisionCodesAreConsistentAndDeterministic) {
   const IndexedMesh m = SubdivideUniformly(Icosahedron(), 2, true);
   const CornerTable coarse = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();

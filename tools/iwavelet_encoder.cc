@@ -94,12 +94,8 @@ int main(int argc, char **argv) {
                               &options.drop_costly_coarse_levels)) {
         return Fail("--coarse-levels must be all, auto or fewest");
       }
-      if (options.drop_costly_coarse_levels == Drop::kNever) {
-        // Every level the merge finds: the hierarchy's deepest stop, not the encoder's (a fifth).
-        const HierarchyOptions deepest;
-        options.hierarchy.min_merged_fraction = deepest.min_merged_fraction;
-        options.hierarchy.stall_retries = deepest.stall_retries;
-      }
+      // Every level the merge finds: the hierarchy's own (deepest) stop, not the encoder's (a fifth).
+      if (options.drop_costly_coarse_levels == Drop::kNever) options.hierarchy = HierarchyOptions();
     } else if (arg == "--predictor" && has_value) {
       const std::string v = argv[++i];
       options.choose_predictor = v == "auto";  // both coded, the default (butterfly) first

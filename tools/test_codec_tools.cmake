@@ -62,15 +62,20 @@ foreach(bad empty.ply points.ply vertices.obj repeated.obj nan.obj inf.obj)
   endif()
   message(STATUS "${bad}: ${err}")
 endforeach()
-# Encodes the bundled mesh at qp 11 with the options after `name` into ${OUT}/${name}.iwv and sets
-# ${out_var} to the encoder's JSON; fails the test when the encoder fails.
-function(encode_json name out_var)
-  execute_process(COMMAND "${ENCODER}" -i "${MESH}" -o "${OUT}/${name}.iwv" -qp 11 ${ARGN} --json
+# Encodes `input` with the options after `out_var` into ${OUT}/${name}.iwv and sets ${out_var} to the
+# encoder's JSON; fails the test when the encoder fails.
+function(encode_file_json input name out_var)
+  execute_process(COMMAND "${ENCODER}" -i "${input}" -o "${OUT}/${name}.iwv" ${ARGN} --json
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${ARGN} failed (${rc}): ${err}")
+    message(FATAL_ERROR "${input} ${ARGN} failed (${rc}): ${err}")
   endif()
   set(${out_var} "${out}" PARENT_SCOPE)
+endfunction()
+# The same for the bundled mesh at qp 11.
+function(encode_json name out_var)
+  encode_file_json("${MESH}" ${name} json -qp 11 ${ARGN})
+  set(${out_var} "${json}" PARENT_SCOPE)
 endfunction()
 # The encoder with `option value` must fail: non-zero exit, a message naming the option, no output.
 function(expect_bad_option option value)
@@ -98,11 +103,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "writing the generated genus-3 surface failed (${rc}): ${err}")
 endif()
 foreach(mode all auto)
-  execute_process(COMMAND "${ENCODER}" -i "${OUT}/genus3.ply" -o "${OUT}/genus3_${mode}.iwv" -qp 12 --coarse-levels ${mode} --json
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "--coarse-levels ${mode} on genus3 failed (${rc}): ${err}")
-  endif()
+  encode_file_json("${OUT}/genus3.ply" genus3_${mode} out -qp 12 --coarse-levels ${mode})
   string(JSON levels_${mode} GET "${out}" levels)
 endforeach()
 if(NOT levels_auto LESS levels_all)

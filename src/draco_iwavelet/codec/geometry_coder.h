@@ -60,9 +60,10 @@ class GeometryCoder {
  public:
   // rounding_contexts (format 0.4 on): per role, the bit-length node of 0 against 1 and the sign of a
   // magnitude 1 are coded in the context of the rounding bit of the wavelet's prediction on the role's
-  // axis (RoundingBits), and the signs of roles 0 and 1 through models instead of direct bits. A prediction rounded down by half a
-  // unit or more leaves a detail that leans positive: on blade (a subdivision surface whose new vertices
-  // sit at the rounded midpoints) the detail is 0 where a + b is even and 0 or 1 where it is odd.
+  // axis (RoundingBits), and the signs of roles 0 and 1 through models instead of direct bits. A
+  // prediction rounded down by half a unit or more leaves a detail that leans positive: on blade (a
+  // subdivision surface whose new vertices sit at the rounded midpoints) the detail is 0 where a + b is
+  // even and 0 or 1 where it is odd.
   explicit GeometryCoder(bool rounding_contexts = false) : rounding_contexts_(rounding_contexts) {}
 
   // Appends the range-coded details of one level to *out. Fails on a level whose tables do not match.

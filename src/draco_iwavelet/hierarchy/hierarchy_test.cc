@@ -188,8 +188,8 @@ TEST(HierarchyTest, EncoderStopKeepsTheLevelsThatRemoveAFifth) {
     const Hierarchy deep = BuildHierarchy(input, deeper);
     ExpectExactRebuild(codec, input);
     const std::vector<LevelStats> kept = ComputeLevelStats(codec), all = ComputeLevelStats(deep);
+    ASSERT_LE(codec.levels.size(), deep.levels.size());
     const size_t levels = codec.levels.size(), skipped = deep.levels.size() - levels;
-    ASSERT_LE(levels, deep.levels.size());
     std::printf("%u faces: %zu levels, base %zu (deeper: %zu levels, base %zu)\n", input.num_faces(), levels,
                 codec.base_faces.size(), deep.levels.size(), deep.base_faces.size());
     for (size_t j = 0; j < levels; ++j) {

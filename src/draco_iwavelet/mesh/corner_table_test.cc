@@ -161,18 +161,4 @@ TEST(CornerTableTest, CannotSwapIntoAnExistingEdgeOrOnABoundary) {
 }
 
 }  // namespace
-// The marching-tetrahedra surfaces are closed manifold tables at any resolution, also where grid values
-// lie next to zero (an even grid puts the gyroid's zero at a grid point): their faces are oriented by the
-// grid, not by the nearly collinear interpolated vertices (which flipped faces of these four).
-TEST(CornerTableTest, GeneratedSurfacesAreManifoldAtAnyResolution) {
-  for (const IndexedMesh &m : {testdata::GyroidBall(24, 2.0f), testdata::GyroidBall(40, 2.0f),
-                               testdata::GyroidBall(60, 2.0f), testdata::GenusSurface(2, 40)}) {
-    auto table = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces);
-    ASSERT_TRUE(table.ok()) << m.faces.size() << " faces: " << table.status().error_msg_string();
-    for (uint32_t c = 0; c < table.value().num_corners(); ++c) {
-      ASSERT_NE(table.value().Opposite(CornerIndex(c)), kInvalidCornerIndex) << "corner " << c << " is on a boundary";
-    }
-  }
-}
-
 }  // namespace draco_iwavelet
