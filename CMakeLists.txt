@@ -31,6 +31,7 @@ add_library(iwavelet
   src/draco_iwavelet/mesh/draco_cleanup.cc
   src/draco_iwavelet/hierarchy/subdivision_cases.cc
   src/draco_iwavelet/hierarchy/forward_subdivision.cc
+  src/draco_iwavelet/hierarchy/level_parts.cc
   src/draco_iwavelet/hierarchy/inverse_subdivision.cc
   src/draco_iwavelet/hierarchy/hierarchy.cc
   src/draco_iwavelet/wavelet/quantization.cc
@@ -83,6 +84,7 @@ if(IWAVELET_BUILD_TESTS)
     src/draco_iwavelet/mesh/draco_conversion_test.cc
     src/draco_iwavelet/hierarchy/edge_set_test.cc
     src/draco_iwavelet/hierarchy/subdivision_cases_test.cc
+    src/draco_iwavelet/hierarchy/level_parts_test.cc
     src/draco_iwavelet/hierarchy/inverse_subdivision_test.cc
     src/draco_iwavelet/hierarchy/hierarchy_test.cc
     src/draco_iwavelet/codec/codec_test.cc

@@ -2,8 +2,9 @@
 //
 //   iwavelet_encoder -i IN -o OUT [-qp N] [-cl N|auto] [--lifting] [--coarse-levels all|auto|fewest]
 //                    [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]
-//                    [--threads N] [--json]
+//                    [--threads N] [--part-faces N] [--json]
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -21,7 +22,7 @@ void Usage(FILE *out) {
   std::fprintf(out,
                "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-cl N|auto] [--lifting] [--coarse-levels all|auto|fewest]\n"
                "                        [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]\n"
-               "                        [--threads N] [--json]\n"
+               "                        [--threads N] [--part-faces N] [--json]\n"
                "\n"
                "Encodes the positions and triangles of a mesh (PLY, OBJ, STL, glTF, GLB: what Draco\n"
                "reads) as an irregular wavelet hierarchy: a Draco edgebreaker base mesh, then one chunk\n"
@@ -52,8 +53,13 @@ void Usage(FILE *out) {
                "             outside the sphere over their edge (CAD parts), both are coded and the\n"
                "             smaller stream is kept\n"
                "  --threads N  1 to 64 (default 2): 1 runs on one thread; 2 or more code the levels\n"
-               "             with each predictor on a thread of its own while the levels are rebuilt;\n"
-               "             the stream is the same for any N\n"
+               "             with each predictor on a thread of its own while the levels are rebuilt,\n"
+               "             and coarsen the parts of large levels side by side; the stream is the same\n"
+               "             for any N\n"
+               "  --part-faces N  levels of more than N faces (0 to 2^31; default 131072) are coarsened\n"
+               "             in parts of at most N faces (where at least 30 percent of their vertices are\n"
+               "             irregular); 0: every level whole, on one thread (on the corpus's large\n"
+               "             meshes 0.3 to 0.9 percent smaller, the hierarchy ~1.4 x slower)\n"
                "  --json     print the statistics as one JSON object\n"
                "  -h         this help\n");
 }
@@ -67,6 +73,7 @@ int main(int argc, char **argv) {
   std::string input, output;
   bool json = false;
   EncoderOptions options;
+  int64_t part_faces_option = -1;  // applied after the loop, whatever --coarse-levels sets
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
@@ -95,7 +102,12 @@ int main(int argc, char **argv) {
         return Fail("--coarse-levels must be all, auto or fewest");
       }
       // Every level the merge finds: the hierarchy's own (deepest) stop, not the encoder's (a fifth).
-      if (options.drop_costly_coarse_levels == Drop::kNever) options.hierarchy = HierarchyOptions();
+      // Levels are still cut into parts as the encoder cuts them (--part-faces).
+      if (options.drop_costly_coarse_levels == Drop::kNever) {
+        const uint32_t part_faces = options.hierarchy.level.part_faces;
+        options.hierarchy = HierarchyOptions();
+        options.hierarchy.level.part_faces = part_faces;
+      }
     } else if (arg == "--predictor" && has_value) {
       const std::string v = argv[++i];
       options.choose_predictor = v == "auto";  // both coded, the default (butterfly) first
@@ -112,6 +124,10 @@ int main(int argc, char **argv) {
       }
     } else if (arg == "--threads" && has_value) {
       if (!tools::ParseInt(argv[++i], 1, 64, &options.threads)) return Fail("--threads must be 1 to 64");
+    } else if (arg == "--part-faces" && has_value) {
+      int part_faces = 0;
+      if (!tools::ParseInt(argv[++i], 0, INT32_MAX, &part_faces)) return Fail("--part-faces must be 0 to 2^31 - 1");
+      part_faces_option = static_cast<uint32_t>(part_faces);
     } else if (arg == "--json") {
       json = true;
     } else {
@@ -123,6 +139,7 @@ int main(int argc, char **argv) {
     Usage(stderr);
     return Fail("-i and -o are required");
   }
+  if (part_faces_option >= 0) options.hierarchy.level.part_faces = static_cast<uint32_t>(part_faces_option);
   const auto t_read = std::chrono::steady_clock::now();
   auto mesh = draco::ReadMeshFromFile(input);
   if (!mesh.ok()) return Fail("cannot read '" + input + "': " + mesh.status().error_msg_string());
@@ -145,6 +162,7 @@ int main(int argc, char **argv) {
     }
     out["base_cl"] = stats.base_compression_level;
     out["threads"] = options.threads;
+    out["part_faces"] = options.hierarchy.level.part_faces;
     out["far_split_percent"] = stats.far_split_percent;
     out["near_midpoints"] = stats.near_midpoints;
     out["vertices"] = stats.vertices;

@@ -1,8 +1,9 @@
 // iwavelet_hierarchy: builds the irregular subdivision hierarchy of a mesh and prints its levels.
 //
 //   iwavelet_hierarchy -i IN [-o PREFIX] [--json] [--max-levels N] [--no-swaps] [-qp N] [--encoder-stop]
-//   iwavelet_hierarchy --generate NAME [...]     (icosphere5, torus, genus3, blob instead of -i)
+//   iwavelet_hierarchy --generate NAME [...]     (icosphereN, torus, genus3, blob, gyroidN instead of -i)
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -27,8 +28,8 @@ using namespace draco_iwavelet;
 void Usage(FILE *out) {
   std::fprintf(out,
                "Usage: iwavelet_hierarchy -i IN [-o PREFIX] [--json] [--max-levels N] [--no-swaps] [-qp N]\n"
-               "                          [--encoder-stop]\n"
-               "       iwavelet_hierarchy --generate icosphere5|torus|genus3|blob|gyroid2m|gyroidN [options]\n"
+               "                          [--encoder-stop] [--part-faces N] [--threads N]\n"
+               "       iwavelet_hierarchy --generate icosphereN|torus|genus3|blob|gyroid2m|gyroidN [options]\n"
                "\n"
                "Builds the irregular subdivision hierarchy of a triangle mesh (any file Draco reads:\n"
                "PLY, OBJ, STL, glTF, GLB) down to a base mesh and prints, per level K (0 = base), its\n"
@@ -46,9 +47,16 @@ void Usage(FILE *out) {
                "                   does at -qp N (default 11, as iwavelet_encoder); 0: connectivity only\n"
                "  --encoder-stop   stop where iwavelet_encoder stops: at the first level that would remove\n"
                "                   fewer than a fifth of its faces, without retrying it (default: as deep\n"
-               "                   as the merge goes, retrying small stalled levels)\n"
+               "                   as the merge goes, retrying small stalled levels), and cut large levels\n"
+               "                   into parts as it does\n"
+               "  --part-faces N   coarsen levels of more than N faces in parts of at most N faces, where\n"
+               "                   at least 30 percent of their vertices are irregular (0, the default\n"
+               "                   without --encoder-stop: whole levels)\n"
+               "  --threads N      threads for the parts, 1 to 64 (default 2; the result is the same)\n"
                "  --generate NAME  use a generated mesh instead of -i (gyroid2m: 2M faces, the large-mesh test's;\n"
-               "                   gyroidN: the same gyroid ball on a grid of N cells a side, 8 to 400)\n"
+               "                   gyroidN: the same gyroid ball on a grid of N cells a side, 8 to 400;\n"
+               "                   icosphereN: the icosahedron 1:4 subdivided N times onto the sphere,\n"
+               "                   N from 0 to 8, 20 x 4^N faces)\n"
                "  --write-input OUT  write the input as the hierarchy sees it (after Draco's clean-up) to OUT\n"
                "                   (.ply or .obj), e.g. to save a generated mesh\n"
                "  -h, --help       this help\n");
@@ -64,6 +72,8 @@ int main(int argc, char **argv) {
   bool json = false;
   int qp = 11;
   HierarchyOptions options;
+  options.level.threads = 2;
+  int64_t part_faces = -1;  // --part-faces, applied after the loop whatever --encoder-stop sets
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](const char *name) -> const char * {
@@ -88,6 +98,15 @@ int main(int argc, char **argv) {
       const HierarchyOptions encoder = CodecHierarchyOptions();
       options.min_merged_fraction = encoder.min_merged_fraction;
       options.stall_retries = encoder.stall_retries;
+      options.level.part_faces = encoder.level.part_faces;
+    } else if (arg == "--part-faces") {
+      const char *v = value("--part-faces");
+      int n = 0;
+      if (!tools::ParseInt(v, 0, INT32_MAX, &n)) return Fail(std::string("bad --part-faces '") + v + "'");
+      part_faces = n;
+    } else if (arg == "--threads") {
+      const char *v = value("--threads");
+      if (!tools::ParseInt(v, 1, 64, &options.level.threads)) return Fail(std::string("bad --threads '") + v + "' (1 to 64)");
     } else if (arg == "--max-levels") {
       const char *v = value("--max-levels");
       char *end = nullptr;
@@ -110,12 +129,17 @@ int main(int argc, char **argv) {
     Usage(stderr);
     return Fail("give exactly one of -i IN and --generate NAME");
   }
+  if (part_faces >= 0) options.level.part_faces = static_cast<uint32_t>(part_faces);
 
   IndexedMesh mesh;
   GuidePositions guide;
   if (!generate.empty()) {
-    if (generate == "icosphere5") {
-      mesh = testdata::SubdivideUniformly(testdata::Icosahedron(), 5, true);
+    if (generate.rfind("icosphere", 0) == 0) {
+      int times = 0;
+      if (!tools::ParseInt(generate.c_str() + 9, 0, 8, &times)) {
+        return Fail("bad generated mesh '" + generate + "': icosphereN takes N from 0 to 8");
+      }
+      mesh = testdata::SubdivideUniformly(testdata::Icosahedron(), times, true);
     } else if (generate == "torus") {
       mesh = testdata::Torus(48, 24, 1.0f, 0.35f);
     } else if (generate == "genus3") {

@@ -360,21 +360,37 @@ TEST(CodecTest, EncodingIsDeterministic) {
 }
 
 TEST(CodecTest, StreamDoesNotDependOnTheThreads) {
-  // The two predictors' codings run on two threads by default; one thread, or many, give the same bytes,
-  // with and without the update step (whose coarse values differ by predictor).
+  // The two predictors' codings run on two threads by default, and the parts of large levels on as many
+  // as there are; one thread, or many, give the same bytes, with and without the update step (whose
+  // coarse values differ by predictor), with levels whole and in parts (here of at most 1,000 faces).
   const auto mesh = Generated(testdata::Blob(32));
-  for (const bool lifting : {false, true}) {
-    auto encode = [&](int threads) {
-      EncoderOptions options;
-      options.quantization_bits = 12;
-      options.lifting = lifting;
-      options.threads = threads;
-      return EncodeOrDie(*mesh, options);
-    };
-    const std::vector<uint8_t> one = encode(1);
-    ASSERT_GT(one.size(), 8u);
-    EXPECT_EQ(encode(2), one) << (lifting ? "with lifting" : "without lifting");
-    EXPECT_EQ(encode(8), one) << (lifting ? "with lifting" : "without lifting");
+  for (const uint32_t part_faces : {kCodecPartFaces, 1000u}) {
+    for (const bool lifting : {false, true}) {
+      SCOPED_TRACE(std::string(lifting ? "with" : "without") + " lifting, parts of at most " +
+                   std::to_string(part_faces) + " faces");
+      auto encode = [&](int threads) {
+        EncoderOptions options;
+        options.quantization_bits = 12;
+        options.lifting = lifting;
+        options.threads = threads;
+        options.hierarchy.level.part_faces = part_faces;
+        return EncodeOrDie(*mesh, options);
+      };
+      const std::vector<uint8_t> one = encode(1);
+      ASSERT_GT(one.size(), 8u);
+      EXPECT_EQ(encode(2), one);
+      EXPECT_EQ(encode(8), one);
+      if (part_faces == 1000u) {
+        // Decodes to Draco's round trip like the stream of whole levels, which it is not.
+        EncoderOptions whole;
+        whole.quantization_bits = 12;
+        whole.lifting = lifting;
+        EXPECT_NE(EncodeOrDie(*mesh, whole), one);
+        auto decoded = Decode(one.data(), one.size(), DecoderOptions());
+        ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+        EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));
+      }
+    }
   }
   EncoderOptions none;
   none.threads = 0;

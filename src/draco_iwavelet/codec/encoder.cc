@@ -500,6 +500,7 @@ HierarchyOptions CodecHierarchyOptions() {
   HierarchyOptions options;
   options.min_merged_fraction = 0.2;
   options.stall_retries = 0;
+  options.level.part_faces = kCodecPartFaces;
   return options;
 }
 
@@ -543,12 +544,14 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
     return shorter;
   };
   using Near = EncoderOptions::NearMidpoints;
-  HierarchyOptions near_options = options.hierarchy;
+  HierarchyOptions hierarchy_options = options.hierarchy;
+  hierarchy_options.level.threads = options.threads;
+  HierarchyOptions near_options = hierarchy_options;
   near_options.level.split_offset_limit = EncoderOptions::kNearMidpointLimit;
   EncodeStats local;
   EncodeStats &out_stats = stats != nullptr ? *stats : local;
   start = Clock::now();
-  const Hierarchy h = BuildHierarchy(table, options.near_midpoints == Near::kAlways ? near_options : options.hierarchy, &values);
+  const Hierarchy h = BuildHierarchy(table, options.near_midpoints == Near::kAlways ? near_options : hierarchy_options, &values);
   const uint32_t far_split_percent = FarSplitPercent(h, values);
   hierarchy_seconds += SecondsSince(start);
   start = Clock::now();

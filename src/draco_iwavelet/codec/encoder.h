@@ -21,6 +21,13 @@ namespace draco_iwavelet {
 // 1,880,965, 20 % 1,879,418 (no mesh larger than at the default), 30 % 1,877,204 with bases half as large
 // again, 40 % 1,879,673, and at 50 % the irregular meshes keep no level at all. It also bounds the work:
 // each level is at most 4/5 of the one before, so all of them together are at most 5 x the input.
+// Levels of more than kCodecPartFaces faces are coarsened in parts (InverseSubdivisionOptions::part_faces),
+// on EncoderOptions::threads threads. Measured at qp 12 against whole levels (interleaved runs, this
+// project's 2-core machine): hierarchy stage dragon_vrip (871k faces) 1.21 -> 0.82 us a face,
+// mc_gyroid_ball (648k) 1.01 -> 0.73; bytes +0.26 % and +0.87 % (the cut vertices stay one level longer).
+// Parts of at most 2^18 faces cost +0.10 % and +0.55 % but leave the 150k-270k-face levels whole and the
+// stage ~12 % slower; at most 2^16, +0.49 % and +1.3 %, for about 5 % faster.
+constexpr uint32_t kCodecPartFaces = 1u << 17;
 HierarchyOptions CodecHierarchyOptions();
 
 struct EncoderOptions {
@@ -55,9 +62,10 @@ struct EncoderOptions {
   static constexpr uint32_t kNearMidpointLimit = 16;
   static constexpr uint32_t kFarSplitPercent = 8;
   NearMidpoints near_midpoints = NearMidpoints::kAuto;
-  // 1: everything on the calling thread. 2 or more: the levels' codings with each predictor run on two
-  // threads of their own, each following the calling thread's rebuild of the levels level by level.
-  // The stream is the same for any number.
+  // 1: everything on the calling thread. 2 or more: the parts of large levels are coarsened on that many
+  // threads (hierarchy.level.part_faces), and the levels' codings with each predictor run on two threads
+  // of their own, each following the calling thread's rebuild of the levels level by level. The stream is
+  // the same for any number.
   int threads = 2;
   HierarchyOptions hierarchy = CodecHierarchyOptions();
 };

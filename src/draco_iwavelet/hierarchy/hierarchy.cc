@@ -72,6 +72,8 @@ Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &optio
       // The first retry keeps the order and adds the swap-heavy removal; later ones change the order too.
       level_options.order_salt = options.level.order_salt + (attempt > 1 ? attempt * 977 : 0);
       level_options.remove_by_swaps = options.level.remove_by_swaps || attempt > 0;
+      // Large levels are cut differently from one level to the next (InverseSubdivisionOptions::part_phase).
+      level_options.part_phase = options.level.part_phase + static_cast<uint32_t>(fine_to_coarse.size());
       auto code_or = InverseSubdivide(&current, level_options, guided ? &level_positions : nullptr, &workspace);
       if (!code_or.ok()) {
         h.stop_reason = code_or.status().error_msg_string();

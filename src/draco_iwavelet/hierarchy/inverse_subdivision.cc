@@ -1,10 +1,16 @@
 #include "draco_iwavelet/hierarchy/inverse_subdivision.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
+#include <exception>
+#include <memory>
 #include <string>
+#include <system_error>
+#include <thread>
 
 #include "draco_iwavelet/hierarchy/edge_set.h"
+#include "draco_iwavelet/hierarchy/level_parts.h"
 
 namespace draco_iwavelet {
 
@@ -37,6 +43,8 @@ struct InverseSubdivisionWorkspace::Arrays {
   std::vector<VertexIndex> queue;
   std::vector<SwapUndo> swap_undo;
   EdgeSet split_pairs, removed_edges;
+  // One workspace per thread coarsening a level in parts (InverseSubdivideInParts).
+  std::vector<std::unique_ptr<InverseSubdivisionWorkspace>> part_workspaces;
 };
 
 InverseSubdivisionWorkspace::InverseSubdivisionWorkspace() : arrays_(new Arrays) {}
@@ -142,6 +150,21 @@ class LevelBuilder {
 
   draco::StatusOr<LevelCode> Run();
   void SetPositions(const std::array<int32_t, 3> *positions) { pos_ = positions; }
+  // Vertices on the cuts of a level coarsened in parts (level_parts.h): they stay coarse corners, and no
+  // edge between two of them is made.
+  void SetFrozen(const uint8_t *frozen) {
+    frozen_ = frozen;
+    for (uint32_t v = 0; v < m_.num_vertices(); ++v) {
+      if (frozen[v]) removable_[VertexIndex(v)] = 0;
+    }
+  }
+  // The swaps that stand after Run(), as the corners Swap was called with, in the order made.
+  std::vector<CornerIndex> SwapCorners() const {
+    std::vector<CornerIndex> corners;
+    corners.reserve(swap_undo_.size());
+    for (const SwapUndo &undo : swap_undo_) corners.push_back(undo.corner);
+    return corners;
+  }
 
  private:
   using Group = InverseSubdivisionWorkspace::Arrays::Group;
@@ -155,6 +178,10 @@ class LevelBuilder {
   bool IsOpen(VertexIndex w) const { return label_[w] == kOdd && mid_refs_[w] < (on_boundary_[w] ? 1 : 2); }
   // True when some odd vertex already splits the coarse edge (a, b).
   bool IsSplitPair(VertexIndex a, VertexIndex b) const { return split_pairs_.Contains(a, b); }
+  // Whether a-b joins two frozen vertices, which only a fine edge of the level may.
+  bool JoinsFrozen(VertexIndex a, VertexIndex b) const {
+    return frozen_ != nullptr && frozen_[a.value()] && frozen_[b.value()];
+  }
   FaceIndex FindFace(const Face &t) const {
     const CornerIndex c = m_.FindHalfEdge(t[0], t[1]);
     if (c == kInvalidCornerIndex || m_.Vertex(Previous(c)) != t[2]) return kInvalidFaceIndex;
@@ -246,6 +273,7 @@ class LevelBuilder {
   CornerTable &m_;
   const InverseSubdivisionOptions options_;
   const std::array<int32_t, 3> *pos_ = nullptr;
+  const uint8_t *frozen_ = nullptr;
   InverseSubdivisionWorkspace::Arrays &w_;
   template <class T>
   using PerVertex = InverseSubdivisionWorkspace::Arrays::PerVertex<T>;
@@ -311,7 +339,7 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
       return false;  // a boundary vertex splits only the coarse boundary edge between its neighbours
     } else if (!on_boundary_[m] && !OpenSideCanFit(m, held)) {
       return false;
-    } else if (!NearEnoughMidpoint(m, a, b)) {
+    } else if (!NearEnoughMidpoint(m, a, b) || JoinsFrozen(a, b)) {
       return false;
     }
     all[n++] = m;
@@ -537,7 +565,7 @@ bool LevelBuilder::SwapAllowed(CornerIndex c, bool first_round_only) const {
   // No swap may bring back an edge an earlier swap of this level removed: then undoing the rounds last
   // first, in any order within a round, never meets an edge that exists twice.
   const VertexIndex a = m_.Vertex(c), d = m_.Vertex(o);
-  return !IsSplitPair(a, d) && !removed_edges_.Contains(a, d);
+  return !IsSplitPair(a, d) && !removed_edges_.Contains(a, d) && !JoinsFrozen(a, d);
 }
 
 void LevelBuilder::DoSwap(CornerIndex c) {
@@ -900,6 +928,108 @@ draco::StatusOr<LevelCode> LevelBuilder::Run() {
   return code;
 }
 
+
+// A level of more than options.part_faces faces, coarsened in the parts of a LevelPartition, each on its
+// own (on up to options.threads threads; the result does not depend on how many), then joined: the parts'
+// coarse faces and swaps in part order, and the swaps made again on *fine.
+draco::StatusOr<LevelCode> InverseSubdivideInParts(CornerTable *fine, const InverseSubdivisionOptions &options,
+                                                   const GuidePositions *positions,
+                                                   InverseSubdivisionWorkspace *workspace) {
+  const bool guided = positions != nullptr && positions->size() == fine->num_vertices();
+  LevelPartition partition(*fine, options.part_faces, guided ? positions : nullptr, options.part_phase);
+  const uint32_t num_parts = partition.num_parts();
+  const uint32_t threads = std::min<uint32_t>(static_cast<uint32_t>(std::max(options.threads, 1)), num_parts);
+  auto &pool = workspace->arrays().part_workspaces;
+  while (pool.size() < threads) pool.push_back(std::make_unique<InverseSubdivisionWorkspace>());
+  // Each part's code in the level's indices, and its swaps as the level corners Swap takes.
+  struct PartResult {
+    draco::Status status;
+    LevelCode code;
+    std::vector<CornerIndex> swap_corners;
+  };
+  std::vector<PartResult> results(num_parts);
+  InverseSubdivisionOptions part_options = options;
+  part_options.part_faces = 0;
+  std::atomic<uint32_t> next_part{0};
+  // Worker w takes the next part not taken yet, with workspace w.
+  auto work = [&](uint32_t w) {
+    GuidePositions part_positions;
+    for (uint32_t p = next_part++; p < num_parts; p = next_part++) {
+      LevelPart part = partition.TakePart(p);
+      LevelBuilder builder(&part.mesh, part_options, pool[w].get());
+      if (guided) {
+        part_positions.resize(part.vertex.size());
+        for (size_t v = 0; v < part.vertex.size(); ++v) part_positions[v] = (*positions)[part.vertex[v].value()];
+        builder.SetPositions(part_positions.data());
+      }
+      builder.SetFrozen(part.frozen.data());
+      auto code_or = builder.Run();
+      PartResult &result = results[p];
+      result.status = code_or.status();
+      if (!code_or.ok()) continue;
+      result.code = std::move(code_or).value();
+      const auto level_vertex = [&](VertexIndex v) { return v == kInvalidVertexIndex ? v : part.vertex[v.value()]; };
+      for (CoarseFace &face : result.code.faces) {
+        for (int i = 0; i < 3; ++i) {
+          face.corner[i] = level_vertex(face.corner[i]);
+          face.midpoint[i] = level_vertex(face.midpoint[i]);
+        }
+      }
+      // Rounds stay as they are: swaps of different parts share no face.
+      for (EdgeSwap &swap : result.code.swaps) swap.edge = {level_vertex(swap.edge[0]), level_vertex(swap.edge[1])};
+      // Part corner 3 k + i is level corner 3 face[k] + i.
+      result.swap_corners = builder.SwapCorners();
+      for (CornerIndex &c : result.swap_corners) c = CornerIndex(3 * part.face[c.value() / 3].value() + c.value() % 3);
+    }
+  };
+  std::vector<std::thread> helpers;
+  std::vector<std::exception_ptr> failures(threads);
+  for (uint32_t w = 1; w < threads; ++w) {
+    try {
+      helpers.emplace_back([&, w] {
+        try {
+          work(w);
+        } catch (...) {
+          failures[w] = std::current_exception();
+        }
+      });
+    } catch (const std::system_error &) {
+      break;  // no more threads to be had: the parts left are taken by those running
+    }
+  }
+  try {
+    work(0);
+  } catch (...) {
+    failures[0] = std::current_exception();
+  }
+  for (std::thread &helper : helpers) helper.join();
+  for (const std::exception_ptr &failure : failures) {
+    if (failure) std::rethrow_exception(failure);
+  }
+
+  for (uint32_t p = 0; p < num_parts; ++p) {
+    if (!results[p].status.ok()) {
+      return draco::Status(draco::Status::DRACO_ERROR, "part " + std::to_string(p) + " of " + std::to_string(num_parts) +
+                                                           ": " + results[p].status.error_msg_string());
+    }
+  }
+  LevelCode code;
+  size_t num_faces = 0, num_swaps = 0;
+  for (const PartResult &result : results) {
+    num_faces += result.code.faces.size();
+    num_swaps += result.code.swaps.size();
+  }
+  code.faces.reserve(num_faces);
+  code.swaps.reserve(num_swaps);
+  for (const PartResult &result : results) {
+    code.faces.insert(code.faces.end(), result.code.faces.begin(), result.code.faces.end());
+    code.swaps.insert(code.swaps.end(), result.code.swaps.begin(), result.code.swaps.end());
+    // The part's swaps touched its own faces only.
+    for (const CornerIndex &c : result.swap_corners) fine->Swap(c);
+  }
+  return code;
+}
+
 }  // namespace
 
 draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options,
@@ -910,6 +1040,10 @@ draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubd
 
 draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options,
                                             const GuidePositions *positions, InverseSubdivisionWorkspace *workspace) {
+  if (NumLevelParts(fine->num_faces(), options.part_faces) > 1 &&
+      IrregularVertexPercent(*fine) >= kMinIrregularPercentForParts) {
+    return InverseSubdivideInParts(fine, options, positions, workspace);
+  }
   LevelBuilder builder(fine, options, workspace);
   if (positions != nullptr && positions->size() == fine->num_vertices()) builder.SetPositions(positions->data());
   return builder.Run();

@@ -75,6 +75,14 @@ struct InverseSubdivisionOptions {
   // from the midpoint of the edge it would split costs more as a wavelet detail than Draco's prediction
   // costs for it in the base mesh (CAD meshes: see codec/encoder.h, EncoderOptions::near_midpoints).
   uint32_t split_offset_limit = 0;
+  // An irregular level (IrregularVertexPercent >= kMinIrregularPercentForParts) of more than part_faces
+  // faces is coarsened in parts of at most that many (level_parts.h), each on its own, on up to `threads`
+  // threads. The vertices on the cuts stay coarse corners of this level; part_phase's parity chooses
+  // among two ways of cutting, so that a hierarchy cuts consecutive levels differently. 0: never.
+  uint32_t part_faces = 0;
+  uint32_t part_phase = 0;
+  // Threads for the parts (the result does not depend on it).
+  int threads = 1;
 };
 
 // Positions per vertex (quantized), which guide the choices the connectivity leaves open.

@@ -5,6 +5,7 @@
 
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
+#include "draco_iwavelet/hierarchy/level_parts.h"
 #include "gtest/gtest.h"
 #include "testdata/generators.h"
 
@@ -338,6 +339,83 @@ TEST(InverseSubdivisionTest, MostSwapsAreInTheFirstRound) {
     ASSERT_GT(all, 100u);
     EXPECT_LT(later * 10, all) << later << " of " << all;  // measured: 25 of 1133, 22 of 1147 (4-face sides: 250 of 1330)
   }
+}
+
+bool SameCode(const LevelCode &a, const LevelCode &b) {
+  if (a.faces.size() != b.faces.size() || a.swaps.size() != b.swaps.size()) return false;
+  for (size_t k = 0; k < a.faces.size(); ++k) {
+    if (a.faces[k].corner != b.faces[k].corner || a.faces[k].midpoint != b.faces[k].midpoint ||
+        a.faces[k].code != b.faces[k].code) {
+      return false;
+    }
+  }
+  for (size_t k = 0; k < a.swaps.size(); ++k) {
+    if (a.swaps[k].edge != b.swaps[k].edge || a.swaps[k].round != b.swaps[k].round) return false;
+  }
+  return true;
+}
+
+TEST(InverseSubdivisionTest, LevelsInPartsAreExactKeepTheirCutsAndDoNotDependOnTheThreads) {
+  // Closed, open, many components, random boundary splits; guided and not; a few parts and very many.
+  // The semi-regular open icosphere is coarsened whole whatever part_faces says.
+  const std::vector<IndexedMesh> meshes = {testdata::Blob(32), testdata::GenusSurface(3, 32),
+                                           testdata::IcosphereWithHole(4), testdata::GyroidBall(24, 2.0f),
+                                           testdata::SubdivideRandomly(testdata::Grid(12), 2, 0.5, 0.5, 7)};
+  int cut_levels = 0;
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    const IndexedMesh &m = meshes[i];
+    const CornerTable input = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
+    const GuidePositions positions = Guide(m);
+    const bool irregular = IrregularVertexPercent(input) >= kMinIrregularPercentForParts;
+    for (const uint32_t part_faces : {input.num_faces() / 5, 64u}) {
+      for (const GuidePositions *guide : {&positions, static_cast<const GuidePositions *>(nullptr)}) {
+        SCOPED_TRACE("mesh " + std::to_string(i) + ", parts of at most " + std::to_string(part_faces) + " faces" +
+                     (guide ? ", guided" : ""));
+        HierarchyOptions options;
+        options.stall_retries = 0;
+        options.level.part_faces = part_faces;
+        options.level.threads = 1;
+        const Hierarchy one = Exact(input, options, guide);
+        ASSERT_FALSE(one.levels.empty());
+        options.level.threads = 3;
+        const Hierarchy three = BuildHierarchy(input, options, guide);
+        ASSERT_EQ(three.levels.size(), one.levels.size());
+        EXPECT_EQ(three.base_faces, one.base_faces);
+        for (size_t j = 0; j < one.levels.size(); ++j) EXPECT_TRUE(SameCode(three.levels[j], one.levels[j])) << "level " << j;
+        const LevelCode &first = one.levels.back();
+        if (!irregular) {
+          options.level.part_faces = 0;
+          EXPECT_TRUE(SameCode(BuildHierarchy(input, options, guide).levels.back(), first));
+          continue;
+        }
+        ++cut_levels;
+        // The first level (the last code) was cut as LevelPartition cuts the input at phase 0: its cut
+        // vertices split no edge, and no split coarse edge or swapped-in edge joins two of them.
+        LevelPartition partition(input, part_faces, guide, 0);
+        ASSERT_GT(partition.num_parts(), 1u);
+        std::vector<uint8_t> frozen(input.num_vertices(), 0);
+        for (uint32_t p = 0; p < partition.num_parts(); ++p) {
+          const LevelPart part = partition.TakePart(p);
+          for (size_t v = 0; v < part.vertex.size(); ++v) frozen[part.vertex[v].value()] |= part.frozen[v];
+        }
+        int cut_corners = 0;
+        for (const CoarseFace &cf : first.faces) {
+          for (int k = 0; k < 3; ++k) {
+            cut_corners += frozen[cf.corner[k].value()];
+            if (!(SplitMask(cf.code) >> k & 1u)) continue;
+            EXPECT_FALSE(frozen[cf.midpoint[k].value()]) << "a cut vertex splits an edge";
+            EXPECT_FALSE(frozen[cf.corner[k].value()] && frozen[cf.corner[(k + 1) % 3].value()])
+                << "a split coarse edge joins two cut vertices";
+          }
+        }
+        EXPECT_GT(cut_corners, 0);
+        for (const EdgeSwap &swap : first.swaps) {
+          EXPECT_FALSE(frozen[swap.edge[0].value()] && frozen[swap.edge[1].value()]) << "a swap joins two cut vertices";
+        }
+      }
+    }
+  }
+  EXPECT_GE(cut_levels, 12);  // at least three of the five meshes are cut, four ways each
 }
 
 }  // namespace
