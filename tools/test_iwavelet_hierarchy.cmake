@@ -94,27 +94,24 @@ foreach(k RANGE 0 ${last})
     message(FATAL_ERROR "--encoder-stop kept level ${k} of ${coarse} faces under ${fine}: less than a fifth removed")
   endif()
 endforeach()
-# gyroidN: the gyroid ball at another size; a size out of range fails with a message.
-execute_process(COMMAND "${TOOL}" --generate gyroid24 --json RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-string(JSON small_faces GET "${out}" input_faces)
-string(JSON exact GET "${out}" exact)
-if(NOT rc EQUAL 0 OR NOT exact OR small_faces LESS 1000)
-  message(FATAL_ERROR "--generate gyroid24 failed (${rc}, ${small_faces} faces): ${err}")
-endif()
-execute_process(COMMAND "${TOOL}" --generate gyroid7 RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(rc EQUAL 0 OR NOT err MATCHES "8 to 400")
-  message(FATAL_ERROR "--generate gyroid7 must fail with the range (${rc}): ${err}")
-endif()
-# icosphereN: 20 x 4^N faces; N out of range fails with a message.
-execute_process(COMMAND "${TOOL}" --generate icosphere3 --max-levels 1 --json RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-string(JSON faces GET "${out}" input_faces)
-if(NOT rc EQUAL 0 OR NOT faces EQUAL 1280)
-  message(FATAL_ERROR "--generate icosphere3 failed (${rc}, ${faces} faces): ${err}")
-endif()
-execute_process(COMMAND "${TOOL}" --generate icosphere9 RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(rc EQUAL 0 OR NOT err MATCHES "0 to 8")
-  message(FATAL_ERROR "--generate icosphere9 must fail with the range (${rc}): ${err}")
-endif()
+# --generate NAME makes a mesh of min_faces to max_faces faces that rebuilds exactly; `bad`, a size out of
+# range, fails with a message that gives the range.
+function(expect_generated name min_faces max_faces bad range)
+  execute_process(COMMAND "${TOOL}" --generate ${name} --max-levels 1 --json
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(JSON faces GET "${out}" input_faces)
+  string(JSON exact GET "${out}" exact)
+  if(NOT rc EQUAL 0 OR NOT exact OR faces LESS ${min_faces} OR faces GREATER ${max_faces})
+    message(FATAL_ERROR "--generate ${name} failed (${rc}, ${faces} faces): ${err}")
+  endif()
+  execute_process(COMMAND "${TOOL}" --generate ${bad} RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(rc EQUAL 0 OR NOT err MATCHES "${range}")
+    message(FATAL_ERROR "--generate ${bad} must fail with the range (${rc}): ${err}")
+  endif()
+endfunction()
+# gyroidN: the gyroid ball at another size (about 33 N^2 faces); icosphereN: 20 x 4^N faces.
+expect_generated(gyroid24 1000 100000 gyroid7 "8 to 400")
+expect_generated(icosphere3 1280 1280 icosphere9 "0 to 8")
 # --part-faces: levels of the irregular genus-3 surface in parts of at most 2,000 faces rebuild exactly,
 # build the same hierarchy on 1 and 3 threads, and another one than whole levels; the semi-regular
 # icosphere stays whole (the same code bits as without parts). A bad value fails.
