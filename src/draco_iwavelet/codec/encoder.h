@@ -25,7 +25,7 @@ namespace draco_iwavelet {
 // on EncoderOptions::threads threads. Measured at qp 12 against whole levels (interleaved runs, this
 // project's 2-core machine): hierarchy stage dragon_vrip (871k faces) 1.21 -> 0.82 us a face,
 // mc_gyroid_ball (648k) 1.01 -> 0.73; bytes +0.26 % and +0.87 % (the cut vertices stay one level longer).
-// Parts of at most 2^18 faces cost +0.10 % and +0.55 % but leave the 150k-270k-face levels whole and the
+// Parts of at most 2^18 faces cost +0.10 % and +0.55 % but leave levels of up to 262k faces whole and the
 // stage ~12 % slower; at most 2^16, +0.49 % and +1.3 %, for about 5 % faster.
 constexpr uint32_t kCodecPartFaces = 1u << 17;
 HierarchyOptions CodecHierarchyOptions();

@@ -928,7 +928,6 @@ draco::StatusOr<LevelCode> LevelBuilder::Run() {
   return code;
 }
 
-
 // A level of more than options.part_faces faces, coarsened in the parts of a LevelPartition, each on its
 // own (on up to options.threads threads; the result does not depend on how many), then joined: the parts'
 // coarse faces and swaps in part order, and the swaps made again on *fine.

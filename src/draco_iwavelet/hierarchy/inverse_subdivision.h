@@ -15,6 +15,8 @@
 //     first gains an edge by a swap), closed as in 2; with options.remove_by_swaps, a vertex no patch fits
 //     has its edges swapped away down to valence 4.
 //  4. What remains stays 1:1.
+// A large irregular level is cut into parts coarsened side by side (InverseSubdivisionOptions::part_faces,
+// level_parts.h), whose cut vertices stay coarse corners.
 // Boundary edges take part as any edge does, except that a split boundary edge has only one coarse face: a
 // boundary vertex v with boundary neighbours a and b (fan (v, b, ..), .., (.., a, v)) is removed only as the
 // midpoint of the coarse boundary edge a->b, by one patch that holds its whole fan (2 or 3 faces, 4 after a
@@ -76,9 +78,9 @@ struct InverseSubdivisionOptions {
   // costs for it in the base mesh (CAD meshes: see codec/encoder.h, EncoderOptions::near_midpoints).
   uint32_t split_offset_limit = 0;
   // An irregular level (IrregularVertexPercent >= kMinIrregularPercentForParts) of more than part_faces
-  // faces is coarsened in parts of at most that many (level_parts.h), each on its own, on up to `threads`
-  // threads. The vertices on the cuts stay coarse corners of this level; part_phase's parity chooses
-  // among two ways of cutting, so that a hierarchy cuts consecutive levels differently. 0: never.
+  // faces is coarsened in parts of at most about that many (level_parts.h), each on its own, on up to
+  // `threads` threads. The vertices on the cuts stay coarse corners of this level; part_phase's parity
+  // chooses among two ways of cutting, so that a hierarchy cuts consecutive levels differently. 0: never.
   uint32_t part_faces = 0;
   uint32_t part_phase = 0;
   // Threads for the parts (the result does not depend on it).

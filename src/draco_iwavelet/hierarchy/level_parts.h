@@ -1,10 +1,11 @@
-// A large level cut into parts that inverse subdivision can coarsen one by one, or side by side on
-// several threads, each in a working set of its own size (a 2M-face level's arrays do not fit a cache;
-// a part's do).
+// A large level cut into parts that inverse subdivision coarsens independently, side by side on several
+// threads (on one thread parts are no faster than the whole level: their smaller working sets gained
+// nothing measurable).
 //
 // The parts are made by recursive bisection at the median of the faces' centroids (of the guide
-// positions; without them, at the median face index), along the longest extent of the faces in hand, or
-// on odd phases the second longest, so that consecutive levels are cut in different places. A vertex with
+// positions, the medians of a fixed sample of the faces; without positions, runs of consecutive faces),
+// along the longest extent of the faces in hand, or on odd phases the second longest, so that
+// consecutive levels are cut in different places. A vertex with
 // faces in more than one part lies on a cut: it is *frozen*. Each part is a corner table of its own (its
 // cut vertices are boundary vertices of it; a vertex whose fan the cut crosses several times becomes one
 // part vertex per piece of fan). Inverse subdivision keeps frozen vertices as coarse corners and makes no
@@ -37,15 +38,16 @@ struct LevelPart {
 // coherent piece, which parts tile each in its own phase, so the seams stay unmerged (an icosphere of
 // 1.3M faces in parts of 2^17: 205,460 -> 441,368 bytes at qp 12), while it costs an irregular one, whose
 // tiling is a patchwork anyway, little (dragon_vrip, 79 % irregular: +0.26 %; mc_gyroid_ball, 77 %:
-// +0.87 %). A semi-regular level coarsens fast whole (the icosphere: 0.15 us a face, the irregular ones
-// 0.6-0.7), so inverse subdivision cuts only levels with at least kMinIrregularPercentForParts: a level
+// +0.87 %). A semi-regular level coarsens fast whole (the icosphere: 0.13 us a face, the irregular ones
+// 0.7-1.2), so inverse subdivision cuts only levels with at least kMinIrregularPercentForParts: a level
 // with the connectivity of a subdivision (the new vertices of valence 6, about three in four) has at most
 // a quarter of its vertices irregular; scans and marching cubes or tetrahedra have 35-80 %.
 uint32_t IrregularVertexPercent(const CornerTable &level);
 constexpr uint32_t kMinIrregularPercentForParts = 30;
 
 // The number of parts a level of `num_faces` faces is cut into: the least power of two that leaves at
-// most max_part_faces faces a part (1 when max_part_faces is 0).
+// most max_part_faces faces a part on average (1 when max_part_faces is 0). Cut at sampled medians, the
+// parts of a large level come out within a few per cent of the average.
 uint32_t NumLevelParts(uint32_t num_faces, uint32_t max_part_faces);
 
 // A level cut into NumLevelParts parts, every face into exactly one. positions: one per level vertex, or
@@ -53,13 +55,11 @@ uint32_t NumLevelParts(uint32_t num_faces, uint32_t max_part_faces);
 // level must outlive the partition and stay unchanged until every part is taken.
 class LevelPartition {
  public:
-  LevelPartition(const CornerTable &level, uint32_t max_part_faces, const std::vector<std::array<int32_t, 3>> *positions,
-                 uint32_t phase);
+  LevelPartition(const CornerTable &level, uint32_t max_part_faces,
+                 const std::vector<std::array<int32_t, 3>> *positions, uint32_t phase);
   uint32_t num_parts() const { return static_cast<uint32_t>(faces_.size()); }
   // Part p, made on demand; each part once. Different parts may be taken on different threads at once.
   LevelPart TakePart(uint32_t p);
-  // Per level vertex: 1 where it has faces in more than one part.
-  const std::vector<uint8_t> &cut() const { return cut_; }
 
  private:
   const CornerTable &level_;
