@@ -13,6 +13,7 @@
 #include "draco_iwavelet/codec/geometry_coder.h"
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
+#include "draco_iwavelet/hierarchy/level_parts.h"
 #include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "draco_iwavelet/metrics/surface_distance.h"
@@ -38,6 +39,15 @@ const char *kNames[] = {"blob48", "icosphere6", "bunny_closed"};
 
 CornerTable Table(const IndexedMesh &m) {
   return CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
+}
+
+// Positions in units of 1/4096, as the encoder guides the hierarchy by its quantized ones.
+GuidePositions Guide(const IndexedMesh &m) {
+  GuidePositions guide(m.positions.size());
+  for (size_t v = 0; v < guide.size(); ++v) {
+    for (int i = 0; i < 3; ++i) guide[v][i] = static_cast<int32_t>(std::lround(m.positions[v][i] * 4096.0f));
+  }
+  return guide;
 }
 
 void BM_CornerTableCreate(benchmark::State &state) {
@@ -69,19 +79,55 @@ void BM_BuildHierarchy(benchmark::State &state) {
 }
 BENCHMARK(BM_BuildHierarchy)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
-// As the encoder builds it: guided by the positions (here in units of 1/4096).
+// As the encoder builds it: guided by the positions.
 void BM_BuildHierarchyGuided(benchmark::State &state) {
   const IndexedMesh &m = Mesh(static_cast<int>(state.range(0)));
   const CornerTable input = Table(m);
-  GuidePositions guide(m.positions.size());
-  for (size_t v = 0; v < guide.size(); ++v) {
-    for (int i = 0; i < 3; ++i) guide[v][i] = static_cast<int32_t>(std::lround(m.positions[v][i] * 4096.0f));
-  }
+  const GuidePositions guide = Guide(m);
   for (auto _ : state) benchmark::DoNotOptimize(BuildHierarchy(input, HierarchyOptions(), &guide));
   state.SetLabel(kNames[state.range(0)]);
   state.SetItemsProcessed(state.iterations() * input.num_faces());
 }
 BENCHMARK(BM_BuildHierarchyGuided)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+// A large irregular level as the encoder coarsens it (guided): whole, in parts of at most 2^17 faces on
+// one thread, and in parts on two (the gyroid ball of 100 cells a side, 330k faces, in 4 parts).
+const IndexedMesh &LargeMesh() {
+  static const IndexedMesh gyroid = testdata::GyroidBall(100, 2.0f);
+  return gyroid;
+}
+void BM_InverseSubdivideLargeLevel(benchmark::State &state) {
+  const IndexedMesh &m = LargeMesh();
+  const CornerTable input = Table(m);
+  const GuidePositions guide = Guide(m);
+  InverseSubdivisionOptions options;
+  options.part_faces = state.range(0) == 0 ? 0 : kCodecPartFaces;
+  options.threads = state.range(0) == 2 ? 2 : 1;
+  InverseSubdivisionWorkspace workspace;
+  for (auto _ : state) {
+    state.PauseTiming();
+    CornerTable fine = input;
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(InverseSubdivide(&fine, options, &guide, &workspace));
+  }
+  const char *labels[] = {"whole", "parts, 1 thread", "parts, 2 threads"};
+  state.SetLabel(labels[state.range(0)]);
+  state.SetItemsProcessed(state.iterations() * input.num_faces());
+}
+BENCHMARK(BM_InverseSubdivideLargeLevel)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Cutting that level into its parts and making every part's table.
+void BM_LevelPartition(benchmark::State &state) {
+  const IndexedMesh &m = LargeMesh();
+  const CornerTable input = Table(m);
+  const GuidePositions guide = Guide(m);
+  for (auto _ : state) {
+    LevelPartition partition(input, kCodecPartFaces, &guide, 0);
+    for (uint32_t p = 0; p < partition.num_parts(); ++p) benchmark::DoNotOptimize(partition.TakePart(p));
+  }
+  state.SetItemsProcessed(state.iterations() * input.num_faces());
+}
+BENCHMARK(BM_LevelPartition)->Unit(benchmark::kMillisecond);
 
 // Forward subdivision and swap undo of every level, as a decoder does it.
 void BM_RebuildLevels(benchmark::State &state) {
