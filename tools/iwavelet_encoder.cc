@@ -56,7 +56,7 @@ void Usage(FILE *out) {
                "             with each predictor on a thread of its own while the levels are rebuilt,\n"
                "             and coarsen the parts of large levels side by side; the stream is the same\n"
                "             for any N\n"
-               "  --part-faces N  levels of more than N faces (0 to 2^31; default 131072) are coarsened\n"
+               "  --part-faces N  levels of more than N faces (0 to 2^31 - 1; default 131072) are coarsened\n"
                "             in parts of at most N faces (where at least 30 percent of their vertices are\n"
                "             irregular); 0: every level whole, on one thread (on the corpus's large\n"
                "             meshes 0.3 to 0.9 percent smaller, the hierarchy ~1.4 x slower)\n"
@@ -73,7 +73,6 @@ int main(int argc, char **argv) {
   std::string input, output;
   bool json = false;
   EncoderOptions options;
-  int64_t part_faces_option = -1;  // applied after the loop, whatever --coarse-levels sets
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
@@ -102,7 +101,7 @@ int main(int argc, char **argv) {
         return Fail("--coarse-levels must be all, auto or fewest");
       }
       // Every level the merge finds: the hierarchy's own (deepest) stop, not the encoder's (a fifth).
-      // Levels are still cut into parts as the encoder cuts them (--part-faces).
+      // Levels are still cut into parts as the encoder cuts them (--part-faces, before or after this).
       if (options.drop_costly_coarse_levels == Drop::kNever) {
         const uint32_t part_faces = options.hierarchy.level.part_faces;
         options.hierarchy = HierarchyOptions();
@@ -127,7 +126,7 @@ int main(int argc, char **argv) {
     } else if (arg == "--part-faces" && has_value) {
       int part_faces = 0;
       if (!tools::ParseInt(argv[++i], 0, INT32_MAX, &part_faces)) return Fail("--part-faces must be 0 to 2^31 - 1");
-      part_faces_option = static_cast<uint32_t>(part_faces);
+      options.hierarchy.level.part_faces = static_cast<uint32_t>(part_faces);
     } else if (arg == "--json") {
       json = true;
     } else {
@@ -139,7 +138,6 @@ int main(int argc, char **argv) {
     Usage(stderr);
     return Fail("-i and -o are required");
   }
-  if (part_faces_option >= 0) options.hierarchy.level.part_faces = static_cast<uint32_t>(part_faces_option);
   const auto t_read = std::chrono::steady_clock::now();
   auto mesh = draco::ReadMeshFromFile(input);
   if (!mesh.ok()) return Fail("cannot read '" + input + "': " + mesh.status().error_msg_string());
