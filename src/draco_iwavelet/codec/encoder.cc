@@ -518,7 +518,8 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   DRACO_ASSIGN_OR_RETURN(const IndexedMesh mesh, CleanUpAsDraco(input, &cleanup));
   DRACO_ASSIGN_OR_RETURN(const QuantizationParams params, ComputeQuantization(input, options.quantization_bits));
   DRACO_ASSIGN_OR_RETURN(const std::vector<IntPosition> values, Quantize(params, mesh.positions));
-  auto table_or = CornerTable::Create(static_cast<uint32_t>(mesh.positions.size()), mesh.faces);
+  auto table_or =
+      CornerTable::Create(static_cast<uint32_t>(mesh.positions.size()), mesh.faces, options.threads);
   if (!table_or.ok()) return Error("Draco's clean-up left a mesh this codec cannot take: " + table_or.status().error_msg_string());
   const CornerTable table = std::move(table_or).value();
   const double cleanup_seconds = SecondsSince(start);

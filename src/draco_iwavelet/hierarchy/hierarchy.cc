@@ -101,8 +101,9 @@ Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &optio
         coarse_faces[k][i] = VertexIndex(compact[v]);
       }
     }
-    auto coarse = CornerTable::Create(static_cast<uint32_t>(coarse_to_input.size()), coarse_faces);
-    const draco::Status valid = coarse.ok() ? coarse.value().Validate() : coarse.status();
+    auto coarse =
+        CornerTable::Create(static_cast<uint32_t>(coarse_to_input.size()), coarse_faces, options.level.threads);
+    const draco::Status valid = coarse.ok() ? coarse.value().Validate(options.level.threads) : coarse.status();
     if (!valid.ok()) {
       UndoSwaps(code, &current);
       h.stop_reason = "coarse level rejected: " + valid.error_msg_string();

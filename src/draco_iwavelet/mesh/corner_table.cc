@@ -1,6 +1,10 @@
 #include "draco_iwavelet/mesh/corner_table.h"
 
+#include <algorithm>
+#include <exception>
 #include <string>
+#include <system_error>
+#include <thread>
 
 namespace draco_iwavelet {
 namespace {
@@ -9,103 +13,191 @@ draco::Status Error(const std::string &message) {
   return draco::Status(draco::Status::DRACO_ERROR, message);
 }
 
+// fn(begin, end, part) for `parts` consecutive ranges of [0, n), on as many threads (the calling thread
+// takes the first; a range no thread can be started for runs here too). An exception on a helper comes
+// back here.
+template <class Fn>
+void ForRanges(uint32_t n, int parts, const Fn &fn) {
+  const auto bound = [&](int p) {
+    return static_cast<uint32_t>(uint64_t{n} * static_cast<uint32_t>(p) / static_cast<uint32_t>(parts));
+  };
+  if (parts <= 1) {
+    fn(0u, n, 0);
+    return;
+  }
+  std::vector<std::exception_ptr> failures(parts);
+  const auto run = [&](int p) {
+    try {
+      fn(bound(p), bound(p + 1), p);
+    } catch (...) {
+      failures[p] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> helpers;
+  int started = 1;
+  for (int p = 1; p < parts; ++p, ++started) {
+    try {
+      helpers.emplace_back(run, p);
+    } catch (const std::system_error &) {
+      break;
+    }
+  }
+  run(0);
+  for (int p = started; p < parts; ++p) run(p);
+  for (std::thread &helper : helpers) helper.join();
+  for (const std::exception_ptr &failure : failures) {
+    if (failure) std::rethrow_exception(failure);
+  }
+}
+
+// The first of the ranges' errors, in range order (each range keeps the first of its own): the error a
+// single pass in order meets first.
+draco::Status FirstError(const std::vector<std::string> &errors) {
+  for (const std::string &e : errors) {
+    if (!e.empty()) return Error(e);
+  }
+  return draco::OkStatus();
+}
+
 }  // namespace
 
 draco::StatusOr<CornerTable> CornerTable::Create(uint32_t num_vertices, const std::vector<Face> &faces,
                                                  std::vector<VertexIndex> *split_origin) {
+  return Build(num_vertices, faces, split_origin, 1);
+}
+
+draco::StatusOr<CornerTable> CornerTable::Create(uint32_t num_vertices, const std::vector<Face> &faces, int threads) {
+  return Build(num_vertices, faces, nullptr, faces.size() >= kParallelFaces ? std::max(threads, 1) : 1);
+}
+
+draco::StatusOr<CornerTable> CornerTable::Build(uint32_t num_vertices, const std::vector<Face> &faces,
+                                                std::vector<VertexIndex> *split_origin, int parts) {
   if (split_origin != nullptr) split_origin->clear();
   if (faces.size() > (uint64_t{1} << 31) / 3) return Error("too many faces");
   CornerTable t;
-  const uint32_t num_corners = static_cast<uint32_t>(3 * faces.size());
+  const uint32_t num_faces = static_cast<uint32_t>(faces.size());
+  const uint32_t num_corners = 3 * num_faces;
   t.corner_vertex_.resize(num_corners);
   t.opposite_.assign(num_corners, kInvalidCornerIndex);
   t.vertex_corner_.assign(num_vertices, kInvalidCornerIndex);
+  std::vector<std::string> errors(parts);
 
-  for (uint32_t f = 0; f < faces.size(); ++f) {
-    const Face &face = faces[f];
-    for (int i = 0; i < 3; ++i) {
-      if (face[i].value() >= num_vertices) {
-        return Error("face " + std::to_string(f) + " refers to vertex " +
-                     std::to_string(face[i].value()) + " of " + std::to_string(num_vertices));
+  ForRanges(num_faces, parts, [&](uint32_t begin, uint32_t end, int part) {
+    for (uint32_t f = begin; f < end; ++f) {
+      const Face &face = faces[f];
+      for (int i = 0; i < 3; ++i) {
+        if (face[i].value() >= num_vertices) {
+          errors[part] = "face " + std::to_string(f) + " refers to vertex " + std::to_string(face[i].value()) + " of " +
+                         std::to_string(num_vertices);
+          return;
+        }
+        t.corner_vertex_[CornerIndex(3 * f + i)] = face[i];
       }
-      t.corner_vertex_[CornerIndex(3 * f + i)] = face[i];
+      if (face[0] == face[1] || face[1] == face[2] || face[2] == face[0]) {
+        errors[part] = "face " + std::to_string(f) + " repeats a vertex";
+        return;
+      }
     }
-    if (face[0] == face[1] || face[1] == face[2] || face[2] == face[0]) {
-      return Error("face " + std::to_string(f) + " repeats a vertex");
-    }
-  }
+  });
+  DRACO_RETURN_IF_ERROR(FirstError(errors));
 
-  // Outgoing half-edges per vertex in CSR form: the corner c at v stands for the edge v -> Vertex(Next(c)).
+  // Outgoing half-edges per vertex in CSR form: the corner c at v stands for the edge v -> Vertex(Next(c)),
+  // each vertex's corners in increasing order. In parts: each counts its own corners, and fills from
+  // where the parts before it end.
   std::vector<uint32_t> start(num_vertices + 1, 0);
-  for (uint32_t c = 0; c < num_corners; ++c) ++start[t.corner_vertex_[CornerIndex(c)].value() + 1];
-  for (uint32_t v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
   std::vector<uint32_t> out(num_corners);
   {
-    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-    for (uint32_t c = 0; c < num_corners; ++c) out[fill[t.corner_vertex_[CornerIndex(c)].value()]++] = c;
+    std::vector<std::vector<uint32_t>> fill(parts, std::vector<uint32_t>(num_vertices, 0));
+    ForRanges(num_corners, parts, [&](uint32_t begin, uint32_t end, int part) {
+      for (uint32_t c = begin; c < end; ++c) ++fill[part][t.corner_vertex_[CornerIndex(c)].value()];
+    });
+    uint32_t total = 0;
+    for (uint32_t v = 0; v < num_vertices; ++v) {
+      start[v] = total;
+      for (int part = 0; part < parts; ++part) {
+        const uint32_t count = fill[part][v];
+        fill[part][v] = total;
+        total += count;
+      }
+    }
+    start[num_vertices] = total;
+    ForRanges(num_corners, parts, [&](uint32_t begin, uint32_t end, int part) {
+      std::vector<uint32_t> &next = fill[part];
+      for (uint32_t c = begin; c < end; ++c) out[next[t.corner_vertex_[CornerIndex(c)].value()]++] = c;
+    });
   }
   // Per vertex a: stamp the targets of its outgoing edges (a repeated target is an edge used twice in
   // one direction, which also catches an edge in more than two faces); then every face (a, b, x) at a
-  // holds the incoming edge x->a, whose twin a->x is the stamped outgoing edge to x.
-  std::vector<uint32_t> stamp(num_vertices, UINT32_MAX);
-  std::vector<uint32_t> slot(num_vertices);
-  for (uint32_t a = 0; a < num_vertices; ++a) {
-    for (uint32_t k = start[a]; k < start[a + 1]; ++k) {
-      const CornerIndex ca(out[k]);
-      const uint32_t b = t.corner_vertex_[Next(ca)].value();
-      if (stamp[b] == a) {
-        return Error("edge " + std::to_string(a) + "-" + std::to_string(b) +
-                     " is used twice in the same direction (faces " + std::to_string(ca.value() / 3) + " and " +
-                     std::to_string(slot[b] / 3) +
-                     "): inconsistent orientation, or a non-manifold edge shared by more than two faces");
+  // holds the incoming edge x->a, whose twin a->x is the stamped outgoing edge to x. Each vertex writes
+  // the opposites of its own faces' incoming edges only.
+  ForRanges(num_vertices, parts, [&](uint32_t begin, uint32_t end, int part) {
+    std::vector<uint32_t> stamp(num_vertices, UINT32_MAX);
+    std::vector<uint32_t> slot(num_vertices);
+    for (uint32_t a = begin; a < end; ++a) {
+      for (uint32_t k = start[a]; k < start[a + 1]; ++k) {
+        const CornerIndex ca(out[k]);
+        const uint32_t b = t.corner_vertex_[Next(ca)].value();
+        if (stamp[b] == a) {
+          errors[part] = "edge " + std::to_string(a) + "-" + std::to_string(b) +
+                         " is used twice in the same direction (faces " + std::to_string(ca.value() / 3) + " and " +
+                         std::to_string(slot[b] / 3) +
+                         "): inconsistent orientation, or a non-manifold edge shared by more than two faces";
+          return;
+        }
+        stamp[b] = a;
+        slot[b] = ca.value();
       }
-      stamp[b] = a;
-      slot[b] = ca.value();
+      for (uint32_t k = start[a]; k < start[a + 1]; ++k) {
+        const CornerIndex ca(out[k]);
+        const uint32_t x = t.corner_vertex_[Previous(ca)].value();
+        if (stamp[x] != a) continue;  // x->a has no twin: a boundary edge
+        // x->a is opposite Next(ca); a->x is opposite Previous(slot[x]).
+        t.opposite_[Next(ca)] = Previous(CornerIndex(slot[x]));
+      }
     }
-    for (uint32_t k = start[a]; k < start[a + 1]; ++k) {
-      const CornerIndex ca(out[k]);
-      const uint32_t x = t.corner_vertex_[Previous(ca)].value();
-      if (stamp[x] != a) continue;  // x->a has no twin: a boundary edge
-      // x->a is opposite Next(ca); a->x is opposite Previous(slot[x]).
-      t.opposite_[Next(ca)] = Previous(CornerIndex(slot[x]));
-    }
-  }
+  });
+  DRACO_RETURN_IF_ERROR(FirstError(errors));
 
   for (uint32_t c = 0; c < num_corners && !t.has_boundary_; ++c) {
     t.has_boundary_ = t.opposite_[CornerIndex(c)] == kInvalidCornerIndex;
   }
   // Vertex corners: the first corner of each fan counter-clockwise (found by swinging clockwise to a
-  // boundary). A vertex with corners outside its first fan is non-manifold.
+  // boundary). A vertex with corners outside its first fan is non-manifold. Each vertex walks its own
+  // corners only (a split, which numbers new vertices in order, runs in one part).
   std::vector<uint8_t> visited(num_corners, 0);
-  for (uint32_t v = 0; v < num_vertices; ++v) {
-    for (uint32_t k = start[v]; k < start[v + 1]; ++k) {
-      if (visited[out[k]]) continue;
-      CornerIndex c(out[k]);
-      const CornerIndex first = c;
-      while (true) {
-        const CornerIndex cw = t.SwingCw(c);
-        if (cw == kInvalidCornerIndex || cw == first) break;
-        c = cw;
-      }
-      VertexIndex fan_vertex(v);
-      if (t.vertex_corner_[fan_vertex] != kInvalidCornerIndex) {
-        if (split_origin == nullptr) {
-          return Error("vertex " + std::to_string(v) + " is non-manifold: its " +
-                       std::to_string(start[v + 1] - start[v]) + " faces form more than one fan");
+  ForRanges(num_vertices, split_origin != nullptr ? 1 : parts, [&](uint32_t begin, uint32_t end, int part) {
+    for (uint32_t v = begin; v < end; ++v) {
+      for (uint32_t k = start[v]; k < start[v + 1]; ++k) {
+        if (visited[out[k]]) continue;
+        CornerIndex c(out[k]);
+        const CornerIndex first = c;
+        while (true) {
+          const CornerIndex cw = t.SwingCw(c);
+          if (cw == kInvalidCornerIndex || cw == first) break;
+          c = cw;
         }
-        fan_vertex = VertexIndex(static_cast<uint32_t>(t.vertex_corner_.size()));
-        t.vertex_corner_.push_back(kInvalidCornerIndex);
-        split_origin->push_back(VertexIndex(v));
+        VertexIndex fan_vertex(v);
+        if (t.vertex_corner_[fan_vertex] != kInvalidCornerIndex) {
+          if (split_origin == nullptr) {
+            errors[part] = "vertex " + std::to_string(v) + " is non-manifold: its " +
+                           std::to_string(start[v + 1] - start[v]) + " faces form more than one fan";
+            return;
+          }
+          fan_vertex = VertexIndex(static_cast<uint32_t>(t.vertex_corner_.size()));
+          t.vertex_corner_.push_back(kInvalidCornerIndex);
+          split_origin->push_back(VertexIndex(v));
+        }
+        t.vertex_corner_[fan_vertex] = c;
+        const CornerIndex fan_start = c;
+        do {
+          visited[c.value()] = 1;
+          t.corner_vertex_[c] = fan_vertex;
+          c = t.SwingCcw(c);
+        } while (c != kInvalidCornerIndex && c != fan_start);
       }
-      t.vertex_corner_[fan_vertex] = c;
-      const CornerIndex fan_start = c;
-      do {
-        visited[c.value()] = 1;
-        t.corner_vertex_[c] = fan_vertex;
-        c = t.SwingCcw(c);
-      } while (c != kInvalidCornerIndex && c != fan_start);
     }
-  }
+  });
+  DRACO_RETURN_IF_ERROR(FirstError(errors));
   return t;
 }
 
@@ -241,58 +333,95 @@ void CornerTable::Unswap(CornerIndex c) {
   for (const VertexIndex &v : {a, b, x, d}) RewindToFirstCorner(v);
 }
 
-draco::Status CornerTable::Validate() const {
+draco::Status CornerTable::Validate() const { return ValidateIn(1); }
+
+draco::Status CornerTable::Validate(int threads) const {
+  return ValidateIn(num_faces() >= kParallelFaces ? std::max(threads, 1) : 1);
+}
+
+draco::Status CornerTable::ValidateIn(int parts) const {
   const uint32_t nv = num_vertices();
-  std::vector<uint32_t> corners_at(nv, 0);
-  std::vector<uint32_t> neighbor_stamp(nv, UINT32_MAX);
-  for (uint32_t ci = 0; ci < num_corners(); ++ci) {
-    const CornerIndex c(ci);
-    const VertexIndex v = corner_vertex_[c];
-    if (v.value() >= nv) return Error("corner " + std::to_string(ci) + " has no valid vertex");
-    ++corners_at[v.value()];
-    if (v == corner_vertex_[Next(c)]) return Error("face " + std::to_string(ci / 3) + " repeats a vertex");
-    const CornerIndex o = opposite_[c];
-    if (o == kInvalidCornerIndex) continue;
-    if (o.value() >= num_corners() || FaceOf(o) == FaceOf(c) || opposite_[o] != c) {
-      return Error("corner " + std::to_string(ci) + " has an inconsistent opposite");
+  std::vector<std::string> errors(parts);
+  std::vector<std::vector<uint32_t>> corners_in(parts);  // per part, the corners at each vertex
+  ForRanges(num_corners(), parts, [&](uint32_t begin, uint32_t end, int part) {
+    std::vector<uint32_t> &corners_at = corners_in[part];
+    corners_at.assign(nv, 0);
+    for (uint32_t ci = begin; ci < end; ++ci) {
+      const CornerIndex c(ci);
+      const VertexIndex v = corner_vertex_[c];
+      if (v.value() >= nv) {
+        errors[part] = "corner " + std::to_string(ci) + " has no valid vertex";
+        return;
+      }
+      ++corners_at[v.value()];
+      if (v == corner_vertex_[Next(c)]) {
+        errors[part] = "face " + std::to_string(ci / 3) + " repeats a vertex";
+        return;
+      }
+      const CornerIndex o = opposite_[c];
+      if (o == kInvalidCornerIndex) continue;
+      if (o.value() >= num_corners() || FaceOf(o) == FaceOf(c) || opposite_[o] != c) {
+        errors[part] = "corner " + std::to_string(ci) + " has an inconsistent opposite";
+        return;
+      }
+      if (corner_vertex_[Next(c)] != corner_vertex_[Previous(o)] ||
+          corner_vertex_[Previous(c)] != corner_vertex_[Next(o)]) {
+        errors[part] = "corner " + std::to_string(ci) + " and its opposite do not share a reversed edge";
+        return;
+      }
     }
-    if (corner_vertex_[Next(c)] != corner_vertex_[Previous(o)] ||
-        corner_vertex_[Previous(c)] != corner_vertex_[Next(o)]) {
-      return Error("corner " + std::to_string(ci) + " and its opposite do not share a reversed edge");
-    }
+  });
+  DRACO_RETURN_IF_ERROR(FirstError(errors));
+  std::vector<uint32_t> &corners_at = corners_in[0];
+  for (int part = 1; part < parts; ++part) {
+    for (uint32_t v = 0; v < nv; ++v) corners_at[v] += corners_in[part][v];
   }
-  for (uint32_t vi = 0; vi < nv; ++vi) {
-    const VertexIndex v(vi);
-    const CornerIndex c = vertex_corner_[v];
-    if (c == kInvalidCornerIndex) {
-      if (corners_at[vi] != 0) return Error("vertex " + std::to_string(vi) + " has faces but no corner");
-      continue;
+  ForRanges(nv, parts, [&](uint32_t begin, uint32_t end, int part) {
+    std::vector<uint32_t> neighbor_stamp(nv, UINT32_MAX);
+    for (uint32_t vi = begin; vi < end; ++vi) {
+      const VertexIndex v(vi);
+      const CornerIndex c = vertex_corner_[v];
+      std::string &error = errors[part];
+      if (c == kInvalidCornerIndex) {
+        if (corners_at[vi] != 0) {
+          error = "vertex " + std::to_string(vi) + " has faces but no corner";
+          return;
+        }
+        continue;
+      }
+      if (c.value() >= num_corners() || corner_vertex_[c] != v) {
+        error = "vertex " + std::to_string(vi) + " has a wrong vertex corner";
+        return;
+      }
+      if (IsBoundaryVertex(v) && SwingCw(c) != kInvalidCornerIndex) {
+        error = "boundary vertex " + std::to_string(vi) + " does not start at its fan's first corner";
+        return;
+      }
+      uint32_t count = 0;
+      bool repeated = false;
+      ForEachCorner(v, [&](CornerIndex cc) {
+        ++count;
+        // Distinct neighbours: the next vertex of every corner of the fan appears once (stamped with v,
+        // linear in the fan where comparing every pair was quadratic).
+        const uint32_t n = corner_vertex_[Next(cc)].value();
+        repeated |= neighbor_stamp[n] == vi;
+        neighbor_stamp[n] = vi;
+      });
+      if (count != corners_at[vi]) {
+        error = "vertex " + std::to_string(vi) + " is non-manifold (more than one fan)";
+        return;
+      }
+      if (repeated) {
+        error = "vertex " + std::to_string(vi) + " has a repeated edge";
+        return;
+      }
+      if (!IsBoundaryVertex(v) && count < 3) {
+        error = "interior vertex " + std::to_string(vi) + " has valence " + std::to_string(count);
+        return;
+      }
     }
-    if (c.value() >= num_corners() || corner_vertex_[c] != v) {
-      return Error("vertex " + std::to_string(vi) + " has a wrong vertex corner");
-    }
-    if (IsBoundaryVertex(v) && SwingCw(c) != kInvalidCornerIndex) {
-      return Error("boundary vertex " + std::to_string(vi) + " does not start at its fan's first corner");
-    }
-    uint32_t count = 0;
-    bool repeated = false;
-    ForEachCorner(v, [&](CornerIndex cc) {
-      ++count;
-      // Distinct neighbours: the next vertex of every corner of the fan appears once (stamped with v,
-      // linear in the fan where comparing every pair was quadratic).
-      const uint32_t n = corner_vertex_[Next(cc)].value();
-      repeated |= neighbor_stamp[n] == vi;
-      neighbor_stamp[n] = vi;
-    });
-    if (count != corners_at[vi]) {
-      return Error("vertex " + std::to_string(vi) + " is non-manifold (more than one fan)");
-    }
-    if (repeated) return Error("vertex " + std::to_string(vi) + " has a repeated edge");
-    if (!IsBoundaryVertex(v) && count < 3) {
-      return Error("interior vertex " + std::to_string(vi) + " has valence " + std::to_string(count));
-    }
-  }
-  return draco::OkStatus();
+  });
+  return FirstError(errors);
 }
 
 std::vector<Face> CornerTable::Faces() const {

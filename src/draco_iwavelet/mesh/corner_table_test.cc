@@ -1,5 +1,7 @@
 #include "draco_iwavelet/mesh/corner_table.h"
 
+#include <utility>
+
 #include "draco_iwavelet/hierarchy/hierarchy.h"
 #include "gtest/gtest.h"
 #include "testdata/generators.h"
@@ -158,6 +160,72 @@ TEST(CornerTableTest, CannotSwapIntoAnExistingEdgeOrOnABoundary) {
   for (uint32_t c = 0; c < 12; ++c) EXPECT_FALSE(tet.value().CanSwap(CornerIndex(c)));
   auto open = CornerTable::Create(3, {F(0, 1, 2)});
   EXPECT_FALSE(open.value().CanSwap(CornerIndex(0)));
+}
+
+// Every array of two tables, through the public accessors.
+void ExpectSameTable(const CornerTable &a, const CornerTable &b) {
+  ASSERT_EQ(a.num_vertices(), b.num_vertices());
+  ASSERT_EQ(a.num_corners(), b.num_corners());
+  for (uint32_t c = 0; c < a.num_corners(); ++c) {
+    ASSERT_EQ(a.Vertex(CornerIndex(c)), b.Vertex(CornerIndex(c))) << "corner " << c;
+    ASSERT_EQ(a.Opposite(CornerIndex(c)), b.Opposite(CornerIndex(c))) << "corner " << c;
+  }
+  for (uint32_t v = 0; v < a.num_vertices(); ++v) {
+    ASSERT_EQ(a.VertexCorner(VertexIndex(v)), b.VertexCorner(VertexIndex(v))) << "vertex " << v;
+  }
+}
+
+TEST(CornerTableTest, ParallelCreateAndValidateEqualTheOneThreadOnes) {
+  // A large mesh of many components (the gyroid ball) and a grid beside it (a boundary), above
+  // kParallelFaces: the same table on 1, 2 and 3 threads; corrupted copies fail with the same message.
+  const IndexedMesh gyroid = testdata::GyroidBall(70, 2.0f), grid = testdata::Grid(40);
+  std::vector<Face> faces = gyroid.faces;
+  const uint32_t offset = static_cast<uint32_t>(gyroid.positions.size());
+  for (Face f : grid.faces) {
+    for (VertexIndex &v : f) v = VertexIndex(v.value() + offset);
+    faces.push_back(f);
+  }
+  ASSERT_GE(faces.size(), CornerTable::kParallelFaces);
+  const uint32_t nv = offset + static_cast<uint32_t>(grid.positions.size());
+  auto one_or = CornerTable::Create(nv, faces);
+  ASSERT_TRUE(one_or.ok()) << one_or.status().error_msg_string();
+  const CornerTable &one = one_or.value();
+  ASSERT_TRUE(one.Validate().ok());
+  ASSERT_TRUE(one.IsBoundaryVertex(VertexIndex(offset)));
+  for (const int threads : {2, 3}) {
+    auto many = CornerTable::Create(nv, faces, threads);
+    ASSERT_TRUE(many.ok()) << many.status().error_msg_string();
+    ExpectSameTable(one, many.value());
+    EXPECT_TRUE(many.value().Validate(threads).ok());
+  }
+  // Late and early faces out of range or repeating a vertex, a directed edge used twice (a face
+  // flipped), a non-manifold vertex (a face that shares only a vertex with the rest); split instead,
+  // that vertex gives a valid table.
+  const uint32_t last = static_cast<uint32_t>(faces.size() - 1);
+  std::vector<std::vector<Face>> bad(5, faces);
+  bad[0][last][1] = VertexIndex(nv);
+  bad[1][last / 2][2] = bad[1][last / 2][0];
+  bad[2][last][0] = VertexIndex(nv + 7);
+  bad[2][3][1] = bad[2][3][2];  // the first problem, whatever comes later
+  std::swap(bad[3][last / 3][0], bad[3][last / 3][1]);
+  bad[4].push_back({faces[last][0], VertexIndex(nv), VertexIndex(nv + 1)});
+  for (size_t k = 0; k < bad.size(); ++k) {
+    const uint32_t n = nv + (k == 4 ? 2 : 0);
+    const auto expected = CornerTable::Create(n, bad[k]);
+    ASSERT_FALSE(expected.ok()) << "case " << k;
+    for (const int threads : {2, 3}) {
+      const auto got = CornerTable::Create(n, bad[k], threads);
+      ASSERT_FALSE(got.ok()) << "case " << k;
+      EXPECT_EQ(got.status().error_msg_string(), expected.status().error_msg_string()) << "case " << k;
+    }
+  }
+  std::vector<Face> pinched = faces;
+  pinched.push_back({faces[last][0], VertexIndex(nv), VertexIndex(nv + 1)});
+  std::vector<VertexIndex> split;
+  auto with_split = CornerTable::Create(nv + 2, pinched, &split);
+  ASSERT_TRUE(with_split.ok());
+  ASSERT_EQ(split.size(), 1u);  // the pinched vertex, split
+  EXPECT_TRUE(with_split.value().Validate(3).ok());
 }
 
 }  // namespace
