@@ -59,6 +59,13 @@ draco::Status FirstError(const std::vector<std::string> &errors) {
   return draco::OkStatus();
 }
 
+// Parts of a table built or checked on several threads: each holds per-vertex scratch arrays, so their
+// number is bounded (memory stays linear in the table, at most kMaxParts arrays a vertex).
+int TableParts(uint32_t num_faces, int threads) {
+  constexpr int kMaxParts = 8;
+  return num_faces >= CornerTable::kParallelFaces ? std::min(std::max(threads, 1), kMaxParts) : 1;
+}
+
 }  // namespace
 
 draco::StatusOr<CornerTable> CornerTable::Create(uint32_t num_vertices, const std::vector<Face> &faces,
@@ -67,7 +74,8 @@ draco::StatusOr<CornerTable> CornerTable::Create(uint32_t num_vertices, const st
 }
 
 draco::StatusOr<CornerTable> CornerTable::Create(uint32_t num_vertices, const std::vector<Face> &faces, int threads) {
-  return Build(num_vertices, faces, nullptr, faces.size() >= kParallelFaces ? std::max(threads, 1) : 1);
+  const uint32_t num_faces = static_cast<uint32_t>(std::min<size_t>(faces.size(), UINT32_MAX));
+  return Build(num_vertices, faces, nullptr, TableParts(num_faces, threads));
 }
 
 draco::StatusOr<CornerTable> CornerTable::Build(uint32_t num_vertices, const std::vector<Face> &faces,
@@ -335,9 +343,7 @@ void CornerTable::Unswap(CornerIndex c) {
 
 draco::Status CornerTable::Validate() const { return ValidateIn(1); }
 
-draco::Status CornerTable::Validate(int threads) const {
-  return ValidateIn(num_faces() >= kParallelFaces ? std::max(threads, 1) : 1);
-}
+draco::Status CornerTable::Validate(int threads) const { return ValidateIn(TableParts(num_faces(), threads)); }
 
 draco::Status CornerTable::ValidateIn(int parts) const {
   const uint32_t nv = num_vertices();

@@ -58,8 +58,9 @@ class CornerTable {
   // num_vertices on; (*split_origin)[k] is the input vertex of new vertex num_vertices + k.
   static draco::StatusOr<CornerTable> Create(uint32_t num_vertices, const std::vector<Face> &faces,
                                              std::vector<VertexIndex> *split_origin);
-  // As Create(num_vertices, faces), on up to `threads` threads where there are at least kParallelFaces
-  // faces: the same table, and on bad input the same message (the first problem in the order above).
+  // As Create(num_vertices, faces), on up to `threads` threads (at most 8) where there are kParallelFaces
+  // faces or more: the same table, and on bad input the same message (the first problem in the order
+  // above).
   static constexpr uint32_t kParallelFaces = 1u << 17;
   static draco::StatusOr<CornerTable> Create(uint32_t num_vertices, const std::vector<Face> &faces, int threads);
 
@@ -144,7 +145,7 @@ class CornerTable {
   // Full consistency check (opposites symmetric and matching, vertex corners, single fans, no repeated
   // edge, interior valence at least 3). Tests run it after every level.
   draco::Status Validate() const;
-  // The same on up to `threads` threads where there are at least kParallelFaces faces (the same message).
+  // The same on up to `threads` threads (at most 8) for kParallelFaces faces or more (the same message).
   draco::Status Validate(int threads) const;
 
   std::vector<Face> Faces() const;
