@@ -293,8 +293,9 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   CornerTable finest;                      // the input in this numbering
   std::vector<IntPosition> finest_values;  // and its values
   const uint32_t base_vertices = base.mesh.num_vertices();
-  // Items 0 .. num_levels - 1 are the records, item num_levels the finest level; `ready` of them are
-  // complete, and `done` says the rebuild has ended (when early, it failed).
+  // `ready`: after the rebuild's visit of level L, L + 1: records 0 .. L - 1 are complete, and level L's
+  // own mesh, values and codes are in records[L] (in `finest` for the finest level), all that a coding
+  // of record L - 1 needs besides it. `done` says the rebuild has ended (when early, it failed).
   std::mutex mutex;
   std::condition_variable changed;
   size_t ready = 0;
@@ -312,29 +313,31 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     changed.wait(lock, [&] { return ready >= items || done; });
     return ready >= items;
   };
-  // Each level as the rebuild visits it completes the record below it (and the finest level its own).
+  // Each level as the rebuild visits it completes the record below it and starts its own, so that the
+  // codings of record L - 1 run while the rebuild makes level L + 1 (dragon_vrip's coding stage: the
+  // codings of its second finest level used to wait for the finest one to be rebuilt).
   draco::Status rebuild_status;
-  std::vector<uint8_t> previous_codes;
   auto visit_level = [&](RebuiltLevel &level) {
-    const auto values_of = [&](uint32_t n, std::vector<IntPosition> *out) {
-      out->resize(n);
-      for (uint32_t v = 0; v < n; ++v) (*out)[v] = values[level.input_vertex[v].value()];
-    };
-    if (level.level > 0) {
-      LevelRecord &r = records[level.level - 1];
-      r.coarse = std::move(level.previous);
+    const size_t l = static_cast<size_t>(level.level);
+    if (l > 0) {
+      LevelRecord &r = records[l - 1];
       r.subdivided = std::move(level.subdivided);
-      r.coarse_codes = std::move(previous_codes);
       r.parents = std::move(level.parents);
       r.swap_corners = std::move(level.swap_corners);
-      values_of(r.coarse.num_vertices(), &r.coarse_values);  // each level numbers its vertices first
     }
-    previous_codes = level.codes;
-    if (static_cast<size_t>(level.level) == num_levels) {
-      values_of(level.mesh.num_vertices(), &finest_values);
+    level.previous = CornerTable();  // in records[l - 1] since the last visit
+    const uint32_t n = level.mesh.num_vertices();
+    std::vector<IntPosition> &level_values = l == num_levels ? finest_values : records[l].coarse_values;
+    level_values.resize(n);
+    for (uint32_t v = 0; v < n; ++v) level_values[v] = values[level.input_vertex[v].value()];
+    if (l == num_levels) {
       finest = std::move(level.mesh);
+    } else {
+      // A copy: the rebuild subdivides this level next, while the codings of the record below read it.
+      records[l].coarse = level.mesh;
+      records[l].coarse_codes = level.codes;
     }
-    publish(level.level, false);
+    publish(l + 1, false);
   };
   auto rebuild = [&]() {
     try {
