@@ -325,7 +325,6 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       r.parents = std::move(level.parents);
       r.swap_corners = std::move(level.swap_corners);
     }
-    level.previous = CornerTable();  // in records[l - 1] since the last visit
     const uint32_t n = level.mesh.num_vertices();
     std::vector<IntPosition> &level_values = l == num_levels ? finest_values : records[l].coarse_values;
     level_values.resize(n);

@@ -282,7 +282,6 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
     for (size_t r = level.swap_rounds.size(); r-- > 0;) {
       DRACO_RETURN_IF_ERROR(UndoSwapRound(level.swap_rounds[r], &result.mesh, &level.swap_corners[r]));
     }
-    level.previous = std::move(level.mesh);
     level.mesh = std::move(result.mesh);
   }
   return draco::OkStatus();

@@ -64,8 +64,6 @@ struct RebuiltLevel {
   // its round found it: from `subdivided`, Swap of these corners round by round, the last round first,
   // gives `mesh` with no lookups.
   std::vector<std::vector<CornerIndex>> swap_corners;
-  // The level below's mesh, which the rebuild no longer needs (empty for the base).
-  CornerTable previous;
 };
 
 // The base in the numbering RebuildLevels uses by default: vertices in order of first use.
@@ -82,9 +80,9 @@ std::vector<Face> InputFaces(const RebuiltLevel &level);
 // Rebuilds every level from the base, coarse to fine, by forward subdivision with the codes put into
 // decoder face order, then undoing the swaps; calls visit(level) for each, base first. Fails when the
 // hierarchy is inconsistent (a face or swap of a level that the rebuilt mesh does not have). visit may
-// move parents, subdivided, swap_rounds, swap_corners and previous out of the level (they are not read
-// again, which saves copying them per level), and at the finest level everything; elsewhere mesh,
-// input_vertex and codes it must leave as they are.
+// move parents, subdivided, swap_rounds and swap_corners out of the level (they are not read again, which
+// saves copying them per level), and at the finest level everything; elsewhere mesh, input_vertex and
+// codes it must leave as they are.
 draco::Status RebuildLevels(const Hierarchy &hierarchy, const std::function<void(RebuiltLevel &)> &visit);
 // The same from a base in any numbering (base.mesh and base.input_vertex set), as an encoder does from
 // the base its embedded Draco stream decodes to.

@@ -3,14 +3,12 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
-#include <exception>
 #include <memory>
 #include <string>
-#include <system_error>
-#include <thread>
 
 #include "draco_iwavelet/hierarchy/edge_set.h"
 #include "draco_iwavelet/hierarchy/level_parts.h"
+#include "draco_iwavelet/mesh/for_ranges.h"
 
 namespace draco_iwavelet {
 
@@ -981,30 +979,8 @@ draco::StatusOr<LevelCode> InverseSubdivideInParts(CornerTable *fine, const Inve
       for (CornerIndex &c : result.swap_corners) c = CornerIndex(3 * part.face[c.value() / 3].value() + c.value() % 3);
     }
   };
-  std::vector<std::thread> helpers;
-  std::vector<std::exception_ptr> failures(threads);
-  for (uint32_t w = 1; w < threads; ++w) {
-    try {
-      helpers.emplace_back([&, w] {
-        try {
-          work(w);
-        } catch (...) {
-          failures[w] = std::current_exception();
-        }
-      });
-    } catch (const std::system_error &) {
-      break;  // no more threads to be had: the parts left are taken by those running
-    }
-  }
-  try {
-    work(0);
-  } catch (...) {
-    failures[0] = std::current_exception();
-  }
-  for (std::thread &helper : helpers) helper.join();
-  for (const std::exception_ptr &failure : failures) {
-    if (failure) std::rethrow_exception(failure);
-  }
+  // One range per worker, each on a thread of its own (worker 0 on this one).
+  ForRanges(threads, static_cast<int>(threads), [&](uint32_t, uint32_t, int w) { work(static_cast<uint32_t>(w)); });
 
   for (uint32_t p = 0; p < num_parts; ++p) {
     if (!results[p].status.ok()) {

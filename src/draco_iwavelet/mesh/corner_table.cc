@@ -1,53 +1,15 @@
 #include "draco_iwavelet/mesh/corner_table.h"
 
 #include <algorithm>
-#include <exception>
 #include <string>
-#include <system_error>
-#include <thread>
+
+#include "draco_iwavelet/mesh/for_ranges.h"
 
 namespace draco_iwavelet {
 namespace {
 
 draco::Status Error(const std::string &message) {
   return draco::Status(draco::Status::DRACO_ERROR, message);
-}
-
-// fn(begin, end, part) for `parts` consecutive ranges of [0, n), on as many threads (the calling thread
-// takes the first; a range no thread can be started for runs here too). An exception on a helper comes
-// back here.
-template <class Fn>
-void ForRanges(uint32_t n, int parts, const Fn &fn) {
-  const auto bound = [&](int p) {
-    return static_cast<uint32_t>(uint64_t{n} * static_cast<uint32_t>(p) / static_cast<uint32_t>(parts));
-  };
-  if (parts <= 1) {
-    fn(0u, n, 0);
-    return;
-  }
-  std::vector<std::exception_ptr> failures(parts);
-  const auto run = [&](int p) {
-    try {
-      fn(bound(p), bound(p + 1), p);
-    } catch (...) {
-      failures[p] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> helpers;
-  int started = 1;
-  for (int p = 1; p < parts; ++p, ++started) {
-    try {
-      helpers.emplace_back(run, p);
-    } catch (const std::system_error &) {
-      break;
-    }
-  }
-  run(0);
-  for (int p = started; p < parts; ++p) run(p);
-  for (std::thread &helper : helpers) helper.join();
-  for (const std::exception_ptr &failure : failures) {
-    if (failure) std::rethrow_exception(failure);
-  }
 }
 
 // The first of the ranges' errors, in range order (each range keeps the first of its own): the error a
