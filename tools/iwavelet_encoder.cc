@@ -143,6 +143,10 @@ int main(int argc, char **argv) {
   if (!mesh.ok()) return Fail("cannot read '" + input + "': " + mesh.status().error_msg_string());
   const double read_seconds = tools::Seconds(t_read);
   const auto t0 = std::chrono::steady_clock::now();
+  // The heap the encoding will grow by, faulted in on the spare core (tools::HeapPrefault): with one arena
+  // the heap grew by 248 bytes per face encoding dragon_vrip, 244 for mc_gyroid_ball.
+  constexpr size_t kHeapBytesPerFace = 250;
+  const tools::HeapPrefault prefault(options.threads > 1 ? kHeapBytesPerFace * mesh.value()->num_faces() : 0);
   EncodeStats stats;
   auto bytes = Encode(*mesh.value(), options, &stats);
   if (!bytes.ok()) return Fail("'" + input + "': " + bytes.status().error_msg_string());

@@ -8,9 +8,12 @@
 #include <malloc.h>
 #endif
 #if defined(__linux__)
+#include <sys/mman.h>
 #include <unistd.h>
 #endif
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -20,6 +23,8 @@
 #include <initializer_list>
 #include <iterator>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -49,6 +54,12 @@ inline int Fail(const char *tool, const std::string &message) {
 // heap), so every level page-faults its memory anew. Keeping freed memory in the heap (blocks up to
 // glibc's 32 MiB limit from the heap, no trimming) cut dragon_vrip's page faults from 109,500 to 68,600
 // (4 KiB pages): encoding 8 to 13 % faster (bunny_closed too), decoding dragon_vrip 17 %, the same peak.
+//
+// One arena: glibc gives every thread that allocates an arena of its own, fresh memory that the codec's
+// worker threads (the predictors' codings, the parts of large levels) fault in anew although the main
+// heap holds freed blocks enough. With all threads in the main heap (they allocate per level and per
+// part, not per face, so its lock is seldom taken) peak memory encoding fell by 5 MiB (bunny_closed) to
+// 36 MiB (gyroid2m), and HeapPrefault's memory serves the worker threads too.
 inline void TuneMemory(char **argv) {
 #if defined(__GLIBC__) && defined(__linux__)
   const char *tunables = std::getenv("GLIBC_TUNABLES");
@@ -73,10 +84,72 @@ inline void TuneMemory(char **argv) {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_TOP_PAD, 64 << 20);
+  mallopt(M_ARENA_MAX, 1);
 #else
   (void)argv;
 #endif
 }
+
+// Faults in about `bytes` of fresh heap on a thread of its own, so that the work after it finds its memory
+// mapped already. The first touch of a page costs the kernel a fault and a zeroed page (with huge pages
+// 2 MiB at once), and on a virtual machine the host's own fault behind it: encoding dragon_vrip, the
+// encoder's thread spent 7 to 14 % of its time in the kernel's page clearing; with this, 0.1 to 2 %, the
+// clearing done by madvise(MADV_POPULATE_WRITE) in 2 MiB steps on the other core while Draco's clean-up
+// runs on one. The heap is grown by blocks malloc carves from it (each under the mmap threshold TuneMemory
+// sets, so they are heap, not mappings of their own) and frees at once: the memory stays in the heap
+// (TuneMemory's trim threshold) for the work to reuse, and populating never changes what memory holds,
+// so it may run while the work allocates and writes. At most half of the memory available now is
+// faulted in; the destructor stops the thread and waits for it. Where MADV_POPULATE_WRITE is unknown at
+// build time this does nothing; a kernel before 5.14 fails the call, which is harmless.
+class HeapPrefault {
+ public:
+  explicit HeapPrefault(size_t bytes) {
+#if defined(__GLIBC__) && defined(__linux__) && defined(MADV_POPULATE_WRITE)
+    const long page = sysconf(_SC_PAGESIZE), available = sysconf(_SC_AVPHYS_PAGES);
+    if (page <= 0 || available <= 0) return;
+    bytes = std::min(bytes, static_cast<size_t>(available) / 2 * static_cast<size_t>(page));
+    constexpr size_t kBlock = 30u << 20;  // under the mmap threshold of 32 MiB
+    std::vector<std::pair<char *, size_t>> blocks;
+    for (size_t left = bytes; left >= size_t{1} << 20;) {
+      const size_t size = std::min(left, kBlock);
+      void *block = std::malloc(size);
+      if (block == nullptr) break;
+      blocks.emplace_back(static_cast<char *>(block), size);
+      left -= size;
+    }
+    for (const auto &block : blocks) std::free(block.first);
+    if (blocks.empty()) return;
+    try {
+      thread_ = std::thread([this, blocks, page] {
+        constexpr size_t kStep = 2u << 20;
+        for (const auto &block : blocks) {
+          // Whole pages inside the block (the pages at its ends hold malloc's headers, touched already).
+          const uintptr_t mask = static_cast<uintptr_t>(page) - 1;
+          const uintptr_t begin = (reinterpret_cast<uintptr_t>(block.first) + mask) & ~mask;
+          const uintptr_t end = (reinterpret_cast<uintptr_t>(block.first) + block.second) & ~mask;
+          for (uintptr_t at = begin; at < end && !stop_; at += kStep) {
+            madvise(reinterpret_cast<void *>(at), std::min<uintptr_t>(kStep, end - at), MADV_POPULATE_WRITE);
+          }
+        }
+      });
+    } catch (const std::system_error &) {
+      // No thread: the memory is faulted in where it is used, as without this.
+    }
+#else
+    (void)bytes;
+#endif
+  }
+  HeapPrefault(const HeapPrefault &) = delete;
+  HeapPrefault &operator=(const HeapPrefault &) = delete;
+  ~HeapPrefault() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
 
 // The largest resident set of this process so far, in bytes (Linux reports kibibytes).
 inline uint64_t PeakMemoryBytes() {
