@@ -279,13 +279,14 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     std::vector<std::vector<CornerIndex>> swap_corners;
     // The coarse level's values (the input's, in this numbering).
     std::vector<IntPosition> coarse_values;
-    // Made by the first coding to need them (the same for either predictor): the corner of each new
-    // vertex's coarse edge, the new vertex of each coarse corner's edge, and without the update step the
+    // From the rebuild's subdivision: the corner of each new vertex's coarse edge, the new vertex of each
+    // coarse corner's edge.
+    std::vector<CornerIndex> corners;
+    std::vector<VertexIndex> edge_vertex;
+    // Made by the first coding to need them (the same for either predictor): without the update step the
     // split and diagonal flags as coded (a coded section is never empty).
     std::once_flag prepared;
     draco::Status prepare_status;
-    std::vector<CornerIndex> corners;
-    std::vector<VertexIndex> edge_vertex;
     std::vector<uint8_t> codes;
   };
   const size_t num_levels = h.levels.size();
@@ -323,6 +324,8 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       LevelRecord &r = records[l - 1];
       r.subdivided = std::move(level.subdivided);
       r.parents = std::move(level.parents);
+      r.corners = std::move(level.parent_corners);
+      r.edge_vertex = std::move(level.edge_vertex);
       r.swap_corners = std::move(level.swap_corners);
     }
     const uint32_t n = level.mesh.num_vertices();
@@ -358,8 +361,6 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   auto prepare = [&](size_t j) -> draco::Status {
     LevelRecord &r = records[j];
     std::call_once(r.prepared, [&] {
-      r.corners = MakeEdgeCorners(r.coarse, r.parents);
-      r.edge_vertex = MakeEdgeVertex(r.coarse, r.corners);
       if (options.lifting) return;
       draco::EncoderBuffer buffer;
       r.prepare_status = EncodeLevelCodes(features, r.coarse, r.coarse_codes, &r.coarse_values, &buffer);
@@ -369,13 +370,24 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   };
   // Level j's connectivity and details (of the prepared record j), appended to *coded; decoded_values:
   // level j's values as the decoder holds them when it starts level j + 1; codes its split and diagonal
-  // flags as coded.
+  // flags as coded. With fine_values (level j + 1's values; only without the update step, where the
+  // decoder predicts from the analysed values themselves) *details are made here as fine_values minus the
+  // predictions, which saves the analysis a second prediction of every new vertex; else they are given.
   auto code_level = [&](size_t j, Predictor predictor, const std::vector<IntPosition> &decoded_values,
-                        const std::vector<IntPosition> &details, const std::vector<uint8_t> &codes,
-                        GeometryCoder *geometry_coder, std::vector<IntPosition> *predicted,
-                        std::vector<uint8_t> *rounding, CodedLevels *coded) -> draco::Status {
+                        const std::vector<IntPosition> *fine_values, std::vector<IntPosition> *details,
+                        const std::vector<uint8_t> &codes, GeometryCoder *geometry_coder,
+                        std::vector<IntPosition> *predicted, std::vector<uint8_t> *rounding,
+                        CodedLevels *coded) -> draco::Status {
     const LevelRecord &r = records[j];
     PredictLevel(predictor, r.coarse, decoded_values, r.parents, r.corners, predicted, rounding);
+    if (fine_values != nullptr) {
+      const uint32_t first_new = r.coarse.num_vertices();
+      details->resize(r.parents.size());
+      for (size_t k = 0; k < details->size(); ++k) {
+        const IntPosition &v = (*fine_values)[first_new + k], &p = (*predicted)[first_new + k];
+        for (int i = 0; i < 3; ++i) (*details)[k][i] = static_cast<int32_t>(int64_t{v[i]} - p[i]);
+      }
+    }
     draco::EncoderBuffer connectivity;
     connectivity.Encode(codes.data(), codes.size());
     const ConnectivityPositions level_geometry = {&decoded_values, predicted, r.coarse.num_vertices()};
@@ -384,7 +396,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     std::vector<uint8_t> geometry;
     DRACO_RETURN_IF_ERROR(geometry_coder->Encode(
         {&r.coarse, &decoded_values, &r.parents, &r.corners, &r.edge_vertex, &fine, predictor, predicted, rounding},
-        details, &geometry));
+        *details, &geometry));
     coded->chunks.PutChunk({connectivity.data(), connectivity.data() + connectivity.size()});
     coded->chunks.PutChunk(geometry);
     coded->connectivity_bytes += connectivity.size();
@@ -403,9 +415,8 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
         DRACO_RETURN_IF_ERROR(prepare(j));
         const LevelRecord &r = records[j];
         const std::vector<IntPosition> &fine_values = j + 1 < num_levels ? records[j + 1].coarse_values : finest_values;
-        AnalyzeLevel(predictor, r.coarse, r.parents, r.corners, fine_values, &details);
-        DRACO_RETURN_IF_ERROR(code_level(j, predictor, r.coarse_values, details, r.codes, &geometry_coder,
-                                         &predicted, &rounding, coded));
+        DRACO_RETURN_IF_ERROR(code_level(j, predictor, r.coarse_values, &fine_values, &details, r.codes,
+                                         &geometry_coder, &predicted, &rounding, coded));
       }
       return draco::OkStatus();
     }
@@ -429,8 +440,8 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       draco::EncoderBuffer codes;
       DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, records[j].coarse, records[j].coarse_codes, &lifted[j], &codes));
       const std::vector<uint8_t> lifted_codes(codes.data(), codes.data() + codes.size());
-      DRACO_RETURN_IF_ERROR(code_level(j, predictor, lifted[j], level_details[j], lifted_codes, &geometry_coder,
-                                       &predicted, &rounding, coded));
+      DRACO_RETURN_IF_ERROR(code_level(j, predictor, lifted[j], nullptr, &level_details[j], lifted_codes,
+                                       &geometry_coder, &predicted, &rounding, coded));
     }
     return draco::OkStatus();
   };

@@ -226,23 +226,6 @@ inline bool DecodeValue(RangeDecoder *rc, const ValueModels &models, int64_t *ou
 
 }  // namespace
 
-std::vector<VertexIndex> MakeEdgeVertex(const CornerTable &coarse, const std::vector<CornerIndex> &corners) {
-  std::vector<VertexIndex> edge_vertex(coarse.num_corners(), kInvalidVertexIndex);
-  for (size_t k = 0; k < corners.size(); ++k) {
-    const VertexIndex v(coarse.num_vertices() + static_cast<uint32_t>(k));
-    edge_vertex[corners[k].value()] = v;
-    const CornerIndex o = coarse.Opposite(Previous(corners[k]));
-    if (o != kInvalidCornerIndex) edge_vertex[Next(o).value()] = v;
-  }
-  return edge_vertex;
-}
-
-std::vector<CornerIndex> MakeEdgeCorners(const CornerTable &coarse, const std::vector<std::array<VertexIndex, 2>> &parents) {
-  std::vector<CornerIndex> corners(parents.size());
-  for (size_t k = 0; k < parents.size(); ++k) corners[k] = coarse.FindHalfEdge(parents[k][0], parents[k][1]);
-  return corners;
-}
-
 draco::Status GeometryCoder::Prepare(const LevelGeometry &level, size_t num_details) {
   const CornerTable &coarse = *level.coarse;
   if (level.parents->size() != num_details || level.corners->size() != num_details ||

@@ -32,10 +32,10 @@ struct LevelGeometry {
   // parents[k]: the coarse edge new vertex coarse->num_vertices() + k splits.
   const std::vector<std::array<VertexIndex, 2>> *parents = nullptr;
   // corners[k]: the corner at parents[k][0] in the face holding parents[k][0] -> parents[k][1]
-  // (SubdivisionResult::parent_corner, or MakeEdgeCorners). Split edges are interior, so it exists.
+  // (SubdivisionResult::parent_corner). Split edges are interior, so it exists.
   const std::vector<CornerIndex> *corners = nullptr;
   // edge_vertex[c]: the new vertex on the coarse edge from corner c to Next(c), or kInvalidVertexIndex
-  // (SubdivisionResult::edge_vertex, or MakeEdgeVertex).
+  // (SubdivisionResult::edge_vertex).
   const std::vector<VertexIndex> *edge_vertex = nullptr;
   // The level itself (after its swaps are undone): its vertices are the coarse ones, then the new ones.
   const CornerTable *fine = nullptr;
@@ -47,12 +47,6 @@ struct LevelGeometry {
   // Optional, with `predicted` (and read only with rounding contexts): PredictLevel's rounding bits of it.
   const std::vector<uint8_t> *rounding = nullptr;
 };
-
-// edge_vertex as Subdivide returns it, from the corners of the new vertices (for the encoder).
-std::vector<VertexIndex> MakeEdgeVertex(const CornerTable &coarse, const std::vector<CornerIndex> &corners);
-
-// corners as above by searching each half-edge (for the encoder; O(new vertices x valence)).
-std::vector<CornerIndex> MakeEdgeCorners(const CornerTable &coarse, const std::vector<std::array<VertexIndex, 2>> &parents);
 
 // The coder's probabilities, carried from one level to the next: one coder per stream, used for levels
 // 1, 2, ... in order by the encoder and the decoder alike.

@@ -30,8 +30,6 @@ Level MakeLevel(uint32_t seed, int bits, size_t cut, Detail detail) {
   level.coarse = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), faces).value();
   level.sub = Subdivide(level.coarse, testdata::RandomSubdivisionCodes(level.coarse, 0.7, seed)).value();
   level.corners = level.sub.parent_corner;
-  EXPECT_EQ(level.corners, MakeEdgeCorners(level.coarse, level.sub.parents));
-  EXPECT_EQ(level.sub.edge_vertex, MakeEdgeVertex(level.coarse, level.corners));
   std::mt19937 rng(seed);
   level.values.resize(level.coarse.num_vertices());
   for (size_t v = 0; v < level.values.size(); ++v) {

@@ -264,6 +264,8 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
       }
     }
     level.parents = std::move(result.parents);
+    level.parent_corners = std::move(result.parent_corner);
+    level.edge_vertex = std::move(result.edge_vertex);
     // The swaps by round, in this numbering; undone from the last round to the first.
     level.swap_rounds.clear();
     for (const EdgeSwap &swap : code.swaps) {

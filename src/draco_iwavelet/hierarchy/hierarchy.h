@@ -58,6 +58,10 @@ struct RebuiltLevel {
   // by round (round r as vertex pairs of this numbering; the last round is undone first).
   uint32_t first_new_vertex = 0;
   std::vector<std::array<VertexIndex, 2>> parents;
+  // Of the level below, as Subdivide made them (SubdivisionResult::parent_corner and edge_vertex): the
+  // corner of each new vertex's coarse edge, and the new vertex on the edge of each coarse corner.
+  std::vector<CornerIndex> parent_corners;
+  std::vector<VertexIndex> edge_vertex;
   CornerTable subdivided;
   std::vector<std::vector<std::array<VertexIndex, 2>>> swap_rounds;
   // The same swaps as the corners they were undone at (CornerTable::Swap's argument), each on the mesh as
