@@ -314,6 +314,10 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     changed.wait(lock, [&] { return ready >= items || done; });
     return ready >= items;
   };
+  auto has = [&](size_t items) {
+    std::lock_guard<std::mutex> lock(mutex);
+    return ready >= items;
+  };
   // Each level as the rebuild visits it completes the record below it and starts its own, so that the
   // codings of record L - 1 run while the rebuild makes level L + 1 (dragon_vrip's coding stage: the
   // codings of its second finest level used to wait for the finest one to be rebuilt).
@@ -357,25 +361,26 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     std::vector<size_t> level_ends;
     size_t connectivity_bytes = 0, geometry_bytes = 0;
   };
-  // The rest of record j, made once by whichever coding needs it first.
+  // Record j's split and diagonal flags as coded without the update step, made once by whichever coding
+  // needs them first.
   auto prepare = [&](size_t j) -> draco::Status {
     LevelRecord &r = records[j];
     std::call_once(r.prepared, [&] {
-      if (options.lifting) return;
       draco::EncoderBuffer buffer;
       r.prepare_status = EncodeLevelCodes(features, r.coarse, r.coarse_codes, &r.coarse_values, &buffer);
       r.codes.assign(buffer.data(), buffer.data() + buffer.size());
     });
     return r.prepare_status;
   };
-  // Level j's connectivity and details (of the prepared record j), appended to *coded; decoded_values:
-  // level j's values as the decoder holds them when it starts level j + 1; codes its split and diagonal
-  // flags as coded. With fine_values (level j + 1's values; only without the update step, where the
+  // Level j's connectivity and details (of record j), appended to *coded; decoded_values: level j's
+  // values as the decoder holds them when it starts level j + 1; codes its split and diagonal flags as
+  // coded, or null for the prepared ones (record j's, made at the end if no coding has made them yet:
+  // the other coding need not wait for them). With fine_values (level j + 1's values; only without the update step, where the
   // decoder predicts from the analysed values themselves) *details are made here as fine_values minus the
   // predictions, which saves the analysis a second prediction of every new vertex; else they are given.
   auto code_level = [&](size_t j, Predictor predictor, const std::vector<IntPosition> &decoded_values,
                         const std::vector<IntPosition> *fine_values, std::vector<IntPosition> *details,
-                        const std::vector<uint8_t> &codes, GeometryCoder *geometry_coder,
+                        const std::vector<uint8_t> *codes, GeometryCoder *geometry_coder,
                         std::vector<IntPosition> *predicted, std::vector<uint8_t> *rounding,
                         CodedLevels *coded) -> draco::Status {
     const LevelRecord &r = records[j];
@@ -388,16 +393,21 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
         for (int i = 0; i < 3; ++i) (*details)[k][i] = static_cast<int32_t>(int64_t{v[i]} - p[i]);
       }
     }
-    draco::EncoderBuffer connectivity;
-    connectivity.Encode(codes.data(), codes.size());
+    draco::EncoderBuffer swaps;
     const ConnectivityPositions level_geometry = {&decoded_values, predicted, r.coarse.num_vertices()};
-    DRACO_RETURN_IF_ERROR(EncodeLevelSwaps(features, r.subdivided, r.swap_corners, level_geometry, &connectivity));
+    DRACO_RETURN_IF_ERROR(EncodeLevelSwaps(features, r.subdivided, r.swap_corners, level_geometry, &swaps));
     const CornerTable &fine = j + 1 < num_levels ? records[j + 1].coarse : finest;  // the level's own mesh
     std::vector<uint8_t> geometry;
     DRACO_RETURN_IF_ERROR(geometry_coder->Encode(
         {&r.coarse, &decoded_values, &r.parents, &r.corners, &r.edge_vertex, &fine, predictor, predicted, rounding},
         *details, &geometry));
-    coded->chunks.PutChunk({connectivity.data(), connectivity.data() + connectivity.size()});
+    if (codes == nullptr) {
+      DRACO_RETURN_IF_ERROR(prepare(j));
+      codes = &r.codes;
+    }
+    std::vector<uint8_t> connectivity(codes->begin(), codes->end());
+    connectivity.insert(connectivity.end(), swaps.data(), swaps.data() + swaps.size());
+    coded->chunks.PutChunk(connectivity);
     coded->chunks.PutChunk(geometry);
     coded->connectivity_bytes += connectivity.size();
     coded->geometry_bytes += geometry.size();
@@ -411,11 +421,13 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     GeometryCoder geometry_coder(features.rounding_contexts);
     if (!options.lifting) {
       for (size_t j = 0; j < num_levels; ++j) {
+        // Record j's codes need level j only: made here when the next level is still being rebuilt.
+        if (!wait_for(j + 1)) return Error("the levels could not be rebuilt");
+        if (!has(j + 2)) DRACO_RETURN_IF_ERROR(prepare(j));
         if (!wait_for(j + 2)) return Error("the levels could not be rebuilt");
-        DRACO_RETURN_IF_ERROR(prepare(j));
         const LevelRecord &r = records[j];
         const std::vector<IntPosition> &fine_values = j + 1 < num_levels ? records[j + 1].coarse_values : finest_values;
-        DRACO_RETURN_IF_ERROR(code_level(j, predictor, r.coarse_values, &fine_values, &details, r.codes,
+        DRACO_RETURN_IF_ERROR(code_level(j, predictor, r.coarse_values, &fine_values, &details, nullptr,
                                          &geometry_coder, &predicted, &rounding, coded));
       }
       return draco::OkStatus();
@@ -426,7 +438,6 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     std::vector<IntPosition> level_values = finest_values, update;
     for (size_t j = num_levels; j-- > 0;) {
       const LevelRecord &r = records[j];
-      DRACO_RETURN_IF_ERROR(prepare(j));
       AnalyzeLevel(predictor, r.coarse, r.parents, r.corners, level_values, &level_details[j]);
       level_values.resize(r.coarse.num_vertices());
       // No update of the base vertices: their values travel in the Draco stream encoded above.
@@ -440,7 +451,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       draco::EncoderBuffer codes;
       DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, records[j].coarse, records[j].coarse_codes, &lifted[j], &codes));
       const std::vector<uint8_t> lifted_codes(codes.data(), codes.data() + codes.size());
-      DRACO_RETURN_IF_ERROR(code_level(j, predictor, lifted[j], nullptr, &level_details[j], lifted_codes,
+      DRACO_RETURN_IF_ERROR(code_level(j, predictor, lifted[j], nullptr, &level_details[j], &lifted_codes,
                                        &geometry_coder, &predicted, &rounding, coded));
     }
     return draco::OkStatus();
