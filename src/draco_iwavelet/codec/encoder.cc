@@ -1,8 +1,10 @@
 #include "draco_iwavelet/codec/encoder.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <new>
 #include <string>
@@ -318,6 +320,30 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     std::lock_guard<std::mutex> lock(mutex);
     return ready >= items;
   };
+  // While the rebuild runs, the codings share threads - 1 cores (at least one), so that the rebuild, on
+  // which every coding waits, has a core of its own: three threads on two cores gave it two thirds of
+  // one, and the codings of dragon_vrip's second finest level waited for it with a core idle. Each
+  // coding holds a slot while it works on a level; the rebuild's end opens them all.
+  const int coding_slots = std::max(1, options.threads - 1);
+  int busy_slots = 0;
+  auto take_slot = [&] {
+    std::unique_lock<std::mutex> lock(mutex);
+    changed.wait(lock, [&] { return done || busy_slots < coding_slots; });
+    ++busy_slots;
+  };
+  auto give_slot = [&] {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      --busy_slots;
+    }
+    changed.notify_all();
+  };
+  // A slot for the scope of one level's work.
+  struct Slot {
+    Slot(const std::function<void()> &take, std::function<void()> give) : give_(std::move(give)) { take(); }
+    ~Slot() { give_(); }
+    std::function<void()> give_;
+  };
   // Each level as the rebuild visits it completes the record below it and starts its own, so that the
   // codings of record L - 1 run while the rebuild makes level L + 1 (dragon_vrip's coding stage: the
   // codings of its second finest level used to wait for the finest one to be rebuilt).
@@ -423,10 +449,14 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       for (size_t j = 0; j < num_levels; ++j) {
         // Record j's codes need level j only: made here when the next level is still being rebuilt.
         if (!wait_for(j + 1)) return Error("the levels could not be rebuilt");
-        if (!has(j + 2)) DRACO_RETURN_IF_ERROR(prepare(j));
+        if (!has(j + 2)) {
+          const Slot slot(take_slot, give_slot);
+          DRACO_RETURN_IF_ERROR(prepare(j));
+        }
         if (!wait_for(j + 2)) return Error("the levels could not be rebuilt");
         const LevelRecord &r = records[j];
         const std::vector<IntPosition> &fine_values = j + 1 < num_levels ? records[j + 1].coarse_values : finest_values;
+        const Slot slot(take_slot, give_slot);
         DRACO_RETURN_IF_ERROR(code_level(j, predictor, r.coarse_values, &fine_values, &details, nullptr,
                                          &geometry_coder, &predicted, &rounding, coded));
       }
