@@ -607,7 +607,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   EncodeStats &out_stats = stats != nullptr ? *stats : local;
   start = Clock::now();
   const Hierarchy h = BuildHierarchy(table, options.near_midpoints == Near::kAlways ? near_options : hierarchy_options, &values);
-  const uint32_t far_split_percent = FarSplitPercent(h, values);
+  const uint32_t far_split_percent = FarSplitPercent(h, values, options.threads);
   hierarchy_seconds += SecondsSince(start);
   start = Clock::now();
   DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, encode_hierarchy(h, &out_stats));

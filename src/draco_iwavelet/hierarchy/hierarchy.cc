@@ -5,6 +5,7 @@
 
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "draco_iwavelet/hierarchy/subdivision_cases.h"
+#include "draco_iwavelet/mesh/for_ranges.h"
 
 namespace draco_iwavelet {
 namespace {
@@ -312,17 +313,29 @@ draco::Status UndoSwapRound(const std::vector<std::array<VertexIndex, 2>> &edges
   return draco::OkStatus();
 }
 
-uint32_t FarSplitPercent(const Hierarchy &h, const GuidePositions &positions) {
+uint32_t FarSplitPercent(const Hierarchy &h, const GuidePositions &positions, int threads) {
   uint64_t splits = 0, far = 0;
   for (const LevelCode &level : h.levels) {
-    for (const CoarseFace &face : level.faces) {
-      for (int i = 0; i < 3; ++i) {
-        const VertexIndex m = face.midpoint[i];
-        if (m == kInvalidVertexIndex) continue;
-        const auto &a = positions[face.corner[i].value()], &b = positions[face.corner[(i + 1) % 3].value()];
-        ++splits;
-        far += GuideMidpointOffset(positions[m.value()], a, b) > GuideSquaredDistance(a, b) ? 1 : 0;
+    const uint32_t n = static_cast<uint32_t>(level.faces.size());
+    const int parts = n >= CornerTable::kParallelFaces ? std::min(std::max(threads, 1), 8) : 1;
+    std::vector<std::array<uint64_t, 2>> counts(parts, {0, 0});  // per range: splits, far ones
+    ForRanges(n, parts, [&](uint32_t begin, uint32_t end, int part) {
+      uint64_t part_splits = 0, part_far = 0;
+      for (uint32_t f = begin; f < end; ++f) {
+        const CoarseFace &face = level.faces[f];
+        for (int i = 0; i < 3; ++i) {
+          const VertexIndex m = face.midpoint[i];
+          if (m == kInvalidVertexIndex) continue;
+          const auto &a = positions[face.corner[i].value()], &b = positions[face.corner[(i + 1) % 3].value()];
+          ++part_splits;
+          part_far += GuideMidpointOffset(positions[m.value()], a, b) > GuideSquaredDistance(a, b) ? 1 : 0;
+        }
       }
+      counts[part] = {part_splits, part_far};
+    });
+    for (const auto &c : counts) {
+      splits += c[0];
+      far += c[1];
     }
   }
   return splits == 0 ? 0 : static_cast<uint32_t>(far * 100 / splits);

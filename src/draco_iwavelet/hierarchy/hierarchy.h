@@ -114,7 +114,9 @@ std::vector<LevelStats> ComputeLevelStats(const Hierarchy &hierarchy);
 // The share in percent (rounded down) of the splits of `hierarchy` (each split edge of each coarse face,
 // so a new vertex counts once per coarse face about its edge) whose new vertex v lies outside the sphere
 // over its edge a-b, |2 v - a - b| > |a - b|, in `positions` (one per input vertex). 0 for no split.
-uint32_t FarSplitPercent(const Hierarchy &hierarchy, const GuidePositions &positions);
+// Levels of CornerTable::kParallelFaces faces or more on up to `threads` threads (at most 8); the same
+// result on any number.
+uint32_t FarSplitPercent(const Hierarchy &hierarchy, const GuidePositions &positions, int threads = 1);
 
 // True when the two face lists hold the same oriented triangles (each up to rotation of its corners).
 bool SameOrientedTriangles(std::vector<Face> a, std::vector<Face> b);

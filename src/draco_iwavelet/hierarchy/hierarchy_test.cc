@@ -205,6 +205,28 @@ TEST(HierarchyTest, EncoderStopKeepsTheLevelsThatRemoveAFifth) {
   EXPECT_GT(shorter, 0);
 }
 
+TEST(HierarchyTest, FarSplitPercentDoesNotDependOnTheThreads) {
+  // A level of CornerTable::kParallelFaces coarse faces or more is counted in ranges on several threads.
+  const IndexedMesh mesh = testdata::GyroidBall(110, 2.0f);
+  const CornerTable input = Table(mesh);
+  // Positions in units of 1/1000, every vertex moved by up to 0.4 of a typical edge: some splits lie far
+  // from their edges.
+  GuidePositions guide(mesh.positions.size());
+  uint32_t state = 12345;
+  for (size_t v = 0; v < guide.size(); ++v) {
+    for (int i = 0; i < 3; ++i) {
+      state = state * 1664525u + 1013904223u;
+      guide[v][i] = static_cast<int32_t>(std::lround(mesh.positions[v][i] * 1000.0f)) + static_cast<int32_t>(state >> 28) - 8;
+    }
+  }
+  const Hierarchy h = BuildHierarchy(input, HierarchyOptions(), &guide);
+  ASSERT_FALSE(h.levels.empty());
+  ASSERT_GE(h.levels.back().faces.size(), CornerTable::kParallelFaces);
+  const uint32_t one = FarSplitPercent(h, guide);
+  EXPECT_GT(one, 0u);
+  for (const int threads : {2, 3, 8}) EXPECT_EQ(FarSplitPercent(h, guide, threads), one) << threads << " threads";
+}
+
 TEST(HierarchyTest, CorruptHierarchiesFailCleanly) {
   const CornerTable input = Table(testdata::GenusSurface(3, 40));
   const Hierarchy good = BuildHierarchy(input, HierarchyOptions());
