@@ -185,9 +185,11 @@ CornerTable CornerTable::AdoptCornersAndOpposites(uint32_t num_vertices,
     CornerIndex &first = t.vertex_corner_[t.corner_vertex_[ci]];
     if (first == kInvalidCornerIndex) first = ci;
   }
+  // Only the fans with a boundary need their first corner: the vertices of corners with no face clockwise.
   if (t.has_boundary_) {
-    for (uint32_t v = 0; v < num_vertices; ++v) {
-      if (t.vertex_corner_[VertexIndex(v)] != kInvalidCornerIndex) t.RewindToFirstCorner(VertexIndex(v));
+    for (uint32_t c = 0; c < n; ++c) {
+      const CornerIndex ci(c);
+      if (t.opposite_[Previous(ci)] == kInvalidCornerIndex) t.RewindToFirstCorner(t.corner_vertex_[ci]);
     }
   }
   return t;
@@ -257,6 +259,7 @@ void CornerTable::Swap(CornerIndex c) {
   const VertexIndex b = corner_vertex_[cn];
   const VertexIndex x = corner_vertex_[cp];
   const VertexIndex d = corner_vertex_[o];
+  const std::array<bool, 4> rewind = BoundaryVertices({a, b, x, d});
   const CornerIndex across_xa = opposite_[cn];  // neighbour across x->a
   const CornerIndex across_bd = opposite_[on];  // neighbour across b->d
   // Face f = (a, b, x) becomes (a, b, d); face g = (d, x, b) becomes (d, x, a).
@@ -270,7 +273,18 @@ void CornerTable::Swap(CornerIndex c) {
   opposite_[on] = cn;
   if (vertex_corner_[b] == op) vertex_corner_[b] = cn;
   if (vertex_corner_[x] == cp) vertex_corner_[x] = on;
-  for (const VertexIndex &v : {a, b, x, d}) RewindToFirstCorner(v);
+  RewindBoundaryVertices({a, b, x, d}, rewind);
+}
+
+std::array<bool, 4> CornerTable::BoundaryVertices(const std::array<VertexIndex, 4> &v) const {
+  if (!has_boundary_) return {false, false, false, false};
+  return {IsBoundaryVertex(v[0]), IsBoundaryVertex(v[1]), IsBoundaryVertex(v[2]), IsBoundaryVertex(v[3])};
+}
+
+void CornerTable::RewindBoundaryVertices(const std::array<VertexIndex, 4> &v, const std::array<bool, 4> &boundary) {
+  for (int i = 0; i < 4; ++i) {
+    if (boundary[i]) RewindToFirstCorner(v[i]);
+  }
 }
 
 void CornerTable::RewindToFirstCorner(VertexIndex v) {
@@ -289,6 +303,7 @@ void CornerTable::Unswap(CornerIndex c) {
   const CornerIndex o = Previous(opposite_[cn]);
   const CornerIndex on = Next(o), op = Previous(o);
   const VertexIndex a = corner_vertex_[c], b = corner_vertex_[cn], d = corner_vertex_[o], x = corner_vertex_[on];
+  const std::array<bool, 4> rewind = BoundaryVertices({a, b, x, d});
   const CornerIndex across_bd = opposite_[c], across_xa = opposite_[o];
   corner_vertex_[cp] = x;
   corner_vertex_[op] = b;
@@ -300,7 +315,7 @@ void CornerTable::Unswap(CornerIndex c) {
   if (across_bd != kInvalidCornerIndex) opposite_[across_bd] = on;
   if (vertex_corner_[a] == op) vertex_corner_[a] = c;
   if (vertex_corner_[d] == cp) vertex_corner_[d] = o;
-  for (const VertexIndex &v : {a, b, x, d}) RewindToFirstCorner(v);
+  RewindBoundaryVertices({a, b, x, d}, rewind);
 }
 
 draco::Status CornerTable::Validate() const { return ValidateIn(1); }

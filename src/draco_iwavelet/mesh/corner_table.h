@@ -155,6 +155,11 @@ class CornerTable {
                                             std::vector<VertexIndex> *split_origin, int parts);
   draco::Status ValidateIn(int parts) const;
   void RewindToFirstCorner(VertexIndex v);
+  // Around a swap: which of its four vertices are on a boundary (before it; a swap, of an interior edge,
+  // keeps every vertex's boundary status), and the rewinding of those after it. An interior vertex's
+  // corner may be any of its fan's, so only boundary fans are walked.
+  std::array<bool, 4> BoundaryVertices(const std::array<VertexIndex, 4> &v) const;
+  void RewindBoundaryVertices(const std::array<VertexIndex, 4> &v, const std::array<bool, 4> &boundary);
 
   draco::IndexTypeVector<CornerIndex, VertexIndex> corner_vertex_;
   draco::IndexTypeVector<CornerIndex, CornerIndex> opposite_;
