@@ -400,10 +400,11 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   };
   // Level j's connectivity and details (of record j), appended to *coded; decoded_values: level j's
   // values as the decoder holds them when it starts level j + 1; codes its split and diagonal flags as
-  // coded, or null for the prepared ones (record j's, made at the end if no coding has made them yet:
-  // the other coding need not wait for them). With fine_values (level j + 1's values; only without the update step, where the
-  // decoder predicts from the analysed values themselves) *details are made here as fine_values minus the
-  // predictions, which saves the analysis a second prediction of every new vertex; else they are given.
+  // coded, or null for the prepared ones (made at the end if no coding has made them yet, so that the
+  // other coding need not wait for them). With fine_values (level j + 1's values; only without the
+  // update step, where the decoder predicts from the analysed values themselves) *details are made here
+  // as fine_values minus the predictions, which saves the analysis a second prediction of every new
+  // vertex; else they are given.
   auto code_level = [&](size_t j, Predictor predictor, const std::vector<IntPosition> &decoded_values,
                         const std::vector<IntPosition> *fine_values, std::vector<IntPosition> *details,
                         const std::vector<uint8_t> *codes, GeometryCoder *geometry_coder,

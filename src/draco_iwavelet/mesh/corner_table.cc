@@ -376,10 +376,6 @@ draco::Status CornerTable::ValidateIn(int parts) const {
         error = "vertex " + std::to_string(vi) + " has a wrong vertex corner";
         return;
       }
-      if (IsBoundaryVertex(v) && SwingCw(c) != kInvalidCornerIndex) {
-        error = "boundary vertex " + std::to_string(vi) + " does not start at its fan's first corner";
-        return;
-      }
       uint32_t count = 0;
       bool repeated = false;
       ForEachCorner(v, [&](CornerIndex cc) {
@@ -390,8 +386,11 @@ draco::Status CornerTable::ValidateIn(int parts) const {
         repeated |= neighbor_stamp[n] == vi;
         neighbor_stamp[n] = vi;
       });
+      // The walk counter-clockwise from the vertex's corner stops at a boundary: fewer corners than the
+      // vertex has when they form more than one fan, or when a boundary fan's corner is not its first.
       if (count != corners_at[vi]) {
-        error = "vertex " + std::to_string(vi) + " is non-manifold (more than one fan)";
+        error = "vertex " + std::to_string(vi) +
+                " is non-manifold (more than one fan) or its corner is not its fan's first";
         return;
       }
       if (repeated) {
