@@ -331,19 +331,19 @@ draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable
   CornerTable mesh = subdivided;
   std::vector<std::vector<CornerIndex>> corners(swap_rounds.size());
   for (size_t r = swap_rounds.size(); r-- > 0;) DRACO_RETURN_IF_ERROR(UndoSwapRound(swap_rounds[r], &mesh, &corners[r]));
-  return EncodeLevelSwaps(features, subdivided, corners, geometry, out);
+  return EncodeUndoneLevelSwaps(features, mesh, corners, geometry, out);
 }
 
-draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable &subdivided,
-                               const std::vector<std::vector<CornerIndex>> &swap_corners,
-                               const ConnectivityPositions &geometry, draco::EncoderBuffer *out) {
+draco::Status EncodeUndoneLevelSwaps(const FormatFeatures &features, const CornerTable &undone,
+                                     const std::vector<std::vector<CornerIndex>> &swap_corners,
+                                     const ConnectivityPositions &geometry, draco::EncoderBuffer *out) {
   if (features.geometric_contexts &&
-      (geometry.fine_values == nullptr || geometry.fine_values->size() < subdivided.num_vertices())) {
+      (geometry.fine_values == nullptr || geometry.fine_values->size() < undone.num_vertices())) {
     return Error("the connectivity contexts need the level's positions");
   }
   draco::EncodeVarint<uint32_t>(static_cast<uint32_t>(swap_corners.size()), out);
-  // The mesh as a round's flags see it, made only for rounds whose flags are coded: rounds from
-  // undone_from on are undone on it.
+  // The mesh as a round's flags see it (the level before that round and the earlier ones are undone),
+  // made only for rounds whose flags are coded: rounds from undone_from on are undone on it.
   std::optional<CornerTable> mesh;
   size_t undone_from = swap_corners.size();
   std::vector<uint8_t> marked;
@@ -359,11 +359,19 @@ draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable
     // Flags only when they save a byte per kFlagPassEdgesPerByte edges (0.1 took the smaller one), so
     // where the list is no longer than that saving the flags cannot win and are not coded at all (most
     // later rounds: their swaps are few).
-    const size_t threshold = features.geometric_contexts ? subdivided.num_faces() * 3 / 2 / kFlagPassEdgesPerByte : 0;
+    const size_t threshold = features.geometric_contexts ? undone.num_faces() * 3 / 2 / kFlagPassEdgesPerByte : 0;
     const bool flags_may_win = as_list.size() > threshold && flag_rounds < kMaxFlagRoundsPerLevel;
     if (flags_may_win) {
-      if (!mesh) mesh = subdivided;
-      // The rounds after r, undone as the rebuild undid them (the corners are from it: no checks).
+      if (!mesh) {
+        // Rounds 0 .. r redone on the level: the reverse of their undoing, the last swap undone first
+        // (Unswap is Swap's exact inverse; the corners are the undoing's own: no checks).
+        mesh = undone;
+        for (size_t q = 0; q <= r; ++q) {
+          for (auto c = swap_corners[q].rbegin(); c != swap_corners[q].rend(); ++c) mesh->Unswap(*c);
+        }
+        undone_from = r + 1;
+      }
+      // The rounds after r, undone as the rebuild undid them.
       for (; undone_from > r + 1; --undone_from) {
         for (const CornerIndex &c : swap_corners[undone_from - 1]) mesh->Swap(c);
       }

@@ -107,12 +107,12 @@ draco::Status EncodeLevelCodes(const FormatFeatures &features, const CornerTable
 draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable &subdivided,
                                const std::vector<std::vector<std::array<VertexIndex, 2>>> &swap_rounds,
                                const ConnectivityPositions &geometry, draco::EncoderBuffer *out);
-// The same from the corners the rounds were undone at (RebuiltLevel::swap_corners, trusted: they come from
-// the encoder's own rebuild), with no lookups; the mesh is copied and swapped only for rounds whose flags
-// are coded.
-draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable &subdivided,
-                               const std::vector<std::vector<CornerIndex>> &swap_corners,
-                               const ConnectivityPositions &geometry, draco::EncoderBuffer *out);
+// The same from the level with every round undone (`undone`) and the corners the rounds were undone at
+// (RebuiltLevel::swap_corners, trusted: they come from the encoder's own rebuild), with no lookups; only
+// for rounds whose flags are coded is the level copied and the rounds up to them redone on it.
+draco::Status EncodeUndoneLevelSwaps(const FormatFeatures &features, const CornerTable &undone,
+                                     const std::vector<std::vector<CornerIndex>> &swap_corners,
+                                     const ConnectivityPositions &geometry, draco::EncoderBuffer *out);
 
 // Reads what EncodeLevelConnectivity wrote for `coarse` with the same features: first the codes
 // (DecodeCodes; one per face, their split flags consistent across interior edges by construction), then,

@@ -275,7 +275,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   // own threads. With the update step the geometry is analysed finest first (the update changes the
   // coarse values each coarser level starts from), after the whole rebuild.
   struct LevelRecord {
-    CornerTable coarse, subdivided;
+    CornerTable coarse;
     std::vector<uint8_t> coarse_codes;
     std::vector<std::array<VertexIndex, 2>> parents;
     std::vector<std::vector<CornerIndex>> swap_corners;
@@ -352,7 +352,6 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     const size_t l = static_cast<size_t>(level.level);
     if (l > 0) {
       LevelRecord &r = records[l - 1];
-      r.subdivided = std::move(level.subdivided);
       r.parents = std::move(level.parents);
       r.corners = std::move(level.parent_corners);
       r.edge_vertex = std::move(level.edge_vertex);
@@ -422,8 +421,8 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     }
     draco::EncoderBuffer swaps;
     const ConnectivityPositions level_geometry = {&decoded_values, predicted, r.coarse.num_vertices()};
-    DRACO_RETURN_IF_ERROR(EncodeLevelSwaps(features, r.subdivided, r.swap_corners, level_geometry, &swaps));
     const CornerTable &fine = j + 1 < num_levels ? records[j + 1].coarse : finest;  // the level's own mesh
+    DRACO_RETURN_IF_ERROR(EncodeUndoneLevelSwaps(features, fine, r.swap_corners, level_geometry, &swaps));
     std::vector<uint8_t> geometry;
     DRACO_RETURN_IF_ERROR(geometry_coder->Encode(
         {&r.coarse, &decoded_values, &r.parents, &r.corners, &r.edge_vertex, &fine, predictor, predicted, rounding},

@@ -280,7 +280,6 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
       level.swap_rounds[swap.round].push_back(
           {VertexIndex(to_rebuilt[edge[0].value()]), VertexIndex(to_rebuilt[edge[1].value()])});
     }
-    level.subdivided = result.mesh;
     level.swap_corners.assign(level.swap_rounds.size(), {});
     for (size_t r = level.swap_rounds.size(); r-- > 0;) {
       DRACO_RETURN_IF_ERROR(UndoSwapRound(level.swap_rounds[r], &result.mesh, &level.swap_corners[r]));

@@ -54,19 +54,19 @@ struct RebuiltLevel {
   std::vector<VertexIndex> input_vertex;  // input vertex of each vertex of mesh
   std::vector<uint8_t> codes;             // S^level in mesh's face order (empty for the finest level)
   // How this level came from the one below (empty for the base): its new vertices, numbered from
-  // first_new_vertex, and their parents; the mesh as subdivision made it, and the swaps undone on it,
-  // by round (round r as vertex pairs of this numbering; the last round is undone first).
+  // first_new_vertex, and their parents; the swaps undone on the mesh as subdivision made it, by round
+  // (round r as vertex pairs of this numbering; the last round is undone first).
   uint32_t first_new_vertex = 0;
   std::vector<std::array<VertexIndex, 2>> parents;
   // Of the level below, as Subdivide made them (SubdivisionResult::parent_corner and edge_vertex): the
   // corner of each new vertex's coarse edge, and the new vertex on the edge of each coarse corner.
   std::vector<CornerIndex> parent_corners;
   std::vector<VertexIndex> edge_vertex;
-  CornerTable subdivided;
   std::vector<std::vector<std::array<VertexIndex, 2>>> swap_rounds;
   // The same swaps as the corners they were undone at (CornerTable::Swap's argument), each on the mesh as
-  // its round found it: from `subdivided`, Swap of these corners round by round, the last round first,
-  // gives `mesh` with no lookups.
+  // its round found it: from the subdivided mesh, Swap of these corners round by round, the last round
+  // first, gives `mesh` with no lookups, and from `mesh` CornerTable::Unswap of them in the reverse order
+  // gives the subdivided mesh back (EncodeUndoneLevelSwaps).
   std::vector<std::vector<CornerIndex>> swap_corners;
 };
 
@@ -84,7 +84,7 @@ std::vector<Face> InputFaces(const RebuiltLevel &level);
 // Rebuilds every level from the base, coarse to fine, by forward subdivision with the codes put into
 // decoder face order, then undoing the swaps; calls visit(level) for each, base first. Fails when the
 // hierarchy is inconsistent (a face or swap of a level that the rebuilt mesh does not have). visit may
-// move parents, subdivided, swap_rounds and swap_corners out of the level (they are not read again, which
+// move parents, parent_corners, edge_vertex, swap_rounds and swap_corners out of the level (they are not read again, which
 // saves copying them per level), and at the finest level everything; elsewhere mesh, input_vertex and
 // codes it must leave as they are.
 draco::Status RebuildLevels(const Hierarchy &hierarchy, const std::function<void(RebuiltLevel &)> &visit);
