@@ -143,8 +143,10 @@ int main(int argc, char **argv) {
   if (!mesh.ok()) return Fail("cannot read '" + input + "': " + mesh.status().error_msg_string());
   const double read_seconds = tools::Seconds(t_read);
   const auto t0 = std::chrono::steady_clock::now();
-  // The heap the encoding will grow by, faulted in on the spare core (tools::HeapPrefault): with one arena
-  // the heap grew by 248 bytes per face encoding dragon_vrip, 244 for mc_gyroid_ball.
+  // About the heap the encoding will use, faulted in on the spare core (tools::HeapPrefault): the heap
+  // grows by 156 to 226 bytes a face beyond what the reader left (gyroid2m, dragon_vrip, mc_gyroid_ball),
+  // and the blocks take what the reader freed first. Peak memory without -> with: dragon_vrip 265 -> 280
+  // MiB, mc_gyroid_ball 186 -> 231, gyroid2m 434 -> 590; 200 a face left dragon_vrip's encode slower.
   constexpr size_t kHeapBytesPerFace = 250;
   const tools::HeapPrefault prefault(options.threads > 1 ? kHeapBytesPerFace * mesh.value()->num_faces() : 0);
   EncodeStats stats;
