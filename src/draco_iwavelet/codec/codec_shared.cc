@@ -342,8 +342,8 @@ draco::Status EncodeUndoneLevelSwaps(const FormatFeatures &features, const Corne
     return Error("the connectivity contexts need the level's positions");
   }
   draco::EncodeVarint<uint32_t>(static_cast<uint32_t>(swap_corners.size()), out);
-  // The mesh as a round's flags see it (the level before that round and the earlier ones are undone),
-  // made only for rounds whose flags are coded: rounds from undone_from on are undone on it.
+  // The mesh as a round's flags see it (the rounds after it undone, that round and the earlier ones not
+  // yet), made only for rounds whose flags are coded: rounds from undone_from on are undone on it.
   std::optional<CornerTable> mesh;
   size_t undone_from = swap_corners.size();
   std::vector<uint8_t> marked;
