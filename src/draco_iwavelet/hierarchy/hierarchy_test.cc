@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <string>
 #include <utility>
 
 #include "draco_iwavelet/codec/encoder.h"
@@ -190,8 +191,9 @@ TEST(HierarchyTest, EncoderStopKeepsTheLevelsThatRemoveAFifth) {
     const std::vector<LevelStats> kept = ComputeLevelStats(codec), all = ComputeLevelStats(deep);
     ASSERT_LE(codec.levels.size(), deep.levels.size());
     const size_t levels = codec.levels.size(), skipped = deep.levels.size() - levels;
-    std::printf("%u faces: %zu levels, base %zu (deeper: %zu levels, base %zu)\n", input.num_faces(), levels,
-                codec.base_faces.size(), deep.levels.size(), deep.base_faces.size());
+    SCOPED_TRACE(std::to_string(input.num_faces()) + " faces: " + std::to_string(levels) + " levels, base " +
+                 std::to_string(codec.base_faces.size()) + " (deeper: " + std::to_string(deep.levels.size()) +
+                 " levels, base " + std::to_string(deep.base_faces.size()) + ")");
     for (size_t j = 0; j < levels; ++j) {
       EXPECT_LE(5 * uint64_t{kept[j].faces}, 4 * uint64_t{kept[j + 1].faces}) << "level " << j;
       EXPECT_EQ(kept[j].faces, all[skipped + j].faces) << "level " << j;
