@@ -211,14 +211,15 @@ TEST(HierarchyTest, FarSplitPercentDoesNotDependOnTheThreads) {
   // A level of CornerTable::kParallelFaces coarse faces or more is counted in ranges on several threads.
   const IndexedMesh mesh = testdata::GyroidBall(110, 2.0f);
   const CornerTable input = Table(mesh);
-  // Positions in units of 1/1000, every vertex moved by up to 0.4 of a typical edge: some splits lie far
-  // from their edges.
+  // Positions in units of 1/1000, every coordinate moved by -8 to +7 units (a linear congruential generator): some
+  // splits then lie far from their edges (checked below: the share is not 0).
   GuidePositions guide(mesh.positions.size());
   uint32_t state = 12345;
   for (size_t v = 0; v < guide.size(); ++v) {
     for (int i = 0; i < 3; ++i) {
       state = state * 1664525u + 1013904223u;
-      guide[v][i] = static_cast<int32_t>(std::lround(mesh.positions[v][i] * 1000.0f)) + static_cast<int32_t>(state >> 28) - 8;
+      const int32_t jitter = static_cast<int32_t>(state >> 28) - 8;
+      guide[v][i] = static_cast<int32_t>(std::lround(mesh.positions[v][i] * 1000.0f)) + jitter;
     }
   }
   const Hierarchy h = BuildHierarchy(input, HierarchyOptions(), &guide);
