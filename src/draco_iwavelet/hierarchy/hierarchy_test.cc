@@ -211,8 +211,8 @@ TEST(HierarchyTest, FarSplitPercentDoesNotDependOnTheThreads) {
   // A level of CornerTable::kParallelFaces coarse faces or more is counted in ranges on several threads.
   const IndexedMesh mesh = testdata::GyroidBall(110, 2.0f);
   const CornerTable input = Table(mesh);
-  // Positions in units of 1/1000, every coordinate moved by -8 to +7 units (a linear congruential generator): some
-  // splits then lie far from their edges (checked below: the share is not 0).
+  // Positions in units of 1/1000, every coordinate moved by -8 to +7 units (a linear congruential
+  // generator): some splits then lie far from their edges (checked below: the share is not 0).
   GuidePositions guide(mesh.positions.size());
   uint32_t state = 12345;
   for (size_t v = 0; v < guide.size(); ++v) {
