@@ -316,7 +316,7 @@ uint32_t FarSplitPercent(const Hierarchy &h, const GuidePositions &positions, in
   uint64_t splits = 0, far = 0;
   for (const LevelCode &level : h.levels) {
     const uint32_t n = static_cast<uint32_t>(level.faces.size());
-    const int parts = n >= CornerTable::kParallelFaces ? std::min(std::max(threads, 1), 8) : 1;
+    const int parts = RangeParts(n, threads);
     std::vector<std::array<uint64_t, 2>> counts(parts, {0, 0});  // per range: splits, far ones
     ForRanges(n, parts, [&](uint32_t begin, uint32_t end, int part) {
       uint64_t part_splits = 0, part_far = 0;

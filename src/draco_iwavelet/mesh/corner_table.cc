@@ -21,13 +21,6 @@ draco::Status FirstError(const std::vector<std::string> &errors) {
   return draco::OkStatus();
 }
 
-// Parts of a table built or checked on several threads: each holds per-vertex scratch arrays, so their
-// number is bounded (memory stays linear in the table, at most kMaxParts arrays a vertex).
-int TableParts(uint32_t num_faces, int threads) {
-  constexpr int kMaxParts = 8;
-  return num_faces >= CornerTable::kParallelFaces ? std::min(std::max(threads, 1), kMaxParts) : 1;
-}
-
 }  // namespace
 
 draco::StatusOr<CornerTable> CornerTable::Create(uint32_t num_vertices, const std::vector<Face> &faces,
@@ -37,7 +30,7 @@ draco::StatusOr<CornerTable> CornerTable::Create(uint32_t num_vertices, const st
 
 draco::StatusOr<CornerTable> CornerTable::Create(uint32_t num_vertices, const std::vector<Face> &faces, int threads) {
   const uint32_t num_faces = static_cast<uint32_t>(std::min<size_t>(faces.size(), UINT32_MAX));
-  return Build(num_vertices, faces, nullptr, TableParts(num_faces, threads));
+  return Build(num_vertices, faces, nullptr, RangeParts(num_faces, threads));
 }
 
 draco::StatusOr<CornerTable> CornerTable::Build(uint32_t num_vertices, const std::vector<Face> &faces,
@@ -182,15 +175,10 @@ CornerTable CornerTable::AdoptCornersAndOpposites(uint32_t num_vertices,
   for (uint32_t c = 0; c < n; ++c) {
     const CornerIndex ci(c);
     t.has_boundary_ |= t.opposite_[ci] == kInvalidCornerIndex;
+    // A boundary fan's corner is its first counter-clockwise, the one with no face clockwise of it (one
+    // per fan: the caller's vertices have one fan each); an interior vertex keeps its lowest corner.
     CornerIndex &first = t.vertex_corner_[t.corner_vertex_[ci]];
-    if (first == kInvalidCornerIndex) first = ci;
-  }
-  // Only the fans with a boundary need their first corner: the vertices of corners with no face clockwise.
-  if (t.has_boundary_) {
-    for (uint32_t c = 0; c < n; ++c) {
-      const CornerIndex ci(c);
-      if (t.opposite_[Previous(ci)] == kInvalidCornerIndex) t.RewindToFirstCorner(t.corner_vertex_[ci]);
-    }
+    if (first == kInvalidCornerIndex || t.opposite_[Previous(ci)] == kInvalidCornerIndex) first = ci;
   }
   return t;
 }
@@ -320,7 +308,7 @@ void CornerTable::Unswap(CornerIndex c) {
 
 draco::Status CornerTable::Validate() const { return ValidateIn(1); }
 
-draco::Status CornerTable::Validate(int threads) const { return ValidateIn(TableParts(num_faces(), threads)); }
+draco::Status CornerTable::Validate(int threads) const { return ValidateIn(RangeParts(num_faces(), threads)); }
 
 draco::Status CornerTable::ValidateIn(int parts) const {
   const uint32_t nv = num_vertices();

@@ -19,6 +19,7 @@
 #include "draco/core/draco_index_type_vector.h"
 #include "draco/core/status.h"
 #include "draco/core/status_or.h"
+#include "draco_iwavelet/mesh/for_ranges.h"
 
 namespace draco_iwavelet {
 
@@ -61,7 +62,7 @@ class CornerTable {
   // As Create(num_vertices, faces), on up to `threads` threads (at most 8) where there are kParallelFaces
   // faces or more: the same table, and on bad input the same message (the first problem in the order
   // above).
-  static constexpr uint32_t kParallelFaces = 1u << 17;
+  static constexpr uint32_t kParallelFaces = kParallelRangeItems;
   static draco::StatusOr<CornerTable> Create(uint32_t num_vertices, const std::vector<Face> &faces, int threads);
 
   // A table from corners whose opposites the caller already knows (forward subdivision derives them from

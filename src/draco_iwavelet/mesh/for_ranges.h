@@ -12,6 +12,16 @@
 
 namespace draco_iwavelet {
 
+// How many ranges a linear pass over n items takes on up to `threads` threads: one below
+// kParallelRangeItems (a thread costs more than it saves there), else the threads, at most
+// kMaxRangeParts (a pass may keep per-range arrays as long as the mesh).
+constexpr uint32_t kParallelRangeItems = 1u << 17;
+constexpr int kMaxRangeParts = 8;
+inline int RangeParts(uint32_t n, int threads) {
+  if (n < kParallelRangeItems) return 1;
+  return threads < 1 ? 1 : threads > kMaxRangeParts ? kMaxRangeParts : threads;
+}
+
 // fn(begin, end, part) for `parts` consecutive ranges of [0, n), on as many threads (the calling thread
 // takes the first; a range no thread can be started for runs here too). An exception on a helper comes
 // back here.
