@@ -185,8 +185,20 @@ TEST(CornerTableTest, ParallelCreateAndValidateEqualTheOneThreadOnes) {
     for (VertexIndex &v : f) v = VertexIndex(v.value() + offset);
     faces.push_back(f);
   }
+  // And a tetrahedron first and another last: no edge of theirs can be swapped (the other diagonal is an
+  // edge already), which the broken tables below use.
+  const uint32_t tetrahedra = offset + static_cast<uint32_t>(grid.positions.size());
+  const auto tetrahedron = [](uint32_t v) {
+    const auto f = [v](uint32_t a, uint32_t b, uint32_t c) {
+      return Face{VertexIndex(v + a), VertexIndex(v + b), VertexIndex(v + c)};
+    };
+    return std::vector<Face>{f(0, 1, 2), f(0, 3, 1), f(0, 2, 3), f(1, 3, 2)};
+  };
+  const std::vector<Face> first_tetrahedron = tetrahedron(tetrahedra), last_tetrahedron = tetrahedron(tetrahedra + 4);
+  faces.insert(faces.begin(), first_tetrahedron.begin(), first_tetrahedron.end());
+  faces.insert(faces.end(), last_tetrahedron.begin(), last_tetrahedron.end());
   ASSERT_GE(faces.size(), CornerTable::kParallelFaces);
-  const uint32_t nv = offset + static_cast<uint32_t>(grid.positions.size());
+  const uint32_t nv = tetrahedra + 8;
   auto one_or = CornerTable::Create(nv, faces);
   ASSERT_TRUE(one_or.ok()) << one_or.status().error_msg_string();
   const CornerTable &one = one_or.value();
@@ -217,6 +229,20 @@ TEST(CornerTableTest, ParallelCreateAndValidateEqualTheOneThreadOnes) {
       const auto got = CornerTable::Create(n, bad[k], threads);
       ASSERT_FALSE(got.ok()) << "case " << k;
       EXPECT_EQ(got.status().error_msg_string(), expected.status().error_msg_string()) << "case " << k;
+    }
+  }
+  // Tables broken after Create by a swap no table may take (in a tetrahedron, one that makes an edge
+  // twice), early and late in the table: Validate on several threads names the same problem.
+  for (const CornerIndex &c : {CornerIndex(0), CornerIndex(one.num_corners() - 1)}) {
+    ASSERT_FALSE(one.CanSwap(c));
+    CornerTable broken = one;
+    broken.Swap(c);
+    const draco::Status expected = broken.Validate();
+    ASSERT_FALSE(expected.ok()) << "swap at corner " << c.value();
+    for (const int threads : {2, 3}) {
+      const draco::Status got = broken.Validate(threads);
+      ASSERT_FALSE(got.ok()) << "swap at corner " << c.value();
+      EXPECT_EQ(got.error_msg_string(), expected.error_msg_string()) << "swap at corner " << c.value();
     }
   }
   std::vector<Face> pinched = faces;
