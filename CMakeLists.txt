@@ -3,60 +3,94 @@ project(draco_iwavelet VERSION 0.1.0 LANGUAGES CXX)
 
 # Progressive, lossless-capable mesh codec on an irregular wavelet hierarchy, built on Draco 1.5.5.
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+# A parent project (add_subdirectory) keeps its own build type and standard settings; standing alone,
+# the project builds Release by default.
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  set(IWAVELET_TOP_LEVEL ON)
+else()
+  set(IWAVELET_TOP_LEVEL OFF)
+endif()
+if(IWAVELET_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type")
 endif()
 
-option(IWAVELET_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(IWAVELET_BUILD_TOOLS "Build the command-line tools" ON)
-option(IWAVELET_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(IWAVELET_BUILD_TESTS "Build the GoogleTest suite" ${IWAVELET_TOP_LEVEL})
+option(IWAVELET_BUILD_TOOLS "Build the command-line tools" ${IWAVELET_TOP_LEVEL})
+option(IWAVELET_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ${IWAVELET_TOP_LEVEL})
+option(IWAVELET_BUILD_FUZZERS "Build the libFuzzer targets (needs clang: CXX=clang++)" OFF)
+option(IWAVELET_INSTALL "Generate the install target" ${IWAVELET_TOP_LEVEL})
 
+include(GNUInstallDirs)
 include(third_party/dependencies.cmake)
 
 set(IWAVELET_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 
-# The error metric is the only user of CGAL; its compile flags (-frounding-math) stay in this one file.
-add_library(iwavelet_metrics OBJECT src/draco_iwavelet/metrics/surface_distance.cc)
-target_include_directories(iwavelet_metrics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(iwavelet_metrics PRIVATE iwavelet_third_party::draco iwavelet_third_party::cgal)
-target_compile_options(iwavelet_metrics PRIVATE ${IWAVELET_WARNINGS})
-set_target_properties(iwavelet_metrics PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
-add_library(iwavelet
+# The decoder alone: a program that only reads streams links this (draco_iwavelet::decoder) and none of
+# the encoder's objects (the inverse subdivision, the hierarchy, the clean-up).
+add_library(iwavelet_decoding
+  src/draco_iwavelet/bitstream/checksum.cc
+  src/draco_iwavelet/bitstream/format.cc
+  src/draco_iwavelet/bitstream/header.cc
+  src/draco_iwavelet/bitstream/layout.cc
   src/draco_iwavelet/mesh/corner_table.cc
   src/draco_iwavelet/mesh/draco_conversion.cc
-  src/draco_iwavelet/mesh/draco_cleanup.cc
   src/draco_iwavelet/hierarchy/subdivision_cases.cc
   src/draco_iwavelet/hierarchy/forward_subdivision.cc
+  src/draco_iwavelet/wavelet/quantization.cc
+  src/draco_iwavelet/wavelet/lifting.cc
+  src/draco_iwavelet/codec/connectivity_decoder.cc
+  src/draco_iwavelet/codec/geometry_coder.cc
+  src/draco_iwavelet/codec/decoder.cc
+  src/draco_iwavelet/iwavelet_decode.cc
+)
+# The whole codec (draco_iwavelet::iwavelet): the encoder on top of the decoder.
+add_library(iwavelet
+  src/draco_iwavelet/mesh/draco_cleanup.cc
   src/draco_iwavelet/hierarchy/level_parts.cc
   src/draco_iwavelet/hierarchy/inverse_subdivision.cc
   src/draco_iwavelet/hierarchy/hierarchy.cc
-  src/draco_iwavelet/wavelet/quantization.cc
-  src/draco_iwavelet/wavelet/lifting.cc
-  src/draco_iwavelet/wavelet/lifting_reference.cc
-  src/draco_iwavelet/codec/codec_shared.cc
-  src/draco_iwavelet/codec/geometry_coder.cc
+  src/draco_iwavelet/codec/connectivity_encoder.cc
   src/draco_iwavelet/codec/encoder.cc
-  src/draco_iwavelet/codec/decoder.cc
-  $<TARGET_OBJECTS:iwavelet_metrics>
+  src/draco_iwavelet/iwavelet_encode.cc
 )
-add_library(iwavelet::iwavelet ALIAS iwavelet)
-target_include_directories(iwavelet PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
-  $<INSTALL_INTERFACE:include>)
-# The encoder codes the two predictors on two threads.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/draco_iwavelet/mesh/input_check.cc)  # TEMP
+  target_sources(iwavelet PRIVATE src/draco_iwavelet/mesh/input_check.cc)
+endif()
+# The encoder codes the two predictors on threads of their own.
 find_package(Threads REQUIRED)
-target_link_libraries(iwavelet PUBLIC iwavelet_third_party::draco Threads::Threads)
-target_compile_options(iwavelet PRIVATE ${IWAVELET_WARNINGS})
+target_link_libraries(iwavelet_decoding PUBLIC iwavelet_third_party::draco)
+target_link_libraries(iwavelet PUBLIC iwavelet_decoding iwavelet_third_party::draco PRIVATE Threads::Threads)
+foreach(lib iwavelet_decoding iwavelet)
+  target_include_directories(${lib} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_options(${lib} PRIVATE ${IWAVELET_WARNINGS})
+  target_compile_features(${lib} PUBLIC cxx_std_17)
+  set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_EXTENSIONS OFF)
+endforeach()
+set_target_properties(iwavelet_decoding PROPERTIES EXPORT_NAME decoder OUTPUT_NAME draco_iwavelet_decoder)
+set_target_properties(iwavelet PROPERTIES EXPORT_NAME iwavelet OUTPUT_NAME draco_iwavelet)
+add_library(draco_iwavelet::iwavelet ALIAS iwavelet)
+add_library(draco_iwavelet::decoder ALIAS iwavelet_decoding)
+
+# The error metric of the comparison tool, the tests and the benchmarks: the only user of CGAL, whose
+# compile flags (-frounding-math) stay in this one library; not part of the codec.
+if(IWAVELET_BUILD_TOOLS OR IWAVELET_BUILD_TESTS OR IWAVELET_BUILD_BENCHMARKS)
+  include(third_party/tool_dependencies.cmake)
+  add_library(iwavelet_metrics STATIC src/draco_iwavelet/metrics/surface_distance.cc)
+  target_include_directories(iwavelet_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(iwavelet_metrics PUBLIC iwavelet_third_party::draco PRIVATE iwavelet_third_party::cgal)
+  target_compile_options(iwavelet_metrics PRIVATE ${IWAVELET_WARNINGS})
+endif()
 
 # Mesh generators shared by tests, benchmarks and tools (icosphere, torus, genus-n, marching cubes).
-add_library(iwavelet_testdata testdata/generators.cc testdata/draco_reference.cc)
+if(IWAVELET_BUILD_TOOLS OR IWAVELET_BUILD_TESTS OR IWAVELET_BUILD_BENCHMARKS OR IWAVELET_BUILD_FUZZERS)
+add_library(iwavelet_testdata STATIC testdata/generators.cc testdata/draco_reference.cc
+            src/draco_iwavelet/wavelet/lifting_reference.cc)
 target_include_directories(iwavelet_testdata PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(iwavelet_testdata PUBLIC iwavelet)
 target_compile_options(iwavelet_testdata PRIVATE ${IWAVELET_WARNINGS})
+endif()
 
 if(IWAVELET_BUILD_TOOLS)
   add_executable(iwavelet_hierarchy tools/iwavelet_hierarchy.cc)
@@ -72,7 +106,7 @@ if(IWAVELET_BUILD_TOOLS)
   add_executable(iwavelet_compare tools/iwavelet_compare.cc tools/compare/comparison.cc tools/compare/report.cc
                                   tools/compare/svg_plot.cc)
   target_include_directories(iwavelet_compare PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(iwavelet_compare PRIVATE iwavelet nlohmann_json::nlohmann_json)
+  target_link_libraries(iwavelet_compare PRIVATE iwavelet iwavelet_metrics nlohmann_json::nlohmann_json)
   target_compile_options(iwavelet_compare PRIVATE ${IWAVELET_WARNINGS})
 endif()
 
@@ -93,7 +127,7 @@ if(IWAVELET_BUILD_TESTS)
     src/draco_iwavelet/metrics/surface_distance_test.cc
     testdata/generators_test.cc
   )
-  target_link_libraries(iwavelet_tests PRIVATE iwavelet iwavelet_testdata GTest::gtest_main)
+  target_link_libraries(iwavelet_tests PRIVATE iwavelet iwavelet_testdata iwavelet_metrics GTest::gtest_main)
   target_compile_options(iwavelet_tests PRIVATE ${IWAVELET_WARNINGS})
   target_compile_definitions(iwavelet_tests PRIVATE
     IWAVELET_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/corpus"
@@ -140,7 +174,7 @@ endif()
 if(IWAVELET_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(iwavelet_bench bench/hierarchy_bench.cc)
-  target_link_libraries(iwavelet_bench PRIVATE iwavelet iwavelet_testdata benchmark::benchmark_main)
+  target_link_libraries(iwavelet_bench PRIVATE iwavelet iwavelet_testdata iwavelet_metrics benchmark::benchmark_main)
   target_compile_options(iwavelet_bench PRIVATE ${IWAVELET_WARNINGS})
   add_executable(iwavelet_codec_table bench/codec_table.cc)
   target_link_libraries(iwavelet_codec_table PRIVATE iwavelet)
@@ -148,4 +182,37 @@ if(IWAVELET_BUILD_BENCHMARKS)
   target_compile_options(iwavelet_codec_table PRIVATE ${IWAVELET_WARNINGS})
   target_compile_definitions(iwavelet_bench PRIVATE
     IWAVELET_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/corpus")
+endif()
+
+# Install and export: headers (the facade and what it includes), both libraries, the CMake package
+# (find_package(draco_iwavelet CONFIG): draco_iwavelet::iwavelet, draco_iwavelet::decoder) and a
+# pkg-config file (draco_iwavelet.pc, draco_iwavelet_decoder.pc).
+if(IWAVELET_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(IWAVELET_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/draco_iwavelet)
+  install(FILES src/draco_iwavelet/iwavelet.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/draco_iwavelet)
+  install(FILES src/draco_iwavelet/bitstream/stream_error.h
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/draco_iwavelet/bitstream)
+  install(TARGETS iwavelet iwavelet_decoding iwavelet_third_party_draco EXPORT draco_iwavelet_targets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT draco_iwavelet_targets NAMESPACE draco_iwavelet:: DESTINATION ${IWAVELET_CMAKE_DIR}
+          FILE draco_iwavelet_targets.cmake)
+  configure_package_config_file(cmake/draco_iwavelet-config.cmake.in
+                                ${CMAKE_CURRENT_BINARY_DIR}/draco_iwavelet-config.cmake
+                                INSTALL_DESTINATION ${IWAVELET_CMAKE_DIR})
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/draco_iwavelet-config-version.cmake
+                                   COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/draco_iwavelet-config.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/draco_iwavelet-config-version.cmake
+          DESTINATION ${IWAVELET_CMAKE_DIR})
+  foreach(pc draco_iwavelet draco_iwavelet_decoder)
+    configure_file(cmake/${pc}.pc.in ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc @ONLY)
+    install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  endforeach()
+  if(IWAVELET_BUILD_TOOLS)
+    install(TARGETS iwavelet_encoder iwavelet_decoder RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
 endif()

@@ -1,12 +1,14 @@
 // iwavelet_decoder: decodes an iwavelet stream into a PLY or OBJ file, where draco_decoder is used.
 //
-//   iwavelet_decoder -i IN -o OUT.ply|OUT.obj [--level K] [--json]
+//   iwavelet_decoder -i IN -o OUT.ply|OUT.obj [--level K] [--bytes N] [--json]
+//   iwavelet_decoder -i IN --info
 #include <chrono>
 #include <cstdio>
 #include <string>
 
-#include "draco_iwavelet/codec/decoder.h"
-#include "draco_iwavelet/mesh/draco_conversion.h"
+#include "draco/io/obj_encoder.h"
+#include "draco/io/ply_encoder.h"
+#include "draco_iwavelet/iwavelet.h"
 #include "nlohmann/json.hpp"
 #include "tools/tool_common.h"
 
@@ -16,7 +18,8 @@ using namespace draco_iwavelet;
 
 void Usage(FILE *out) {
   std::fprintf(out,
-               "Usage: iwavelet_decoder -i IN -o OUT.ply|OUT.obj [--level K] [--json]\n"
+               "Usage: iwavelet_decoder -i IN -o OUT.ply|OUT.obj [--level K] [--bytes N] [--json]\n"
+               "       iwavelet_decoder -i IN --info\n"
                "\n"
                "Decodes an iwavelet stream. Positions come out as Draco's decoder returns them for the\n"
                "same input and quantization.\n"
@@ -24,19 +27,64 @@ void Usage(FILE *out) {
                "  -i IN       input stream\n"
                "  -o OUT      output mesh, .ply or .obj (written only when complete)\n"
                "  --level K   stop after level K (0 = the base mesh); default: all levels\n"
+               "  --bytes N   decode only the first N bytes of the stream, as a progressive loader that\n"
+               "              has fetched them: the finest level they hold whole (they must hold the base)\n"
+               "  --info      print the stream's header and the byte range of each level as JSON, without\n"
+               "              decoding it\n"
                "  --json      print the statistics as one JSON object\n"
                "  -h          this help\n");
 }
 
 int Fail(const std::string &message) { return tools::Fail("iwavelet_decoder", message); }
 
+bool EndsWith(const std::string &s, const std::string &suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+int PrintInfo(const std::string &input, const std::vector<uint8_t> &bytes) {
+  StreamError error = StreamError::kNone;
+  auto info_or = Inspect(bytes.data(), bytes.size(), &error);
+  if (!info_or.ok()) {
+    return Fail("'" + input + "': " + info_or.status().error_msg_string() + " (" + StreamErrorName(error) + ")");
+  }
+  const StreamInfo &info = info_or.value();
+  nlohmann::json out;
+  out["input"] = input;
+  out["bytes"] = bytes.size();
+  out["version"] = std::to_string(info.version_major) + "." + std::to_string(info.version_minor);
+  out["qp"] = info.quantization_bits;
+  out["origin"] = {info.origin[0], info.origin[1], info.origin[2]};
+  out["range"] = info.range;
+  out["predictor"] = info.predictor;
+  out["lifting"] = info.lifting;
+  out["checksums"] = info.checksums;
+  out["vertices"] = info.num_vertices;
+  out["faces"] = info.num_faces;
+  out["levels"] = info.num_levels;
+  out["header_bytes"] = info.header_bytes;
+  out["base_complete"] = info.base_complete;
+  out["base_end"] = info.base_end;
+  nlohmann::json levels = nlohmann::json::array();
+  for (size_t j = 0; j < info.levels.size(); ++j) {
+    const LevelRange &l = info.levels[j];
+    levels.push_back({{"level", j + 1}, {"begin", l.begin}, {"end", l.end},
+                      {"connectivity_bytes", l.connectivity_bytes}, {"geometry_bytes", l.geometry_bytes}});
+  }
+  out["whole_levels"] = levels;
+  out["next_part_end"] = info.next_part_end;
+  out["trailing_bytes"] = info.trailing_bytes;
+  std::printf("%s\n", out.dump(2).c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
   draco_iwavelet::tools::TuneMemory(argv);
   std::string input, output;
-  bool json = false;
-  DecoderOptions options;
+  bool json = false, info = false;
+  int max_level = -1;
+  int64_t prefix_bytes = -1;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
@@ -48,7 +96,13 @@ int main(int argc, char **argv) {
     } else if (arg == "-o" && has_value) {
       output = argv[++i];
     } else if (arg == "--level" && has_value) {
-      if (!tools::ParseInt(argv[++i], 0, 1000, &options.max_level)) return Fail("--level must be 0 or more");
+      if (!tools::ParseInt(argv[++i], 0, 1000, &max_level)) return Fail("--level must be 0 to 1000");
+    } else if (arg == "--bytes" && has_value) {
+      int bytes = 0;
+      if (!tools::ParseInt(argv[++i], 0, INT32_MAX, &bytes)) return Fail("--bytes must be 0 to 2^31 - 1");
+      prefix_bytes = bytes;
+    } else if (arg == "--info") {
+      info = true;
     } else if (arg == "--json") {
       json = true;
     } else {
@@ -56,34 +110,56 @@ int main(int argc, char **argv) {
       return Fail("unknown or incomplete argument '" + arg + "'");
     }
   }
-  if (input.empty() || output.empty()) {
+  if (input.empty() || (output.empty() && !info)) {
     Usage(stderr);
-    return Fail("-i and -o are required");
+    return Fail(info ? "-i is required" : "-i and -o are required");
+  }
+  if (!output.empty() && !EndsWith(output, ".ply") && !EndsWith(output, ".obj")) {
+    return Fail("cannot write '" + output + "': the extension must be .ply or .obj");
   }
   std::vector<uint8_t> bytes;
-  if (!tools::ReadFile(input, &bytes)) return Fail("cannot read '" + input + "'");
+  const std::string read_error = tools::ReadFile(input, &bytes);
+  if (!read_error.empty()) return Fail(read_error);
+  if (info) return PrintInfo(input, bytes);
   const auto t0 = std::chrono::steady_clock::now();
-  auto decoded = Decode(bytes.data(), bytes.size(), options);
-  if (!decoded.ok()) return Fail("'" + input + "': " + decoded.status().error_msg_string());
+  Decoder decoder;
+  decoder.SetMaxLevel(max_level);
+  const size_t size = prefix_bytes < 0 ? bytes.size() : std::min(bytes.size(), static_cast<size_t>(prefix_bytes));
+  auto decoded = prefix_bytes < 0 ? decoder.Decode(bytes.data(), size) : decoder.DecodePrefix(bytes.data(), size);
+  if (!decoded.ok()) {
+    return Fail("'" + input + "': " + decoded.status().error_msg_string() + " (" +
+                StreamErrorName(decoder.last_info().error) + ")");
+  }
   const double seconds = tools::Seconds(t0);
-  const draco::Status written = WriteIndexedMesh(output, decoded.value().mesh.positions, decoded.value().mesh.faces);
-  if (!written.ok()) return Fail(written.error_msg_string());
+  const draco::Mesh &mesh = *decoded.value();
+  draco::EncoderBuffer written;
+  const bool ok = EndsWith(output, ".ply") ? draco::PlyEncoder().EncodeToBuffer(mesh, &written)
+                                           : draco::ObjEncoder().EncodeToBuffer(mesh, &written);
+  if (!ok || !tools::WriteFileAtomically(output, written.data(), written.size())) {
+    return Fail("cannot write '" + output + "'");
+  }
+  const DecodeInfo &result = decoder.last_info();
   if (json) {
     nlohmann::json out;
     out["input"] = input;
     out["output"] = output;
     out["bytes"] = bytes.size();
-    out["level"] = decoded.value().level;
-    out["levels"] = decoded.value().num_levels;
-    out["vertices"] = decoded.value().mesh.positions.size();
-    out["faces"] = decoded.value().mesh.faces.size();
+    out["bytes_used"] = result.bytes_used;
+    out["next_level_end"] = result.next_level_end;
+    out["level"] = result.level;
+    out["levels"] = result.num_levels;
+    out["vertices"] = mesh.num_points();
+    out["faces"] = mesh.num_faces();
     out["decode_seconds"] = seconds;
     out["peak_memory_bytes"] = tools::PeakMemoryBytes();
     std::printf("%s\n", out.dump(2).c_str());
   } else {
-    std::printf("Decoded geometry saved to %s (%.0f ms to decode; level %d of %d, %zu vertices, %zu faces).\n",
-                output.c_str(), 1000 * seconds, decoded.value().level, decoded.value().num_levels,
-                decoded.value().mesh.positions.size(), decoded.value().mesh.faces.size());
+    std::printf("Decoded geometry saved to %s (%.0f ms to decode; level %d of %d, %u vertices, %u faces).\n",
+                output.c_str(), 1000 * seconds, result.level, result.num_levels, mesh.num_points(),
+                mesh.num_faces());
+    if (prefix_bytes >= 0 && result.level < result.num_levels && result.next_level_end > 0) {
+      std::printf("The next level needs the first %zu bytes of the stream.\n", result.next_level_end);
+    }
   }
   return 0;
 }

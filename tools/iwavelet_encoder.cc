@@ -2,7 +2,7 @@
 //
 //   iwavelet_encoder -i IN -o OUT [-qp N] [-cl N|auto] [--lifting] [--coarse-levels all|auto|fewest]
 //                    [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]
-//                    [--threads N] [--part-faces N] [--json]
+//                    [--threads N] [--part-faces N] [--no-checksums] [--format 0.4|0.5] [--json]
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -10,7 +10,8 @@
 #include <string>
 
 #include "draco/io/mesh_io.h"
-#include "draco_iwavelet/codec/encoder.h"
+#include "draco_iwavelet/iwavelet.h"
+#include "draco_iwavelet/iwavelet_tuning.h"
 #include "nlohmann/json.hpp"
 #include "tools/tool_common.h"
 
@@ -22,7 +23,7 @@ void Usage(FILE *out) {
   std::fprintf(out,
                "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-cl N|auto] [--lifting] [--coarse-levels all|auto|fewest]\n"
                "                        [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]\n"
-               "                        [--threads N] [--part-faces N] [--json]\n"
+               "                        [--threads N] [--part-faces N] [--no-checksums] [--format 0.4|0.5] [--json]\n"
                "\n"
                "Encodes the positions and triangles of a mesh (PLY, OBJ, STL, glTF, GLB: what Draco\n"
                "reads) as an irregular wavelet hierarchy: a Draco edgebreaker base mesh, then one chunk\n"
@@ -60,6 +61,10 @@ void Usage(FILE *out) {
                "             in parts of at most N faces (where at least 30 percent of their vertices are\n"
                "             irregular); 0: every level whole, on one thread (on the corpus's large\n"
                "             meshes 0.3 to 0.9 percent smaller, the hierarchy ~1.4 x slower)\n"
+               "  --no-checksums  leave out the CRC-32 of the base and of each level (4 bytes each):\n"
+               "             a damaged stream may then decode to another mesh\n"
+               "  --format 0.4|0.5  the format written (default 0.5; 0.4 has no checksums and no level\n"
+               "             frames, for decoders of that version)\n"
                "  --json     print the statistics as one JSON object\n"
                "  -h         this help\n");
 }
@@ -72,7 +77,8 @@ int main(int argc, char **argv) {
   draco_iwavelet::tools::TuneMemory(argv);
   std::string input, output;
   bool json = false;
-  EncoderOptions options;
+  EncodeOptions options;
+  Encoder::Tuning tuning;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
@@ -84,41 +90,32 @@ int main(int argc, char **argv) {
     } else if (arg == "-o" && has_value) {
       output = argv[++i];
     } else if (arg == "-qp" && has_value) {
-      if (!tools::ParseInt(argv[++i], 1, 30, &options.quantization_bits)) return Fail("-qp must be 1 to 30");
+      if (!tools::ParseInt(argv[++i], 1, 30, &options.position_quantization_bits)) return Fail("-qp must be 1 to 30");
     } else if (arg == "-cl" && has_value) {
       const std::string v = argv[++i];
       if (v == "auto") {
-        options.compression_level = EncoderOptions::kAutoCompressionLevel;
+        options.compression_level = EncodeOptions::kAutoCompressionLevel;
       } else if (!tools::ParseInt(v.c_str(), 0, 10, &options.compression_level)) {
         return Fail("-cl must be 0 to 10 or auto");
       }
     } else if (arg == "--lifting") {
-      options.lifting = true;
+      tuning.lifting = true;
     } else if (arg == "--coarse-levels" && has_value) {
-      using Drop = EncoderOptions::DropCoarseLevels;
-      if (!tools::ParseChoice(argv[++i], {{"all", Drop::kNever}, {"auto", Drop::kSmallMeshes}, {"fewest", Drop::kAlways}},
-                              &options.drop_costly_coarse_levels)) {
+      if (!tools::ParseChoice(argv[++i],
+                              {{"all", Progression::kAllLevels}, {"auto", Progression::kAuto}, {"fewest", Progression::kSmallest}},
+                              &options.progression)) {
         return Fail("--coarse-levels must be all, auto or fewest");
       }
-      // Every level the merge finds: the hierarchy's own (deepest) stop, not the encoder's (a fifth).
-      // Levels are still cut into parts as the encoder cuts them (--part-faces, before or after this).
-      if (options.drop_costly_coarse_levels == Drop::kNever) {
-        const uint32_t part_faces = options.hierarchy.level.part_faces;
-        options.hierarchy = HierarchyOptions();
-        options.hierarchy.level.part_faces = part_faces;
-      }
     } else if (arg == "--predictor" && has_value) {
-      const std::string v = argv[++i];
-      options.choose_predictor = v == "auto";  // both coded, the default (butterfly) first
-      if (!options.choose_predictor &&
-          !tools::ParseChoice(v, {{"butterfly", Predictor::kButterfly}, {"midpoint", Predictor::kMidpoint}},
-                              &options.predictor)) {
+      using P = Encoder::Tuning::Predictor;
+      if (!tools::ParseChoice(argv[++i], {{"auto", P::kAuto}, {"butterfly", P::kButterfly}, {"midpoint", P::kMidpoint}},
+                              &tuning.predictor)) {
         return Fail("--predictor must be auto, butterfly or midpoint");
       }
     } else if (arg == "--near-midpoints" && has_value) {
-      using Near = EncoderOptions::NearMidpoints;
+      using Near = Encoder::Tuning::NearMidpoints;
       if (!tools::ParseChoice(argv[++i], {{"auto", Near::kAuto}, {"never", Near::kNever}, {"always", Near::kAlways}},
-                              &options.near_midpoints)) {
+                              &tuning.near_midpoints)) {
         return Fail("--near-midpoints must be auto, never or always");
       }
     } else if (arg == "--threads" && has_value) {
@@ -126,7 +123,13 @@ int main(int argc, char **argv) {
     } else if (arg == "--part-faces" && has_value) {
       int part_faces = 0;
       if (!tools::ParseInt(argv[++i], 0, INT32_MAX, &part_faces)) return Fail("--part-faces must be 0 to 2^31 - 1");
-      options.hierarchy.level.part_faces = static_cast<uint32_t>(part_faces);
+      tuning.part_faces = part_faces;
+    } else if (arg == "--no-checksums") {
+      options.checksums = false;
+    } else if (arg == "--format" && has_value) {
+      if (!tools::ParseChoice(argv[++i], {{"0.4", 4}, {"0.5", 5}}, &tuning.format_minor)) {
+        return Fail("--format must be 0.4 or 0.5");
+      }
     } else if (arg == "--json") {
       json = true;
     } else {
@@ -149,40 +152,47 @@ int main(int argc, char **argv) {
   // MiB, mc_gyroid_ball 186 -> 231, gyroid2m 434 -> 590; 200 a face left dragon_vrip's encode slower.
   constexpr size_t kHeapBytesPerFace = 250;
   const tools::HeapPrefault prefault(options.threads > 1 ? kHeapBytesPerFace * mesh.value()->num_faces() : 0);
-  EncodeStats stats;
-  auto bytes = Encode(*mesh.value(), options, &stats);
-  if (!bytes.ok()) return Fail("'" + input + "': " + bytes.status().error_msg_string());
+  Encoder encoder;
+  encoder.SetOptions(options);
+  encoder.SetTuning(tuning);
+  draco::EncoderBuffer buffer;
+  const draco::Status encoded = encoder.EncodeMeshToBuffer(*mesh.value(), &buffer);
+  if (!encoded.ok()) return Fail("'" + input + "': " + encoded.error_msg_string());
   const double seconds = tools::Seconds(t0);
-  if (!tools::WriteFileAtomically(output, bytes.value())) return Fail("cannot write '" + output + "'");
+  const EncodeStats &stats = encoder.last_stats();
+  if (!tools::WriteFileAtomically(output, buffer.data(), buffer.size())) return Fail("cannot write '" + output + "'");
   if (json) {
     nlohmann::json out;
     out["input"] = input;
     out["output"] = output;
-    out["qp"] = options.quantization_bits;
-    if (options.compression_level == EncoderOptions::kAutoCompressionLevel) {
+    out["qp"] = options.position_quantization_bits;
+    out["format"] = "0." + std::to_string(tuning.format_minor);
+    out["checksums"] = options.checksums && tuning.format_minor >= 5;
+    if (options.compression_level == EncodeOptions::kAutoCompressionLevel) {
       out["cl"] = "auto";
     } else {
       out["cl"] = options.compression_level;
     }
     out["base_cl"] = stats.base_compression_level;
     out["threads"] = options.threads;
-    out["part_faces"] = options.hierarchy.level.part_faces;
+    out["part_faces"] = stats.part_faces;
     out["far_split_percent"] = stats.far_split_percent;
     out["near_midpoints"] = stats.near_midpoints;
     out["vertices"] = stats.vertices;
     out["faces"] = stats.faces;
     out["levels"] = stats.levels;
-    out["predictor"] = stats.predictor == Predictor::kMidpoint ? "midpoint" : "butterfly";
+    out["predictor"] = stats.predictor;
     out["base_vertices"] = stats.base_vertices;
     out["base_faces"] = stats.base_faces;
     out["bytes"] = {{"total", stats.total_bytes}, {"header", stats.header_bytes}, {"base", stats.base_bytes},
                     {"connectivity", stats.connectivity_bytes}, {"geometry", stats.geometry_bytes}};
     out["bits_per_vertex"] = 8.0 * stats.total_bytes / stats.vertices;
-    out["cleanup"] = {{"input_faces", stats.cleanup.input_faces},
-                      {"input_positions", stats.cleanup.input_values},
-                      {"dropped_faces", stats.cleanup.dropped_faces},
-                      {"unreferenced_positions", stats.cleanup.unreferenced_values},
-                      {"split_vertices", stats.cleanup.split_vertices}};
+    out["cleanup"] = {{"input_faces", stats.input_faces},
+                      {"input_positions", stats.input_positions},
+                      {"dropped_faces", stats.dropped_faces},
+                      {"unreferenced_positions", stats.unreferenced_positions},
+                      {"split_vertices", stats.split_vertices}};
+    out["level_end_bytes"] = stats.level_end_bytes;
     out["encode_seconds"] = seconds;
     out["stage_seconds"] = {{"cleanup", stats.cleanup_seconds}, {"hierarchy", stats.hierarchy_seconds},
                             {"coding", stats.coding_seconds}};
@@ -192,19 +202,19 @@ int main(int argc, char **argv) {
   } else {
     std::printf("Encoder options:\n  Compression level = %d%s (base mesh)\n  Positions: Quantization = %d bits\n\n",
                 stats.base_compression_level,
-                options.compression_level == EncoderOptions::kAutoCompressionLevel ? " (auto)" : "",
-                options.quantization_bits);
+                options.compression_level == EncodeOptions::kAutoCompressionLevel ? " (auto)" : "",
+                options.position_quantization_bits);
     std::printf("Encoded mesh saved to %s (%.0f ms to encode).\n", output.c_str(), 1000 * seconds);
     std::printf("Encoded size = %zu bytes (%.2f bits per vertex: base %zu, connectivity %zu, geometry %zu, "
                 "header %zu; %u levels, base %u faces%s)\n",
                 stats.total_bytes, 8.0 * stats.total_bytes / stats.vertices, stats.base_bytes,
                 stats.connectivity_bytes, stats.geometry_bytes, stats.header_bytes, stats.levels, stats.base_faces,
                 stats.near_midpoints ? "; splits near midpoints only" : "");
-    const CleanupStats &c = stats.cleanup;
-    if (c.dropped_faces + c.unreferenced_values + c.split_vertices > 0) {
+    const EncodeStats &c = stats;
+    if (c.dropped_faces + c.unreferenced_positions + c.split_vertices > 0) {
       std::printf("As Draco's edgebreaker does: dropped %u faces with a repeated vertex and %u unused positions, "
                   "split %u vertices at non-manifold edges or vertices\n",
-                  c.dropped_faces, c.unreferenced_values, c.split_vertices);
+                  c.dropped_faces, c.unreferenced_positions, c.split_vertices);
     }
   }
   return 0;

@@ -4,6 +4,7 @@
 #define DRACO_IWAVELET_TOOLS_TOOL_COMMON_H_
 
 #include <sys/resource.h>
+#include <sys/stat.h>
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
@@ -13,6 +14,7 @@
 #endif
 
 #include <algorithm>
+#include <cerrno>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -21,6 +23,7 @@
 #include <cstring>
 #include <fstream>
 #include <initializer_list>
+#include <new>
 #include <iterator>
 #include <string>
 #include <system_error>
@@ -184,11 +187,27 @@ bool ParseChoice(const std::string &text, std::initializer_list<std::pair<const 
   return false;
 }
 
-inline bool ReadFile(const std::string &path, std::vector<uint8_t> *bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  bytes->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return !in.bad();
+// Reads a whole file; "" on success, else a message naming the file and what is wrong (missing, a
+// directory or other non-regular file, unreadable). Never throws.
+inline std::string ReadFile(const std::string &path, std::vector<uint8_t> *bytes) {
+  struct stat info {};
+  if (stat(path.c_str(), &info) != 0) return "cannot read '" + path + "': " + std::strerror(errno);
+  if (S_ISDIR(info.st_mode)) return "cannot read '" + path + "': it is a directory";
+  if (!S_ISREG(info.st_mode)) return "cannot read '" + path + "': not a regular file";
+  std::FILE *file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) return "cannot read '" + path + "': " + std::strerror(errno);
+  bytes->clear();
+  try {
+    bytes->resize(static_cast<size_t>(info.st_size));
+  } catch (const std::bad_alloc &) {
+    std::fclose(file);
+    return "cannot read '" + path + "': too large for memory";
+  }
+  const size_t got = bytes->empty() ? 0 : std::fread(bytes->data(), 1, bytes->size(), file);
+  const bool failed = std::ferror(file) != 0;
+  std::fclose(file);
+  if (failed || got != bytes->size()) return "cannot read '" + path + "': read error";
+  return "";
 }
 
 // Writes to path.partial and renames it over path only when complete.

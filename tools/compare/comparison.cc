@@ -11,8 +11,7 @@
 #include "draco/compression/decode.h"
 #include "draco/compression/encode.h"
 #include "draco/io/mesh_io.h"
-#include "draco_iwavelet/codec/decoder.h"
-#include "draco_iwavelet/codec/encoder.h"
+#include "draco_iwavelet/iwavelet.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 
 namespace draco_iwavelet {
@@ -146,26 +145,37 @@ draco::StatusOr<MeshComparison> CompareMesh(const std::string &path, const Compa
   // This codec.
   CodecResult &r = out.codecs[0];
   r.codec = "iwavelet";
-  EncoderOptions encoder_options;
-  encoder_options.quantization_bits = qp;
-  EncodeStats stats;
-  auto bytes_or = Encode(*mesh, encoder_options, &stats);
-  if (!bytes_or.ok()) return Error("'" + path + "': iwavelet encoder: " + bytes_or.status().error_msg_string());
-  const std::vector<uint8_t> bytes = std::move(bytes_or).value();
+  Encoder encoder;
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, qp);
+  draco::EncoderBuffer encoded;
+  const draco::Status encode_status = encoder.EncodeMeshToBuffer(*mesh, &encoded);
+  if (!encode_status.ok()) return Error("'" + path + "': iwavelet encoder: " + encode_status.error_msg_string());
+  const EncodeStats stats = encoder.last_stats();
+  const std::vector<uint8_t> bytes(encoded.data(), encoded.data() + encoded.size());
   r.bytes = bytes.size();
   r.base_bytes = stats.base_bytes;
   r.connectivity_bytes = stats.connectivity_bytes;
   r.geometry_bytes = stats.geometry_bytes;
   out.levels = stats.levels;
   out.base_faces = stats.base_faces;
-  r.encode_ms = MedianMs(options.runs, [&] { (void)Encode(*mesh, encoder_options, nullptr); });
-  r.decode_ms = MedianMs(options.runs, [&] { (void)Decode(bytes.data(), bytes.size(), DecoderOptions()); });
+  r.encode_ms = MedianMs(options.runs, [&] {
+    draco::EncoderBuffer again;
+    (void)encoder.EncodeMeshToBuffer(*mesh, &again);
+  });
+  r.decode_ms = MedianMs(options.runs, [&] { (void)Decoder().Decode(bytes.data(), bytes.size()); });
+  // This codec's decode of the whole stream, or of its first `level` levels, as an IndexedMesh.
+  const auto decode = [&bytes](int level) -> draco::StatusOr<IndexedMesh> {
+    Decoder decoder;
+    decoder.SetMaxLevel(level);
+    DRACO_ASSIGN_OR_RETURN(const std::unique_ptr<draco::Mesh> decoded, decoder.Decode(bytes.data(), bytes.size()));
+    return FromDracoMesh(*decoded);
+  };
   {
-    auto decoded = Decode(bytes.data(), bytes.size(), DecoderOptions());
+    auto decoded = decode(-1);
     if (!decoded.ok()) return Error("'" + path + "': iwavelet decoder: " + decoded.status().error_msg_string());
-    r.lossless = CanonicalTriangles(decoded.value().mesh) == reference;
+    r.lossless = CanonicalTriangles(decoded.value()) == reference;
     jobs.push_back([&original, &r, &options, decoded = std::move(decoded).value()]() -> draco::Status {
-      DRACO_ASSIGN_OR_RETURN(r.error, MeasureError(original, decoded.mesh, options.distance));
+      DRACO_ASSIGN_OR_RETURN(r.error, MeasureError(original, decoded, options.distance));
       return draco::OkStatus();
     });
   }
@@ -180,16 +190,14 @@ draco::StatusOr<MeshComparison> CompareMesh(const std::string &path, const Compa
       RdPoint &p = out.rate_distortion[level];
       p.codec = "iwavelet";
       p.setting = static_cast<int>(level);
-      p.bytes = stats.prefix_bytes.at(level);
+      p.bytes = stats.level_end_bytes.at(level);
       jobs.push_back([&, level]() -> draco::Status {
-        DecoderOptions decoder_options;
-        decoder_options.max_level = static_cast<int>(level);
-        auto at_level = Decode(bytes.data(), bytes.size(), decoder_options);
+        auto at_level = decode(static_cast<int>(level));
         if (!at_level.ok()) return Error("level " + std::to_string(level) + ": " + at_level.status().error_msg_string());
         RdPoint &q = out.rate_distortion[level];
-        q.vertices = static_cast<uint32_t>(at_level.value().mesh.positions.size());
-        q.faces = static_cast<uint32_t>(at_level.value().mesh.faces.size());
-        DRACO_ASSIGN_OR_RETURN(q.error, MeasureError(original, at_level.value().mesh, options.distance));
+        q.vertices = static_cast<uint32_t>(at_level.value().positions.size());
+        q.faces = static_cast<uint32_t>(at_level.value().faces.size());
+        DRACO_ASSIGN_OR_RETURN(q.error, MeasureError(original, at_level.value(), options.distance));
         return draco::OkStatus();
       });
     }

@@ -1,5 +1,6 @@
-// Little-endian byte writer and a bounded reader for the iwavelet bitstream. The reader never reads past
-// its end: every Get* reports failure instead, and the caller turns that into a draco::Status.
+// Little-endian byte writer and a bounded reader for the iwavelet bitstream, and the format's one chunk
+// framing (a varint byte count, then the bytes), on these and on Draco's buffers alike. The reader never
+// reads past its end: every Get* reports failure instead, and the caller turns that into a draco::Status.
 #ifndef DRACO_IWAVELET_BITSTREAM_BYTE_IO_H_
 #define DRACO_IWAVELET_BITSTREAM_BYTE_IO_H_
 
@@ -7,11 +8,17 @@
 #include <cstring>
 #include <vector>
 
+#include "draco/core/decoder_buffer.h"
+#include "draco/core/encoder_buffer.h"
+
 namespace draco_iwavelet {
 
 class ByteWriter {
  public:
   void PutU8(uint8_t v) { data_.push_back(v); }
+  void PutU32(uint32_t v) {
+    for (int i = 0; i < 4; ++i) data_.push_back(static_cast<uint8_t>(v >> (8 * i)));
+  }
   void PutF32(float v) {
     uint32_t bits;
     std::memcpy(&bits, &v, 4);
@@ -30,10 +37,11 @@ class ByteWriter {
     data_.insert(data_.end(), p, p + size);
   }
   // A chunk: its size as a varint, then its bytes.
-  void PutChunk(const std::vector<uint8_t> &chunk) {
-    PutVarint(chunk.size());
-    PutBytes(chunk.data(), chunk.size());
+  void PutChunk(const uint8_t *chunk, size_t size) {
+    PutVarint(size);
+    PutBytes(chunk, size);
   }
+  void PutChunk(const std::vector<uint8_t> &chunk) { PutChunk(chunk.data(), chunk.size()); }
   const std::vector<uint8_t> &data() const { return data_; }
   std::vector<uint8_t> &mutable_data() { return data_; }
 
@@ -45,9 +53,18 @@ class ByteReader {
  public:
   ByteReader(const uint8_t *data, size_t size) : p_(data), end_(data + size) {}
   size_t remaining() const { return static_cast<size_t>(end_ - p_); }
+  const uint8_t *position() const { return p_; }
   bool GetU8(uint8_t *v) {
     if (p_ == end_) return false;
     *v = *p_++;
+    return true;
+  }
+  bool GetU32(uint32_t *v) {
+    if (remaining() < 4) return false;
+    uint32_t bits = 0;
+    for (int i = 0; i < 4; ++i) bits |= uint32_t{p_[i]} << (8 * i);
+    p_ += 4;
+    *v = bits;
     return true;
   }
   bool GetF32(float *v) {
@@ -80,11 +97,36 @@ class ByteReader {
     p_ += n;
     return true;
   }
+  // Whether a chunk starts here, all of it there; *end (when it is known, else unchanged) gets how many
+  // bytes from here the chunk takes, size field included, so that a reader of a prefix can say how long
+  // the stream must be. Reads nothing.
+  bool PeekChunk(size_t *end) const {
+    ByteReader probe = *this;
+    uint64_t n;
+    if (!probe.GetVarint(&n)) return false;
+    const uint64_t size_field = static_cast<uint64_t>(probe.p_ - p_);
+    *end = n > SIZE_MAX - size_field ? SIZE_MAX : static_cast<size_t>(size_field + n);
+    return n <= probe.remaining();
+  }
 
  private:
   const uint8_t *p_;
   const uint8_t *end_;
 };
+
+// The same chunk framing on Draco's buffers (the connectivity code's sections).
+inline void PutChunk(const uint8_t *chunk, size_t size, draco::EncoderBuffer *out) {
+  ByteWriter size_field;
+  size_field.PutVarint(size);
+  out->Encode(size_field.data().data(), size_field.data().size());
+  out->Encode(chunk, size);
+}
+inline bool GetChunk(draco::DecoderBuffer *in, const uint8_t **data, size_t *size) {
+  ByteReader reader(reinterpret_cast<const uint8_t *>(in->data_head()), static_cast<size_t>(in->remaining_size()));
+  if (!reader.GetChunk(data, size)) return false;
+  in->Advance(static_cast<int64_t>(reader.position() - reinterpret_cast<const uint8_t *>(in->data_head())));
+  return true;
+}
 
 }  // namespace draco_iwavelet
 

@@ -1,5 +1,4 @@
-// What the encoder and the decoder must agree on: the format's magic and version, the canonical order
-// of edges, and the per-level connectivity code (split flags, diagonal flags, swap rounds) with its
+// What the encoder and the decoder must agree on (beside bitstream/): the canonical order of edges, and the per-level connectivity code (split flags, diagonal flags, swap rounds) with its
 // entropy coding. The bitstream is specified in docs/bitstream.md.
 #ifndef DRACO_IWAVELET_CODEC_CODEC_SHARED_H_
 #define DRACO_IWAVELET_CODEC_CODEC_SHARED_H_
@@ -12,46 +11,12 @@
 #include "draco/core/encoder_buffer.h"
 #include "draco/core/status.h"
 #include "draco/core/status_or.h"
+#include "draco_iwavelet/bitstream/format.h"
 #include "draco_iwavelet/mesh/corner_table.h"
 #include "draco_iwavelet/wavelet/lifting.h"
 #include "draco_iwavelet/wavelet/quantization.h"
 
 namespace draco_iwavelet {
-
-constexpr char kMagic[4] = {'I', 'W', 'V', 'L'};
-constexpr uint8_t kVersionMajor = 0;
-// The version the encoder writes. A decoder reads 0.1 to 0.4 (FeaturesOfVersion).
-constexpr uint8_t kVersionMinor = 4;
-constexpr uint8_t kOldestVersionMinor = 1;
-constexpr uint32_t kMaxLevels = 64;
-// The embedded Draco base stream carries positions at no more than this many bits (Draco's symbol coder
-// slows down sharply on larger values); the bits below follow in a chunk of their own.
-constexpr int kBaseDracoBits = 16;
-inline int BaseLowBits(int quantization_bits) {
-  return quantization_bits > kBaseDracoBits ? quantization_bits - kBaseDracoBits : 0;
-}
-
-// What a format version codes differently; FeaturesOfVersion is the only place that branches on the
-// version, everything else asks these flags.
-struct FormatFeatures {
-  // 0.2 on: the split flags cover every edge, boundary edges included; 0.1 codes interior edges only
-  // (its encoder never split a boundary edge).
-  bool split_boundary_edges = true;
-  // 0.2 on: split, diagonal and swap flags go through the adaptive binary range coder
-  // (entropy/range_coder.h) with contexts from the geometry the decoder already has (the coarse positions
-  // for the split flags, the new level's positions for the swaps); 0.1 uses Draco's rANS bit coders.
-  bool geometric_contexts = true;
-  // 0.2 on: the geometry chunk is codec/geometry_coder's (tangent-plane, neighbour and ring predictions,
-  // range-coded); 0.1 uses Draco's symbol coder (DecodeDetails below).
-  bool context_geometry = true;
-  // 0.3 on: the split flags' contexts also count the faces about the edge's ends (SplitFlagModels).
-  bool fan_split_contexts = true;
-  // 0.4 on: the details' bit lengths and signs in the context of the prediction's rounding bit
-  // (GeometryCoder's rounding_contexts).
-  bool rounding_contexts = true;
-};
-// The features of version major.minor; an error naming the version for one this decoder does not read.
-draco::StatusOr<FormatFeatures> FeaturesOfVersion(uint8_t major, uint8_t minor);
 
 // Every edge in canonical order: faces in order, then edges e0, e1, e2 of the face (edge i is opposite
 // corner i + 2), each edge from its face of lower index, a boundary edge from its only face.

@@ -11,6 +11,8 @@
 #include "draco/compression/encode.h"
 #include "draco/io/mesh_io.h"
 #include "draco_iwavelet/bitstream/byte_io.h"
+#include "draco_iwavelet/bitstream/header.h"
+#include "draco_iwavelet/bitstream/layout.h"
 #include "draco/compression/config/compression_shared.h"
 #include "draco_iwavelet/codec/codec_shared.h"
 #include "draco/core/varint_encoding.h"
@@ -292,7 +294,7 @@ TEST(CodecTest, DroppingCostlyCoarseLevelsIsLosslessAndNeverLarger) {
     const auto mesh = Generated(m);
     EncoderOptions options;
     options.quantization_bits = 12;
-    EncodeStats progressive_stats, dropped_stats;
+    EncoderStats progressive_stats, dropped_stats;
     const std::vector<uint8_t> progressive = Encode(*mesh, options, &progressive_stats).value();
     options.drop_costly_coarse_levels = EncoderOptions::DropCoarseLevels::kAlways;
     const std::vector<uint8_t> dropped = Encode(*mesh, options, &dropped_stats).value();
@@ -335,7 +337,7 @@ TEST(CodecTest, VerticesOfVeryHighValenceAreLossless) {
   const auto mesh = Generated(testdata::DoubleCone(6000));
   EncoderOptions options;
   options.quantization_bits = 12;
-  EncodeStats stats;
+  EncoderStats stats;
   auto bytes = Encode(*mesh, options, &stats);
   ASSERT_TRUE(bytes.ok()) << bytes.status().error_msg_string();
   EXPECT_GT(stats.levels, 5u);
@@ -404,22 +406,14 @@ TEST(CodecTest, EveryPrefixLevelDecodesToAValidCoarserMesh) {
   const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 12);
   auto all = Decode(bytes.data(), bytes.size(), DecoderOptions());
   ASSERT_TRUE(all.ok());
-  // Where each level's chunks end: the header, the base chunk (qp 12: no low-bits chunk), then two chunks
-  // a level.
-  ByteReader reader(bytes.data(), bytes.size());
-  uint8_t byte;
-  uint64_t count;
-  for (int i = 0; i < 25; ++i) ASSERT_TRUE(reader.GetU8(&byte));
-  for (int i = 0; i < 3; ++i) ASSERT_TRUE(reader.GetVarint(&count));
-  const uint8_t *chunk;
-  size_t chunk_size;
-  std::vector<size_t> level_end;
-  ASSERT_TRUE(reader.GetChunk(&chunk, &chunk_size));
-  level_end.push_back(bytes.size() - reader.remaining());
-  for (int level = 1; level <= all.value().num_levels; ++level) {
-    ASSERT_TRUE(reader.GetChunk(&chunk, &chunk_size) && reader.GetChunk(&chunk, &chunk_size));
-    level_end.push_back(bytes.size() - reader.remaining());
-  }
+  // Where each level ends, from the stream's framing (bitstream/layout.h).
+  StreamLayout layout;
+  StreamError error;
+  ASSERT_TRUE(ReadLayout(bytes.data(), bytes.size(), &layout, &error).ok());
+  ASSERT_TRUE(layout.complete());
+  ASSERT_EQ(layout.levels.size(), static_cast<size_t>(all.value().num_levels));
+  std::vector<size_t> level_end = {layout.base.end};
+  for (const LevelLayout &level : layout.levels) level_end.push_back(level.end);
   EXPECT_EQ(level_end.back(), bytes.size());
   size_t previous = 0;
   for (int level = 0; level <= all.value().num_levels; ++level) {
@@ -470,39 +464,82 @@ TEST(CodecTest, MustFailStreamsFailCleanly) {
   longer.push_back(0);
   EXPECT_FALSE(Decode(longer.data(), longer.size(), DecoderOptions()).ok());
   // Counts larger than the data: a face count beyond the limit, and a base chunk longer than the stream.
-  ByteReader reader(bytes.data(), bytes.size());
-  uint8_t byte;
-  for (int i = 0; i < 25; ++i) ASSERT_TRUE(reader.GetU8(&byte));  // magic, version, qp, predictor, lifting, floats
-  const size_t counts_at = bytes.size() - reader.remaining();
-  uint64_t count;
-  for (int i = 0; i < 3; ++i) ASSERT_TRUE(reader.GetVarint(&count));  // vertices, faces, levels
-  const size_t chunk_at = bytes.size() - reader.remaining();
-  ASSERT_TRUE(reader.GetVarint(&count));
-  const size_t chunk_data_at = bytes.size() - reader.remaining();
-  auto replace = [&](size_t from, size_t to, uint64_t value) {
+  StreamLayout layout;
+  StreamError error;
+  ASSERT_TRUE(ReadLayout(bytes.data(), bytes.size(), &layout, &error).ok());
+  const auto with_header = [&](const StreamHeader &header, size_t rest_from) {
     ByteWriter w;
-    w.PutBytes(bytes.data(), from);
-    w.PutVarint(value);
-    w.PutBytes(bytes.data() + to, bytes.size() - to);
+    WriteHeader(header, &w);
+    w.PutBytes(bytes.data() + rest_from, bytes.size() - rest_from);
     return w.data();
   };
   {
-    ByteReader skip(bytes.data() + counts_at, bytes.size() - counts_at);
-    ASSERT_TRUE(skip.GetVarint(&count));
-    const size_t faces_at = counts_at + (bytes.size() - counts_at - skip.remaining());
-    ASSERT_TRUE(skip.GetVarint(&count));
-    const size_t faces_end = counts_at + (bytes.size() - counts_at - skip.remaining());
-    const std::vector<uint8_t> many_faces = replace(faces_at, faces_end, uint64_t{1} << 40);
-    auto r = Decode(many_faces.data(), many_faces.size(), DecoderOptions());
+    StreamHeader header = layout.header;
+    header.num_faces = uint64_t{1} << 40;
+    const std::vector<uint8_t> many_faces = with_header(header, layout.header_bytes);
+    auto r = Decode(many_faces.data(), many_faces.size(), DecoderOptions(), &error);
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.status().error_msg_string().find("limit"), std::string::npos) << r.status().error_msg_string();
+    EXPECT_EQ(error, StreamError::kOverLimit);
   }
-  const std::vector<uint8_t> long_chunk = replace(chunk_at, chunk_data_at, bytes.size());
-  auto r = Decode(long_chunk.data(), long_chunk.size(), DecoderOptions());
+  ByteWriter long_chunk;
+  WriteHeader(layout.header, &long_chunk);
+  long_chunk.PutVarint(bytes.size());
+  long_chunk.PutBytes(bytes.data() + layout.base.mesh.offset, bytes.size() - layout.base.mesh.offset);
+  auto r = Decode(long_chunk.data().data(), long_chunk.data().size(), DecoderOptions(), &error);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().error_msg_string().find("truncated base"), std::string::npos) << r.status().error_msg_string();
-  // Every single byte flipped: fails or decodes, never crashes.
-  for (size_t at = 0; at < bytes.size(); ++at) (void)corrupt(at, static_cast<uint8_t>(bytes[at] ^ 0x5A));
+  EXPECT_EQ(error, StreamError::kTruncated);
+  // Every single byte flipped: the checksums (0.5, on by default) refuse every one; without them a flip
+  // fails or decodes, never crashes.
+  ASSERT_TRUE(layout.header.checksums());
+  for (size_t at = 0; at < bytes.size(); ++at) {
+    EXPECT_FALSE(corrupt(at, static_cast<uint8_t>(bytes[at] ^ 0x5A)).ok()) << "byte " << at << " flipped";
+  }
+  EncoderOptions unchecked;
+  unchecked.quantization_bits = 11;
+  unchecked.checksums = false;
+  const std::vector<uint8_t> plain = EncodeOrDie(*mesh, unchecked);
+  EXPECT_EQ(plain.size() + 4 * (layout.levels.size() + 1), bytes.size());
+  for (size_t at = 0; at < plain.size(); ++at) {
+    std::vector<uint8_t> b = plain;
+    b[at] ^= 0x5A;
+    (void)Decode(b.data(), b.size(), DecoderOptions());
+  }
+}
+
+TEST(CodecTest, ErrorKindsNameWhatIsWrong) {
+  const auto mesh = Generated(testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true));
+  const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 11);
+  const auto kind_of = [](const std::vector<uint8_t> &b) {
+    StreamError error = StreamError::kNone;
+    const bool ok = Decode(b.data(), b.size(), DecoderOptions(), &error).ok();
+    EXPECT_EQ(ok, error == StreamError::kNone);
+    return error;
+  };
+  EXPECT_EQ(kind_of(bytes), StreamError::kNone);
+  std::vector<uint8_t> b = bytes;
+  b[1] = 'x';
+  EXPECT_EQ(kind_of(b), StreamError::kBadMagic);
+  b = bytes;
+  b[5] = kVersionMinor + 1;
+  EXPECT_EQ(kind_of(b), StreamError::kUnsupportedVersion);
+  b = bytes;
+  b[9] = 0x80;  // an unknown header flag
+  EXPECT_EQ(kind_of(b), StreamError::kUnsupportedVersion);
+  b.assign(bytes.begin(), bytes.end() - 1);
+  EXPECT_EQ(kind_of(b), StreamError::kTruncated);
+  b.assign(bytes.begin(), bytes.begin() + 7);
+  EXPECT_EQ(kind_of(b), StreamError::kTruncated);
+  b = bytes;
+  b.push_back(0);
+  EXPECT_EQ(kind_of(b), StreamError::kTrailingBytes);
+  b = bytes;
+  b[b.size() - 6] ^= 1;  // inside the last level
+  EXPECT_EQ(kind_of(b), StreamError::kCorrupt);
+  b = bytes;
+  b[12] ^= 1;  // the header's origin
+  EXPECT_EQ(kind_of(b), StreamError::kCorrupt);
 }
 
 TEST(CodecTest, SplitFlagsCountTheFansFromVersionThreeOn) {
@@ -730,7 +767,7 @@ TEST(CodecTest, NearMidpointHierarchyIsTriedWhereManySplitsLieFar) {
     SCOPED_TRACE(k == 0 ? "smooth" : "jittered");
     const auto mesh = Generated(cases[k]);
     const IndexedMesh reference = DracoRoundTrip(*mesh, 12);
-    auto encode = [&](EncoderOptions::NearMidpoints near, EncodeStats *stats) {
+    auto encode = [&](EncoderOptions::NearMidpoints near, EncoderStats *stats) {
       EncoderOptions options;
       options.quantization_bits = 12;
       options.near_midpoints = near;
@@ -742,7 +779,7 @@ TEST(CodecTest, NearMidpointHierarchyIsTriedWhereManySplitsLieFar) {
       return bytes.value();
     };
     using Near = EncoderOptions::NearMidpoints;
-    EncodeStats never_stats, always_stats, auto_stats;
+    EncoderStats never_stats, always_stats, auto_stats;
     const std::vector<uint8_t> never = encode(Near::kNever, &never_stats);
     const std::vector<uint8_t> always = encode(Near::kAlways, &always_stats);
     const std::vector<uint8_t> chosen = encode(Near::kAuto, &auto_stats);
@@ -761,14 +798,16 @@ TEST(CodecTest, NearMidpointHierarchyIsTriedWhereManySplitsLieFar) {
   }
 }
 
-TEST(CodecTest, GoldenStreamsOfFormats02And03KeepDecoding) {
+TEST(CodecTest, GoldenStreamsOfFormats02To04KeepDecoding) {
   // Written from the genus-3 surface below at qp 12 by earlier encoders: genus3_24_qp12_v0.2.iwv by format
   // 0.2's first (butterfly, 12 levels), genus3_24_qp12_v0.2_midpoint.iwv by its last (the position-guided
-  // hierarchy and the midpoint predictor), genus3_24_qp12_v0.3.iwv by the last of format 0.3. Frozen: they
-  // must keep decoding to Draco's round trip.
+  // hierarchy and the midpoint predictor), genus3_24_qp12_v0.3.iwv by the last of format 0.3,
+  // genus3_24_qp12_v0.4.iwv by the last of format 0.4. Frozen: they must keep decoding to Draco's round trip.
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
-  const std::pair<const char *, uint8_t> goldens[] = {
-      {"genus3_24_qp12_v0.2.iwv", 2}, {"genus3_24_qp12_v0.2_midpoint.iwv", 2}, {"genus3_24_qp12_v0.3.iwv", 3}};
+  const std::pair<const char *, uint8_t> goldens[] = {{"genus3_24_qp12_v0.2.iwv", 2},
+                                                      {"genus3_24_qp12_v0.2_midpoint.iwv", 2},
+                                                      {"genus3_24_qp12_v0.3.iwv", 3},
+                                                      {"genus3_24_qp12_v0.4.iwv", 4}};
   for (const auto &[name, minor] : goldens) {
     SCOPED_TRACE(name);
     const std::vector<uint8_t> golden = Golden(name);
@@ -795,6 +834,15 @@ TEST(CodecTest, EncoderWritesTheGoldenStream) {
   EXPECT_EQ(encoded, golden);
 }
 
+TEST(CodecTest, EncoderStillWritesTheFrozenFormat04Stream) {
+  // The encoder writes 0.4 on request (no level frames, no checksums), byte for byte as 0.4's last encoder.
+  const auto mesh = Generated(testdata::GenusSurface(3, 24));
+  EncoderOptions options;
+  options.quantization_bits = 12;
+  options.format_minor = 4;
+  EXPECT_EQ(EncodeOrDie(*mesh, options), Golden("genus3_24_qp12_v0.4.iwv"));
+}
+
 // Every mesh of the corpus manifest (boundaries, many components, non-manifold edges and vertices, flipped
 // faces, repeated-vertex faces, unreferenced vertices, glTF) is coded losslessly against Draco's round trip.
 TEST(CorpusCodecTest, EveryManifestMeshIsLosslessAgainstDraco) {
@@ -812,7 +860,7 @@ TEST(CorpusCodecTest, EveryManifestMeshIsLosslessAgainstDraco) {
     for (const int qp : {11, 14}) ExpectLosslessAgainstDraco(*mesh.value(), qp);
     ++coded;
   }
-  EXPECT_EQ(coded, 38);
+  EXPECT_EQ(coded, 43);
 }
 
 class CorpusCodecTest : public ::testing::TestWithParam<const char *> {};

@@ -1,13 +1,13 @@
 #include "draco_iwavelet/codec/decoder.h"
 
-#include <cmath>
-#include <cstring>
+#include <algorithm>
 #include <string>
 
 #include "draco/compression/bit_coders/direct_bit_decoder.h"
 #include "draco/compression/config/compression_shared.h"
 #include "draco/compression/decode.h"
-#include "draco_iwavelet/bitstream/byte_io.h"
+#include "draco_iwavelet/bitstream/checksum.h"
+#include "draco_iwavelet/bitstream/layout.h"
 #include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/codec/geometry_coder.h"
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
@@ -22,91 +22,29 @@ draco::Status Error(const std::string &message) {
   return draco::Status(draco::Status::DRACO_ERROR, "iwavelet stream: " + message);
 }
 
-struct Header {
-  QuantizationParams quantization;
-  Predictor predictor = Predictor::kMidpoint;
-  bool lifting = false;
-  uint64_t num_vertices = 0, num_faces = 0, num_levels = 0;
-  FormatFeatures features;
-};
-
-draco::StatusOr<Header> ReadHeader(ByteReader *in) {
-  char magic[4];
-  for (char &c : magic) {
-    uint8_t b;
-    if (!in->GetU8(&b)) return Error("truncated header");
-    c = static_cast<char>(b);
-  }
-  if (std::memcmp(magic, kMagic, 4) != 0) return Error("not an iwavelet stream (wrong magic)");
-  uint8_t major, minor, bits;
-  if (!in->GetU8(&major) || !in->GetU8(&minor)) return Error("truncated header");
-  auto features = FeaturesOfVersion(major, minor);
-  if (!features.ok()) return Error(features.status().error_msg_string());
-  Header h;
-  h.features = features.value();
-  if (!in->GetU8(&bits)) return Error("truncated header");
-  if (bits < 1 || bits > 30) return Error("quantization bits " + std::to_string(bits) + " out of range");
-  h.quantization.bits = bits;
-  uint8_t predictor;
-  if (!in->GetU8(&predictor)) return Error("truncated header");
-  if (predictor > static_cast<uint8_t>(Predictor::kButterfly)) return Error("unknown predictor " + std::to_string(predictor));
-  h.predictor = static_cast<Predictor>(predictor);
-  uint8_t lifting;
-  if (!in->GetU8(&lifting)) return Error("truncated header");
-  if (lifting > 1) return Error("unknown lifting mode " + std::to_string(lifting));
-  h.lifting = lifting == 1;
-  for (float &o : h.quantization.origin) {
-    if (!in->GetF32(&o)) return Error("truncated header");
-  }
-  if (!in->GetF32(&h.quantization.range)) return Error("truncated header");
-  for (const float v : {h.quantization.origin[0], h.quantization.origin[1], h.quantization.origin[2],
-                        h.quantization.range}) {
-    if (!std::isfinite(v)) return Error("quantization parameters are not finite");
-  }
-  if (!in->GetVarint(&h.num_vertices) || !in->GetVarint(&h.num_faces) || !in->GetVarint(&h.num_levels)) {
-    return Error("truncated header");
-  }
-  if (h.num_levels > kMaxLevels) return Error("declares " + std::to_string(h.num_levels) + " levels");
-  return h;
-}
-
-// The one place where the format versions differ: how a level's geometry chunk codes its details.
-// 0.1: Draco's symbol coder, no context (DecodeDetails); 0.2: the context-modelled range coder.
-draco::Status DecodeLevelDetails(const Header &header, const LevelGeometry &level, const uint8_t *chunk,
-                                 size_t chunk_size, GeometryCoder *coder, std::vector<IntPosition> *details);
-
 draco::DecoderBuffer ChunkBuffer(const uint8_t *data, size_t size) {
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char *>(data), size, draco::kDracoMeshBitstreamVersion);
   return buffer;
 }
 
-draco::Status DecodeLevelDetails(const Header &header, const LevelGeometry &level, const uint8_t *chunk,
-                                 size_t chunk_size, GeometryCoder *coder, std::vector<IntPosition> *details) {
-  if (!header.features.context_geometry) {
-    draco::DecoderBuffer buffer = ChunkBuffer(chunk, chunk_size);
-    return DecodeDetails(level.parents->size(), &buffer, details);
-  }
-  return coder->Decode(level, chunk, chunk_size, details);
-}
+// What the decoder holds between levels: the level decoded last, and scratch reused level after level.
+struct DecoderState {
+  DecoderState(const StreamHeader &h) : header(h), geometry_coder(h.features.rounding_contexts) {}
+  const StreamHeader &header;
+  CornerTable mesh;
+  std::vector<IntPosition> values;
+  uint32_t base_vertices = 0;
+  std::vector<uint8_t> codes, rounding;
+  std::vector<IntPosition> details, update, predicted;
+  GeometryCoder geometry_coder;
+};
 
-}  // namespace
-
-draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const DecoderOptions &options) {
-  ByteReader in(data, size);
-  DRACO_ASSIGN_OR_RETURN(const Header header, ReadHeader(&in));
-  if (header.num_faces > options.max_faces) {
-    return Error("declares " + std::to_string(header.num_faces) + " faces, more than the limit of " +
-                 std::to_string(options.max_faces));
-  }
-  if (header.num_vertices > 3 * header.num_faces + 3) return Error("declares more vertices than its faces use");
-
-  // The base: an embedded Draco stream with integer positions.
-  const uint8_t *chunk;
-  size_t chunk_size;
-  if (!in.GetChunk(&chunk, &chunk_size)) return Error("truncated base mesh chunk");
+// The base: the embedded Draco stream with integer positions, and their low bits above 16 bits.
+draco::Status DecodeBase(const uint8_t *stream, const BaseLayout &layout, DecoderState *state) {
+  const StreamHeader &header = state->header;
   draco::DecoderBuffer base_buffer;
-  base_buffer.Init(reinterpret_cast<const char *>(chunk), chunk_size);
+  base_buffer.Init(reinterpret_cast<const char *>(stream + layout.mesh.offset), layout.mesh.size);
   draco::Decoder draco_decoder;
   auto base_or = draco_decoder.DecodeMeshFromBuffer(&base_buffer);
   if (!base_or.ok()) return Error("base mesh: " + base_or.status().error_msg_string());
@@ -118,12 +56,12 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
   if (base.num_faces() > header.num_faces || base.num_points() > header.num_vertices) {
     return Error("base mesh is larger than the mesh");
   }
-  std::vector<IntPosition> values(base.num_points());
+  std::vector<IntPosition> &values = state->values;
+  values.resize(base.num_points());
   for (uint32_t p = 0; p < base.num_points(); ++p) pos->GetMappedValue(draco::PointIndex(p), values[p].data());
-  const int low_bits = BaseLowBits(header.quantization.bits);
+  const int low_bits = BaseLowBits(header.quantization_bits);
   if (low_bits > 0) {
-    if (!in.GetChunk(&chunk, &chunk_size)) return Error("truncated base low bits chunk");
-    draco::DecoderBuffer low_buffer = ChunkBuffer(chunk, chunk_size);
+    draco::DecoderBuffer low_buffer = ChunkBuffer(stream + layout.low_bits.offset, layout.low_bits.size);
     draco::DirectBitDecoder low;
     if (!low.StartDecoding(&low_buffer)) return Error("base low bits: truncated");
     for (IntPosition &v : values) {
@@ -142,84 +80,164 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
   }
   auto mesh_or = CornerTable::Create(base.num_points(), faces);
   if (!mesh_or.ok()) return Error("base mesh: " + mesh_or.status().error_msg_string());
-  CornerTable mesh = std::move(mesh_or).value();
+  state->mesh = std::move(mesh_or).value();
+  state->base_vertices = base.num_points();
+  return draco::OkStatus();
+}
 
+// The one place where the format versions differ in how a level's geometry chunk codes its details.
+// 0.1: Draco's symbol coder, no context (DecodeDetails); 0.2 on: the context-modelled range coder.
+draco::Status DecodeLevelDetails(const StreamHeader &header, const LevelGeometry &level, const uint8_t *chunk,
+                                 size_t chunk_size, GeometryCoder *coder, std::vector<IntPosition> *details) {
+  if (!header.features.context_geometry) {
+    draco::DecoderBuffer buffer = ChunkBuffer(chunk, chunk_size);
+    return DecodeDetails(level.parents->size(), &buffer, details);
+  }
+  return coder->Decode(level, chunk, chunk_size, details);
+}
+
+// One level: its connectivity (split and diagonal flags, subdivision, swaps undone), then its positions
+// (the details, the update step undone, the new vertices synthesized). The step the encoder's
+// code_level mirrors; `where` names the level in messages.
+draco::Status DecodeLevel(const std::string &where, const uint8_t *stream, const LevelLayout &layout,
+                          DecoderState *state) {
+  const StreamHeader &header = state->header;
+  CornerTable &mesh = state->mesh;
+  std::vector<IntPosition> &values = state->values;
+  draco::DecoderBuffer connectivity = ChunkBuffer(stream + layout.connectivity.offset, layout.connectivity.size);
+  const uint8_t *geometry = stream + layout.geometry.offset;
+  ConnectivityPositions level_geometry = {&values, nullptr, mesh.num_vertices()};
+  DRACO_RETURN_IF_ERROR(DecodeCodes(header.features, mesh, level_geometry, &connectivity, &state->codes));
+  uint64_t fine_faces = 0;
+  for (const uint8_t code : state->codes) fine_faces += NumFineFaces(code);
+  if (fine_faces > header.num_faces) {
+    return Error(where + "grows beyond the declared " + std::to_string(header.num_faces) + " faces");
+  }
+  auto sub_or = Subdivide(mesh, state->codes);
+  if (!sub_or.ok()) return Error(where + sub_or.status().error_msg_string());
+  SubdivisionResult sub = std::move(sub_or).value();
+  if (sub.mesh.num_vertices() > header.num_vertices) return Error(where + "more vertices than declared");
+  // The swaps, with contexts from the coarse positions and the predictions of the new vertices.
+  const Predictor predictor = static_cast<Predictor>(header.predictor);
+  const bool uses_predictions = header.features.geometric_contexts || header.features.context_geometry;
+  if (uses_predictions) {
+    PredictLevel(predictor, mesh, values, sub.parents, sub.parent_corner, &state->predicted,
+                 header.features.rounding_contexts ? &state->rounding : nullptr);
+  }
+  level_geometry.fine_values = uses_predictions ? &state->predicted : nullptr;
+  const draco::Status swaps = DecodeAndUndoSwaps(header.features, level_geometry, &connectivity, &sub.mesh);
+  if (!swaps.ok()) return Error(where + swaps.error_msg_string());
+  std::vector<IntPosition> &details = state->details;
+  const draco::Status detail_status = DecodeLevelDetails(
+      header,
+      {&mesh, &values, &sub.parents, &sub.parent_corner, &sub.edge_vertex, &sub.mesh, predictor,
+       uses_predictions ? &state->predicted : nullptr, uses_predictions ? &state->rounding : nullptr},
+      geometry, layout.geometry.size, &state->geometry_coder, &details);
+  if (!detail_status.ok()) return Error(where + detail_status.error_msg_string());
+  if (header.lifting) {
+    ComputeUpdate(sub.parents, details, state->base_vertices, mesh.num_vertices(), &state->update);
+    for (uint32_t v = 0; v < mesh.num_vertices(); ++v) {
+      for (int i = 0; i < 3; ++i) {
+        const int64_t even = int64_t{values[v][i]} - state->update[v][i];
+        if (even < INT32_MIN || even > INT32_MAX) return Error(where + "a value leaves the 32-bit range");
+        values[v][i] = static_cast<int32_t>(even);
+      }
+    }
+  }
+  values.resize(sub.mesh.num_vertices());
+  if (header.features.context_geometry && !header.lifting) {
+    // Every new vertex is predicted from these same values already (PredictLevel above).
+    const uint32_t first_new = mesh.num_vertices();
+    if (state->predicted.size() != first_new + details.size() || values.size() != first_new + details.size()) {
+      return Error(where + "inconsistent level");
+    }
+    for (size_t k = 0; k < details.size(); ++k) {
+      for (int i = 0; i < 3; ++i) {
+        const int64_t v = int64_t{state->predicted[first_new + k][i]} + details[k][i];
+        if (v < INT32_MIN || v > INT32_MAX) return Error(where + "a detail leaves the 32-bit range");
+        values[first_new + k][i] = static_cast<int32_t>(v);
+      }
+    }
+  } else if (!SynthesizeLevel(predictor, mesh, sub.parents, sub.parent_corner, details, &values)) {
+    return Error(where + "a detail leaves the 32-bit range");
+  }
+  mesh = std::move(sub.mesh);
+  return draco::OkStatus();
+}
+
+}  // namespace
+
+draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const DecoderOptions &options,
+                                    StreamError *error) {
+  StreamError local_error = StreamError::kNone;
+  StreamError &kind = error != nullptr ? *error : local_error;
+  kind = StreamError::kNone;
+  const auto fail = [&kind](StreamError k, const draco::Status &status) {
+    kind = k;
+    return status;
+  };
+  if (data == nullptr && size > 0) return fail(StreamError::kInvalidArgument, Error("no data"));
+  StreamLayout layout;
+  DRACO_RETURN_IF_ERROR(ReadLayout(data, size, &layout, &kind));
+  const StreamHeader &header = layout.header;
+  if (header.num_faces > options.max_faces) {
+    return fail(StreamError::kOverLimit, Error("declares " + std::to_string(header.num_faces) +
+                                               " faces, more than the limit of " + std::to_string(options.max_faces)));
+  }
+  if (header.num_vertices > 3 * header.num_faces + 3) {
+    return fail(StreamError::kCorrupt, Error("declares more vertices than its faces use"));
+  }
+  if (!layout.base_complete) {
+    return fail(StreamError::kTruncated,
+                Error("truncated base mesh" + (layout.next_part_end > 0
+                                                   ? " (the stream needs " + std::to_string(layout.next_part_end) + " bytes)"
+                                                   : std::string())));
+  }
   DecodedMesh out;
   out.num_levels = static_cast<int>(header.num_levels);
-  const int last = options.max_level < 0 ? out.num_levels : std::min(options.max_level, out.num_levels);
-  std::vector<uint8_t> codes;
-  std::vector<IntPosition> details, update, predicted;
-  std::vector<uint8_t> rounding;
-  // 0.2 reads the new level's predictions twice, for the swap contexts and in the geometry coder.
-  const bool uses_predictions = header.features.geometric_contexts || header.features.context_geometry;
-  GeometryCoder geometry_coder(header.features.rounding_contexts);
-  for (int j = 0; j < last; ++j) {
-    const std::string where = "level " + std::to_string(j + 1) + ": ";
-    if (!in.GetChunk(&chunk, &chunk_size)) return Error(where + "truncated connectivity chunk");
-    draco::DecoderBuffer connectivity = ChunkBuffer(chunk, chunk_size);
-    const uint8_t *geometry;
-    size_t geometry_size;
-    if (!in.GetChunk(&geometry, &geometry_size)) return Error(where + "truncated geometry chunk");
-    ConnectivityPositions level_geometry = {&values, nullptr, mesh.num_vertices()};
-    DRACO_RETURN_IF_ERROR(DecodeCodes(header.features, mesh, level_geometry, &connectivity, &codes));
-    uint64_t fine_faces = 0;
-    for (const uint8_t code : codes) fine_faces += NumFineFaces(code);
-    if (fine_faces > header.num_faces) return Error(where + "grows beyond the declared " + std::to_string(header.num_faces) + " faces");
-    auto sub_or = Subdivide(mesh, codes);
-    if (!sub_or.ok()) return Error(where + sub_or.status().error_msg_string());
-    SubdivisionResult sub = std::move(sub_or).value();
-    if (sub.mesh.num_vertices() > header.num_vertices) return Error(where + "more vertices than declared");
-    // The swaps, with contexts from the coarse positions and the predictions of the new vertices.
-    if (uses_predictions) {
-      PredictLevel(header.predictor, mesh, values, sub.parents, sub.parent_corner, &predicted,
-                   header.features.rounding_contexts ? &rounding : nullptr);
+  int last = options.max_level < 0 ? out.num_levels : std::min(options.max_level, out.num_levels);
+  const int whole = static_cast<int>(layout.levels.size());
+  if (whole < last) {
+    if (!options.allow_prefix) {
+      return fail(StreamError::kTruncated, Error("level " + std::to_string(whole + 1) + ": truncated"));
     }
-    level_geometry.fine_values = uses_predictions ? &predicted : nullptr;
-    const draco::Status swaps = DecodeAndUndoSwaps(header.features, level_geometry, &connectivity, &sub.mesh);
-    if (!swaps.ok()) return Error(where + swaps.error_msg_string());
-    const draco::Status detail_status = DecodeLevelDetails(header, {&mesh, &values, &sub.parents, &sub.parent_corner, &sub.edge_vertex, &sub.mesh, header.predictor,
-                                                                     uses_predictions ? &predicted : nullptr,
-                                                                     uses_predictions ? &rounding : nullptr},
-                                                           geometry, geometry_size, &geometry_coder, &details);
-    if (!detail_status.ok()) return Error(where + detail_status.error_msg_string());
-    if (header.lifting) {
-      ComputeUpdate(sub.parents, details, base.num_points(), mesh.num_vertices(), &update);
-      for (uint32_t v = 0; v < mesh.num_vertices(); ++v) {
-        for (int i = 0; i < 3; ++i) {
-          const int64_t even = int64_t{values[v][i]} - update[v][i];
-          if (even < INT32_MIN || even > INT32_MAX) return Error(where + "a value leaves the 32-bit range");
-          values[v][i] = static_cast<int32_t>(even);
-        }
-      }
-    }
-    values.resize(sub.mesh.num_vertices());
-    if (header.features.context_geometry && !header.lifting) {
-      // Every new vertex is predicted from these same values already (PredictLevel above).
-      const uint32_t first_new = mesh.num_vertices();
-      if (predicted.size() != first_new + details.size() || values.size() != first_new + details.size()) {
-        return Error(where + "inconsistent level");
-      }
-      for (size_t k = 0; k < details.size(); ++k) {
-        for (int i = 0; i < 3; ++i) {
-          const int64_t v = int64_t{predicted[first_new + k][i]} + details[k][i];
-          if (v < INT32_MIN || v > INT32_MAX) return Error(where + "a detail leaves the 32-bit range");
-          values[first_new + k][i] = static_cast<int32_t>(v);
-        }
-      }
-    } else if (!SynthesizeLevel(header.predictor, mesh, sub.parents, sub.parent_corner, details, &values)) {
-      return Error(where + "a detail leaves the 32-bit range");
-    }
-    mesh = std::move(sub.mesh);
+    last = whole;
   }
-  if (last == out.num_levels) {
-    if (mesh.num_faces() != header.num_faces || mesh.num_vertices() != header.num_vertices) {
-      return Error("the decoded mesh does not have the declared size");
+  if (last == out.num_levels && layout.trailing_bytes != 0) {
+    return fail(StreamError::kTrailingBytes, Error(std::to_string(layout.trailing_bytes) + " bytes after the last level"));
+  }
+  const bool verify = options.verify_checksums && header.checksums();
+  if (verify && Crc32(data, layout.base.end - 4) != layout.base.checksum) {
+    return fail(StreamError::kCorrupt, Error("the header or the base fails its checksum"));
+  }
+  DecoderState state(header);
+  draco::Status status = DecodeBase(data, layout.base, &state);
+  if (!status.ok()) return fail(StreamError::kCorrupt, status);
+  for (int j = 0; j < last; ++j) {
+    const LevelLayout &level = layout.levels[j];
+    const std::string where = "level " + std::to_string(j + 1) + ": ";
+    if (verify && Crc32(data + level.begin, level.end - 4 - level.begin) != level.checksum) {
+      return fail(StreamError::kCorrupt, Error(where + "fails its checksum"));
     }
-    if (in.remaining() != 0) return Error(std::to_string(in.remaining()) + " bytes after the last level");
+    status = DecodeLevel(where, data, level, &state);
+    if (!status.ok()) return fail(StreamError::kCorrupt, status);
+  }
+  if (last == out.num_levels &&
+      (state.mesh.num_faces() != header.num_faces || state.mesh.num_vertices() != header.num_vertices)) {
+    return fail(StreamError::kCorrupt, Error("the decoded mesh does not have the declared size"));
   }
   out.level = last;
-  DRACO_ASSIGN_OR_RETURN(out.mesh.positions, Dequantize(header.quantization, values));
-  out.mesh.faces = mesh.Faces();
+  out.bytes_used = last == 0 ? layout.base.end : layout.levels[last - 1].end;
+  const int wanted = options.max_level < 0 ? out.num_levels : std::min(options.max_level, out.num_levels);
+  if (last < wanted) out.next_level_end = last < whole ? layout.levels[last].end : layout.next_part_end;
+  QuantizationParams quantization;
+  quantization.bits = header.quantization_bits;
+  quantization.origin = header.origin;
+  quantization.range = header.range;
+  auto positions = Dequantize(quantization, state.values);
+  if (!positions.ok()) return fail(StreamError::kCorrupt, positions.status());
+  out.mesh.positions = std::move(positions).value();
+  out.mesh.faces = state.mesh.Faces();
   return out;
 }
 

@@ -1,29 +1,45 @@
-// The iwavelet decoder. Every byte is treated as hostile: each declared count is checked before it is
-// used, and every failure is a draco::Status with a message.
+// The iwavelet decoder driver: the header and framing through bitstream/layout.h, then the base and
+// one level after another, each through the same per-level step (DecodeLevel in decoder.cc). Every byte is treated as
+// hostile: each declared count is checked before it is used, every failure is a draco::Status with a
+// message naming the level and the part, and its kind (bitstream/stream_error.h).
 #ifndef DRACO_IWAVELET_CODEC_DECODER_H_
 #define DRACO_IWAVELET_CODEC_DECODER_H_
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "draco/core/status_or.h"
+#include "draco_iwavelet/bitstream/stream_error.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 
 namespace draco_iwavelet {
 
 struct DecoderOptions {
-  int max_level = -1;                  // stop after this level (0 = the base mesh); -1 decodes all
+  int max_level = -1;  // stop after this level (0 = the base mesh); -1 decodes all
   // Streams that declare more faces are refused; memory while decoding stays within about 50 bytes a face.
   uint64_t max_faces = uint64_t{1} << 24;
+  // A prefix of a stream decodes to the finest level it holds whole (instead of failing as truncated);
+  // it must still hold the base. Corruption inside a level it holds whole is an error either way.
+  bool allow_prefix = false;
+  // Check the CRC-32 of the base and of every level decoded, where the stream has them (0.5 on).
+  bool verify_checksums = true;
 };
 
 struct DecodedMesh {
-  IndexedMesh mesh;      // positions dequantized exactly as Draco's decoder does
-  int level = 0;         // the level decoded (0 = base)
-  int num_levels = 0;    // in the stream
+  IndexedMesh mesh;     // positions dequantized exactly as Draco's decoder does
+  int level = 0;        // the level decoded (0 = base)
+  int num_levels = 0;   // in the stream
+  size_t bytes_used = 0;  // the stream's bytes up to the end of that level
+  // The stream length that holds the next level whole, when the bytes given tell it (0 when they do not
+  // yet, or when there is no next level to decode).
+  size_t next_level_end = 0;
 };
 
-draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const DecoderOptions &options);
+// Decodes a stream, or with options.allow_prefix the first `size` bytes of one. On failure *error (when
+// given) gets the kind.
+draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const DecoderOptions &options,
+                                    StreamError *error = nullptr);
 
 }  // namespace draco_iwavelet
 

@@ -14,6 +14,8 @@
 #include "draco/compression/bit_coders/direct_bit_encoder.h"
 #include "draco/core/encoder_buffer.h"
 #include "draco_iwavelet/bitstream/byte_io.h"
+#include "draco_iwavelet/bitstream/checksum.h"
+#include "draco_iwavelet/bitstream/header.h"
 #include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/codec/geometry_coder.h"
 #include "draco_iwavelet/mesh/draco_cleanup.h"
@@ -235,7 +237,7 @@ Hierarchy WithoutCoarsestLevels(const Hierarchy &h, size_t k, const CornerTable 
 // risen twice in a row (it rises as soon as the levels pay for themselves).
 draco::StatusOr<size_t> CoarseLevelsToDrop(const Hierarchy &h, const CornerTable &finest,
                                            const std::vector<IntPosition> &values, const EncoderOptions &options,
-                                           int low_bits, const EncodeStats &stats) {
+                                           int low_bits, const EncoderStats &stats) {
   const std::vector<size_t> &prefix = stats.prefix_bytes;
   if (prefix.size() != h.levels.size() + 1 || h.levels.empty()) return size_t{0};
   const size_t total = stats.total_bytes;
@@ -262,7 +264,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
                                                       const QuantizationParams &params,
                                                       const std::vector<IntPosition> &values,
                                                       const FormatFeatures &features, const EncoderOptions &options,
-                                                      EncodeStats *stats) {
+                                                      EncoderStats *stats) {
   std::vector<uint8_t> base_bytes, base_low_bytes;
   RebuiltLevel base;
   int base_compression_level = 0;
@@ -433,8 +435,21 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     }
     std::vector<uint8_t> connectivity(codes->begin(), codes->end());
     connectivity.insert(connectivity.end(), swaps.data(), swaps.data() + swaps.size());
-    coded->chunks.PutChunk(connectivity);
-    coded->chunks.PutChunk(geometry);
+    if (features.level_frames) {
+      // One frame holding both chunks, then its checksum (bitstream/layout.h).
+      ByteWriter frame;
+      frame.PutChunk(connectivity);
+      frame.PutChunk(geometry);
+      const size_t begin = coded->chunks.data().size();
+      coded->chunks.PutChunk(frame.data());
+      if (options.checksums) {
+        const uint8_t *level = coded->chunks.data().data() + begin;
+        coded->chunks.PutU32(Crc32(level, coded->chunks.data().size() - begin));
+      }
+    } else {
+      coded->chunks.PutChunk(connectivity);
+      coded->chunks.PutChunk(geometry);
+    }
     coded->connectivity_bytes += connectivity.size();
     coded->geometry_bytes += geometry.size();
     coded->level_ends.push_back(coded->chunks.data().size());
@@ -507,24 +522,26 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     coded = std::move(other_coded);
   }
 
-  ByteWriter out;
-  out.PutBytes(kMagic, 4);
-  out.PutU8(kVersionMajor);
-  out.PutU8(kVersionMinor);
-  out.PutU8(static_cast<uint8_t>(params.bits));
-  out.PutU8(static_cast<uint8_t>(predictor));
-  out.PutU8(options.lifting ? 1 : 0);
-  for (const float o : params.origin) out.PutF32(o);
-  out.PutF32(params.range);
   // Vertices without faces are not coded (Draco drops them too).
   uint32_t referenced = 0;
   for (uint32_t v = 0; v < table.num_vertices(); ++v) referenced += !table.IsIsolated(VertexIndex(v));
-  out.PutVarint(referenced);
-  out.PutVarint(table.num_faces());
-  out.PutVarint(h.levels.size());
+  StreamHeader header;
+  header.version_minor = static_cast<uint8_t>(options.format_minor);
+  header.quantization_bits = static_cast<uint8_t>(params.bits);
+  header.predictor = static_cast<uint8_t>(predictor);
+  header.lifting = options.lifting;
+  header.flags = features.level_frames && options.checksums ? kFlagChecksums : 0;
+  header.origin = params.origin;
+  header.range = params.range;
+  header.num_vertices = referenced;
+  header.num_faces = table.num_faces();
+  header.num_levels = h.levels.size();
+  ByteWriter out;
+  WriteHeader(header, &out);
   const size_t header_bytes = out.data().size();
   out.PutChunk(base_bytes);
   if (BaseLowBits(params.bits) > 0) out.PutChunk(base_low_bytes);
+  if (header.checksums()) out.PutU32(Crc32(out.data().data(), out.data().size()));
   std::vector<size_t> prefix_bytes = {out.data().size()};
   for (const size_t end : coded.level_ends) prefix_bytes.push_back(prefix_bytes.front() + end);
   out.PutBytes(coded.chunks.data().data(), coded.chunks.data().size());
@@ -559,7 +576,7 @@ HierarchyOptions CodecHierarchyOptions() {
 }
 
 draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const EncoderOptions &options,
-                                             EncodeStats *stats) {
+                                             EncoderStats *stats) {
   if ((options.compression_level < 0 || options.compression_level > 10) &&
       options.compression_level != EncoderOptions::kAutoCompressionLevel) {
     return Error("compression level must be 0 to 10 (or automatic)");
@@ -579,19 +596,23 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   const double cleanup_seconds = SecondsSince(start);
   double hierarchy_seconds = 0, coding_seconds = 0;
 
-  DRACO_ASSIGN_OR_RETURN(const FormatFeatures features, FeaturesOfVersion(kVersionMajor, kVersionMinor));
+  if (options.format_minor < 4 || options.format_minor > kVersionMinor) {
+    return Error("the encoder writes format 0.4 or 0." + std::to_string(kVersionMinor));
+  }
+  DRACO_ASSIGN_OR_RETURN(const FormatFeatures features,
+                         FeaturesOfVersion(kVersionMajor, static_cast<uint8_t>(options.format_minor)));
   using Drop = EncoderOptions::DropCoarseLevels;
   const bool try_dropping = options.drop_costly_coarse_levels == Drop::kAlways ||
                             (options.drop_costly_coarse_levels == Drop::kSmallMeshes &&
                              table.num_faces() <= EncoderOptions::kSmallMeshFaces);
   // The stream of one hierarchy, without the coarse levels that cost more than they save on the base
   // where try_dropping (kept only when the stream gets smaller).
-  auto encode_hierarchy = [&](const Hierarchy &h, EncodeStats *out) -> draco::StatusOr<std::vector<uint8_t>> {
+  auto encode_hierarchy = [&](const Hierarchy &h, EncoderStats *out) -> draco::StatusOr<std::vector<uint8_t>> {
     DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, EncodeHierarchy(h, table, params, values, features, options, out));
     if (!try_dropping) return bytes;
     DRACO_ASSIGN_OR_RETURN(const size_t drop, CoarseLevelsToDrop(h, table, values, options, BaseLowBits(params.bits), *out));
     if (drop == 0) return bytes;
-    EncodeStats shorter_stats;
+    EncoderStats shorter_stats;
     DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> shorter, EncodeHierarchy(WithoutCoarsestLevels(h, drop, table), table, params,
                                                                          values, features, options, &shorter_stats));
     if (shorter.size() >= bytes.size()) return bytes;
@@ -603,8 +624,8 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   hierarchy_options.level.threads = options.threads;
   HierarchyOptions near_options = hierarchy_options;
   near_options.level.split_offset_limit = EncoderOptions::kNearMidpointLimit;
-  EncodeStats local;
-  EncodeStats &out_stats = stats != nullptr ? *stats : local;
+  EncoderStats local;
+  EncoderStats &out_stats = stats != nullptr ? *stats : local;
   start = Clock::now();
   const Hierarchy h = BuildHierarchy(table, options.near_midpoints == Near::kAlways ? near_options : hierarchy_options, &values);
   const uint32_t far_split_percent = FarSplitPercent(h, values, options.threads);
@@ -618,7 +639,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
     const Hierarchy near = BuildHierarchy(table, near_options, &values);
     hierarchy_seconds += SecondsSince(start);
     start = Clock::now();
-    EncodeStats near_stats;
+    EncoderStats near_stats;
     DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> near_bytes, encode_hierarchy(near, &near_stats));
     coding_seconds += SecondsSince(start);
     if (near_bytes.size() < bytes.size()) {

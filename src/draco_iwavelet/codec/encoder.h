@@ -7,6 +7,7 @@
 
 #include "draco/core/status_or.h"
 #include "draco/mesh/mesh.h"
+#include "draco_iwavelet/bitstream/format.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
 #include "draco_iwavelet/mesh/draco_cleanup.h"
 #include "draco_iwavelet/wavelet/lifting.h"
@@ -68,9 +69,14 @@ struct EncoderOptions {
   // the same for any number.
   int threads = 2;
   HierarchyOptions hierarchy = CodecHierarchyOptions();
+  // The format written: 5 (the default, kVersionMinor) or 4 (no level frames, no checksums).
+  int format_minor = kVersionMinor;
+  // 0.5: a CRC-32 after the base and after every level, so that a damaged stream is refused instead of
+  // decoding to another mesh (docs/bitstream.md, "Checksums": 4 bytes a level, on by default).
+  bool checksums = true;
 };
 
-struct EncodeStats {
+struct EncoderStats {
   CleanupStats cleanup;              // what Draco's clean-up changed (see mesh/draco_cleanup.h)
   uint32_t vertices = 0, faces = 0;  // of the input as coded (after the clean-up)
   uint32_t levels = 0, base_vertices = 0, base_faces = 0;
@@ -92,7 +98,7 @@ struct EncodeStats {
 // non-manifold places split). Deterministic: the same mesh and options give the same bytes. Fails with a
 // message when the mesh has no positions or no triangle.
 draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &mesh, const EncoderOptions &options,
-                                             EncodeStats *stats);
+                                             EncoderStats *stats);
 
 }  // namespace draco_iwavelet
 

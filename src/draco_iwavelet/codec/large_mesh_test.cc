@@ -17,7 +17,7 @@ TEST(LargeMeshTest, TwoMillionFaceGyroidIsLosslessAgainstDraco) {
   const std::unique_ptr<draco::Mesh> mesh = ToDracoMesh(generated.positions, generated.faces);
   EncoderOptions options;
   options.quantization_bits = 11;
-  EncodeStats stats;
+  EncoderStats stats;
   auto bytes = Encode(*mesh, options, &stats);
   ASSERT_TRUE(bytes.ok()) << bytes.status().error_msg_string();
   EXPECT_EQ(stats.faces, generated.faces.size());

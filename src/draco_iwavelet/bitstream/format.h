@@ -1,0 +1,54 @@
+// The format's identity and its versions: the magic, the version an encoder writes, the oldest a decoder
+// reads, and what each version codes differently. FeaturesOfVersion is the only place in the project
+// that branches on the version number; everything else asks the FormatFeatures it returns.
+// The bitstream is specified in docs/bitstream.md.
+#ifndef DRACO_IWAVELET_BITSTREAM_FORMAT_H_
+#define DRACO_IWAVELET_BITSTREAM_FORMAT_H_
+
+#include <cstdint>
+
+#include "draco/core/status_or.h"
+
+namespace draco_iwavelet {
+
+constexpr char kMagic[4] = {'I', 'W', 'V', 'L'};
+constexpr uint8_t kVersionMajor = 0;
+// The version the encoder writes by default. A decoder reads 0.1 to 0.5.
+constexpr uint8_t kVersionMinor = 5;
+constexpr uint8_t kOldestVersionMinor = 1;
+constexpr uint32_t kMaxLevels = 64;
+// The embedded Draco base stream carries positions at no more than this many bits (Draco's symbol coder
+// slows down sharply on larger values); the bits below follow in a chunk of their own.
+constexpr int kBaseDracoBits = 16;
+inline int BaseLowBits(int quantization_bits) {
+  return quantization_bits > kBaseDracoBits ? quantization_bits - kBaseDracoBits : 0;
+}
+
+struct FormatFeatures {
+  // 0.2 on: the split flags cover every edge, boundary edges included; 0.1 codes interior edges only
+  // (its encoder never split a boundary edge).
+  bool split_boundary_edges = true;
+  // 0.2 on: split, diagonal and swap flags go through the adaptive binary range coder
+  // (entropy/range_coder.h) with contexts from the geometry the decoder already has (the coarse positions
+  // for the split flags, the new level's positions for the swaps); 0.1 uses Draco's rANS bit coders.
+  bool geometric_contexts = true;
+  // 0.2 on: the geometry chunk is codec/geometry_coder's (tangent-plane, neighbour and ring predictions,
+  // range-coded); 0.1 uses Draco's symbol coder (DecodeDetails in codec_shared.h).
+  bool context_geometry = true;
+  // 0.3 on: the split flags' contexts also count the faces about the edge's ends (SplitFlagModels).
+  bool fan_split_contexts = true;
+  // 0.4 on: the details' bit lengths and signs in the context of the prediction's rounding bit
+  // (GeometryCoder's rounding_contexts).
+  bool rounding_contexts = true;
+  // 0.5 on: a flags byte in the header (bit 0: checksums), each level framed as one chunk holding its
+  // connectivity and geometry chunks (so a loader knows a level's size from its first bytes), and, when
+  // the checksum flag is set, a CRC-32 after the base and after every level (bitstream/checksum.h).
+  bool level_frames = true;
+};
+
+// The features of version major.minor; an error naming the version for one this decoder does not read.
+draco::StatusOr<FormatFeatures> FeaturesOfVersion(uint8_t major, uint8_t minor);
+
+}  // namespace draco_iwavelet
+
+#endif  // DRACO_IWAVELET_BITSTREAM_FORMAT_H_

@@ -1,0 +1,95 @@
+#include "draco_iwavelet/bitstream/layout.h"
+
+#include <string>
+
+namespace draco_iwavelet {
+namespace {
+
+ChunkSpan SpanOf(const uint8_t *stream, const uint8_t *chunk, size_t size) {
+  return {static_cast<size_t>(chunk - stream), size};
+}
+
+// The stream length at which the chunk starting at `in` is whole, if its size field is there (else 0).
+size_t ChunkEnd(const uint8_t *stream, const ByteReader &in) {
+  size_t end = 0;
+  in.PeekChunk(&end);
+  const size_t here = static_cast<size_t>(in.position() - stream);
+  return end == 0 ? 0 : (end > SIZE_MAX - here ? SIZE_MAX : here + end);
+}
+
+}  // namespace
+
+draco::Status ReadLayout(const uint8_t *data, size_t size, StreamLayout *layout, StreamError *error) {
+  *layout = StreamLayout();
+  ByteReader in(data, size);
+  DRACO_RETURN_IF_ERROR(ReadHeader(&in, &layout->header, error));
+  const StreamHeader &h = layout->header;
+  layout->header_bytes = static_cast<size_t>(in.position() - data);
+  const bool checksums = h.checksums();
+
+  // The base: one or two chunks, then (0.5, with checksums) its CRC-32.
+  BaseLayout &base = layout->base;
+  const uint8_t *chunk;
+  size_t chunk_size;
+  layout->next_part_end = ChunkEnd(data, in);
+  if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
+  base.mesh = SpanOf(data, chunk, chunk_size);
+  if (BaseLowBits(h.quantization_bits) > 0) {
+    layout->next_part_end = ChunkEnd(data, in);
+    if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
+    base.low_bits = SpanOf(data, chunk, chunk_size);
+  }
+  if (checksums) {
+    layout->next_part_end = static_cast<size_t>(in.position() - data) + 4;
+    if (!in.GetU32(&base.checksum)) return draco::OkStatus();
+    base.has_checksum = true;
+  }
+  base.end = static_cast<size_t>(in.position() - data);
+  layout->base_complete = true;
+
+  layout->levels.reserve(static_cast<size_t>(h.num_levels));
+  for (uint64_t j = 0; j < h.num_levels; ++j) {
+    LevelLayout level;
+    level.begin = static_cast<size_t>(in.position() - data);
+    ByteReader body = in;
+    if (h.features.level_frames) {
+      // One chunk holding the two, then the checksum.
+      const size_t frame_end = ChunkEnd(data, in);
+      layout->next_part_end = frame_end == 0 || !checksums ? frame_end : (frame_end > SIZE_MAX - 4 ? SIZE_MAX : frame_end + 4);
+      const uint8_t *frame;
+      size_t frame_size;
+      if (!in.GetChunk(&frame, &frame_size)) return draco::OkStatus();
+      if (checksums) {
+        if (!in.GetU32(&level.checksum)) return draco::OkStatus();
+        level.has_checksum = true;
+      }
+      body = ByteReader(frame, frame_size);
+      const auto corrupt = [&] {
+        *error = StreamError::kCorrupt;
+        return draco::Status(draco::Status::DRACO_ERROR,
+                             "iwavelet stream: level " + std::to_string(j + 1) + ": its chunks do not fill its frame");
+      };
+      if (!body.GetChunk(&chunk, &chunk_size)) return corrupt();
+      level.connectivity = SpanOf(data, chunk, chunk_size);
+      if (!body.GetChunk(&chunk, &chunk_size)) return corrupt();
+      level.geometry = SpanOf(data, chunk, chunk_size);
+      if (body.remaining() != 0) return corrupt();
+    } else {
+      // 0.1 to 0.4: the two chunks one after the other; the level's length is known once the first is
+      // whole and the second's size field is there.
+      layout->next_part_end = 0;
+      if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
+      level.connectivity = SpanOf(data, chunk, chunk_size);
+      layout->next_part_end = ChunkEnd(data, in);
+      if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
+      level.geometry = SpanOf(data, chunk, chunk_size);
+    }
+    level.end = static_cast<size_t>(in.position() - data);
+    layout->levels.push_back(level);
+  }
+  layout->next_part_end = 0;
+  layout->trailing_bytes = in.remaining();
+  return draco::OkStatus();
+}
+
+}  // namespace draco_iwavelet

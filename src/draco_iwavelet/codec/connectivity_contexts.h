@@ -1,0 +1,261 @@
+// Internal to the connectivity stage: the contexts and models of its flags, the key lists of swap rounds,
+// and the sections they are coded in, shared by its encoding half (connectivity_encoder.cc) and its
+// decoding half (connectivity_decoder.cc), so that the two cannot disagree. The interface of the stage
+// is codec_shared.h; the format is docs/bitstream.md, "Connectivity chunk".
+#ifndef DRACO_IWAVELET_CODEC_CONNECTIVITY_CONTEXTS_H_
+#define DRACO_IWAVELET_CODEC_CONNECTIVITY_CONTEXTS_H_
+
+#include <algorithm>
+#include <optional>
+#include <string>
+#include "draco/compression/bit_coders/direct_bit_decoder.h"
+#include "draco/compression/bit_coders/direct_bit_encoder.h"
+#include "draco/compression/bit_coders/rans_bit_decoder.h"
+#include "draco/compression/bit_coders/rans_bit_encoder.h"
+#include "draco/compression/entropy/symbol_decoding.h"
+#include "draco/compression/entropy/symbol_encoding.h"
+#include "draco/core/bit_utils.h"
+#include "draco/core/varint_decoding.h"
+#include "draco/core/varint_encoding.h"
+#include "draco_iwavelet/bitstream/byte_io.h"
+#include "draco_iwavelet/entropy/range_coder.h"
+#include "draco_iwavelet/hierarchy/hierarchy.h"
+#include "draco_iwavelet/hierarchy/subdivision_cases.h"
+#include "draco_iwavelet/wavelet/lifting.h"
+#include "draco_iwavelet/codec/codec_shared.h"
+
+namespace draco_iwavelet {
+namespace connectivity_internal {
+
+inline draco::Status Error(const std::string &message) {
+  return draco::Status(draco::Status::DRACO_ERROR, message);
+}
+
+// The edges whose split flags are coded: every edge, or only the interior ones before 0.2.
+template <class Fn>
+inline void ForEachSplitFlagEdge(const FormatFeatures &features, const CornerTable &m, Fn fn) {
+  if (features.split_boundary_edges) {
+    ForEachEdge(m, fn);
+  } else {
+    ForEachInteriorEdge(m, fn);
+  }
+}
+
+// The sorted keys 3 f + i of a round's edges (edge i of face f) from the corners they are swapped at,
+// each in the lower of its edge's two faces (UndoSwapRound picks that one).
+inline void KeysOfCorners(const std::vector<CornerIndex> &corners, std::vector<uint32_t> *keys) {
+  keys->clear();
+  for (const CornerIndex &c : corners) keys->push_back(c.value() / 3 * 3 + (c.value() % 3 + 1) % 3);
+  std::sort(keys->begin(), keys->end());
+}
+
+// The corner of the key 3 f + i (KeysOfCorners): the one opposite edge i of face f.
+inline CornerIndex CornerOfKey(uint32_t key) { return CornerIndex(key - key % 3 + (key % 3 + 2) % 3); }
+
+inline void EncodeSortedKeys(const std::vector<uint32_t> &keys, draco::EncoderBuffer *out) {
+  draco::EncodeVarint<uint32_t>(static_cast<uint32_t>(keys.size()), out);
+  if (keys.empty()) return;
+  const uint64_t span = uint64_t{keys.back()} + 1;
+  int b = 0;
+  while (b < 31 && (uint64_t{2} << b) * keys.size() <= span) ++b;
+  out->Encode(static_cast<uint8_t>(b));
+  draco::DirectBitEncoder bits;
+  bits.StartEncoding();
+  int64_t previous = -1;
+  for (const uint32_t key : keys) {
+    const uint64_t gap = static_cast<uint64_t>(int64_t{key} - previous - 1);
+    for (uint64_t q = gap >> b; q > 0; --q) bits.EncodeBit(true);
+    bits.EncodeBit(false);
+    if (b > 0) bits.EncodeLeastSignificantBits32(b, static_cast<uint32_t>(gap & ((uint64_t{1} << b) - 1)));
+    previous = key;
+  }
+  bits.EndEncoding(out);
+}
+
+inline draco::Status DecodeSortedKeys(uint32_t key_limit, draco::DecoderBuffer *in, std::vector<uint32_t> *keys) {
+  keys->clear();
+  uint32_t n = 0;
+  if (!draco::DecodeVarint<uint32_t>(&n, in)) return Error("swap list: truncated");
+  if (n > key_limit) return Error("swap list: more entries than edges");
+  if (n == 0) return draco::OkStatus();
+  uint8_t b;
+  if (!in->Decode(&b) || b > 31) return Error("swap list: bad Rice parameter");
+  draco::DirectBitDecoder bits;
+  if (!bits.StartDecoding(in)) return Error("swap list: truncated");
+  int64_t previous = -1;
+  keys->reserve(n);
+  for (uint32_t k = 0; k < n; ++k) {
+    uint64_t q = 0;
+    while (bits.DecodeNextBit()) {
+      if (++q > key_limit) return Error("swap list: corrupt gap");
+    }
+    uint32_t low = 0;
+    if (b > 0 && !bits.DecodeLeastSignificantBits32(b, &low)) return Error("swap list: truncated");
+    const int64_t key = previous + 1 + static_cast<int64_t>((q << b) | low);
+    if (key >= key_limit) return Error("swap list: key out of range");
+    keys->push_back(static_cast<uint32_t>(key));
+    previous = key;
+  }
+  return draco::OkStatus();
+}
+
+// The context of an edge's split flag: how many of the other edges of its two faces (its only face on a
+// boundary), coded before it, are split (0, 1, 2 or more). Subdivision splits edges in clusters (4:1
+// regions), so this predicts well.
+constexpr int kSplitContexts = 3;
+class SplitContext {
+ public:
+  explicit SplitContext(const CornerTable &coarse) : coarse_(coarse), split_(coarse.num_faces(), 0) {}
+  int Of(uint32_t f, int i, CornerIndex c) const {
+    const int n = SplitNeighbours(f, i, c);
+    return n < kSplitContexts ? n : kSplitContexts - 1;
+  }
+  // The other edges of the edge's one or two faces known to be split so far, 0..4.
+  int SplitNeighbours(uint32_t f, int i, CornerIndex c) const {
+    const CornerIndex o = coarse_.Opposite(c);
+    int n = Count(split_[f] & ~(1u << i));
+    if (o != kInvalidCornerIndex) n += Count(split_[o.value() / 3] & ~(1u << Edge(o)));
+    return n;
+  }
+  void Record(uint32_t f, int i, CornerIndex c, bool split) {
+    if (!split) return;
+    const CornerIndex o = coarse_.Opposite(c);
+    split_[f] |= static_cast<uint8_t>(1u << i);
+    if (o != kInvalidCornerIndex) split_[o.value() / 3] |= static_cast<uint8_t>(1u << Edge(o));
+  }
+
+ private:
+  static int Edge(CornerIndex opposite_corner) { return (opposite_corner.value() % 3 + 1) % 3; }
+  static int Count(unsigned m) { return (m & 1u) + (m >> 1 & 1u) + (m >> 2 & 1u); }
+  const CornerTable &coarse_;
+  std::vector<uint8_t> split_;  // per face, the edges known to be split so far
+};
+
+// --- Geometric contexts (0.2 on) ---
+
+// |a - b|^2 in unsigned 64-bit arithmetic: exact for Draco's quantized range [0, 2^30), and defined
+// (wrapping) whatever a hostile stream puts in the values.
+inline uint64_t SquaredLength(const IntPosition &a, const IntPosition &b) {
+  uint64_t sum = 0;
+  for (int i = 0; i < 3; ++i) {
+    const uint64_t d = static_cast<uint64_t>(int64_t{a[i]} - int64_t{b[i]});
+    sum += d * d;  // modulo 2^64: exact below 2^62, and the same on every platform whatever the values
+  }
+  return sum;
+}
+
+// The length class of the coarse edge opposite corner c, by its squared length l against the longest m of
+// the other edges of its one or two faces: 3 when l >= m, 2 when l >= m / 2, 1 when l >= m / 4, else 0.
+// Long edges are the ones the inverse subdivision found split (bunny_closed: 52 % of the longest edges
+// are split, 6 % of the shortest class).
+constexpr int kLengthClasses = 4;
+constexpr int kSplitNeighbourContexts = 5;  // 0..4 split edges known nearby
+inline int LengthClass(const CornerTable &m, const std::vector<IntPosition> &v, CornerIndex c) {
+  const IntPosition &a = v[m.Vertex(Next(c)).value()], &b = v[m.Vertex(Previous(c)).value()];
+  const IntPosition &x = v[m.Vertex(c).value()];
+  const uint64_t length = SquaredLength(a, b);
+  uint64_t longest = std::max(SquaredLength(a, x), SquaredLength(b, x));
+  const CornerIndex o = m.Opposite(c);
+  if (o != kInvalidCornerIndex) {
+    const IntPosition &y = v[m.Vertex(o).value()];
+    longest = std::max(longest, std::max(SquaredLength(a, y), SquaredLength(b, y)));
+  }
+  if (length >= longest) return 3;
+  if (length >= longest - length) return 2;                  // at least half as long
+  return length >= (longest >> 2) ? 1 : 0;                   // at least a quarter
+}
+
+// The models of one level's split flags and their contexts: split edges nearby (0..4) x length class
+// (0..3), and from 0.3 on also x the faces about the edge's two ends together (at most 9, 11, 13, or more):
+// an edge between vertices of many faces is split more often, its ends being coarse vertices about which
+// the level's new vertices gather. Measured at qp 12: connectivity -2.4 % on 13 corpus meshes, -4.0 % on
+// mc_gyroid_ball, -1.5 % on dragon_vrip. Fresh models every level.
+constexpr int kFanClasses = 4;
+class SplitFlagModels {
+ public:
+  SplitFlagModels(const FormatFeatures &features, const CornerTable &coarse, const std::vector<IntPosition> &values)
+      : coarse_(coarse), values_(values), fans_(features.fan_split_contexts),
+        models_(kSplitNeighbourContexts * kLengthClasses * (fans_ ? kFanClasses : 1)) {
+    if (!fans_) return;
+    faces_.assign(coarse.num_vertices(), 0);
+    for (uint32_t c = 0; c < coarse.num_corners(); ++c) ++faces_[coarse.Vertex(CornerIndex(c)).value()];
+  }
+  // The model of the split flag of edge i of face f (opposite corner c).
+  BitModel *For(const SplitContext &context, uint32_t f, int i, CornerIndex c) {
+    int k = context.SplitNeighbours(f, i, c) * kLengthClasses + LengthClass(coarse_, values_, c);
+    if (fans_) {
+      const uint64_t n = uint64_t{faces_[coarse_.Vertex(Next(c)).value()]} + faces_[coarse_.Vertex(Previous(c)).value()];
+      k = k * kFanClasses + (n <= 9 ? 0 : n <= 11 ? 1 : n <= 13 ? 2 : 3);
+    }
+    return &models_[k];
+  }
+
+ private:
+  const CornerTable &coarse_;
+  const std::vector<IntPosition> &values_;
+  const bool fans_;
+  std::vector<uint32_t> faces_;  // per coarse vertex, the faces about it
+  std::vector<BitModel> models_;
+};
+
+// The context of the swap flag of the interior edge opposite corner c (a swap undone turns edge a-b into
+// x-y, x and y the corners opposite it): how many of a, b are new vertices of the level (0..2), how many
+// of x, y (0..2), and whether the undo shortens the edge (no / by less than half / by more, squared), with
+// the new vertices at their wavelet predictions (PredictLevel). Measured on bunny_closed: 88 % of the
+// swaps join two old vertices across a new one, and 94 % of those shorten the edge. (A fourth factor,
+// whether the swap makes the valences more regular, made the stream larger.) Models 0..17, and 18 for
+// every edge between two new vertices.
+constexpr int kSwapContexts = 27;
+inline int SwapContext(const CornerTable &m, const ConnectivityPositions &g, CornerIndex c) {
+  const VertexIndex a = m.Vertex(Next(c)), b = m.Vertex(Previous(c)), x = m.Vertex(c), y = m.Vertex(m.Opposite(c));
+  const int new_ends = (a.value() >= g.first_new_vertex) + (b.value() >= g.first_new_vertex);
+  const int new_opposite = (x.value() >= g.first_new_vertex) + (y.value() >= g.first_new_vertex);
+  // Edges between two new vertices are (almost) never swapped: one context, no lengths to compare.
+  if (new_ends == 2) return 2 * 9;
+  const std::vector<IntPosition> &v = *g.fine_values;
+  const uint64_t now = SquaredLength(v[a.value()], v[b.value()]), after = SquaredLength(v[x.value()], v[y.value()]);
+  // 0: the swap would lengthen the edge; 1: shorten it; 2: shorten it to less than half (squared).
+  const int shorter = now <= after ? 0 : (now - after > after ? 2 : 1);
+  return (new_ends * 3 + new_opposite) * 3 + shorter;
+}
+
+// Swap flags cost the decoder a pass over every interior edge, a list only its entries: the encoder
+// takes flags (0.2 on) only where they save at least a byte per this many edges. Measured on the 12
+// baseline meshes at qp 12 (total bytes / bunny_closed decode against Draco's): always the smaller
+// 297,504 / 4.0 x; 256 edges 298,980 / 3.6 x; 128: 300,195 / 3.2 x; 64: 303,087 / 3.0 x; 32: 311,292 /
+// 2.9 x. An encoder choice only: decoders read either.
+constexpr size_t kFlagPassEdgesPerByte = 64;
+// At most this many rounds of a level are coded as flags (mode 0), in every version: a hostile stream
+// cannot make the decoder pass over all edges once per face. On the corpus at qp 12 a level has at most 24
+// rounds, at most 11 of them flags; beyond the bound the encoder writes lists.
+constexpr int kMaxFlagRoundsPerLevel = 32;
+
+// A range-coded section: one chunk (bitstream/byte_io.h).
+inline void PutSection(const std::vector<uint8_t> &bytes, draco::EncoderBuffer *out) {
+  PutChunk(bytes.data(), bytes.size(), out);
+}
+
+inline draco::Status GetSection(draco::DecoderBuffer *in, const char *what, const uint8_t **data, size_t *size) {
+  if (!GetChunk(in, data, size)) return Error(std::string(what) + ": truncated");
+  return draco::OkStatus();
+}
+
+// Details are zigzag symbols; those below kEscape are coded directly, larger ones as an escape token
+// holding their bit length n and their n - 1 bits below the leading one, raw. Draco's symbol coder builds
+// a table as large as the largest symbol, so this keeps its tables small at every quantization.
+constexpr uint32_t kEscape = 1u << 12;
+constexpr int kEscapeMinBits = 13;
+
+inline int BitLength(uint32_t s) {
+  int n = 0;
+  while (s) {
+    ++n;
+    s >>= 1;
+  }
+  return n;
+}
+
+}  // namespace connectivity_internal
+}  // namespace draco_iwavelet
+
+#endif  // DRACO_IWAVELET_CODEC_CONNECTIVITY_CONTEXTS_H_
