@@ -70,7 +70,7 @@ int main(int argc, char **argv) {
     options.lifting = lifting;
     if (drop_coarse_levels) options.drop_costly_coarse_levels = EncoderOptions::DropCoarseLevels::kAlways;
     options.hierarchy.level.remove_boundary_vertices = !keep_boundary;
-    EncodeStats stats;
+    EncoderStats stats;
     std::vector<uint8_t> bytes;
     const double enc = MedianSeconds([&] { bytes = Encode(mesh, options, &stats).value(); });
     DecodedMesh decoded;
