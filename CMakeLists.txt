@@ -4,14 +4,15 @@ project(draco_iwavelet VERSION 0.1.0 LANGUAGES CXX)
 # Progressive, lossless-capable mesh codec on an irregular wavelet hierarchy, built on Draco 1.5.5.
 
 # A parent project (add_subdirectory) keeps its own build type and standard settings; standing alone,
-# the project builds Release by default.
+# the project builds Release by default (FORCE: project() has already put an empty CMAKE_BUILD_TYPE in
+# the cache, which a set(CACHE) without it leaves empty).
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   set(IWAVELET_TOP_LEVEL ON)
 else()
   set(IWAVELET_TOP_LEVEL OFF)
 endif()
 if(IWAVELET_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type")
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 option(IWAVELET_BUILD_TESTS "Build the GoogleTest suite" ${IWAVELET_TOP_LEVEL})
@@ -46,19 +47,21 @@ add_library(iwavelet_decoding
 # The whole codec (draco_iwavelet::iwavelet): the encoder on top of the decoder.
 add_library(iwavelet
   src/draco_iwavelet/mesh/draco_cleanup.cc
+  src/draco_iwavelet/mesh/input_check.cc
   src/draco_iwavelet/hierarchy/level_parts.cc
   src/draco_iwavelet/hierarchy/inverse_subdivision.cc
   src/draco_iwavelet/hierarchy/hierarchy.cc
   src/draco_iwavelet/codec/connectivity_encoder.cc
+  src/draco_iwavelet/codec/base_encoder.cc
+  src/draco_iwavelet/codec/coarse_level_search.cc
   src/draco_iwavelet/codec/encoder.cc
   src/draco_iwavelet/iwavelet_encode.cc
+  src/draco_iwavelet/iwavelet_analysis.cc
 )
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/draco_iwavelet/mesh/input_check.cc)  # TEMP
-  target_sources(iwavelet PRIVATE src/draco_iwavelet/mesh/input_check.cc)
-endif()
-# The encoder codes the two predictors on threads of their own.
+# The encoder codes the two predictors on threads of their own; the corner table (in the decoder too)
+# builds large tables on several.
 find_package(Threads REQUIRED)
-target_link_libraries(iwavelet_decoding PUBLIC iwavelet_third_party::draco)
+target_link_libraries(iwavelet_decoding PUBLIC iwavelet_third_party::draco PRIVATE Threads::Threads)
 target_link_libraries(iwavelet PUBLIC iwavelet_decoding iwavelet_third_party::draco PRIVATE Threads::Threads)
 foreach(lib iwavelet_decoding iwavelet)
   target_include_directories(${lib} PUBLIC
@@ -116,12 +119,14 @@ if(IWAVELET_BUILD_TESTS)
   add_executable(iwavelet_tests
     src/draco_iwavelet/mesh/corner_table_test.cc
     src/draco_iwavelet/mesh/draco_conversion_test.cc
+    src/draco_iwavelet/mesh/input_check_test.cc
     src/draco_iwavelet/hierarchy/edge_set_test.cc
     src/draco_iwavelet/hierarchy/subdivision_cases_test.cc
     src/draco_iwavelet/hierarchy/level_parts_test.cc
     src/draco_iwavelet/hierarchy/inverse_subdivision_test.cc
     src/draco_iwavelet/hierarchy/hierarchy_test.cc
     src/draco_iwavelet/codec/codec_test.cc
+    src/draco_iwavelet/iwavelet_test.cc
     src/draco_iwavelet/codec/geometry_coder_test.cc
     src/draco_iwavelet/entropy/range_coder_test.cc
     src/draco_iwavelet/metrics/surface_distance_test.cc
@@ -149,6 +154,12 @@ if(IWAVELET_BUILD_TESTS)
               -DHIERARCHY=$<TARGET_FILE:iwavelet_hierarchy>
               -DMESH=${CMAKE_CURRENT_SOURCE_DIR}/testdata/blob.ply -DOUT=${CMAKE_CURRENT_BINARY_DIR}/codec_tool_test
               -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_codec_tools.cmake)
+    # Bad input (face indices outside the vertices, a range that overflows a float, counts beyond the file, a
+    # directory, a FIFO): exit status 1 with a message naming the file, quickly, and no output.
+    add_test(NAME tool_bad_input
+      COMMAND ${CMAKE_COMMAND} -DENCODER=$<TARGET_FILE:iwavelet_encoder> -DDECODER=$<TARGET_FILE:iwavelet_decoder>
+              -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad_input_test
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bad_input.cmake)
     # The comparison report on the bundled mesh, plus corpus meshes with normals, texture coordinates and
     # a generic attribute when the corpus is there: draco_encoder's sizes with --skip of those attributes
     # must equal the report's positions-only Draco sizes. (draco_encoder cannot skip the JOINTS, WEIGHTS and
@@ -169,7 +180,17 @@ if(IWAVELET_BUILD_TESTS)
               -DDRACO_ENCODER=${IWAVELET_DRACO_ENCODER} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/compare_test
               -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_iwavelet_compare.cmake)
   endif()
+  # The installed package from outside: a fresh build of this project (no tests, tools or benchmarks)
+  # installed into a temporary prefix, tests/consumer built against it with find_package and with
+  # pkg-config, both consumers run.
+  add_test(NAME install_consumer
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer_test "-DGENERATOR=${CMAKE_GENERATOR}"
+            -DCXX=${CMAKE_CXX_COMPILER} -DNM=${CMAKE_NM}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_install_consumer.cmake)
+  set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 900 PROCESSORS 2)
 endif()
+add_subdirectory(fuzz)
 
 if(IWAVELET_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
@@ -196,8 +217,7 @@ if(IWAVELET_INSTALL)
   install(TARGETS iwavelet iwavelet_decoding iwavelet_third_party_draco EXPORT draco_iwavelet_targets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(EXPORT draco_iwavelet_targets NAMESPACE draco_iwavelet:: DESTINATION ${IWAVELET_CMAKE_DIR}
           FILE draco_iwavelet_targets.cmake)
   configure_package_config_file(cmake/draco_iwavelet-config.cmake.in
@@ -208,10 +228,25 @@ if(IWAVELET_INSTALL)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/draco_iwavelet-config.cmake
                 ${CMAKE_CURRENT_BINARY_DIR}/draco_iwavelet-config-version.cmake
           DESTINATION ${IWAVELET_CMAKE_DIR})
-  foreach(pc draco_iwavelet draco_iwavelet_decoder)
-    configure_file(cmake/${pc}.pc.in ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc @ONLY)
-    install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
-  endforeach()
+  # The .pc files name the prefix installed to, which cmake --install --prefix can change after the
+  # configuration: they are written at install time.
+  install(CODE "set(IWAVELET_PC_IN \"${CMAKE_CURRENT_SOURCE_DIR}/cmake\")
+    set(IWAVELET_PC_OUT \"${CMAKE_CURRENT_BINARY_DIR}\")
+    set(PROJECT_VERSION \"${PROJECT_VERSION}\")
+    set(IWAVELET_PC_LIBDIR \"${CMAKE_INSTALL_LIBDIR}\")
+    set(IWAVELET_PC_INCLUDEDIR \"${CMAKE_INSTALL_INCLUDEDIR}\")")
+  install(CODE [[
+    foreach(dir LIBDIR INCLUDEDIR)
+      if(NOT IS_ABSOLUTE "${IWAVELET_PC_${dir}}")
+        set(IWAVELET_PC_${dir} "\${prefix}/${IWAVELET_PC_${dir}}")
+      endif()
+    endforeach()
+    foreach(pc draco_iwavelet draco_iwavelet_decoder)
+      configure_file("${IWAVELET_PC_IN}/${pc}.pc.in" "${IWAVELET_PC_OUT}/${pc}.pc" @ONLY)
+    endforeach()
+  ]])
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/draco_iwavelet.pc ${CMAKE_CURRENT_BINARY_DIR}/draco_iwavelet_decoder.pc
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
   if(IWAVELET_BUILD_TOOLS)
     install(TARGETS iwavelet_encoder iwavelet_decoder RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   endif()

@@ -42,8 +42,8 @@ CornerTable Table(const IndexedMesh &m) {
 }
 
 // Positions in units of 1/4096, as the encoder guides the hierarchy by its quantized ones.
-GuidePositions Guide(const IndexedMesh &m) {
-  GuidePositions guide(m.positions.size());
+std::vector<IntPosition> Guide(const IndexedMesh &m) {
+  std::vector<IntPosition> guide(m.positions.size());
   for (size_t v = 0; v < guide.size(); ++v) {
     for (int i = 0; i < 3; ++i) guide[v][i] = static_cast<int32_t>(std::lround(m.positions[v][i] * 4096.0f));
   }
@@ -83,7 +83,7 @@ BENCHMARK(BM_BuildHierarchy)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 void BM_BuildHierarchyGuided(benchmark::State &state) {
   const IndexedMesh &m = Mesh(static_cast<int>(state.range(0)));
   const CornerTable input = Table(m);
-  const GuidePositions guide = Guide(m);
+  const std::vector<IntPosition> guide = Guide(m);
   for (auto _ : state) benchmark::DoNotOptimize(BuildHierarchy(input, HierarchyOptions(), &guide));
   state.SetLabel(kNames[state.range(0)]);
   state.SetItemsProcessed(state.iterations() * input.num_faces());
@@ -99,7 +99,7 @@ const IndexedMesh &LargeMesh() {
 void BM_InverseSubdivideLargeLevel(benchmark::State &state) {
   const IndexedMesh &m = LargeMesh();
   const CornerTable input = Table(m);
-  const GuidePositions guide = Guide(m);
+  const std::vector<IntPosition> guide = Guide(m);
   InverseSubdivisionOptions options;
   options.part_faces = state.range(0) == 0 ? 0 : kCodecPartFaces;
   options.threads = state.range(0) == 2 ? 2 : 1;
@@ -120,7 +120,7 @@ BENCHMARK(BM_InverseSubdivideLargeLevel)->DenseRange(0, 2)->Unit(benchmark::kMil
 void BM_LevelPartition(benchmark::State &state) {
   const IndexedMesh &m = LargeMesh();
   const CornerTable input = Table(m);
-  const GuidePositions guide = Guide(m);
+  const std::vector<IntPosition> guide = Guide(m);
   for (auto _ : state) {
     LevelPartition partition(input, kCodecPartFaces, &guide, 0);
     for (uint32_t p = 0; p < partition.num_parts(); ++p) benchmark::DoNotOptimize(partition.TakePart(p));
@@ -230,7 +230,7 @@ BENCHMARK(BM_DecodeDetails)->Unit(benchmark::kMicrosecond);
 
 // Format 0.2's geometry coder on the same level (a fresh coder each time, as for a level 1).
 LevelGeometry SphereLevelGeometry(const WaveletLevel &w) {
-  return {&w.coarse, &w.values, &w.sub.parents, &w.sub.parent_corner, &w.sub.edge_vertex, &w.sub.mesh,
+  return {&w.coarse, &w.values, &w.sub.parents, &w.sub.parent_corners, &w.sub.edge_vertex, &w.sub.mesh,
           Predictor::kButterfly};
 }
 

@@ -6,8 +6,6 @@
 #include <cstdio>
 #include <string>
 
-#include "draco/io/obj_encoder.h"
-#include "draco/io/ply_encoder.h"
 #include "draco_iwavelet/iwavelet.h"
 #include "nlohmann/json.hpp"
 #include "tools/tool_common.h"
@@ -132,12 +130,8 @@ int main(int argc, char **argv) {
   }
   const double seconds = tools::Seconds(t0);
   const draco::Mesh &mesh = *decoded.value();
-  draco::EncoderBuffer written;
-  const bool ok = EndsWith(output, ".ply") ? draco::PlyEncoder().EncodeToBuffer(mesh, &written)
-                                           : draco::ObjEncoder().EncodeToBuffer(mesh, &written);
-  if (!ok || !tools::WriteFileAtomically(output, written.data(), written.size())) {
-    return Fail("cannot write '" + output + "'");
-  }
+  const std::string write_error = tools::WriteMeshFile(output, mesh);
+  if (!write_error.empty()) return Fail(write_error);
   const DecodeInfo &result = decoder.last_info();
   if (json) {
     nlohmann::json out;

@@ -9,14 +9,9 @@
 #include <cstring>
 #include <string>
 
-#include "draco/compression/encode.h"
 #include "draco/io/mesh_io.h"
-#include "draco_iwavelet/codec/encoder.h"
-#include "draco_iwavelet/hierarchy/hierarchy.h"
-#include "draco_iwavelet/mesh/draco_cleanup.h"
-#include "draco_iwavelet/mesh/corner_table.h"
+#include "draco_iwavelet/iwavelet_analysis.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
-#include "draco_iwavelet/wavelet/quantization.h"
 #include "nlohmann/json.hpp"
 #include "testdata/generators.h"
 #include "tools/tool_common.h"
@@ -70,10 +65,7 @@ int main(int argc, char **argv) {
   draco_iwavelet::tools::TuneMemory(argv);
   std::string input, prefix, generate, write_input;
   bool json = false;
-  int qp = 11;
-  HierarchyOptions options;
-  options.level.threads = 2;
-  int64_t part_faces = -1;  // --part-faces, applied after the loop whatever --encoder-stop sets
+  HierarchyAnalysisOptions options;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](const char *name) -> const char * {
@@ -93,20 +85,17 @@ int main(int argc, char **argv) {
     } else if (arg == "--json") {
       json = true;
     } else if (arg == "--no-swaps") {
-      options.level.allow_swaps = false;
+      options.allow_swaps = false;
     } else if (arg == "--encoder-stop") {
-      const HierarchyOptions encoder = CodecHierarchyOptions();
-      options.min_merged_fraction = encoder.min_merged_fraction;
-      options.stall_retries = encoder.stall_retries;
-      options.level.part_faces = encoder.level.part_faces;
+      options.encoder_stop = true;
     } else if (arg == "--part-faces") {
       const char *v = value("--part-faces");
       int n = 0;
       if (!tools::ParseInt(v, 0, INT32_MAX, &n)) return Fail(std::string("bad --part-faces '") + v + "'");
-      part_faces = n;
+      options.part_faces = n;
     } else if (arg == "--threads") {
       const char *v = value("--threads");
-      if (!tools::ParseInt(v, 1, 64, &options.level.threads)) return Fail(std::string("bad --threads '") + v + "' (1 to 64)");
+      if (!tools::ParseInt(v, 1, 64, &options.threads)) return Fail(std::string("bad --threads '") + v + "' (1 to 64)");
     } else if (arg == "--max-levels") {
       const char *v = value("--max-levels");
       char *end = nullptr;
@@ -115,7 +104,7 @@ int main(int argc, char **argv) {
       options.max_levels = static_cast<int>(n);
     } else if (arg == "-qp") {
       const char *v = value("-qp");
-      if (!tools::ParseInt(v, 0, 30, &qp)) return Fail(std::string("bad -qp '") + v + "' (0 to 30)");
+      if (!tools::ParseInt(v, 0, 30, &options.quantization_bits)) return Fail(std::string("bad -qp '") + v + "' (0 to 30)");
     } else if (arg == "--generate") {
       generate = value("--generate");
     } else if (arg == "--write-input") {
@@ -129,10 +118,8 @@ int main(int argc, char **argv) {
     Usage(stderr);
     return Fail("give exactly one of -i IN and --generate NAME");
   }
-  if (part_faces >= 0) options.level.part_faces = static_cast<uint32_t>(part_faces);
 
   IndexedMesh mesh;
-  GuidePositions guide;
   if (!generate.empty()) {
     if (generate.rfind("icosphere", 0) == 0) {
       int times = 0;
@@ -159,98 +146,49 @@ int main(int argc, char **argv) {
     }
     input = "generated:" + generate;
   }
-  // What the codec codes: Draco's edgebreaker clean-up of the input (mesh/draco_cleanup.h).
-  {
-    std::unique_ptr<draco::Mesh> draco_mesh;
-    if (generate.empty()) {
-      auto read = draco::ReadMeshFromFile(input);
-      if (!read.ok()) return Fail("cannot read '" + input + "': " + read.status().error_msg_string());
-      draco_mesh = std::move(read).value();
-    } else {
-      draco_mesh = ToDracoMesh(mesh.positions, mesh.faces);
-    }
-    auto clean = CleanUpAsDraco(*draco_mesh, nullptr);
-    if (!clean.ok()) return Fail("'" + input + "': " + clean.status().error_msg_string());
-    mesh = std::move(clean).value();
-    if (qp > 0) {
-      auto params = ComputeQuantization(*draco_mesh, qp);
-      auto quantized = params.ok() ? Quantize(params.value(), mesh.positions) : params.status();
-      if (!quantized.ok()) return Fail("'" + input + "': " + quantized.status().error_msg_string());
-      guide = std::move(quantized).value();
-    }
+  std::unique_ptr<draco::Mesh> draco_mesh;
+  if (generate.empty()) {
+    std::vector<uint8_t> ignored;
+    const std::string read_error = tools::ReadFile(input, &ignored);  // a directory, a missing file
+    if (!read_error.empty()) return Fail(read_error);
+    auto read = draco::ReadMeshFromFile(input);
+    if (!read.ok()) return Fail("cannot read '" + input + "': " + read.status().error_msg_string());
+    draco_mesh = std::move(read).value();
+  } else {
+    draco_mesh = ToDracoMesh(mesh.positions, mesh.faces);
   }
-  auto table = CornerTable::Create(static_cast<uint32_t>(mesh.positions.size()), mesh.faces);
-  if (!table.ok()) return Fail("'" + input + "': " + table.status().error_msg_string());
+  options.keep_level_meshes = !prefix.empty();
+  auto report_or = AnalyzeHierarchy(*draco_mesh, options);
+  if (!report_or.ok()) return Fail("'" + input + "': " + report_or.status().error_msg_string());
+  const HierarchyReport &report = report_or.value();
   if (!write_input.empty()) {
-    const draco::Status s = WriteIndexedMesh(write_input, mesh.positions, mesh.faces);
-    if (!s.ok()) return Fail(s.error_msg_string());
+    const std::string error = tools::WriteMeshFile(write_input, *report.input);
+    if (!error.empty()) return Fail(error);
   }
-
-  const auto t0 = std::chrono::steady_clock::now();
-  const Hierarchy hierarchy = BuildHierarchy(table.value(), options, qp > 0 ? &guide : nullptr);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const std::vector<LevelStats> stats = ComputeLevelStats(hierarchy);
-
-  // Rebuild from the base (as a decoder would), check the finest level against the input, write levels.
-  bool exact = false;
-  std::string write_error;
-  const draco::Status rebuilt = RebuildLevels(hierarchy, [&](const RebuiltLevel &level) {
-    if (level.level == static_cast<int>(hierarchy.levels.size())) {
-      exact = SameOrientedTriangles(InputFaces(level), mesh.faces);
-    }
-    if (prefix.empty() || !write_error.empty()) return;
-    std::vector<Position> positions(level.input_vertex.size());
-    for (size_t v = 0; v < positions.size(); ++v) positions[v] = mesh.positions[level.input_vertex[v].value()];
-    const std::string path = prefix + "_level" + std::to_string(level.level) + ".ply";
-    const draco::Status s = WriteIndexedMesh(path, positions, level.mesh.Faces());
-    if (!s.ok()) write_error = s.error_msg_string();
-  });
-  if (!rebuilt.ok()) return Fail("rebuilding the levels failed: " + rebuilt.error_msg_string());
-  if (!write_error.empty()) return Fail(write_error);
-
-  // The base mesh goes into the stream as Draco edgebreaker; its size with 1-bit positions bounds what
-  // its connectivity costs.
-  size_t base_bytes = 0;
-  {
-    std::vector<Face> base_faces = hierarchy.base_faces;
-    std::vector<uint32_t> compact(mesh.positions.size(), UINT32_MAX);
-    std::vector<Position> base_positions;
-    for (Face &t : base_faces) {
-      for (VertexIndex &v : t) {
-        if (compact[v.value()] == UINT32_MAX) {
-          compact[v.value()] = static_cast<uint32_t>(base_positions.size());
-          base_positions.push_back(mesh.positions[v.value()]);
-        }
-        v = VertexIndex(compact[v.value()]);
-      }
-    }
-    const std::unique_ptr<draco::Mesh> base = ToDracoMesh(base_positions, base_faces);
-    draco::Encoder encoder;
-    encoder.SetSpeedOptions(0, 0);
-    encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, 1);
-    draco::EncoderBuffer buffer;
-    if (encoder.EncodeMeshToBuffer(*base, &buffer).ok()) base_bytes = buffer.size();
+  for (size_t k = 0; k < report.level_meshes.size(); ++k) {
+    const std::string error = tools::WriteMeshFile(prefix + "_level" + std::to_string(k) + ".ply", *report.level_meshes[k]);
+    if (!error.empty()) return Fail(error);
   }
-  double total_code_bits = 0, total_swap_bits = 0;
-  for (const LevelStats &s : stats) {
-    total_code_bits += s.code_bits;
-    total_swap_bits += s.swap_bits;
-  }
+  const std::vector<LevelReport> &stats = report.levels;
+  const double seconds = report.seconds, total_code_bits = report.code_bits, total_swap_bits = report.swap_bits;
+  const size_t base_bytes = report.base_edgebreaker_bytes, num_vertices = report.input_vertices;
+  const bool exact = report.exact;
+  const size_t num_levels = stats.size() - 1, base_faces = stats.front().faces;
   if (json) {
     nlohmann::json out;
     out["input"] = input;
-    out["input_vertices"] = mesh.positions.size();
-    out["input_faces"] = mesh.faces.size();
+    out["input_vertices"] = num_vertices;
+    out["input_faces"] = size_t{report.input_faces};
     out["seconds"] = seconds;
     out["exact"] = exact;
-    out["stop_reason"] = hierarchy.stop_reason;
+    out["stop_reason"] = report.stop_reason;
     out["code_bits"] = total_code_bits;
     out["swap_bits"] = total_swap_bits;
     out["base_edgebreaker_bytes"] = base_bytes;
-    out["connectivity_bits_per_vertex"] = (total_code_bits + 8.0 * base_bytes) / mesh.positions.size();
+    out["connectivity_bits_per_vertex"] = (total_code_bits + 8.0 * base_bytes) / num_vertices;
     nlohmann::json levels = nlohmann::json::array();
     for (size_t k = 0; k < stats.size(); ++k) {
-      const LevelStats &s = stats[k];
+      const LevelReport &s = stats[k];
       nlohmann::json l;
       l["level"] = k;
       l["vertices"] = s.vertices;
@@ -269,12 +207,12 @@ int main(int argc, char **argv) {
     out["levels"] = levels;
     std::printf("%s\n", out.dump(2).c_str());
   } else {
-    std::printf("%s: %zu vertices, %zu faces", input.c_str(), mesh.positions.size(), mesh.faces.size());
+    std::printf("%s: %zu vertices, %zu faces", input.c_str(), num_vertices, size_t{report.input_faces});
     std::printf("\n");
     std::printf("%5s %9s %9s %6s %6s  %-62s %8s\n", "level", "vertices", "faces", "r", "swaps",
                 "cases 0..10 (1:1 | 2:1 x3 | 3:1 x6 | 4:1)", "bits/f");
     for (size_t k = 0; k < stats.size(); ++k) {
-      const LevelStats &s = stats[k];
+      const LevelReport &s = stats[k];
       std::printf("%5zu %9u %9u", k, s.vertices, s.faces);
       if (k + 1 < stats.size()) {
         std::string cases;
@@ -286,13 +224,13 @@ int main(int argc, char **argv) {
     }
     std::printf("levels: %zu, base faces: %zu, code: %.0f bits (%.3f bits per input vertex, %.0f%% of them for "
                 "swaps), %.3f s\n",
-                hierarchy.levels.size(), hierarchy.base_faces.size(), total_code_bits,
-                total_code_bits / mesh.positions.size(), total_code_bits > 0 ? 100 * total_swap_bits / total_code_bits : 0.0,
+                num_levels, base_faces, total_code_bits,
+                total_code_bits / num_vertices, total_code_bits > 0 ? 100 * total_swap_bits / total_code_bits : 0.0,
                 seconds);
     std::printf("base mesh as Draco edgebreaker (1-bit positions): %zu bytes; connectivity in all: %.3f bits per "
                 "input vertex\n",
-                base_bytes, (total_code_bits + 8.0 * base_bytes) / mesh.positions.size());
-    std::printf("stopped: %s\n", hierarchy.stop_reason.c_str());
+                base_bytes, (total_code_bits + 8.0 * base_bytes) / num_vertices);
+    std::printf("stopped: %s\n", report.stop_reason.c_str());
     std::printf("finest level rebuilt from the base equals the input: %s\n", exact ? "yes" : "NO");
     if (!prefix.empty()) std::printf("levels written to %s_level<K>.ply\n", prefix.c_str());
   }

@@ -31,6 +31,10 @@
 #include <utility>
 #include <vector>
 
+#include "draco/io/obj_encoder.h"
+#include "draco/io/ply_encoder.h"
+#include "draco/mesh/mesh.h"
+
 namespace draco_iwavelet {
 namespace tools {
 
@@ -234,6 +238,26 @@ inline bool WriteFileAtomically(const std::string &path, const std::vector<uint8
 }
 inline bool WriteFileAtomically(const std::string &path, const std::string &text) {
   return WriteFileAtomically(path, text.data(), text.size());
+}
+
+// Writes a mesh as PLY or OBJ (by the extension) through Draco's writers, atomically; "" on success, else
+// a message naming the file.
+inline std::string WriteMeshFile(const std::string &path, const draco::Mesh &mesh) {
+  const auto ends_with = [&path](const char *suffix) {
+    const size_t n = std::strlen(suffix);
+    return path.size() >= n && path.compare(path.size() - n, n, suffix) == 0;
+  };
+  draco::EncoderBuffer buffer;
+  bool ok = false;
+  if (ends_with(".ply")) {
+    ok = draco::PlyEncoder().EncodeToBuffer(mesh, &buffer);
+  } else if (ends_with(".obj")) {
+    ok = draco::ObjEncoder().EncodeToBuffer(mesh, &buffer);
+  } else {
+    return "cannot write '" + path + "': the extension must be .ply or .obj";
+  }
+  if (!ok || !WriteFileAtomically(path, buffer.data(), buffer.size())) return "cannot write '" + path + "'";
+  return "";
 }
 
 }  // namespace tools

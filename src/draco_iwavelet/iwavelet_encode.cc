@@ -6,10 +6,7 @@
 
 #include "draco_iwavelet/codec/encoder.h"
 #include "draco_iwavelet/iwavelet_tuning.h"
-#if __has_include("draco_iwavelet/mesh/input_check.h")  // TEMP until the input checks land
 #include "draco_iwavelet/mesh/input_check.h"
-#define IWAVELET_HAVE_INPUT_CHECK 1
-#endif
 
 namespace draco_iwavelet {
 namespace {
@@ -91,9 +88,7 @@ draco::Status Encoder::EncodeMeshToBuffer(const draco::Mesh &mesh, draco::Encode
   if (out_buffer == nullptr) return InvalidArgument("no output buffer");
   const auto start = std::chrono::steady_clock::now();
   DRACO_ASSIGN_OR_RETURN(const EncoderOptions options, CodecOptions(options_, tuning_ ? *tuning_ : Tuning()));
-#ifdef IWAVELET_HAVE_INPUT_CHECK
   DRACO_RETURN_IF_ERROR(CheckMeshForEncoding(mesh));
-#endif
   EncodeStats stats;
   EncoderStats codec_stats;
   DRACO_ASSIGN_OR_RETURN(const std::vector<uint8_t> bytes, draco_iwavelet::Encode(mesh, options, &codec_stats));

@@ -136,7 +136,7 @@ TEST(LiftingTest, FastPathEqualsTheSparseMatrixReference) {
       for (const Predictor predictor : {Predictor::kMidpoint, Predictor::kButterfly}) {
         std::vector<IntPosition> fast, from_corners;
         AnalyzeLevel(predictor, coarse, sub.parents, values, &fast);
-        AnalyzeLevel(predictor, coarse, sub.parents, sub.parent_corner, values, &from_corners);
+        AnalyzeLevel(predictor, coarse, sub.parents, sub.parent_corners, values, &from_corners);
         EXPECT_EQ(from_corners, fast) << "the analysis from known corners (the encoder's)";
         EXPECT_EQ(fast, ReferenceDetails(PredictionMatrix16(predictor, coarse, sub), values, coarse.num_vertices()))
             << "predictor " << int(predictor) << " seed " << seed << " cut " << cut;
@@ -161,7 +161,7 @@ TEST(LiftingTest, RoundingBitsAreTheHalfBitOfTheReferencePrediction) {
       int set = 0;
       for (size_t k = 0; k < sub.parents.size(); ++k) {
         const ScaledPrediction p =
-            ScaledPredictAtCorner(predictor, coarse, values, sub.parents[k][0], sub.parents[k][1], sub.parent_corner[k]);
+            ScaledPredictAtCorner(predictor, coarse, values, sub.parents[k][0], sub.parents[k][1], sub.parent_corners[k]);
         const uint8_t bits = RoundingBits(p);
         for (int i = 0; i < 3; ++i) {
           int64_t sum16 = 0;
@@ -184,7 +184,7 @@ TEST(LiftingTest, SynthesisFromCornersEqualsSynthesisBySearch) {
   for (const size_t cut : {size_t{0}, size_t{4}}) {
     const CornerTable coarse = CutIcosphere(cut);
     const SubdivisionResult sub = Subdivide(coarse, testdata::RandomSubdivisionCodes(coarse, 0.6, 9)).value();
-    const std::vector<CornerIndex> &corners = sub.parent_corner;
+    const std::vector<CornerIndex> &corners = sub.parent_corners;
     ASSERT_EQ(corners.size(), sub.parents.size());
     for (size_t k = 0; k < corners.size(); ++k) EXPECT_EQ(corners[k], coarse.FindHalfEdge(sub.parents[k][0], sub.parents[k][1]));
     std::mt19937 rng(9);

@@ -121,7 +121,7 @@ draco::Status DecodeLevel(const std::string &where, const uint8_t *stream, const
   const Predictor predictor = static_cast<Predictor>(header.predictor);
   const bool uses_predictions = header.features.geometric_contexts || header.features.context_geometry;
   if (uses_predictions) {
-    PredictLevel(predictor, mesh, values, sub.parents, sub.parent_corner, &state->predicted,
+    PredictLevel(predictor, mesh, values, sub.parents, sub.parent_corners, &state->predicted,
                  header.features.rounding_contexts ? &state->rounding : nullptr);
   }
   level_geometry.fine_values = uses_predictions ? &state->predicted : nullptr;
@@ -130,7 +130,7 @@ draco::Status DecodeLevel(const std::string &where, const uint8_t *stream, const
   std::vector<IntPosition> &details = state->details;
   const draco::Status detail_status = DecodeLevelDetails(
       header,
-      {&mesh, &values, &sub.parents, &sub.parent_corner, &sub.edge_vertex, &sub.mesh, predictor,
+      {&mesh, &values, &sub.parents, &sub.parent_corners, &sub.edge_vertex, &sub.mesh, predictor,
        uses_predictions ? &state->predicted : nullptr, uses_predictions ? &state->rounding : nullptr},
       geometry, layout.geometry.size, &state->geometry_coder, &details);
   if (!detail_status.ok()) return Error(where + detail_status.error_msg_string());
@@ -158,7 +158,7 @@ draco::Status DecodeLevel(const std::string &where, const uint8_t *stream, const
         values[first_new + k][i] = static_cast<int32_t>(v);
       }
     }
-  } else if (!SynthesizeLevel(predictor, mesh, sub.parents, sub.parent_corner, details, &values)) {
+  } else if (!SynthesizeLevel(predictor, mesh, sub.parents, sub.parent_corners, details, &values)) {
     return Error(where + "a detail leaves the 32-bit range");
   }
   mesh = std::move(sub.mesh);

@@ -16,8 +16,11 @@
 #include "draco_iwavelet/bitstream/byte_io.h"
 #include "draco_iwavelet/bitstream/checksum.h"
 #include "draco_iwavelet/bitstream/header.h"
+#include "draco_iwavelet/codec/base_encoder.h"
 #include "draco_iwavelet/codec/codec_shared.h"
+#include "draco_iwavelet/codec/coarse_level_search.h"
 #include "draco_iwavelet/codec/geometry_coder.h"
+#include "draco_iwavelet/codec/run_alongside.h"
 #include "draco_iwavelet/mesh/draco_cleanup.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "draco_iwavelet/wavelet/lifting.h"
@@ -30,232 +33,9 @@ draco::Status Error(const std::string &message) {
   return draco::Status(draco::Status::DRACO_ERROR, message);
 }
 
-// Runs main_task on the calling thread and a and b on two new ones when threads > 1; else, or for a task
-// no thread can be started for, main_task, a and b one after the other here. A task that waits for
-// main_task must also stop waiting when main_task ends early or throws (main_task's to signal). An
-// allocation failure on a new thread is caught there and reported through *out_of_memory instead of
-// ending the process.
-template <class Main, class A, class B>
-void RunAlongside(int threads, Main main_task, A a, B b, bool *out_of_memory) {
-  std::atomic<bool> failed_allocation{false};
-  const auto guarded = [&failed_allocation](auto task) {
-    return [&failed_allocation, task] {
-      try {
-        task();
-      } catch (const std::bad_alloc &) {
-        failed_allocation = true;
-      }
-    };
-  };
-  std::thread thread_a, thread_b;
-  if (threads > 1) {
-    try {
-      thread_a = std::thread(guarded(a));
-      thread_b = std::thread(guarded(b));
-    } catch (const std::system_error &) {
-      // No thread to be had: what did not start runs here.
-    }
-  }
-  const auto join = [&] {
-    if (thread_a.joinable()) thread_a.join();
-    if (thread_b.joinable()) thread_b.join();
-  };
-  try {
-    main_task();
-    if (!thread_a.joinable()) a();
-    if (!thread_b.joinable()) b();
-  } catch (...) {
-    join();
-    throw;
-  }
-  join();
-  *out_of_memory = failed_allocation;
-}
-
 using Clock = std::chrono::steady_clock;
 double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-// Draco's edgebreaker stream of a base mesh at `compression_level`, or for kAutoCompressionLevel the
-// smaller of those at 7 and 10; *used gets the level of the stream returned.
-draco::StatusOr<std::vector<char>> EncodeBaseWithDraco(const draco::Mesh &mesh, int compression_level, int *used) {
-  if (compression_level != EncoderOptions::kAutoCompressionLevel) {
-    *used = compression_level;
-    return EncodeWithDraco(mesh, compression_level, draco::MESH_EDGEBREAKER_ENCODING);
-  }
-  DRACO_ASSIGN_OR_RETURN(std::vector<char> at7, EncodeWithDraco(mesh, 7, draco::MESH_EDGEBREAKER_ENCODING));
-  DRACO_ASSIGN_OR_RETURN(std::vector<char> at10, EncodeWithDraco(mesh, 10, draco::MESH_EDGEBREAKER_ENCODING));
-  *used = at10.size() < at7.size() ? 10 : 7;
-  return at10.size() < at7.size() ? at10 : at7;
-}
-
-// Where Draco's decoder puts each base vertex: decoded point p is base vertex (*order)[p]. Draco's
-// edgebreaker numbers points by connectivity alone, so an index stand-in with the same faces and options
-// tells; the real stream must then decode to the same faces and to each vertex's own position (checked,
-// so that base vertices sharing a position are placed right too), and *decoded is that decode. False when
-// it does not.
-bool LearnPointOrder(const std::vector<char> &bytes, const std::vector<IntPosition> &base_values,
-                     const std::vector<Face> &faces, int compression_level, std::vector<uint32_t> *order,
-                     std::unique_ptr<draco::Mesh> *decoded) {
-  const uint32_t n = static_cast<uint32_t>(base_values.size());
-  auto stand_in_bytes = EncodeWithDraco(*IndexStandIn(n, faces), compression_level, draco::MESH_EDGEBREAKER_ENCODING);
-  if (!stand_in_bytes.ok()) return false;
-  auto stand_in = DecodeWithDraco(stand_in_bytes.value());
-  auto real = DecodeWithDraco(bytes);
-  if (!stand_in.ok() || !real.ok()) return false;
-  const draco::Mesh &a = *stand_in.value(), &b = *real.value();
-  auto sources = StandInSources(a, n);
-  const draco::PointAttribute *pos = b.GetNamedAttribute(draco::GeometryAttribute::POSITION);
-  if (!sources.ok() || pos == nullptr || a.num_points() != n || b.num_points() != n || a.num_faces() != b.num_faces() ||
-      b.num_faces() != faces.size()) {
-    return false;
-  }
-  for (uint32_t f = 0; f < a.num_faces(); ++f) {
-    if (a.face(draco::FaceIndex(f)) != b.face(draco::FaceIndex(f))) return false;
-  }
-  for (uint32_t p = 0; p < n; ++p) {
-    IntPosition value;
-    pos->GetMappedValue(draco::PointIndex(p), value.data());
-    if (value != base_values[sources.value()[p]]) return false;
-  }
-  *order = std::move(sources).value();
-  *decoded = std::move(real).value();
-  return true;
-}
-
-// The base mesh as an embedded Draco edgebreaker stream, and the base as its decoder will number it
-// (LearnPointOrder). Should that ever fail, the sequential coder, which keeps the order, is used instead.
-draco::Status EncodeBase(const Hierarchy &h, const std::vector<IntPosition> &values, int requested_level,
-                         int low_bits, std::vector<uint8_t> *bytes, std::vector<uint8_t> *low_bytes,
-                         RebuiltLevel *base, int *compression_level_used) {
-  const RebuiltLevel first_use = BaseInFirstUseOrder(h);
-  const uint32_t n = static_cast<uint32_t>(first_use.input_vertex.size());
-  std::vector<IntPosition> base_values(n);
-  for (size_t v = 0; v < n; ++v) {
-    for (int i = 0; i < 3; ++i) base_values[v][i] = values[first_use.input_vertex[v].value()][i] >> low_bits;
-  }
-  const std::vector<Face> base_faces = first_use.mesh.Faces();
-  const std::unique_ptr<draco::Mesh> mesh = ToIntegerDracoMesh(base_values, base_faces);
-  int compression_level = 0;
-  DRACO_ASSIGN_OR_RETURN(std::vector<char> buffer, EncodeBaseWithDraco(*mesh, requested_level, &compression_level));
-  *compression_level_used = compression_level;
-  std::vector<uint32_t> order;
-  std::unique_ptr<draco::Mesh> decoded_base;  // the embedded stream decoded, as the decoder will see it
-  if (!LearnPointOrder(buffer, base_values, base_faces, compression_level, &order, &decoded_base)) {
-    DRACO_ASSIGN_OR_RETURN(buffer, EncodeWithDraco(*mesh, compression_level, draco::MESH_SEQUENTIAL_ENCODING));
-    order.resize(n);
-    for (uint32_t p = 0; p < n; ++p) order[p] = p;
-    auto decoded_or = DecodeWithDraco(buffer);
-    if (!decoded_or.ok()) return Error("the embedded base mesh does not decode: " + decoded_or.status().error_msg_string());
-    decoded_base = std::move(decoded_or).value();
-  }
-  bytes->assign(buffer.begin(), buffer.end());
-  const draco::Mesh &decoded = *decoded_base;
-  const draco::PointAttribute *pos = decoded.GetNamedAttribute(draco::GeometryAttribute::POSITION);
-  if (pos == nullptr || decoded.num_points() != n || decoded.num_faces() != mesh->num_faces()) {
-    return Error("the embedded base mesh decodes to another mesh");
-  }
-  base->input_vertex.resize(n);
-  for (uint32_t p = 0; p < n; ++p) {
-    IntPosition value;
-    pos->GetMappedValue(draco::PointIndex(p), value.data());
-    if (value != base_values[order[p]]) return Error("the embedded base mesh decodes to other positions");
-    base->input_vertex[p] = first_use.input_vertex[order[p]];
-  }
-  std::vector<Face> faces(decoded.num_faces());
-  for (uint32_t f = 0; f < decoded.num_faces(); ++f) {
-    const auto &face = decoded.face(draco::FaceIndex(f));
-    faces[f] = {VertexIndex(face[0].value()), VertexIndex(face[1].value()), VertexIndex(face[2].value())};
-  }
-  DRACO_ASSIGN_OR_RETURN(base->mesh, CornerTable::Create(decoded.num_points(), faces));
-  // The low bits of every base position, in the decoder's point order.
-  low_bytes->clear();
-  if (low_bits > 0) {
-    draco::DirectBitEncoder low;
-    low.StartEncoding();
-    for (const VertexIndex &v : base->input_vertex) {
-      for (int i = 0; i < 3; ++i) {
-        low.EncodeLeastSignificantBits32(low_bits, static_cast<uint32_t>(values[v.value()][i]) & ((1u << low_bits) - 1));
-      }
-    }
-    draco::EncoderBuffer buffer_low;
-    low.EndEncoding(&buffer_low);
-    low_bytes->assign(buffer_low.data(), buffer_low.data() + buffer_low.size());
-  }
-  return draco::OkStatus();
-}
-
-// Bytes of the base if the faces of one level (input indices) were the base: Draco's edgebreaker stream of
-// them, plus their low bits. An estimate for choosing the base level (the real base is numbered as its
-// decoder numbers it, which Draco's size hardly depends on).
-draco::StatusOr<size_t> BaseBytesEstimate(const std::vector<Face> &faces, const std::vector<IntPosition> &values,
-                                          int compression_level, int low_bits) {
-  std::vector<uint32_t> compact(values.size(), UINT32_MAX);
-  std::vector<IntPosition> base_values;
-  std::vector<Face> base_faces = faces;
-  for (Face &t : base_faces) {
-    for (VertexIndex &v : t) {
-      if (compact[v.value()] == UINT32_MAX) {
-        compact[v.value()] = static_cast<uint32_t>(base_values.size());
-        IntPosition value = values[v.value()];
-        for (int32_t &x : value) x >>= low_bits;
-        base_values.push_back(value);
-      }
-      v = VertexIndex(compact[v.value()]);
-    }
-  }
-  int used = 0;
-  DRACO_ASSIGN_OR_RETURN(const std::vector<char> bytes,
-                         EncodeBaseWithDraco(*ToIntegerDracoMesh(base_values, base_faces), compression_level, &used));
-  return bytes.size() + (3 * base_values.size() * low_bits + 7) / 8;
-}
-
-// The faces of level k of `h` in input indices (k = number of levels: the input, `finest`).
-std::vector<Face> LevelFaces(const Hierarchy &h, size_t k, const CornerTable &finest) {
-  if (k == h.levels.size()) return finest.Faces();
-  std::vector<Face> faces;
-  faces.reserve(h.levels[k].faces.size());
-  for (const CoarseFace &cf : h.levels[k].faces) faces.push_back(cf.corner);
-  return faces;
-}
-
-// The hierarchy without its coarsest `k` levels: level k becomes the base.
-Hierarchy WithoutCoarsestLevels(const Hierarchy &h, size_t k, const CornerTable &finest) {
-  Hierarchy t;
-  t.num_vertices = h.num_vertices;
-  t.stop_reason = h.stop_reason;
-  t.base_faces = LevelFaces(h, k, finest);
-  t.levels.assign(h.levels.begin() + k, h.levels.end());
-  return t;
-}
-
-// Coarse levels whose code costs more than Draco's base coding of the next level (small levels of many
-// components or small patches, where the base stream codes vertices cheaper than the wavelet levels) are
-// better left out. Returns the number of coarsest levels to drop: the k that minimises the base estimate
-// of level k plus the level bytes of the stream as it is, searched coarse to fine until the cost has
-// risen twice in a row (it rises as soon as the levels pay for themselves).
-draco::StatusOr<size_t> CoarseLevelsToDrop(const Hierarchy &h, const CornerTable &finest,
-                                           const std::vector<IntPosition> &values, const EncoderOptions &options,
-                                           int low_bits, const EncoderStats &stats) {
-  const std::vector<size_t> &prefix = stats.prefix_bytes;
-  if (prefix.size() != h.levels.size() + 1 || h.levels.empty()) return size_t{0};
-  const size_t total = stats.total_bytes;
-  size_t best = total, best_k = 0;
-  int rises = 0;
-  for (size_t k = 1; k <= h.levels.size() && rises < 2; ++k) {
-    DRACO_ASSIGN_OR_RETURN(const size_t base, BaseBytesEstimate(LevelFaces(h, k, finest), values,
-                                                                options.compression_level, low_bits));
-    const size_t cost = stats.header_bytes + base + (total - prefix[k]);
-    if (cost < best) {
-      best = cost;
-      best_k = k;
-      rises = 0;
-    } else {
-      ++rises;
-    }
-  }
-  return best_k;
 }
 
 // The stream of a built hierarchy: header, base, levels. stats, when given, gets everything but the
@@ -285,7 +65,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     std::vector<IntPosition> coarse_values;
     // From the rebuild's subdivision: the corner of each new vertex's coarse edge, the new vertex of each
     // coarse corner's edge.
-    std::vector<CornerIndex> corners;
+    std::vector<CornerIndex> parent_corners;
     std::vector<VertexIndex> edge_vertex;
     // Made by the first coding to need them (the same for either predictor): without the update step the
     // split and diagonal flags as coded (a coded section is never empty).
@@ -355,7 +135,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     if (l > 0) {
       LevelRecord &r = records[l - 1];
       r.parents = std::move(level.parents);
-      r.corners = std::move(level.parent_corners);
+      r.parent_corners = std::move(level.parent_corners);
       r.edge_vertex = std::move(level.edge_vertex);
       r.swap_corners = std::move(level.swap_corners);
     }
@@ -412,7 +192,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
                         std::vector<IntPosition> *predicted, std::vector<uint8_t> *rounding,
                         CodedLevels *coded) -> draco::Status {
     const LevelRecord &r = records[j];
-    PredictLevel(predictor, r.coarse, decoded_values, r.parents, r.corners, predicted, rounding);
+    PredictLevel(predictor, r.coarse, decoded_values, r.parents, r.parent_corners, predicted, rounding);
     if (fine_values != nullptr) {
       const uint32_t first_new = r.coarse.num_vertices();
       details->resize(r.parents.size());
@@ -427,7 +207,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     DRACO_RETURN_IF_ERROR(EncodeUndoneLevelSwaps(features, fine, r.swap_corners, level_geometry, &swaps));
     std::vector<uint8_t> geometry;
     DRACO_RETURN_IF_ERROR(geometry_coder->Encode(
-        {&r.coarse, &decoded_values, &r.parents, &r.corners, &r.edge_vertex, &fine, predictor, predicted, rounding},
+        {&r.coarse, &decoded_values, &r.parents, &r.parent_corners, &r.edge_vertex, &fine, predictor, predicted, rounding},
         *details, &geometry));
     if (codes == nullptr) {
       DRACO_RETURN_IF_ERROR(prepare(j));
@@ -483,7 +263,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     std::vector<IntPosition> level_values = finest_values, update;
     for (size_t j = num_levels; j-- > 0;) {
       const LevelRecord &r = records[j];
-      AnalyzeLevel(predictor, r.coarse, r.parents, r.corners, level_values, &level_details[j]);
+      AnalyzeLevel(predictor, r.coarse, r.parents, r.parent_corners, level_values, &level_details[j]);
       level_values.resize(r.coarse.num_vertices());
       // No update of the base vertices: their values travel in the Draco stream encoded above.
       ComputeUpdate(r.parents, level_details[j], base_vertices, r.coarse.num_vertices(), &update);
@@ -610,7 +390,9 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   auto encode_hierarchy = [&](const Hierarchy &h, EncoderStats *out) -> draco::StatusOr<std::vector<uint8_t>> {
     DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, EncodeHierarchy(h, table, params, values, features, options, out));
     if (!try_dropping) return bytes;
-    DRACO_ASSIGN_OR_RETURN(const size_t drop, CoarseLevelsToDrop(h, table, values, options, BaseLowBits(params.bits), *out));
+    DRACO_ASSIGN_OR_RETURN(const size_t drop,
+                           CoarseLevelsToDrop(h, table, values, options.compression_level, BaseLowBits(params.bits),
+                                              out->header_bytes, out->total_bytes, out->prefix_bytes));
     if (drop == 0) return bytes;
     EncoderStats shorter_stats;
     DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> shorter, EncodeHierarchy(WithoutCoarsestLevels(h, drop, table), table, params,

@@ -228,14 +228,14 @@ inline bool DecodeValue(RangeDecoder *rc, const ValueModels &models, int64_t *ou
 
 draco::Status GeometryCoder::Prepare(const LevelGeometry &level, size_t num_details) {
   const CornerTable &coarse = *level.coarse;
-  if (level.parents->size() != num_details || level.corners->size() != num_details ||
+  if (level.parents->size() != num_details || level.parent_corners->size() != num_details ||
       level.edge_vertex->size() != coarse.num_corners() ||
       uint64_t{level.fine->num_vertices()} != uint64_t{coarse.num_vertices()} + num_details ||
       level.values->size() < coarse.num_vertices()) {
     return Error("geometry: the level's tables do not match");
   }
   for (size_t k = 0; k < num_details; ++k) {
-    const CornerIndex c = (*level.corners)[k];
+    const CornerIndex c = (*level.parent_corners)[k];
     if (c == kInvalidCornerIndex || c.value() >= coarse.num_corners() || coarse.Vertex(c) != (*level.parents)[k][0] ||
         coarse.Vertex(Next(c)) != (*level.parents)[k][1]) {
       return Error("geometry: a new vertex not on an interior coarse edge");
@@ -252,7 +252,7 @@ draco::Status GeometryCoder::Prepare(const LevelGeometry &level, size_t num_deta
     predicted_ = level.predicted->data();
     rounding_ = rounding_contexts_ ? level.rounding->data() : nullptr;
   } else {
-    PredictLevel(level.predictor, coarse, *level.values, *level.parents, *level.corners, &own_predicted_,
+    PredictLevel(level.predictor, coarse, *level.values, *level.parents, *level.parent_corners, &own_predicted_,
                  rounding_contexts_ ? &own_rounding_ : nullptr);
     predicted_ = own_predicted_.data();
     rounding_ = rounding_contexts_ ? own_rounding_.data() : nullptr;
@@ -267,7 +267,7 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, Side *side, std::vecto
   const std::vector<VertexIndex> &edge_vertex = *level.edge_vertex;
   const uint32_t first_new = coarse.num_vertices();
   for (uint32_t k = 0; k < details->size(); ++k) {
-    const CornerIndex c = (*level.corners)[k];
+    const CornerIndex c = (*level.parent_corners)[k];
     const IntPosition &va = values[coarse.Vertex(c).value()], &vb = values[coarse.Vertex(Next(c)).value()];
     const IntPosition &vc = values[coarse.Vertex(Previous(c)).value()];
     const CornerIndex od = coarse.Opposite(Previous(c));

@@ -31,9 +31,9 @@ struct LevelGeometry {
   const std::vector<IntPosition> *values = nullptr;
   // parents[k]: the coarse edge new vertex coarse->num_vertices() + k splits.
   const std::vector<std::array<VertexIndex, 2>> *parents = nullptr;
-  // corners[k]: the corner at parents[k][0] in the face holding parents[k][0] -> parents[k][1]
-  // (SubdivisionResult::parent_corner). Split edges are interior, so it exists.
-  const std::vector<CornerIndex> *corners = nullptr;
+  // parent_corners[k]: the corner at parents[k][0] in the face holding parents[k][0] -> parents[k][1]
+  // (SubdivisionResult::parent_corners). Split edges are interior, so it exists.
+  const std::vector<CornerIndex> *parent_corners = nullptr;
   // edge_vertex[c]: the new vertex on the coarse edge from corner c to Next(c), or kInvalidVertexIndex
   // (SubdivisionResult::edge_vertex).
   const std::vector<VertexIndex> *edge_vertex = nullptr;

@@ -16,9 +16,9 @@ struct Level {
   SubdivisionResult sub;
   std::vector<IntPosition> values;
   std::vector<IntPosition> details;
-  std::vector<CornerIndex> corners;
+  std::vector<CornerIndex> parent_corners;
   LevelGeometry View() const {
-    return {&coarse, &values, &sub.parents, &corners, &sub.edge_vertex, &sub.mesh, Predictor::kButterfly};
+    return {&coarse, &values, &sub.parents, &parent_corners, &sub.edge_vertex, &sub.mesh, Predictor::kButterfly};
   }
 };
 
@@ -29,7 +29,7 @@ Level MakeLevel(uint32_t seed, int bits, size_t cut, Detail detail) {
   Level level;
   level.coarse = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), faces).value();
   level.sub = Subdivide(level.coarse, testdata::RandomSubdivisionCodes(level.coarse, 0.7, seed)).value();
-  level.corners = level.sub.parent_corner;
+  level.parent_corners = level.sub.parent_corners;
   std::mt19937 rng(seed);
   level.values.resize(level.coarse.num_vertices());
   for (size_t v = 0; v < level.values.size(); ++v) {
@@ -150,7 +150,7 @@ TEST(GeometryCoderTest, TruncatedAndCorruptChunksFailCleanly) {
     // Tables that do not fit each other are refused, not followed.
     LevelGeometry wrong = levels[0].View();
     const std::vector<CornerIndex> short_corners(3);
-    wrong.corners = &short_corners;
+    wrong.parent_corners = &short_corners;
     EXPECT_FALSE(GeometryCoder(rounding).Decode(wrong, chunk.data(), chunk.size(), &back[0]).ok());
   }
 }

@@ -106,7 +106,7 @@ draco::StatusOr<SubdivisionResult> Subdivide(const CornerTable &coarse, const st
         const CornerIndex c(3 * f + i);
         result.edge_vertex[3 * f + i] = VertexIndex(next_vertex++);
         result.parents.push_back({coarse.Vertex(c), coarse.Vertex(Next(c))});
-        result.parent_corner.push_back(c);
+        result.parent_corners.push_back(c);
       }
     }
   }

@@ -21,9 +21,9 @@ struct SubdivisionResult {
   std::vector<VertexIndex> edge_vertex;
   // parents[k]: the two ends of the coarse edge that new vertex coarse.num_vertices() + k splits.
   std::vector<std::array<VertexIndex, 2>> parents;
-  // parent_corner[k]: the corner of coarse at parents[k][0] whose face holds parents[k][0] -> parents[k][1]
+  // parent_corners[k]: the corner of coarse at parents[k][0] whose face holds parents[k][0] -> parents[k][1]
   // (what coarse.FindHalfEdge(parents[k][0], parents[k][1]) returns), so that no one has to search.
-  std::vector<CornerIndex> parent_corner;
+  std::vector<CornerIndex> parent_corners;
 };
 
 // Subdivides every face f of `coarse` by case codes[f] (0..10, see subdivision_cases.h). Fails on a

@@ -43,9 +43,9 @@ void UndoSwaps(const LevelCode &code, CornerTable *mesh) {
 
 }  // namespace
 
-Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &options, const GuidePositions *positions) {
+Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &options, const std::vector<IntPosition> *positions) {
   const bool guided = positions != nullptr && positions->size() == input.num_vertices();
-  GuidePositions level_positions;  // of the current level's vertices
+  std::vector<IntPosition> level_positions;  // of the current level's vertices
   Hierarchy h;
   h.num_vertices = input.num_vertices();
   // Each level is compacted to its own vertices, so that coarse levels cost what their size costs;
@@ -265,7 +265,7 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
       }
     }
     level.parents = std::move(result.parents);
-    level.parent_corners = std::move(result.parent_corner);
+    level.parent_corners = std::move(result.parent_corners);
     level.edge_vertex = std::move(result.edge_vertex);
     // The swaps by round, in this numbering; undone from the last round to the first.
     level.swap_rounds.clear();
@@ -312,7 +312,7 @@ draco::Status UndoSwapRound(const std::vector<std::array<VertexIndex, 2>> &edges
   return draco::OkStatus();
 }
 
-uint32_t FarSplitPercent(const Hierarchy &h, const GuidePositions &positions, int threads) {
+uint32_t FarSplitPercent(const Hierarchy &h, const std::vector<IntPosition> &positions, int threads) {
   uint64_t splits = 0, far = 0;
   for (const LevelCode &level : h.levels) {
     const uint32_t n = static_cast<uint32_t>(level.faces.size());

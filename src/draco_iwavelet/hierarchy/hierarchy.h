@@ -45,7 +45,7 @@ struct Hierarchy {
 // With positions (the input's, quantized; ignored unless one per input vertex), the choices connectivity
 // leaves open follow the geometry (InverseSubdivide).
 Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &options,
-                         const GuidePositions *positions = nullptr);
+                         const std::vector<IntPosition> *positions = nullptr);
 
 // One level as a decoder rebuilds it: vertices numbered as forward subdivision numbers them.
 struct RebuiltLevel {
@@ -58,7 +58,7 @@ struct RebuiltLevel {
   // (round r as vertex pairs of this numbering; the last round is undone first).
   uint32_t first_new_vertex = 0;
   std::vector<std::array<VertexIndex, 2>> parents;
-  // Of the level below, as Subdivide made them (SubdivisionResult::parent_corner and edge_vertex): the
+  // Of the level below, as Subdivide made them (SubdivisionResult::parent_corners and edge_vertex): the
   // corner of each new vertex's coarse edge, and the new vertex on the edge of each coarse corner.
   std::vector<CornerIndex> parent_corners;
   std::vector<VertexIndex> edge_vertex;
@@ -116,7 +116,7 @@ std::vector<LevelStats> ComputeLevelStats(const Hierarchy &hierarchy);
 // over its edge a-b, |2 v - a - b| > |a - b|, in `positions` (one per input vertex). 0 for no split.
 // Levels of CornerTable::kParallelFaces faces or more on up to `threads` threads (at most 8); the same
 // result on any number.
-uint32_t FarSplitPercent(const Hierarchy &hierarchy, const GuidePositions &positions, int threads = 1);
+uint32_t FarSplitPercent(const Hierarchy &hierarchy, const std::vector<IntPosition> &positions, int threads = 1);
 
 // True when the two face lists hold the same oriented triangles (each up to rotation of its corners).
 bool SameOrientedTriangles(std::vector<Face> a, std::vector<Face> b);

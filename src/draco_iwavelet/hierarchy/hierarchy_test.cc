@@ -213,7 +213,7 @@ TEST(HierarchyTest, FarSplitPercentDoesNotDependOnTheThreads) {
   const CornerTable input = Table(mesh);
   // Positions in units of 1/1000, every coordinate moved by -8 to +7 units (a linear congruential
   // generator): some splits then lie far from their edges (checked below: the share is not 0).
-  GuidePositions guide(mesh.positions.size());
+  std::vector<IntPosition> guide(mesh.positions.size());
   uint32_t state = 12345;
   for (size_t v = 0; v < guide.size(); ++v) {
     for (int i = 0; i < 3; ++i) {

@@ -930,7 +930,7 @@ draco::StatusOr<LevelCode> LevelBuilder::Run() {
 // own (on up to options.threads threads; the result does not depend on how many), then joined: the parts'
 // coarse faces and swaps in part order, and the swaps made again on *fine.
 draco::StatusOr<LevelCode> InverseSubdivideInParts(CornerTable *fine, const InverseSubdivisionOptions &options,
-                                                   const GuidePositions *positions,
+                                                   const std::vector<IntPosition> *positions,
                                                    InverseSubdivisionWorkspace *workspace) {
   const bool guided = positions != nullptr && positions->size() == fine->num_vertices();
   LevelPartition partition(*fine, options.part_faces, guided ? positions : nullptr, options.part_phase);
@@ -950,7 +950,7 @@ draco::StatusOr<LevelCode> InverseSubdivideInParts(CornerTable *fine, const Inve
   std::atomic<uint32_t> next_part{0};
   // Worker w takes the next part not taken yet, with workspace w.
   auto work = [&](uint32_t w) {
-    GuidePositions part_positions;
+    std::vector<IntPosition> part_positions;
     for (uint32_t p = next_part++; p < num_parts; p = next_part++) {
       LevelPart part = partition.TakePart(p);
       LevelBuilder builder(&part.mesh, part_options, pool[w].get());
@@ -1008,13 +1008,13 @@ draco::StatusOr<LevelCode> InverseSubdivideInParts(CornerTable *fine, const Inve
 }  // namespace
 
 draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options,
-                                            const GuidePositions *positions) {
+                                            const std::vector<IntPosition> *positions) {
   InverseSubdivisionWorkspace workspace;
   return InverseSubdivide(fine, options, positions, &workspace);
 }
 
 draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options,
-                                            const GuidePositions *positions, InverseSubdivisionWorkspace *workspace) {
+                                            const std::vector<IntPosition> *positions, InverseSubdivisionWorkspace *workspace) {
   if (NumLevelParts(fine->num_faces(), options.part_faces) > 1 &&
       IrregularVertexPercent(*fine) >= kMinIrregularPercentForParts) {
     return InverseSubdivideInParts(fine, options, positions, workspace);

@@ -33,6 +33,7 @@
 #include "draco/core/status_or.h"
 #include "draco_iwavelet/hierarchy/subdivision_cases.h"
 #include "draco_iwavelet/mesh/corner_table.h"
+#include "draco_iwavelet/mesh/int_position.h"
 
 namespace draco_iwavelet {
 
@@ -87,8 +88,6 @@ struct InverseSubdivisionOptions {
   int threads = 1;
 };
 
-// Positions per vertex (quantized), which guide the choices the connectivity leaves open.
-using GuidePositions = std::vector<std::array<int32_t, 3>>;
 
 // |p - q|^2 and |2 v - p - q|^2 of guide positions (v's offset from the midpoint of p and q, doubled):
 // below 3 x 2^60 and 3 x 2^62 for positions of up to 30 bits, so exact in unsigned 64 bits.
@@ -116,7 +115,7 @@ inline uint64_t GuideMidpointOffset(const std::array<int32_t, 3> &v, const std::
 // (one per vertex of *fine), a vertex removed on its own is given the parents it lies nearest the
 // midpoint of, and of the edges a swap may take, the one whose new edge is shortest is taken.
 draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options,
-                                            const GuidePositions *positions = nullptr);
+                                            const std::vector<IntPosition> *positions = nullptr);
 
 // Scratch memory of InverseSubdivide (its per-vertex and per-face arrays and edge tables). A hierarchy
 // coarsens level after level, each ~1.7x smaller than the one before: passing one workspace to all of them
@@ -134,7 +133,7 @@ class InverseSubdivisionWorkspace {
 };
 
 draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options,
-                                            const GuidePositions *positions, InverseSubdivisionWorkspace *workspace);
+                                            const std::vector<IntPosition> *positions, InverseSubdivisionWorkspace *workspace);
 
 }  // namespace draco_iwavelet
 

@@ -222,8 +222,8 @@ TEST(InverseSubdivisionTest, OpenCornerCasesStayValid) {
 }
 
 // Positions in integer units (1/4096), as the encoder's quantized ones.
-GuidePositions Guide(const IndexedMesh &m) {
-  GuidePositions guide(m.positions.size());
+std::vector<IntPosition> Guide(const IndexedMesh &m) {
+  std::vector<IntPosition> guide(m.positions.size());
   for (size_t v = 0; v < guide.size(); ++v) {
     for (int i = 0; i < 3; ++i) guide[v][i] = static_cast<int32_t>(std::lround(m.positions[v][i] * 4096.0f));
   }
@@ -231,7 +231,7 @@ GuidePositions Guide(const IndexedMesh &m) {
 }
 
 // Builds the whole hierarchy, checks that it rebuilds the input, and returns it.
-Hierarchy Exact(const CornerTable &input, const HierarchyOptions &options, const GuidePositions *guide) {
+Hierarchy Exact(const CornerTable &input, const HierarchyOptions &options, const std::vector<IntPosition> *guide) {
   Hierarchy h = BuildHierarchy(input, options, guide);
   bool exact = false;
   EXPECT_TRUE(RebuildLevels(h, [&](const RebuiltLevel &level) {
@@ -260,7 +260,7 @@ TEST(InverseSubdivisionTest, PositionsPutNewVerticesNearerTheMidpointsOfTheirPar
   // the vertices removed on their own get the parents they lie nearest the midpoint of.
   const IndexedMesh m = testdata::Blob(40);
   const CornerTable input = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
-  const GuidePositions guide = Guide(m);
+  const std::vector<IntPosition> guide = Guide(m);
   auto deviation = [&](const Hierarchy &h) {
     double sum = 0;
     ForEachSplit(h, [&](VertexIndex a, VertexIndex b, VertexIndex mid) {
@@ -280,7 +280,7 @@ TEST(InverseSubdivisionTest, SplitOffsetLimitBoundsEverySplit) {
   // edge's midpoint.
   for (const IndexedMesh &m : {testdata::Blob(40), testdata::IcosphereWithHole(4)}) {
     const CornerTable input = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
-    GuidePositions guide = Guide(m);
+    std::vector<IntPosition> guide = Guide(m);
     double edge = 0;  // the mean |x| of an edge vector's components
     for (const Face &f : m.faces) {
       for (int k = 0; k < 3; ++k) edge += std::abs(guide[f[0].value()][k] - guide[f[1].value()][k]);
@@ -365,10 +365,10 @@ TEST(InverseSubdivisionTest, LevelsInPartsAreExactKeepTheirCutsAndDoNotDependOnT
   for (size_t i = 0; i < meshes.size(); ++i) {
     const IndexedMesh &m = meshes[i];
     const CornerTable input = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
-    const GuidePositions positions = Guide(m);
+    const std::vector<IntPosition> positions = Guide(m);
     const bool irregular = IrregularVertexPercent(input) >= kMinIrregularPercentForParts;
     for (const uint32_t part_faces : {input.num_faces() / 5, 64u}) {
-      for (const GuidePositions *guide : {&positions, static_cast<const GuidePositions *>(nullptr)}) {
+      for (const std::vector<IntPosition> *guide : {&positions, static_cast<const std::vector<IntPosition> *>(nullptr)}) {
         SCOPED_TRACE("mesh " + std::to_string(i) + ", parts of at most " + std::to_string(part_faces) + " faces" +
                      (guide ? ", guided" : ""));
         HierarchyOptions options;

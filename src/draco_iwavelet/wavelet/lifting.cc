@@ -86,9 +86,9 @@ void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
 }
 
 void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
-                  const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<CornerIndex> &corners,
+                  const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<CornerIndex> &parent_corners,
                   const std::vector<IntPosition> &values, std::vector<IntPosition> *details) {
-  AnalyzeLevelAt(predictor, coarse, parents, [&](size_t k) { return corners[k]; }, values, details);
+  AnalyzeLevelAt(predictor, coarse, parents, [&](size_t k) { return parent_corners[k]; }, values, details);
 }
 
 bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
@@ -109,16 +109,16 @@ bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
 }
 
 bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
-                     const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<CornerIndex> &corners,
+                     const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<CornerIndex> &parent_corners,
                      const std::vector<IntPosition> &details, std::vector<IntPosition> *values) {
   const uint32_t first_new = coarse.num_vertices();
-  if (details.size() != parents.size() || corners.size() != parents.size() ||
+  if (details.size() != parents.size() || parent_corners.size() != parents.size() ||
       values->size() < first_new + parents.size()) {
     return false;
   }
   for (size_t k = 0; k < parents.size(); ++k) {
     if (parents[k][0].value() >= first_new || parents[k][1].value() >= first_new) return false;
-    const CornerIndex c = corners[k];
+    const CornerIndex c = parent_corners[k];
     if (c != kInvalidCornerIndex && (c.value() >= coarse.num_corners() || coarse.Vertex(c) != parents[k][0] ||
                                      coarse.Vertex(Next(c)) != parents[k][1])) {
       return false;

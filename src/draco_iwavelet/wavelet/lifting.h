@@ -62,7 +62,7 @@ IntPosition PredictAtCorner(Predictor predictor, const CornerTable &coarse, cons
 
 // The new level as far as a decoder knows it before the level's details: the coarse values, followed by
 // PredictAtCorner of each new vertex (parents[k] the edge it splits, parent_corners[k] the corner at
-// parents[k][0] of the face holding parents[k][0] -> parents[k][1], as SubdivisionResult::parent_corner).
+// parents[k][0] of the face holding parents[k][0] -> parents[k][1], as SubdivisionResult::parent_corners).
 // What the swap contexts and the geometry coder of format 0.2 read.
 // With `rounding`, also RoundingBits of each new vertex's prediction (rounding[k] for new vertex k).
 void PredictLevel(Predictor predictor, const CornerTable &coarse, const std::vector<IntPosition> &coarse_values,
@@ -75,9 +75,9 @@ void PredictLevel(Predictor predictor, const CornerTable &coarse, const std::vec
 void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
                   const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &values,
                   std::vector<IntPosition> *details);
-// As above, with corners[k] = coarse.FindHalfEdge(parents[k][0], parents[k][1]) given (no search).
+// As above, with parent_corners[k] = coarse.FindHalfEdge(parents[k][0], parents[k][1]) given (no search).
 void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
-                  const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<CornerIndex> &corners,
+                  const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<CornerIndex> &parent_corners,
                   const std::vector<IntPosition> &values, std::vector<IntPosition> *details);
 // Synthesis: values[first_new + k] from the details and the coarse values (values must hold the coarse
 // vertices and room for the new ones). Fails on bad parents or a value that would leave 32 bits.
@@ -85,10 +85,10 @@ bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
                      const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &details,
                      std::vector<IntPosition> *values);
 
-// As above, with corners[k] = coarse.FindHalfEdge(parents[k][0], parents[k][1]) given
-// (SubdivisionResult::parent_corner), so there is no search per vertex. Checks each corner.
+// As above, with parent_corners[k] = coarse.FindHalfEdge(parents[k][0], parents[k][1]) given
+// (SubdivisionResult::parent_corners), so there is no search per vertex. Checks each corner.
 bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
-                     const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<CornerIndex> &corners,
+                     const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<CornerIndex> &parent_corners,
                      const std::vector<IntPosition> &details, std::vector<IntPosition> *values);
 
 // The lifted update (eq. 19-20): C^j = A_lazy C^{j+1} + floor(alpha D^j), with alpha spreading every

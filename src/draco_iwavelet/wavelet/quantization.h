@@ -10,10 +10,9 @@
 #include "draco/core/status_or.h"
 #include "draco/mesh/mesh.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
+#include "draco_iwavelet/mesh/int_position.h"
 
 namespace draco_iwavelet {
-
-using IntPosition = std::array<int32_t, 3>;
 
 struct QuantizationParams {
   int bits = 11;  // 1..30

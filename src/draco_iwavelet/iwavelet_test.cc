@@ -1,0 +1,212 @@
+// The public facade (iwavelet.h) as a program uses it: Draco-shaped calls, lossless against Draco's own
+// decode, streaming decode of every prefix, Inspect, error kinds, concurrent calls.
+#include "draco_iwavelet/iwavelet.h"
+
+#include <fstream>
+#include <thread>
+
+#include "draco/compression/decode.h"
+#include "draco/compression/encode.h"
+#include "draco/io/mesh_io.h"
+#include "draco/io/ply_encoder.h"
+#include "draco_iwavelet/mesh/draco_conversion.h"
+#include "gtest/gtest.h"
+#include "testdata/corpus.h"
+#include "testdata/draco_reference.h"
+#include "testdata/generators.h"
+
+namespace draco_iwavelet {
+namespace {
+
+std::unique_ptr<draco::Mesh> Generated(const IndexedMesh &m) { return ToDracoMesh(m.positions, m.faces); }
+
+std::vector<uint8_t> EncodeOrDie(const draco::Mesh &mesh, int qp) {
+  Encoder encoder;
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, qp);
+  draco::EncoderBuffer buffer;
+  const draco::Status status = encoder.EncodeMeshToBuffer(mesh, &buffer);
+  EXPECT_TRUE(status.ok()) << status.error_msg_string();
+  return std::vector<uint8_t>(buffer.data(), buffer.data() + buffer.size());
+}
+
+std::vector<PositionTriangle> TrianglesOf(const draco::Mesh &mesh) {
+  auto indexed = FromDracoMesh(mesh);
+  EXPECT_TRUE(indexed.ok());
+  return indexed.ok() ? CanonicalTriangles(indexed.value()) : std::vector<PositionTriangle>();
+}
+
+TEST(FacadeTest, DracoShapedCallsAreLosslessAgainstDraco) {
+  const auto mesh = Generated(testdata::GenusSurface(2, 30));
+  for (const int qp : {8, 12, 20}) {
+    SCOPED_TRACE("qp " + std::to_string(qp));
+    Encoder encoder;
+    encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, qp);
+    encoder.SetSpeedOptions(0, 0);  // cl 10 for the base
+    draco::EncoderBuffer buffer;
+    ASSERT_TRUE(encoder.EncodeMeshToBuffer(*mesh, &buffer).ok());
+    EXPECT_EQ(encoder.last_stats().total_bytes, buffer.size());
+    EXPECT_EQ(encoder.last_stats().base_compression_level, 10);
+    EXPECT_EQ(encoder.last_stats().faces, mesh->num_faces());
+    draco::DecoderBuffer in;
+    in.Init(buffer.data(), buffer.size());
+    Decoder decoder;
+    auto decoded = decoder.DecodeMeshFromBuffer(&in);
+    ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+    EXPECT_EQ(in.remaining_size(), 0);  // the buffer is consumed, as Draco's decoder leaves it
+    const draco::Mesh &m = *decoded.value();
+    ASSERT_NE(m.GetNamedAttribute(draco::GeometryAttribute::POSITION), nullptr);
+    auto reference = testdata::DracoRoundTrip(*mesh, qp);
+    ASSERT_TRUE(reference.ok());
+    EXPECT_TRUE(TrianglesOf(m) == CanonicalTriangles(reference.value()));
+    // Draco's own writers take the decoded mesh.
+    draco::EncoderBuffer ply;
+    EXPECT_TRUE(draco::PlyEncoder().EncodeToBuffer(m, &ply));
+  }
+}
+
+TEST(FacadeTest, OptionsOutOfRangeAreRefusedByName) {
+  const auto mesh = Generated(testdata::SubdivideUniformly(testdata::Icosahedron(), 1, true));
+  draco::EncoderBuffer buffer;
+  Encoder encoder;
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, 31);
+  draco::Status s = encoder.EncodeMeshToBuffer(*mesh, &buffer);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.error_msg_string().find("quantization"), std::string::npos);
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, 11);
+  encoder.SetThreads(0);
+  s = encoder.EncodeMeshToBuffer(*mesh, &buffer);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.error_msg_string().find("threads"), std::string::npos);
+  encoder.SetThreads(1);
+  encoder.SetSpeedOptions(-1, 0);  // cl 11
+  s = encoder.EncodeMeshToBuffer(*mesh, &buffer);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.error_msg_string().find("compression level"), std::string::npos);
+  EXPECT_EQ(buffer.size(), 0u);  // nothing half written
+}
+
+TEST(FacadeTest, InspectGivesEveryLevelsByteRange) {
+  const auto mesh = Generated(testdata::GenusSurface(3, 40));
+  Encoder encoder;
+  draco::EncoderBuffer buffer;
+  ASSERT_TRUE(encoder.EncodeMeshToBuffer(*mesh, &buffer).ok());
+  const EncodeStats &stats = encoder.last_stats();
+  const uint8_t *data = reinterpret_cast<const uint8_t *>(buffer.data());
+  auto info = Inspect(data, buffer.size());
+  ASSERT_TRUE(info.ok()) << info.status().error_msg_string();
+  EXPECT_EQ(info.value().version_minor, kFormatVersionMinor);
+  EXPECT_TRUE(info.value().checksums);
+  EXPECT_EQ(info.value().num_faces, mesh->num_faces());
+  EXPECT_EQ(info.value().num_levels, stats.levels);
+  ASSERT_GE(stats.levels, 4u);
+  ASSERT_EQ(info.value().levels.size(), stats.levels);
+  ASSERT_EQ(stats.level_end_bytes.size(), stats.levels + 1);
+  EXPECT_EQ(info.value().base_end, stats.level_end_bytes[0]);
+  for (size_t j = 0; j < info.value().levels.size(); ++j) {
+    EXPECT_EQ(info.value().levels[j].begin, stats.level_end_bytes[j]);
+    EXPECT_EQ(info.value().levels[j].end, stats.level_end_bytes[j + 1]);
+  }
+  EXPECT_EQ(info.value().trailing_bytes, 0u);
+  // From a prefix that holds only the header: nothing whole yet, and no error.
+  auto header_only = Inspect(data, info.value().header_bytes);
+  ASSERT_TRUE(header_only.ok());
+  EXPECT_FALSE(header_only.value().base_complete);
+  StreamError error;
+  EXPECT_FALSE(Inspect(data, 5, &error).ok());
+  EXPECT_EQ(error, StreamError::kTruncated);
+}
+
+TEST(FacadeTest, CallsOnDifferentMeshesRunConcurrently) {
+  const auto a = Generated(testdata::GenusSurface(2, 30));
+  const auto b = Generated(testdata::Torus(40, 20, 1.0f, 0.3f));
+  const std::vector<uint8_t> alone_a = EncodeOrDie(*a, 12), alone_b = EncodeOrDie(*b, 12);
+  std::vector<uint8_t> together_a, together_b;
+  bool decoded_a = false, decoded_b = false;
+  const auto run = [](const draco::Mesh &mesh, std::vector<uint8_t> *bytes, bool *decoded) {
+    *bytes = EncodeOrDie(mesh, 12);
+    *decoded = Decoder().Decode(bytes->data(), bytes->size()).ok();
+  };
+  std::thread ta(run, std::cref(*a), &together_a, &decoded_a), tb(run, std::cref(*b), &together_b, &decoded_b);
+  ta.join();
+  tb.join();
+  EXPECT_EQ(together_a, alone_a);
+  EXPECT_EQ(together_b, alone_b);
+  EXPECT_TRUE(decoded_a && decoded_b);
+}
+
+// Every prefix of a stream, from 0 bytes to all of it, decodes to the last level it holds whole (equal to
+// that level decoded from the whole stream), or fails as truncated when it holds not even the base.
+void ExpectEveryPrefixDecodes(const std::vector<uint8_t> &bytes) {
+  auto info = Inspect(bytes.data(), bytes.size());
+  ASSERT_TRUE(info.ok());
+  const int num_levels = static_cast<int>(info.value().num_levels);
+  std::vector<size_t> level_end = {info.value().base_end};
+  for (const LevelRange &l : info.value().levels) level_end.push_back(l.end);
+  ASSERT_EQ(level_end.back(), bytes.size());
+  std::vector<std::vector<PositionTriangle>> levels;
+  for (int k = 0; k <= num_levels; ++k) {
+    Decoder decoder;
+    decoder.SetMaxLevel(k);
+    auto decoded = decoder.Decode(bytes.data(), bytes.size());
+    ASSERT_TRUE(decoded.ok());
+    levels.push_back(TrianglesOf(*decoded.value()));
+  }
+  int expected = -1;
+  for (size_t n = 0; n <= bytes.size(); ++n) {
+    while (expected < num_levels && level_end[expected + 1] <= n) ++expected;
+    const std::vector<uint8_t> prefix(bytes.begin(), bytes.begin() + n);  // its own allocation
+    Decoder decoder;
+    auto decoded = decoder.DecodePrefix(prefix.data(), prefix.size());
+    if (expected < 0) {
+      ASSERT_FALSE(decoded.ok()) << n << " bytes";
+      ASSERT_EQ(decoder.last_info().error, StreamError::kTruncated) << n << " bytes";
+      continue;
+    }
+    ASSERT_TRUE(decoded.ok()) << n << " bytes: " << decoded.status().error_msg_string();
+    ASSERT_EQ(decoder.last_info().level, expected) << n << " bytes";
+    ASSERT_EQ(decoder.last_info().bytes_used, level_end[expected]);
+    if (expected < num_levels && decoder.last_info().next_level_end != 0) {
+      ASSERT_EQ(decoder.last_info().next_level_end, level_end[expected + 1]) << n << " bytes";
+    }
+    // Decoding is the expensive part; each level's mesh is compared once, at its first prefix.
+    if (n == level_end[expected]) {
+      ASSERT_TRUE(TrianglesOf(*decoded.value()) == levels[expected]) << n;
+    }
+  }
+  // A stream cut inside a level is a coarser mesh for DecodePrefix, an error for Decode.
+  if (num_levels > 0) {
+    Decoder decoder;
+    EXPECT_FALSE(decoder.Decode(bytes.data(), bytes.size() - 1).ok());
+    EXPECT_EQ(decoder.last_info().error, StreamError::kTruncated);
+    // Corruption inside a level the prefix holds whole stays an error.
+    std::vector<uint8_t> damaged(bytes.begin(), bytes.begin() + level_end[1]);
+    damaged[level_end[1] - 6] ^= 0x10;
+    EXPECT_FALSE(decoder.DecodePrefix(damaged.data(), damaged.size()).ok());
+    EXPECT_EQ(decoder.last_info().error, StreamError::kCorrupt);
+  }
+}
+
+TEST(FacadeTest, EveryPrefixOfGeneratedStreamsDecodes) {
+  for (const int qp : {11, 20}) {  // 20: the base carries a low-bits chunk
+    SCOPED_TRACE("qp " + std::to_string(qp));
+    ExpectEveryPrefixDecodes(EncodeOrDie(*Generated(testdata::GenusSurface(2, 16)), qp));
+  }
+}
+
+class CorpusPrefixTest : public ::testing::TestWithParam<const char *> {};
+
+TEST_P(CorpusPrefixTest, EveryPrefixDecodesToTheLastWholeLevel) {
+  const std::string path = testdata::CorpusDir() + "/" + GetParam();
+  if (!std::ifstream(path).good()) GTEST_SKIP() << path << " not found";
+  auto mesh = draco::ReadMeshFromFile(path);
+  ASSERT_TRUE(mesh.ok());
+  ExpectEveryPrefixDecodes(EncodeOrDie(*mesh.value(), 12));
+}
+
+// Five corpus meshes of 3k to 6k faces and 8 to 11 levels (streams of 4.6 to 8.8 KB).
+INSTANTIATE_TEST_SUITE_P(FiveMeshes, CorpusPrefixTest,
+                         ::testing::Values("mushroom.ply", "blobby_3cc.ply", "blobby.ply", "elephant.ply",
+                                           "knot1.ply"));
+
+}  // namespace
+}  // namespace draco_iwavelet
