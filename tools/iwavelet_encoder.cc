@@ -9,7 +9,6 @@
 #include <memory>
 #include <string>
 
-#include "draco/io/mesh_io.h"
 #include "draco_iwavelet/iwavelet.h"
 #include "draco_iwavelet/iwavelet_tuning.h"
 #include "nlohmann/json.hpp"
@@ -142,8 +141,8 @@ int main(int argc, char **argv) {
     return Fail("-i and -o are required");
   }
   const auto t_read = std::chrono::steady_clock::now();
-  auto mesh = draco::ReadMeshFromFile(input);
-  if (!mesh.ok()) return Fail("cannot read '" + input + "': " + mesh.status().error_msg_string());
+  auto mesh = ReadMeshFile(input);
+  if (!mesh.ok()) return Fail(mesh.status().error_msg_string());
   const double read_seconds = tools::Seconds(t_read);
   const auto t0 = std::chrono::steady_clock::now();
   // About the heap the encoding will use, faulted in on the spare core (tools::HeapPrefault): the heap

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <string>
 
-#include "draco/io/mesh_io.h"
+#include "draco_iwavelet/iwavelet.h"
 #include "draco_iwavelet/iwavelet_analysis.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "nlohmann/json.hpp"
@@ -148,11 +148,8 @@ int main(int argc, char **argv) {
   }
   std::unique_ptr<draco::Mesh> draco_mesh;
   if (generate.empty()) {
-    std::vector<uint8_t> ignored;
-    const std::string read_error = tools::ReadFile(input, &ignored);  // a directory, a missing file
-    if (!read_error.empty()) return Fail(read_error);
-    auto read = draco::ReadMeshFromFile(input);
-    if (!read.ok()) return Fail("cannot read '" + input + "': " + read.status().error_msg_string());
+    auto read = ReadMeshFile(input);
+    if (!read.ok()) return Fail(read.status().error_msg_string());
     draco_mesh = std::move(read).value();
   } else {
     draco_mesh = ToDracoMesh(mesh.positions, mesh.faces);

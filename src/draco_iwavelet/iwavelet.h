@@ -127,6 +127,13 @@ class Encoder {
   std::shared_ptr<const Tuning> tuning_;
 };
 
+// Reads a mesh file as draco::ReadMeshFromFile does (PLY, OBJ, STL, glTF, GLB), made safe: the path must
+// be a regular file, PLY, OBJ and STL files are checked with Draco's own parsing rules before Draco's
+// reader runs (Draco 1.5.5's readers crash or allocate without bound on some bad files: a face index of
+// -1 or 2,000,000,000, counts beyond the file), and the mesh must pass the checks of
+// Encoder::EncodeMeshToBuffer. Every error message starts with the path in quotes.
+draco::StatusOr<std::unique_ptr<draco::Mesh>> ReadMeshFile(const std::string &path);
+
 struct DecodeOptions {
   int max_level = -1;  // stop after this level (0 = the base mesh); -1: every level
   // Streams that declare more faces are refused (kOverLimit); memory while decoding stays within about

@@ -126,4 +126,8 @@ draco::Status Encoder::EncodeMeshToBuffer(const draco::Mesh &mesh, draco::Encode
   return draco::OkStatus();
 }
 
+draco::StatusOr<std::unique_ptr<draco::Mesh>> ReadMeshFile(const std::string &path) {
+  return ReadMeshForEncoding(path);
+}
+
 }  // namespace draco_iwavelet

@@ -91,8 +91,8 @@ std::string BaseName(const std::string &path) {
 }  // namespace
 
 draco::StatusOr<MeshComparison> CompareMesh(const std::string &path, const CompareOptions &options) {
-  auto read = draco::ReadMeshFromFile(path);
-  if (!read.ok()) return Error("cannot read '" + path + "': " + read.status().error_msg_string());
+  auto read = ReadMeshFile(path);
+  if (!read.ok()) return Error(read.status().error_msg_string());
   const std::unique_ptr<draco::Mesh> mesh = PositionsOnly(*read.value());
   auto original_or = FromDracoMesh(*mesh);
   if (!original_or.ok()) return Error("'" + path + "': " + original_or.status().error_msg_string());
