@@ -185,7 +185,8 @@ if(IWAVELET_BUILD_TESTS)
   # pkg-config, both consumers run.
   add_test(NAME install_consumer
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
-            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer_test "-DGENERATOR=${CMAKE_GENERATOR}"
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer_test -DBUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}
+            "-DGENERATOR=${CMAKE_GENERATOR}"
             -DCXX=${CMAKE_CXX_COMPILER} -DNM=${CMAKE_NM}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_install_consumer.cmake)
   set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 900 PROCESSORS 2)

@@ -1,8 +1,10 @@
 # ctest install_consumer: the installed package, used from outside the build tree.
-#   cmake -DSOURCE_DIR=<repo> -DWORK_DIR=<scratch dir> [-DGENERATOR=<cmake generator>] [-DCXX=<c++ compiler>]
+#   cmake -DSOURCE_DIR=<repo> -DWORK_DIR=<scratch dir> [-DBUILD_DIR=<built tree>] [-DGENERATOR=<generator>]
+#         [-DCXX=<c++ compiler>]
 #         [-DNM=<nm>] -P tests/test_install_consumer.cmake
-# 1. configures a fresh build of the project (tests, tools and benchmarks off) in WORK_DIR/build, builds it
-#    (2 jobs) and installs it with cmake --install --prefix WORK_DIR/prefix;
+# 1. configures a fresh build of the project (tests, tools and benchmarks off) in WORK_DIR/build (it must
+#    default to Release), and installs with cmake --install --prefix WORK_DIR/prefix the build tree
+#    BUILD_DIR when given (ctest's own, built already), else that fresh one, built first (2 jobs);
 # 2. checks the installed files: the facade's headers, both static libraries, the CMake package, the .pc
 #    files; the exported targets link Draco only; the decoder library holds none of the encoder's objects;
 # 3. configures and builds tests/consumer with CMAKE_PREFIX_PATH=WORK_DIR/prefix (and checks that it found
@@ -45,7 +47,9 @@ endfunction()
 
 string(TIMESTAMP start "%s")
 
-# 1. The project, built and installed (no build type given: standing alone, it builds Release).
+# 1. The project standing alone defaults to Release (configured only); then installed, from BUILD_DIR when
+#    given (the tree ctest runs in, already built: no second build of the libraries), else from a fresh
+#    build of the libraries alone.
 run("configuring the project"
     ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${build} ${generator_args} ${compiler_args}
     -DIWAVELET_BUILD_TESTS=OFF -DIWAVELET_BUILD_TOOLS=OFF -DIWAVELET_BUILD_BENCHMARKS=OFF -DIWAVELET_BUILD_FUZZERS=OFF)
@@ -53,7 +57,11 @@ file(STRINGS ${build}/CMakeCache.txt build_type REGEX "^CMAKE_(BUILD_TYPE|CONFIG
 if(NOT build_type MATCHES "CMAKE_BUILD_TYPE:STRING=Release|CMAKE_CONFIGURATION_TYPES:")
   message(FATAL_ERROR "install_consumer: the project standing alone does not default to Release: ${build_type}")
 endif()
-run("building the project" ${CMAKE_COMMAND} --build ${build} --config Release --parallel 2)
+if(BUILD_DIR)
+  set(build ${BUILD_DIR})
+else()
+  run("building the project" ${CMAKE_COMMAND} --build ${build} --config Release --parallel 2)
+endif()
 run("installing the project" ${CMAKE_COMMAND} --install ${build} --config Release --prefix ${prefix})
 string(TIMESTAMP built "%s")
 
