@@ -41,6 +41,7 @@ add_library(iwavelet_decoding
   src/draco_iwavelet/wavelet/lifting.cc
   src/draco_iwavelet/codec/connectivity_decoder.cc
   src/draco_iwavelet/codec/geometry_coder.cc
+  src/draco_iwavelet/codec/level_stages_decoder.cc
   src/draco_iwavelet/codec/decoder.cc
   src/draco_iwavelet/iwavelet_decode.cc
 )
@@ -54,6 +55,7 @@ add_library(iwavelet
   src/draco_iwavelet/codec/connectivity_encoder.cc
   src/draco_iwavelet/codec/base_encoder.cc
   src/draco_iwavelet/codec/coarse_level_search.cc
+  src/draco_iwavelet/codec/level_stages_encoder.cc
   src/draco_iwavelet/codec/encoder.cc
   src/draco_iwavelet/iwavelet_encode.cc
   src/draco_iwavelet/iwavelet_analysis.cc

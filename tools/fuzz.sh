@@ -49,7 +49,9 @@ for t in "${targets[@]}"; do fuzzer_targets+=("${t}_fuzzer"); done
 cmake --build "$build" -j "$(nproc)" --target "${fuzzer_targets[@]}" > "$build/build.log" 2>&1 ||
   { tail -50 "$build/build.log"; exit 1; }
 
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}
+# A 32 MB quarantine instead of ASan's 256 MB: with Draco's large histograms (qp up to 20) the default
+# pushes the round-trip fuzzer's RSS near the 512 MB limit, and it is slower.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:quarantine_size_mb=32}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 read -r -a extra_flags <<< "${FUZZ_FLAGS:-}"
 

@@ -50,7 +50,8 @@ expect_clean_failure(DECODER dir.ply dir_decoded.ply "")
 # The same indices in a file that repeats a vertex: there Draco's reader itself reads out of bounds.
 string(REPLACE "vertex 4" "vertex 5" vertex_header_5 "${vertex_header}")
 foreach(index -1 2000000000)
-  file(WRITE "${OUT}/repeated${index}.ply" "${vertex_header_5}${face_header}${vertices}0 0 1\n3 0 2 1\n3 0 1 ${index}\n")
+  file(WRITE "${OUT}/repeated${index}.ply"
+       "${vertex_header_5}${face_header}${vertices}0 0 1\n3 0 2 1\n3 0 1 ${index}\n")
   expect_clean_failure(ENCODER repeated${index}.ply repeated${index}.iwv "vertex index ${index}")
 endforeach()
 set(obj_vertices "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 0 0 1\n")
@@ -60,7 +61,8 @@ file(WRITE "${OUT}/comment.obj" "${obj_vertices}f 1 3 2 # comment\nf 1 2 4\n")
 expect_clean_failure(ENCODER comment.obj comment.iwv "text after the indices")
 # Counts beyond the file: Draco reserves them while it reads the header (length_error), reads binary data
 # past its buffer, or sizes an STL mesh by the count first.
-file(WRITE "${OUT}/count.ply" "ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\nproperty float z\n${face_header}${vertices}")
+string(REPLACE "vertex 4" "vertex 2000000000" count_header "${vertex_header}")
+file(WRITE "${OUT}/count.ply" "${count_header}${face_header}${vertices}")
 expect_clean_failure(ENCODER count.ply count.iwv "too many entries")
 string(REPLACE "ascii" "binary_little_endian" binary_header "${vertex_header}")
 string(REPLACE "vertex 4" "vertex 100000000" binary_header "${binary_header}")

@@ -80,7 +80,7 @@ draco::StatusOr<StreamInfo> Inspect(const uint8_t *data, size_t size, StreamErro
   info.base_complete = layout.base_complete;
   info.base_end = layout.base.end;
   for (const LevelLayout &level : layout.levels) {
-    info.levels.push_back({level.begin, level.end, level.connectivity.size, level.geometry.size});
+    info.levels.push_back({level.begin, level.end, level.chunks[0].size, level.chunks[1].size});
   }
   info.next_part_end = layout.next_part_end;
   info.trailing_bytes = layout.trailing_bytes;

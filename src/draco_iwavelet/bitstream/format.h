@@ -5,6 +5,7 @@
 #ifndef DRACO_IWAVELET_BITSTREAM_FORMAT_H_
 #define DRACO_IWAVELET_BITSTREAM_FORMAT_H_
 
+#include <cstddef>
 #include <cstdint>
 
 #include "draco/core/status_or.h"
@@ -17,6 +18,8 @@ constexpr uint8_t kVersionMajor = 0;
 constexpr uint8_t kVersionMinor = 5;
 constexpr uint8_t kOldestVersionMinor = 1;
 constexpr uint32_t kMaxLevels = 64;
+// The chunks of a level, one per stage of codec/level_stages.h: connectivity, then positions.
+constexpr size_t kLevelChunks = 2;
 // The embedded Draco base stream carries positions at no more than this many bits (Draco's symbol coder
 // slows down sharply on larger values); the bits below follow in a chunk of their own.
 constexpr int kBaseDracoBits = 16;

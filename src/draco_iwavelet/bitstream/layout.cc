@@ -69,20 +69,20 @@ draco::Status ReadLayout(const uint8_t *data, size_t size, StreamLayout *layout,
         return draco::Status(draco::Status::DRACO_ERROR,
                              "iwavelet stream: level " + std::to_string(j + 1) + ": its chunks do not fill its frame");
       };
-      if (!body.GetChunk(&chunk, &chunk_size)) return corrupt();
-      level.connectivity = SpanOf(data, chunk, chunk_size);
-      if (!body.GetChunk(&chunk, &chunk_size)) return corrupt();
-      level.geometry = SpanOf(data, chunk, chunk_size);
+      for (ChunkSpan &span : level.chunks) {
+        if (!body.GetChunk(&chunk, &chunk_size)) return corrupt();
+        span = SpanOf(data, chunk, chunk_size);
+      }
       if (body.remaining() != 0) return corrupt();
     } else {
       // 0.1 to 0.4: the two chunks one after the other; the level's length is known once the first is
       // whole and the second's size field is there.
       layout->next_part_end = 0;
-      if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
-      level.connectivity = SpanOf(data, chunk, chunk_size);
-      layout->next_part_end = ChunkEnd(data, in);
-      if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
-      level.geometry = SpanOf(data, chunk, chunk_size);
+      for (size_t i = 0; i < kLevelChunks; ++i) {
+        if (i + 1 == kLevelChunks) layout->next_part_end = ChunkEnd(data, in);
+        if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
+        level.chunks[i] = SpanOf(data, chunk, chunk_size);
+      }
     }
     level.end = static_cast<size_t>(in.position() - data);
     layout->levels.push_back(level);

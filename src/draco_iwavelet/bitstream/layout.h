@@ -6,6 +6,7 @@
 #ifndef DRACO_IWAVELET_BITSTREAM_LAYOUT_H_
 #define DRACO_IWAVELET_BITSTREAM_LAYOUT_H_
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -31,7 +32,8 @@ struct BaseLayout {
 
 struct LevelLayout {
   size_t begin = 0, end = 0;  // the level's bytes, framing and checksum included
-  ChunkSpan connectivity, geometry;
+  // One chunk per stage (kLevelChunks): the connectivity, then the geometry.
+  std::array<ChunkSpan, kLevelChunks> chunks;
   bool has_checksum = false;
   uint32_t checksum = 0;  // CRC-32 of bytes [begin, end - 4)
 };

@@ -9,9 +9,7 @@
 #include "draco_iwavelet/bitstream/checksum.h"
 #include "draco_iwavelet/bitstream/layout.h"
 #include "draco_iwavelet/codec/codec_shared.h"
-#include "draco_iwavelet/codec/geometry_coder.h"
-#include "draco_iwavelet/hierarchy/forward_subdivision.h"
-#include "draco_iwavelet/hierarchy/subdivision_cases.h"
+#include "draco_iwavelet/codec/level_stages.h"
 #include "draco_iwavelet/wavelet/lifting.h"
 #include "draco_iwavelet/wavelet/quantization.h"
 
@@ -28,16 +26,17 @@ draco::DecoderBuffer ChunkBuffer(const uint8_t *data, size_t size) {
   return buffer;
 }
 
-// What the decoder holds between levels: the level decoded last, and scratch reused level after level.
+// What the decoder holds between levels: the level decoded last, and the stages with their state.
 struct DecoderState {
-  DecoderState(const StreamHeader &h) : header(h), geometry_coder(h.features.rounding_contexts) {}
+  explicit DecoderState(const StreamHeader &h) : header(h), stages(MakeLevelStageDecoders(h.features)) {}
   const StreamHeader &header;
   CornerTable mesh;
   std::vector<IntPosition> values;
   uint32_t base_vertices = 0;
-  std::vector<uint8_t> codes, rounding;
-  std::vector<IntPosition> details, update, predicted;
-  GeometryCoder geometry_coder;
+  std::vector<std::unique_ptr<LevelStageDecoder>> stages;
+  SubdivisionResult subdivided;
+  std::vector<IntPosition> predicted;
+  std::vector<uint8_t> rounding;
 };
 
 // The base: the embedded Draco stream with integer positions, and their low bits above 16 bits.
@@ -85,83 +84,29 @@ draco::Status DecodeBase(const uint8_t *stream, const BaseLayout &layout, Decode
   return draco::OkStatus();
 }
 
-// The one place where the format versions differ in how a level's geometry chunk codes its details.
-// 0.1: Draco's symbol coder, no context (DecodeDetails); 0.2 on: the context-modelled range coder.
-draco::Status DecodeLevelDetails(const StreamHeader &header, const LevelGeometry &level, const uint8_t *chunk,
-                                 size_t chunk_size, GeometryCoder *coder, std::vector<IntPosition> *details) {
-  if (!header.features.context_geometry) {
-    draco::DecoderBuffer buffer = ChunkBuffer(chunk, chunk_size);
-    return DecodeDetails(level.parents->size(), &buffer, details);
-  }
-  return coder->Decode(level, chunk, chunk_size, details);
-}
-
-// One level: its connectivity (split and diagonal flags, subdivision, swaps undone), then its positions
-// (the details, the update step undone, the new vertices synthesized). The step the encoder's
-// code_level mirrors; `where` names the level in messages.
+// One level: every stage on its chunk, in order (level_stages.h); `where` names the level in messages.
 draco::Status DecodeLevel(const std::string &where, const uint8_t *stream, const LevelLayout &layout,
                           DecoderState *state) {
   const StreamHeader &header = state->header;
-  CornerTable &mesh = state->mesh;
-  std::vector<IntPosition> &values = state->values;
-  draco::DecoderBuffer connectivity = ChunkBuffer(stream + layout.connectivity.offset, layout.connectivity.size);
-  const uint8_t *geometry = stream + layout.geometry.offset;
-  ConnectivityPositions level_geometry = {&values, nullptr, mesh.num_vertices()};
-  DRACO_RETURN_IF_ERROR(DecodeCodes(header.features, mesh, level_geometry, &connectivity, &state->codes));
-  uint64_t fine_faces = 0;
-  for (const uint8_t code : state->codes) fine_faces += NumFineFaces(code);
-  if (fine_faces > header.num_faces) {
-    return Error(where + "grows beyond the declared " + std::to_string(header.num_faces) + " faces");
+  LevelState level;
+  level.features = &header.features;
+  level.predictor = static_cast<Predictor>(header.predictor);
+  level.lifting = header.lifting;
+  level.base_vertices = state->base_vertices;
+  level.coarse = &state->mesh;
+  level.coarse_values = &state->values;
+  level.predicted = &state->predicted;
+  level.rounding = &state->rounding;
+  level.max_faces = header.num_faces;
+  level.max_vertices = header.num_vertices;
+  level.values = &state->values;
+  level.subdivided = &state->subdivided;
+  for (size_t i = 0; i < state->stages.size(); ++i) {
+    const ChunkSpan &chunk = layout.chunks[i];
+    const draco::Status status = state->stages[i]->Decode(&level, stream + chunk.offset, chunk.size);
+    if (!status.ok()) return Error(where + status.error_msg_string());
   }
-  auto sub_or = Subdivide(mesh, state->codes);
-  if (!sub_or.ok()) return Error(where + sub_or.status().error_msg_string());
-  SubdivisionResult sub = std::move(sub_or).value();
-  if (sub.mesh.num_vertices() > header.num_vertices) return Error(where + "more vertices than declared");
-  // The swaps, with contexts from the coarse positions and the predictions of the new vertices.
-  const Predictor predictor = static_cast<Predictor>(header.predictor);
-  const bool uses_predictions = header.features.geometric_contexts || header.features.context_geometry;
-  if (uses_predictions) {
-    PredictLevel(predictor, mesh, values, sub.parents, sub.parent_corners, &state->predicted,
-                 header.features.rounding_contexts ? &state->rounding : nullptr);
-  }
-  level_geometry.fine_values = uses_predictions ? &state->predicted : nullptr;
-  const draco::Status swaps = DecodeAndUndoSwaps(header.features, level_geometry, &connectivity, &sub.mesh);
-  if (!swaps.ok()) return Error(where + swaps.error_msg_string());
-  std::vector<IntPosition> &details = state->details;
-  const draco::Status detail_status = DecodeLevelDetails(
-      header,
-      {&mesh, &values, &sub.parents, &sub.parent_corners, &sub.edge_vertex, &sub.mesh, predictor,
-       uses_predictions ? &state->predicted : nullptr, uses_predictions ? &state->rounding : nullptr},
-      geometry, layout.geometry.size, &state->geometry_coder, &details);
-  if (!detail_status.ok()) return Error(where + detail_status.error_msg_string());
-  if (header.lifting) {
-    ComputeUpdate(sub.parents, details, state->base_vertices, mesh.num_vertices(), &state->update);
-    for (uint32_t v = 0; v < mesh.num_vertices(); ++v) {
-      for (int i = 0; i < 3; ++i) {
-        const int64_t even = int64_t{values[v][i]} - state->update[v][i];
-        if (even < INT32_MIN || even > INT32_MAX) return Error(where + "a value leaves the 32-bit range");
-        values[v][i] = static_cast<int32_t>(even);
-      }
-    }
-  }
-  values.resize(sub.mesh.num_vertices());
-  if (header.features.context_geometry && !header.lifting) {
-    // Every new vertex is predicted from these same values already (PredictLevel above).
-    const uint32_t first_new = mesh.num_vertices();
-    if (state->predicted.size() != first_new + details.size() || values.size() != first_new + details.size()) {
-      return Error(where + "inconsistent level");
-    }
-    for (size_t k = 0; k < details.size(); ++k) {
-      for (int i = 0; i < 3; ++i) {
-        const int64_t v = int64_t{state->predicted[first_new + k][i]} + details[k][i];
-        if (v < INT32_MIN || v > INT32_MAX) return Error(where + "a detail leaves the 32-bit range");
-        values[first_new + k][i] = static_cast<int32_t>(v);
-      }
-    }
-  } else if (!SynthesizeLevel(predictor, mesh, sub.parents, sub.parent_corners, details, &values)) {
-    return Error(where + "a detail leaves the 32-bit range");
-  }
-  mesh = std::move(sub.mesh);
+  state->mesh = std::move(state->subdivided.mesh);
   return draco::OkStatus();
 }
 

@@ -19,7 +19,7 @@
 #include "draco_iwavelet/codec/base_encoder.h"
 #include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/codec/coarse_level_search.h"
-#include "draco_iwavelet/codec/geometry_coder.h"
+#include "draco_iwavelet/codec/level_stages.h"
 #include "draco_iwavelet/codec/run_alongside.h"
 #include "draco_iwavelet/mesh/draco_cleanup.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
@@ -166,7 +166,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   struct CodedLevels {
     ByteWriter chunks;
     std::vector<size_t> level_ends;
-    size_t connectivity_bytes = 0, geometry_bytes = 0;
+    std::array<size_t, kLevelChunks> stage_bytes{};  // the chunks of each stage, in all levels
   };
   // Record j's split and diagonal flags as coded without the update step, made once by whichever coding
   // needs them first.
@@ -179,59 +179,57 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     });
     return r.prepare_status;
   };
-  // Level j's connectivity and details (of record j), appended to *coded; decoded_values: level j's
-  // values as the decoder holds them when it starts level j + 1; codes its split and diagonal flags as
-  // coded, or null for the prepared ones (made at the end if no coding has made them yet, so that the
-  // other coding need not wait for them). With fine_values (level j + 1's values; only without the
-  // update step, where the decoder predicts from the analysed values themselves) *details are made here
-  // as fine_values minus the predictions, which saves the analysis a second prediction of every new
-  // vertex; else they are given.
+  // Level j (record j) through the stages (level_stages.h), appended to *coded as one frame; decoded_values:
+  // level j's values as the decoder holds them when it starts level j + 1; codes its split and diagonal
+  // flags as coded, or null for the prepared ones (made when the connectivity stage asks, if no coding has
+  // made them yet). With fine_values (level j + 1's values; only without the update step, where the
+  // decoder predicts from the analysed values themselves) the position stage makes *details as
+  // fine_values minus the predictions; else they are given.
   auto code_level = [&](size_t j, Predictor predictor, const std::vector<IntPosition> &decoded_values,
                         const std::vector<IntPosition> *fine_values, std::vector<IntPosition> *details,
-                        const std::vector<uint8_t> *codes, GeometryCoder *geometry_coder,
+                        const std::vector<uint8_t> *codes, std::vector<std::unique_ptr<LevelStageEncoder>> *stages,
                         std::vector<IntPosition> *predicted, std::vector<uint8_t> *rounding,
                         CodedLevels *coded) -> draco::Status {
     const LevelRecord &r = records[j];
-    PredictLevel(predictor, r.coarse, decoded_values, r.parents, r.parent_corners, predicted, rounding);
-    if (fine_values != nullptr) {
-      const uint32_t first_new = r.coarse.num_vertices();
-      details->resize(r.parents.size());
-      for (size_t k = 0; k < details->size(); ++k) {
-        const IntPosition &v = (*fine_values)[first_new + k], &p = (*predicted)[first_new + k];
-        for (int i = 0; i < 3; ++i) (*details)[k][i] = static_cast<int32_t>(int64_t{v[i]} - p[i]);
-      }
-    }
-    draco::EncoderBuffer swaps;
-    const ConnectivityPositions level_geometry = {&decoded_values, predicted, r.coarse.num_vertices()};
-    const CornerTable &fine = j + 1 < num_levels ? records[j + 1].coarse : finest;  // the level's own mesh
-    DRACO_RETURN_IF_ERROR(EncodeUndoneLevelSwaps(features, fine, r.swap_corners, level_geometry, &swaps));
-    std::vector<uint8_t> geometry;
-    DRACO_RETURN_IF_ERROR(geometry_coder->Encode(
-        {&r.coarse, &decoded_values, &r.parents, &r.parent_corners, &r.edge_vertex, &fine, predictor, predicted, rounding},
-        *details, &geometry));
-    if (codes == nullptr) {
+    LevelState level;
+    level.features = &features;
+    level.predictor = predictor;
+    level.lifting = options.lifting;
+    level.base_vertices = base_vertices;
+    level.coarse = &r.coarse;
+    level.coarse_values = &decoded_values;
+    level.parents = &r.parents;
+    level.parent_corners = &r.parent_corners;
+    level.edge_vertex = &r.edge_vertex;
+    level.fine = j + 1 < num_levels ? &records[j + 1].coarse : &finest;  // the level's own mesh
+    level.predicted = predicted;
+    level.rounding = rounding;
+    level.swap_corners = &r.swap_corners;
+    level.split_codes = [&, j, codes]() -> draco::StatusOr<const std::vector<uint8_t> *> {
+      if (codes != nullptr) return codes;
       DRACO_RETURN_IF_ERROR(prepare(j));
-      codes = &r.codes;
+      return &records[j].codes;
+    };
+    level.fine_values = fine_values;
+    level.details = details;
+    ByteWriter frame;
+    std::vector<uint8_t> chunk;
+    for (size_t i = 0; i < stages->size(); ++i) {
+      DRACO_RETURN_IF_ERROR((*stages)[i]->Encode(&level, &chunk));
+      frame.PutChunk(chunk);
+      coded->stage_bytes[i] += chunk.size();
     }
-    std::vector<uint8_t> connectivity(codes->begin(), codes->end());
-    connectivity.insert(connectivity.end(), swaps.data(), swaps.data() + swaps.size());
     if (features.level_frames) {
-      // One frame holding both chunks, then its checksum (bitstream/layout.h).
-      ByteWriter frame;
-      frame.PutChunk(connectivity);
-      frame.PutChunk(geometry);
+      // One frame holding the stages' chunks, then its checksum (bitstream/layout.h).
       const size_t begin = coded->chunks.data().size();
       coded->chunks.PutChunk(frame.data());
       if (options.checksums) {
-        const uint8_t *level = coded->chunks.data().data() + begin;
-        coded->chunks.PutU32(Crc32(level, coded->chunks.data().size() - begin));
+        const uint8_t *bytes = coded->chunks.data().data() + begin;
+        coded->chunks.PutU32(Crc32(bytes, coded->chunks.data().size() - begin));
       }
     } else {
-      coded->chunks.PutChunk(connectivity);
-      coded->chunks.PutChunk(geometry);
+      coded->chunks.PutBytes(frame.data().data(), frame.data().size());
     }
-    coded->connectivity_bytes += connectivity.size();
-    coded->geometry_bytes += geometry.size();
     coded->level_ends.push_back(coded->chunks.data().size());
     return draco::OkStatus();
   };
@@ -239,7 +237,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   auto code_levels = [&](Predictor predictor, CodedLevels *coded) -> draco::Status {
     std::vector<IntPosition> details, predicted;
     std::vector<uint8_t> rounding;
-    GeometryCoder geometry_coder(features.rounding_contexts);
+    std::vector<std::unique_ptr<LevelStageEncoder>> stages = MakeLevelStageEncoders(features);
     if (!options.lifting) {
       for (size_t j = 0; j < num_levels; ++j) {
         // Record j's codes need level j only: made here when the next level is still being rebuilt.
@@ -253,7 +251,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
         const std::vector<IntPosition> &fine_values = j + 1 < num_levels ? records[j + 1].coarse_values : finest_values;
         const Slot slot(take_slot, give_slot);
         DRACO_RETURN_IF_ERROR(code_level(j, predictor, r.coarse_values, &fine_values, &details, nullptr,
-                                         &geometry_coder, &predicted, &rounding, coded));
+                                         &stages, &predicted, &rounding, coded));
       }
       return draco::OkStatus();
     }
@@ -277,7 +275,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, records[j].coarse, records[j].coarse_codes, &lifted[j], &codes));
       const std::vector<uint8_t> lifted_codes(codes.data(), codes.data() + codes.size());
       DRACO_RETURN_IF_ERROR(code_level(j, predictor, lifted[j], nullptr, &level_details[j], &lifted_codes,
-                                       &geometry_coder, &predicted, &rounding, coded));
+                                       &stages, &predicted, &rounding, coded));
     }
     return draco::OkStatus();
   };
@@ -325,7 +323,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   std::vector<size_t> prefix_bytes = {out.data().size()};
   for (const size_t end : coded.level_ends) prefix_bytes.push_back(prefix_bytes.front() + end);
   out.PutBytes(coded.chunks.data().data(), coded.chunks.data().size());
-  const size_t connectivity_bytes = coded.connectivity_bytes, geometry_bytes = coded.geometry_bytes;
+  const size_t connectivity_bytes = coded.stage_bytes[0], geometry_bytes = coded.stage_bytes[1];
 
   if (stats != nullptr) {
     stats->vertices = referenced;

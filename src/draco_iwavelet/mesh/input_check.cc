@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -46,6 +47,22 @@ std::string AxisName(int component) {
   return component < 3 ? std::string(1, "xyz"[component]) : "component " + std::to_string(component);
 }
 
+std::string DataTypeName(draco::DataType type) {
+  switch (type) {
+    case draco::DT_INT8: return "int8";
+    case draco::DT_UINT8: return "uint8";
+    case draco::DT_INT16: return "int16";
+    case draco::DT_UINT16: return "uint16";
+    case draco::DT_INT32: return "int32";
+    case draco::DT_UINT32: return "uint32";
+    case draco::DT_INT64: return "int64";
+    case draco::DT_UINT64: return "uint64";
+    case draco::DT_FLOAT64: return "64-bit floats";
+    case draco::DT_BOOL: return "bool";
+    default: return "Draco data type " + std::to_string(type);
+  }
+}
+
 // A point index as the file may have meant it: 4294967295 is -1 read as unsigned.
 std::string PointIndexText(uint32_t p) {
   std::string text = std::to_string(p);
@@ -79,7 +96,6 @@ class LineCounter {
  public:
   explicit LineCounter(const std::vector<char> &data) : data_(data) {}
   int64_t LineAt(int64_t offset) {
-    if (offset < offset_) offset_ = 0, line_ = 1;
     line_ += std::count(data_.begin() + offset_, data_.begin() + offset, '\n');
     offset_ = offset;
     return line_;
@@ -365,7 +381,9 @@ draco::Status PrescanPly(const std::vector<char> &data) {
             parser::SkipWhitespace(&buffer);
             if (IsFloatType(p.type)) {
               float x;
-              if (!parser::ParseFloat(&buffer, &x)) return Error("the ASCII PLY data ends or has no number in " + where());
+              if (!parser::ParseFloat(&buffer, &x)) {
+                return Error("the ASCII PLY data ends or has no number in " + where());
+              }
               if (checked) DRACO_RETURN_IF_ERROR(check->Value(x, false));
             } else {
               int32_t x;
@@ -385,9 +403,9 @@ draco::Status PrescanPly(const std::vector<char> &data) {
           num_values = 0;
           if (!buffer.Decode(&num_values, length_bytes)) return Error("the binary PLY data ends in " + where());
           if (num_values < 0) return Error("a list of " + std::to_string(num_values) + " values in " + where());
-          if (checked) DRACO_RETURN_IF_ERROR(check->BeginList(entry, num_values));
         }
         if (num_values > buffer.remaining_size() / size) return Error("the binary PLY data ends in " + where());
+        if (checked) DRACO_RETURN_IF_ERROR(check->BeginList(entry, num_values));
         if (checked) {
           for (int64_t v = 0; v < num_values; ++v) {
             DRACO_RETURN_IF_ERROR(check->Value(BinaryValue(p.type, buffer.data_head() + v * size), false));
@@ -453,7 +471,8 @@ int CountObjFaceWords(draco::DecoderBuffer *buffer) {
 draco::Status CheckObjIndex(int32_t index, int64_t so_far, int64_t total, const char *what, int64_t line) {
   const int64_t value = index > 0 ? int64_t{index} - 1 : so_far + index;
   if (value >= 0 && value < total) return draco::OkStatus();
-  const std::string head = "line " + std::to_string(line) + ": the face refers to " + what + " " + std::to_string(index);
+  const std::string head =
+      "line " + std::to_string(line) + ": the face refers to " + what + " " + std::to_string(index);
   if (index < 0) return Error(head + ", but only " + std::to_string(so_far) + " come before it");
   return Error(head + ", but the file has " + std::to_string(total));
 }
@@ -608,7 +627,9 @@ draco::Status PrescanStl(const std::string &path) {
     return Error("the STL declares " + std::to_string(num_triangles) + " triangles but holds " +
                  std::to_string(holds));
   }
-  if (num_triangles > kMaxInputFaces) return Error("the STL has more than " + std::to_string(kMaxInputFaces) + " triangles");
+  if (num_triangles > kMaxInputFaces) {
+    return Error("the STL has more than " + std::to_string(kMaxInputFaces) + " triangles");
+  }
   return draco::OkStatus();
 }
 
@@ -641,11 +662,12 @@ draco::Status CheckMeshForEncoding(const draco::Mesh &mesh) {
   if (num_components < 3) {
     return Error("the positions have " + std::to_string(num_components) + " components; 3 are needed");
   }
-  // Draco quantizes the float values it reads (AttributeQuantizationTransform reads any type's bytes as
-  // floats), and GetValue copies a whole stride into num_components floats.
+  // The codec quantizes as Draco does float positions: AttributeQuantizationTransform reads any type's bytes
+  // as floats (int32 coordinates of a PLY came out as zeros), and GetValue copies a whole stride into
+  // num_components floats.
   if (pos->data_type() != draco::DT_FLOAT32) {
-    return Error("the positions are not 32-bit floats (Draco data type " + std::to_string(pos->data_type()) +
-                 "); the encoder quantizes float positions only");
+    return Error("the positions are not 32-bit floats but " + DataTypeName(pos->data_type()) +
+                 "; the encoder quantizes float positions only");
   }
   const int64_t value_bytes = 4 * int64_t{num_components};
   if (pos->byte_stride() != value_bytes || pos->byte_offset() < 0) {

@@ -12,6 +12,8 @@
 //  - Finite coordinates whose range (max - min, in float) overflows: Draco's quantization
 //    (AttributeQuantizationTransform) takes the infinite range, quantizes to INT_MIN (NaN cast to int), and
 //    its entropy coder (ComputeShannonEntropy) indexes a histogram with the wrapped symbol and segfaults.
+//  - Positions that are not 32-bit floats (an int32 PLY): the quantization (ComputeParameters) reads their
+//    bytes as floats, so such a mesh was coded as garbage (all zeros), or with an infinite range as above.
 //  - A directory (or a FIFO, a device) as the input: Draco's StdioFileReader opens it, takes the
 //    directory's seek offset as its size and allocates it (bad_alloc); std::ifstream throws
 //    std::ios_base::failure reading it; a FIFO blocks.

@@ -68,7 +68,8 @@ TEST(CheckMeshForEncodingTest, AGoodMeshPasses) {
   // The largest finite range: max - min is FLT_MAX.
   const float big = std::numeric_limits<float>::max();
   EXPECT_TRUE(CheckMeshForEncoding(*MeshOf({{0, 0, 0}, {big, 0, 0}, {0, 1, 0}, {0, 0, 1}}, kTetrahedronFaces)).ok());
-  EXPECT_TRUE(CheckMeshForEncoding(*MeshOf({{-1.7e38f, 0, 0}, {1.7e38f, 0, 0}, {0, 1, 0}, {0, 0, 1}}, kTetrahedronFaces)).ok());
+  EXPECT_TRUE(
+      CheckMeshForEncoding(*MeshOf({{-1.7e38f, 0, 0}, {1.7e38f, 0, 0}, {0, 1, 0}, {0, 0, 1}}, kTetrahedronFaces)).ok());
 }
 
 TEST(CheckMeshForEncodingTest, FaceIndexNotBelowThePointCount) {
@@ -93,7 +94,8 @@ TEST(CheckMeshForEncodingTest, MappedValueOutOfRange) {
   pos->SetExplicitMapping(4);
   for (uint32_t p = 0; p < 4; ++p) pos->SetPointMapEntry(draco::PointIndex(p), draco::AttributeValueIndex(p));
   pos->SetPointMapEntry(draco::PointIndex(3), draco::AttributeValueIndex(7));
-  ExpectFailure(CheckMeshForEncoding(*mesh), "face 1 corner 2: point 3 has position value 7, but the mesh has 4 positions");
+  ExpectFailure(CheckMeshForEncoding(*mesh),
+                "face 1 corner 2: point 3 has position value 7, but the mesh has 4 positions");
   // A map shorter than the points.
   pos->SetExplicitMapping(3);
   ExpectFailure(CheckMeshForEncoding(*mesh), "the position attribute maps 3 of the mesh's 4 points");
@@ -118,7 +120,7 @@ TEST(CheckMeshForEncodingTest, PositionsThatAreNoFloats) {
   mesh->AddAttribute(ga, true, 3);
   mesh->SetNumFaces(1);
   mesh->SetFace(draco::FaceIndex(0), {draco::PointIndex(0), draco::PointIndex(1), draco::PointIndex(2)});
-  ExpectFailure(CheckMeshForEncoding(*mesh), "the positions are not 32-bit floats");
+  ExpectFailure(CheckMeshForEncoding(*mesh), "the positions are not 32-bit floats but int32");
 }
 
 TEST(CheckMeshForEncodingTest, NonFiniteCoordinates) {
@@ -262,13 +264,15 @@ TEST_F(InputFileTest, PlyFaceIndexThatIsNoIndex) {
   ExpectRefused("float.ply", PlyHeader("ascii", 4, 1, "float") + kPlyVertices + "3 0 1 1.5\n",
                 "vertex index 1.5 at corner 2, which is no whole number");
   // Lists of fewer than 3 indices are skipped by Draco, whatever they hold.
-  ExpectRead("short_list.ply", PlyHeader("ascii", 4, 5) + kPlyVertices + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n2 7 -1\n");
+  ExpectRead("short_list.ply",
+             PlyHeader("ascii", 4, 5) + kPlyVertices + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n2 7 -1\n");
 }
 
 TEST_F(InputFileTest, PlyRangeThatOverflowsAFloat) {
-  ExpectRefused("huge.ply", PlyHeader("ascii", 4, 4) + "-3e38 0 0\n3e38 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n",
+  const std::string faces = "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  ExpectRefused("huge.ply", PlyHeader("ascii", 4, 4) + "-3e38 0 0\n3e38 0 0\n0 1 0\n0 0 1\n" + faces,
                 "the x range of the positions, -3.00000001e+38 to 3.00000001e+38, overflows a float");
-  ExpectRefused("nan.ply", PlyHeader("ascii", 4, 4) + "0 0 0\n1 0 0\n0 nan 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n",
+  ExpectRefused("nan.ply", PlyHeader("ascii", 4, 4) + "0 0 0\n1 0 0\n0 nan 0\n0 0 1\n" + faces,
                 "position 2 is not a finite number (y = nan)");
 }
 
@@ -282,7 +286,8 @@ TEST_F(InputFileTest, PlyCountsBeyondTheFile) {
                 "the ASCII PLY data ends or has no number in PLY element 'vertex', entry 5, property 'y'");
   // Binary data shorter than its header says: Draco reads past its buffer.
   const std::string binary = BinaryTetrahedron(3);
-  ExpectRefused("cut_vertices.ply", PlyHeader("binary_little_endian", 100000000, 4) + binary.substr(binary.find("end_header\n") + 11),
+  const std::string binary_data = binary.substr(binary.find("end_header\n") + 11);
+  ExpectRefused("cut_vertices.ply", PlyHeader("binary_little_endian", 100000000, 4) + binary_data,
                 "the binary PLY data ends inside PLY element 'vertex' (100000000 entries of 12 bytes)");
   ExpectRefused("cut_faces.ply", binary.substr(0, binary.size() - 2),
                 "the binary PLY data ends in PLY element 'face', entry 3, property 'vertex_indices'");
@@ -312,7 +317,8 @@ TEST_F(InputFileTest, GoodPlyFilesReadAsDracoReadsThem) {
 
 TEST_F(InputFileTest, ObjFaceIndexBeyondThePositions) {
   const std::string vertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
-  ExpectRefused("nine.obj", vertices + "f 1 3 2\nf 1 2 9\n", "line 6: the face refers to position 9, but the file has 4");
+  ExpectRefused("nine.obj", vertices + "f 1 3 2\nf 1 2 9\n",
+                "line 6: the face refers to position 9, but the file has 4");
   // With a repeated position Draco's reader reads out of bounds (PointAttribute::DeduplicateValues).
   ExpectRefused("big_repeated.obj", vertices + "v 0 0 1\nf 1 3 2\nf 1 2 2000000000\n",
                 "line 7: the face refers to position 2000000000, but the file has 5");
@@ -332,7 +338,8 @@ TEST_F(InputFileTest, ObjLinesDracosTwoPassesReadDifferently) {
   ExpectRefused("usemtl.obj", vertices + "usemtl\nf 1 3 2\n", "line 6: 'usemtl' without a material name");
   ExpectRefused("cr.obj", "v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r",
                 "line 1 ends in a lone carriage return (old Mac line ends)");
-  ExpectRefused("many.obj", vertices + "f 1 2 3 4 5 1 2 3 4\n", "line 6: a face of 9 words; Draco's reader takes 3 to 8");
+  ExpectRefused("many.obj", vertices + "f 1 2 3 4 5 1 2 3 4\n",
+                "line 6: a face of 9 words; Draco's reader takes 3 to 8");
   std::filesystem::create_directory(dir_ + "/materials");
   ExpectRefused("mtllib.obj", "mtllib materials\n" + vertices + "f 1 3 2\n",
                 "line 1: 'mtllib' names '" + dir_ + "/materials', which is not a regular file");
@@ -363,9 +370,8 @@ TEST(ReadMeshForEncodingTest, CorpusMeshesRead) {
   int meshes = 0;
   for (const auto &entry : std::filesystem::recursive_directory_iterator(corpus)) {
     const std::string ext = entry.path().extension().string();
-    if (!entry.is_regular_file() || (ext != ".ply" && ext != ".obj" && ext != ".stl" && ext != ".glb" && ext != ".gltf")) {
-      continue;
-    }
+    const bool mesh_file = ext == ".ply" || ext == ".obj" || ext == ".stl" || ext == ".glb" || ext == ".gltf";
+    if (!entry.is_regular_file() || !mesh_file) continue;
     SCOPED_TRACE(entry.path().string());
     const auto draco_mesh = draco::ReadMeshFromFile(entry.path().string());
     const auto mesh = ReadMeshForEncoding(entry.path().string());

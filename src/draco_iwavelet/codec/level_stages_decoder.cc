@@ -1,0 +1,128 @@
+// The decoding halves of the level stages (level_stages.h).
+#include <string>
+
+#include "draco/compression/config/compression_shared.h"
+#include "draco/core/decoder_buffer.h"
+#include "draco_iwavelet/codec/codec_shared.h"
+#include "draco_iwavelet/codec/level_stages.h"
+#include "draco_iwavelet/hierarchy/subdivision_cases.h"
+
+namespace draco_iwavelet {
+namespace {
+
+draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
+
+draco::DecoderBuffer ChunkBuffer(const uint8_t *data, size_t size) {
+  draco::DecoderBuffer buffer;
+  buffer.Init(reinterpret_cast<const char *>(data), size, draco::kDracoMeshBitstreamVersion);
+  return buffer;
+}
+
+// Whether the stream's connectivity contexts or geometry coder read the new vertices' predictions (0.2 on).
+bool UsesPredictions(const FormatFeatures &features) {
+  return features.geometric_contexts || features.context_geometry;
+}
+
+// S^{j-1}: the split and diagonal flags, the subdivision they give, the prediction of the new vertices,
+// then the swaps undone on the subdivided mesh.
+class ConnectivityStageDecoder final : public LevelStageDecoder {
+ public:
+  draco::Status Decode(LevelState *level, const uint8_t *chunk, size_t size) override {
+    const FormatFeatures &features = *level->features;
+    const CornerTable &coarse = *level->coarse;
+    draco::DecoderBuffer in = ChunkBuffer(chunk, size);
+    ConnectivityPositions positions = {level->coarse_values, nullptr, coarse.num_vertices()};
+    DRACO_RETURN_IF_ERROR(DecodeCodes(features, coarse, positions, &in, &codes_));
+    uint64_t fine_faces = 0;
+    for (const uint8_t code : codes_) fine_faces += NumFineFaces(code);
+    if (fine_faces > level->max_faces) {
+      return Error("grows beyond the declared " + std::to_string(level->max_faces) + " faces");
+    }
+    DRACO_ASSIGN_OR_RETURN(*level->subdivided, Subdivide(coarse, codes_));
+    SubdivisionResult &sub = *level->subdivided;
+    if (sub.mesh.num_vertices() > level->max_vertices) return Error("more vertices than declared");
+    level->parents = &sub.parents;
+    level->parent_corners = &sub.parent_corners;
+    level->edge_vertex = &sub.edge_vertex;
+    level->fine = &sub.mesh;
+    // The swaps, with contexts from the coarse positions and the predictions of the new vertices.
+    if (UsesPredictions(features)) {
+      PredictLevel(level->predictor, coarse, *level->coarse_values, sub.parents, sub.parent_corners,
+                   level->predicted, features.rounding_contexts ? level->rounding : nullptr);
+      positions.fine_values = level->predicted;
+    }
+    return DecodeAndUndoSwaps(features, positions, &in, &sub.mesh);
+  }
+
+ private:
+  std::vector<uint8_t> codes_;
+};
+
+// The details of the new vertices, the update step undone on the coarse values, the new values made.
+class PositionStageDecoder final : public LevelStageDecoder {
+ public:
+  explicit PositionStageDecoder(const FormatFeatures &features) : coder_(features.rounding_contexts) {}
+
+  draco::Status Decode(LevelState *level, const uint8_t *chunk, size_t size) override {
+    const FormatFeatures &features = *level->features;
+    const CornerTable &coarse = *level->coarse;
+    std::vector<IntPosition> &values = *level->values;
+    const bool predictions = UsesPredictions(features);
+    if (!features.context_geometry) {
+      // 0.1: Draco's symbol coder, no context.
+      draco::DecoderBuffer buffer = ChunkBuffer(chunk, size);
+      DRACO_RETURN_IF_ERROR(DecodeDetails(level->parents->size(), &buffer, &details_));
+    } else {
+      DRACO_RETURN_IF_ERROR(coder_.Decode({&coarse, &values, level->parents, level->parent_corners,
+                                           level->edge_vertex, level->fine, level->predictor,
+                                           predictions ? level->predicted : nullptr,
+                                           predictions ? level->rounding : nullptr},
+                                          chunk, size, &details_));
+    }
+    if (level->lifting) {
+      ComputeUpdate(*level->parents, details_, level->base_vertices, coarse.num_vertices(), &update_);
+      for (uint32_t v = 0; v < coarse.num_vertices(); ++v) {
+        for (int i = 0; i < 3; ++i) {
+          const int64_t even = int64_t{values[v][i]} - update_[v][i];
+          if (even < INT32_MIN || even > INT32_MAX) return Error("a value leaves the 32-bit range");
+          values[v][i] = static_cast<int32_t>(even);
+        }
+      }
+    }
+    values.resize(level->fine->num_vertices());
+    if (features.context_geometry && !level->lifting) {
+      // Every new vertex is predicted from these same values already (the connectivity stage's).
+      const uint32_t first_new = coarse.num_vertices();
+      const std::vector<IntPosition> &predicted = *level->predicted;
+      if (predicted.size() != first_new + details_.size() || values.size() != first_new + details_.size()) {
+        return Error("inconsistent level");
+      }
+      for (size_t k = 0; k < details_.size(); ++k) {
+        for (int i = 0; i < 3; ++i) {
+          const int64_t v = int64_t{predicted[first_new + k][i]} + details_[k][i];
+          if (v < INT32_MIN || v > INT32_MAX) return Error("a detail leaves the 32-bit range");
+          values[first_new + k][i] = static_cast<int32_t>(v);
+        }
+      }
+    } else if (!SynthesizeLevel(level->predictor, coarse, *level->parents, *level->parent_corners, details_,
+                                &values)) {
+      return Error("a detail leaves the 32-bit range");
+    }
+    return draco::OkStatus();
+  }
+
+ private:
+  GeometryCoder coder_;  // its models carry over from level to level
+  std::vector<IntPosition> details_, update_;
+};
+
+}  // namespace
+
+std::vector<std::unique_ptr<LevelStageDecoder>> MakeLevelStageDecoders(const FormatFeatures &features) {
+  std::vector<std::unique_ptr<LevelStageDecoder>> stages;
+  stages.push_back(std::make_unique<ConnectivityStageDecoder>());
+  stages.push_back(std::make_unique<PositionStageDecoder>(features));
+  return stages;
+}
+
+}  // namespace draco_iwavelet

@@ -1,0 +1,70 @@
+// The encoding halves of the level stages (level_stages.h).
+#include <string>
+
+#include "draco/core/encoder_buffer.h"
+#include "draco_iwavelet/codec/codec_shared.h"
+#include "draco_iwavelet/codec/level_stages.h"
+
+namespace draco_iwavelet {
+namespace {
+
+// S^{j-1}: the prediction of the new vertices (for the swap contexts, and for the later stages), the
+// swap rounds from the level with all of them undone, then the split and diagonal flags before them.
+class ConnectivityStageEncoder final : public LevelStageEncoder {
+ public:
+  draco::Status Encode(LevelState *level, std::vector<uint8_t> *chunk) override {
+    const FormatFeatures &features = *level->features;
+    const CornerTable &coarse = *level->coarse;
+    PredictLevel(level->predictor, coarse, *level->coarse_values, *level->parents, *level->parent_corners,
+                 level->predicted, features.rounding_contexts ? level->rounding : nullptr);
+    draco::EncoderBuffer swaps;
+    const ConnectivityPositions positions = {level->coarse_values, level->predicted, coarse.num_vertices()};
+    DRACO_RETURN_IF_ERROR(EncodeUndoneLevelSwaps(features, *level->fine, *level->swap_corners, positions, &swaps));
+    if (!level->split_codes) {
+      return draco::Status(draco::Status::DRACO_ERROR, "the connectivity stage needs the level's split codes");
+    }
+    DRACO_ASSIGN_OR_RETURN(const std::vector<uint8_t> *codes, level->split_codes());
+    chunk->assign(codes->begin(), codes->end());
+    chunk->insert(chunk->end(), swaps.data(), swaps.data() + swaps.size());
+    return draco::OkStatus();
+  }
+};
+
+// The details of the new vertices against the connectivity stage's prediction (without the update
+// step: level j's values minus it, which spares a second prediction of every new vertex).
+class PositionStageEncoder final : public LevelStageEncoder {
+ public:
+  explicit PositionStageEncoder(const FormatFeatures &features) : coder_(features.rounding_contexts) {}
+
+  draco::Status Encode(LevelState *level, std::vector<uint8_t> *chunk) override {
+    const CornerTable &coarse = *level->coarse;
+    std::vector<IntPosition> &details = *level->details;
+    if (level->fine_values != nullptr) {
+      const uint32_t first_new = coarse.num_vertices();
+      const std::vector<IntPosition> &fine = *level->fine_values, &predicted = *level->predicted;
+      details.resize(level->parents->size());
+      for (size_t k = 0; k < details.size(); ++k) {
+        const IntPosition &v = fine[first_new + k], &p = predicted[first_new + k];
+        for (int i = 0; i < 3; ++i) details[k][i] = static_cast<int32_t>(int64_t{v[i]} - p[i]);
+      }
+    }
+    chunk->clear();
+    return coder_.Encode({&coarse, level->coarse_values, level->parents, level->parent_corners, level->edge_vertex,
+                          level->fine, level->predictor, level->predicted, level->rounding},
+                         details, chunk);
+  }
+
+ private:
+  GeometryCoder coder_;  // its models carry over from level to level
+};
+
+}  // namespace
+
+std::vector<std::unique_ptr<LevelStageEncoder>> MakeLevelStageEncoders(const FormatFeatures &features) {
+  std::vector<std::unique_ptr<LevelStageEncoder>> stages;
+  stages.push_back(std::make_unique<ConnectivityStageEncoder>());
+  stages.push_back(std::make_unique<PositionStageEncoder>(features));
+  return stages;
+}
+
+}  // namespace draco_iwavelet
