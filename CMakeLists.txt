@@ -40,7 +40,7 @@ add_library(iwavelet_decoding
   src/draco_iwavelet/wavelet/quantization.cc
   src/draco_iwavelet/wavelet/lifting.cc
   src/draco_iwavelet/codec/connectivity_decoder.cc
-  src/draco_iwavelet/codec/geometry_coder.cc
+  src/draco_iwavelet/entropy/geometry_coder.cc
   src/draco_iwavelet/codec/level_stages_decoder.cc
   src/draco_iwavelet/codec/decoder.cc
   src/draco_iwavelet/iwavelet_decode.cc
@@ -129,7 +129,7 @@ if(IWAVELET_BUILD_TESTS)
     src/draco_iwavelet/hierarchy/hierarchy_test.cc
     src/draco_iwavelet/codec/codec_test.cc
     src/draco_iwavelet/iwavelet_test.cc
-    src/draco_iwavelet/codec/geometry_coder_test.cc
+    src/draco_iwavelet/entropy/geometry_coder_test.cc
     src/draco_iwavelet/entropy/range_coder_test.cc
     src/draco_iwavelet/metrics/surface_distance_test.cc
     testdata/generators_test.cc

@@ -10,7 +10,7 @@
 #include "draco/compression/encode.h"
 #include "draco_iwavelet/codec/decoder.h"
 #include "draco_iwavelet/codec/encoder.h"
-#include "draco_iwavelet/codec/geometry_coder.h"
+#include "draco_iwavelet/entropy/geometry_coder.h"
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
 #include "draco_iwavelet/hierarchy/level_parts.h"

@@ -35,7 +35,7 @@ struct FormatFeatures {
   // (entropy/range_coder.h) with contexts from the geometry the decoder already has (the coarse positions
   // for the split flags, the new level's positions for the swaps); 0.1 uses Draco's rANS bit coders.
   bool geometric_contexts = true;
-  // 0.2 on: the geometry chunk is codec/geometry_coder's (tangent-plane, neighbour and ring predictions,
+  // 0.2 on: the geometry chunk is entropy/geometry_coder's (tangent-plane, neighbour and ring predictions,
   // range-coded); 0.1 uses Draco's symbol coder (DecodeDetails in codec_shared.h).
   bool context_geometry = true;
   // 0.3 on: the split flags' contexts also count the faces about the edge's ends (SplitFlagModels).

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "draco_iwavelet/codec/connectivity_contexts.h"
+#include "draco_iwavelet/entropy/connectivity_models.h"
 
 // The decoding half of the connectivity stage (codec_shared.h), and format 0.1's detail reader.
 

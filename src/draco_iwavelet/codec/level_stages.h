@@ -19,7 +19,7 @@
 
 #include "draco/core/status.h"
 #include "draco_iwavelet/bitstream/format.h"
-#include "draco_iwavelet/codec/geometry_coder.h"
+#include "draco_iwavelet/entropy/geometry_coder.h"
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "draco_iwavelet/mesh/corner_table.h"
 #include "draco_iwavelet/mesh/int_position.h"

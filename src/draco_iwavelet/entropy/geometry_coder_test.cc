@@ -1,4 +1,4 @@
-#include "draco_iwavelet/codec/geometry_coder.h"
+#include "draco_iwavelet/entropy/geometry_coder.h"
 
 #include <random>
 

@@ -9,8 +9,8 @@
 // round(-(n_x x + n_y y) / n_z), all in integers, so it inverts exactly. The magnitudes are binarized as
 // bit length (a binary tree up to 7, unary beyond) plus mantissa plus sign; the bit-length bins of each role have their own models per
 // bit length of the split edge's L1 length in quantized units (longer edges, larger details).
-#ifndef DRACO_IWAVELET_CODEC_GEOMETRY_CODER_H_
-#define DRACO_IWAVELET_CODEC_GEOMETRY_CODER_H_
+#ifndef DRACO_IWAVELET_ENTROPY_GEOMETRY_CODER_H_
+#define DRACO_IWAVELET_ENTROPY_GEOMETRY_CODER_H_
 
 #include <array>
 #include <cstdint>
@@ -95,4 +95,4 @@ class GeometryCoder {
 
 }  // namespace draco_iwavelet
 
-#endif  // DRACO_IWAVELET_CODEC_GEOMETRY_CODER_H_
+#endif  // DRACO_IWAVELET_ENTROPY_GEOMETRY_CODER_H_

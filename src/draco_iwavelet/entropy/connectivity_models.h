@@ -1,9 +1,9 @@
-// Internal to the connectivity stage: the contexts and models of its flags, the key lists of swap rounds,
-// and the sections they are coded in, shared by its encoding half (connectivity_encoder.cc) and its
-// decoding half (connectivity_decoder.cc), so that the two cannot disagree. The interface of the stage
-// is codec_shared.h; the format is docs/bitstream.md, "Connectivity chunk".
-#ifndef DRACO_IWAVELET_CODEC_CONNECTIVITY_CONTEXTS_H_
-#define DRACO_IWAVELET_CODEC_CONNECTIVITY_CONTEXTS_H_
+// The connectivity stage's context models: the contexts and models of its flags, the key lists of swap
+// rounds, and the sections they are coded in, shared by its encoding half (codec/connectivity_encoder.cc)
+// and its decoding half (codec/connectivity_decoder.cc), so that the two cannot disagree. The interface of
+// the stage is codec/codec_shared.h; the format is docs/bitstream.md, "Connectivity chunk".
+#ifndef DRACO_IWAVELET_ENTROPY_CONNECTIVITY_MODELS_H_
+#define DRACO_IWAVELET_ENTROPY_CONNECTIVITY_MODELS_H_
 
 #include <algorithm>
 #include <optional>
@@ -258,4 +258,4 @@ inline int BitLength(uint32_t s) {
 }  // namespace connectivity_internal
 }  // namespace draco_iwavelet
 
-#endif  // DRACO_IWAVELET_CODEC_CONNECTIVITY_CONTEXTS_H_
+#endif  // DRACO_IWAVELET_ENTROPY_CONNECTIVITY_MODELS_H_
