@@ -265,9 +265,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       level_values.resize(r.coarse.num_vertices());
       // No update of the base vertices: their values travel in the Draco stream encoded above.
       ComputeUpdate(r.parents, level_details[j], base_vertices, r.coarse.num_vertices(), &update);
-      for (size_t v = 0; v < level_values.size(); ++v) {
-        for (int i = 0; i < 3; ++i) level_values[v][i] += update[v][i];
-      }
+      if (!AddUpdate(update, &level_values)) return Error("a lifted value leaves the 32-bit range");
       lifted[j] = level_values;
     }
     for (size_t j = 0; j < num_levels; ++j) {

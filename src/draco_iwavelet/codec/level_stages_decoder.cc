@@ -81,13 +81,7 @@ class PositionStageDecoder final : public LevelStageDecoder {
     }
     if (level->lifting) {
       ComputeUpdate(*level->parents, details_, level->base_vertices, coarse.num_vertices(), &update_);
-      for (uint32_t v = 0; v < coarse.num_vertices(); ++v) {
-        for (int i = 0; i < 3; ++i) {
-          const int64_t even = int64_t{values[v][i]} - update_[v][i];
-          if (even < INT32_MIN || even > INT32_MAX) return Error("a value leaves the 32-bit range");
-          values[v][i] = static_cast<int32_t>(even);
-        }
-      }
+      if (!SubtractUpdate(update_, &values)) return Error("a value leaves the 32-bit range");
     }
     values.resize(level->fine->num_vertices());
     if (features.context_geometry && !level->lifting) {

@@ -172,4 +172,29 @@ void PredictLevel(Predictor predictor, const CornerTable &coarse, const std::vec
   }
 }
 
+namespace {
+
+template <int kSign>
+bool ApplyUpdate(const std::vector<IntPosition> &update, std::vector<IntPosition> *values) {
+  if (update.size() > values->size()) return false;
+  for (size_t v = 0; v < update.size(); ++v) {
+    for (int i = 0; i < 3; ++i) {
+      const int64_t x = int64_t{(*values)[v][i]} + kSign * int64_t{update[v][i]};
+      if (x < INT32_MIN || x > INT32_MAX) return false;
+      (*values)[v][i] = static_cast<int32_t>(x);
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool AddUpdate(const std::vector<IntPosition> &update, std::vector<IntPosition> *values) {
+  return ApplyUpdate<1>(update, values);
+}
+
+bool SubtractUpdate(const std::vector<IntPosition> &update, std::vector<IntPosition> *values) {
+  return ApplyUpdate<-1>(update, values);
+}
+
 }  // namespace draco_iwavelet

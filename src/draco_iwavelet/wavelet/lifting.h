@@ -100,6 +100,12 @@ bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
 void ComputeUpdate(const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &details,
                    uint32_t first_updated, uint32_t num_coarse, std::vector<IntPosition> *update);
 
+// The update step itself, the one place both sides apply it: the analysis (encoder) adds ComputeUpdate's
+// update[v] to values[v], the synthesis (decoder) subtracts it, for every v < update.size() (at most
+// values->size()). False, with values partly changed, when a result leaves the 32-bit range.
+bool AddUpdate(const std::vector<IntPosition> &update, std::vector<IntPosition> *values);
+bool SubtractUpdate(const std::vector<IntPosition> &update, std::vector<IntPosition> *values);
+
 }  // namespace draco_iwavelet
 
 #endif  // DRACO_IWAVELET_WAVELET_LIFTING_H_
