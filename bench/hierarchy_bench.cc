@@ -1,6 +1,7 @@
 // Micro-benchmarks of the hierarchy's hot paths, with Draco's edgebreaker encoder on the same mesh in the
 // same run for scale. Run: tools/bench.sh [--benchmark_filter=...]
 #include <cmath>
+#include <random>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -8,6 +9,8 @@
 #include "benchmark/benchmark.h"
 #include "draco/compression/decode.h"
 #include "draco/compression/encode.h"
+#include "draco_iwavelet/bitstream/checksum.h"
+#include "draco_iwavelet/bitstream/layout.h"
 #include "draco_iwavelet/codec/decoder.h"
 #include "draco_iwavelet/codec/encoder.h"
 #include "draco_iwavelet/entropy/geometry_coder.h"
@@ -17,6 +20,7 @@
 #include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "draco_iwavelet/metrics/surface_distance.h"
+#include "draco_iwavelet/iwavelet.h"
 #include "draco_iwavelet/wavelet/lifting.h"
 #include "testdata/corpus.h"
 #include "testdata/generators.h"
@@ -323,6 +327,44 @@ void BM_IwaveletDecode(benchmark::State &state) {
   state.SetItemsProcessed(state.iterations() * m.faces.size());
 }
 BENCHMARK(BM_IwaveletDecode)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+// The facade as a program calls it (iwavelet.h): the same decode into a draco::Mesh, with the checksums.
+void BM_FacadeDecodeMeshFromBuffer(benchmark::State &state) {
+  const IndexedMesh &m = Mesh(static_cast<int>(state.range(0)));
+  draco_iwavelet::Encoder encoder;
+  draco::EncoderBuffer buffer;
+  (void)encoder.EncodeMeshToBuffer(*ToDracoMesh(m.positions, m.faces), &buffer);
+  for (auto _ : state) {
+    draco::DecoderBuffer in;
+    in.Init(buffer.data(), buffer.size());
+    benchmark::DoNotOptimize(draco_iwavelet::Decoder().DecodeMeshFromBuffer(&in));
+  }
+  state.SetLabel(kNames[state.range(0)]);
+  state.SetItemsProcessed(state.iterations() * m.faces.size());
+}
+BENCHMARK(BM_FacadeDecodeMeshFromBuffer)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+// The framing of a whole stream (bitstream/layout.h), which every decode and DecodePrefix reads first.
+void BM_ReadLayout(benchmark::State &state) {
+  const IndexedMesh &m = Mesh(static_cast<int>(state.range(0)));
+  const std::vector<uint8_t> bytes = Encode(*ToDracoMesh(m.positions, m.faces), EncoderOptions(), nullptr).value();
+  StreamLayout layout;
+  StreamError error;
+  for (auto _ : state) benchmark::DoNotOptimize(ReadLayout(bytes.data(), bytes.size(), &layout, &error));
+  state.SetLabel(kNames[state.range(0)]);
+  state.SetBytesProcessed(state.iterations() * bytes.size());
+}
+BENCHMARK(BM_ReadLayout)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+
+// The checksum of format 0.5 (bitstream/checksum.h), over 1 MiB.
+void BM_Crc32(benchmark::State &state) {
+  std::vector<uint8_t> bytes(1 << 20);
+  std::mt19937 rng(1);
+  for (uint8_t &b : bytes) b = static_cast<uint8_t>(rng());
+  for (auto _ : state) benchmark::DoNotOptimize(Crc32(bytes.data(), bytes.size()));
+  state.SetBytesProcessed(state.iterations() * bytes.size());
+}
+BENCHMARK(BM_Crc32)->Unit(benchmark::kMicrosecond);
 
 void BM_DracoEdgebreakerDecode(benchmark::State &state) {
   const IndexedMesh &m = Mesh(static_cast<int>(state.range(0)));
