@@ -55,7 +55,9 @@ int main(int argc, char **argv) {
       paths.push_back(argv[i]);
     }
   }
-  std::printf("| mesh | V | iwavelet bytes | base | connectivity | geometry | bpv (conn / geom) | Draco cl10 bytes | ratio | enc ms | Draco enc ms | dec ms | Draco dec ms | lossless |\n");
+  std::printf(
+      "| mesh | V | iwavelet bytes | base | connectivity | geometry | bpv (conn / geom) | Draco cl10 bytes | ratio | "
+      "enc ms | Draco enc ms | dec ms | Draco dec ms | lossless |\n");
   std::printf("|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|---|\n");
   size_t total = 0, total_draco = 0;
   for (const std::string &path : paths) {
@@ -92,12 +94,13 @@ int main(int argc, char **argv) {
     const bool lossless = CanonicalTriangles(decoded.mesh) == CanonicalTriangles(FromDracoMesh(*draco_mesh).value());
     std::string name = path.substr(path.find_last_of('/') + 1);
     name = name.substr(0, name.find('.'));
-    std::printf("| %s | %u | %zu | %zu | %zu | %zu | %.2f (%.2f / %.2f) | %zu | %.2f | %.1f | %.1f | %.1f | %.1f | %s |\n",
-                name.c_str(), stats.vertices, stats.total_bytes, stats.base_bytes, stats.connectivity_bytes,
-                stats.geometry_bytes, 8.0 * stats.total_bytes / stats.vertices,
-                8.0 * stats.connectivity_bytes / stats.vertices, 8.0 * stats.geometry_bytes / stats.vertices,
-                buffer.size(), static_cast<double>(stats.total_bytes) / buffer.size(), 1000 * enc, 1000 * draco_enc,
-                1000 * dec, 1000 * draco_dec, lossless ? "yes" : "NO");
+    std::printf(
+        "| %s | %u | %zu | %zu | %zu | %zu | %.2f (%.2f / %.2f) | %zu | %.2f | %.1f | %.1f | %.1f | %.1f | %s |\n",
+        name.c_str(), stats.vertices, stats.total_bytes, stats.base_bytes, stats.connectivity_bytes,
+        stats.geometry_bytes, 8.0 * stats.total_bytes / stats.vertices, 8.0 * stats.connectivity_bytes / stats.vertices,
+        8.0 * stats.geometry_bytes / stats.vertices, buffer.size(),
+        static_cast<double>(stats.total_bytes) / buffer.size(), 1000 * enc, 1000 * draco_enc, 1000 * dec,
+        1000 * draco_dec, lossless ? "yes" : "NO");
     total += stats.total_bytes;
     total_draco += buffer.size();
   }

@@ -1,9 +1,9 @@
 // Micro-benchmarks of the hierarchy's hot paths, with Draco's edgebreaker encoder on the same mesh in the
 // same run for scale. Run: tools/bench.sh [--benchmark_filter=...]
 #include <cmath>
-#include <random>
 #include <cstdlib>
 #include <fstream>
+#include <random>
 #include <string>
 
 #include "benchmark/benchmark.h"
@@ -11,16 +11,16 @@
 #include "draco/compression/encode.h"
 #include "draco_iwavelet/bitstream/checksum.h"
 #include "draco_iwavelet/bitstream/layout.h"
+#include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/codec/decoder.h"
 #include "draco_iwavelet/codec/encoder.h"
 #include "draco_iwavelet/entropy/geometry_coder.h"
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
 #include "draco_iwavelet/hierarchy/level_parts.h"
-#include "draco_iwavelet/codec/codec_shared.h"
+#include "draco_iwavelet/iwavelet.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "draco_iwavelet/metrics/surface_distance.h"
-#include "draco_iwavelet/iwavelet.h"
 #include "draco_iwavelet/wavelet/lifting.h"
 #include "testdata/corpus.h"
 #include "testdata/generators.h"
@@ -56,7 +56,8 @@ std::vector<IntPosition> Guide(const IndexedMesh &m) {
 
 void BM_CornerTableCreate(benchmark::State &state) {
   const IndexedMesh &m = Mesh(static_cast<int>(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces));
   state.SetLabel(kNames[state.range(0)]);
   state.SetItemsProcessed(state.iterations() * m.faces.size());
 }
@@ -234,8 +235,8 @@ BENCHMARK(BM_DecodeDetails)->Unit(benchmark::kMicrosecond);
 
 // Format 0.2's geometry coder on the same level (a fresh coder each time, as for a level 1).
 LevelGeometry SphereLevelGeometry(const WaveletLevel &w) {
-  return {&w.coarse, &w.values, &w.sub.parents, &w.sub.parent_corners, &w.sub.edge_vertex, &w.sub.mesh,
-          Predictor::kButterfly};
+  return {&w.coarse,          &w.values,   &w.sub.parents,       &w.sub.parent_corners,
+          &w.sub.edge_vertex, &w.sub.mesh, Predictor::kButterfly};
 }
 
 void BM_GeometryCoderEncode(benchmark::State &state) {

@@ -15,9 +15,9 @@ inline std::string CorpusDir() {
 }
 
 // The closed single-component corpus meshes (all PLY).
-constexpr const char *kClosedCorpusMeshes[] = {"bunny_closed", "armadillo", "camel", "elephant", "fandisk",
-                                               "cow", "homer", "man", "femur", "blobby", "knot1", "rotor",
-                                               "anchor", "cheese"};
+constexpr const char *kClosedCorpusMeshes[] = {"bunny_closed", "armadillo", "camel",  "elephant", "fandisk",
+                                               "cow",          "homer",     "man",    "femur",    "blobby",
+                                               "knot1",        "rotor",     "anchor", "cheese"};
 
 }  // namespace testdata
 }  // namespace draco_iwavelet

@@ -20,15 +20,14 @@ IndexedMesh Icosahedron() {
   const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
   const float s = 1.0f / std::sqrt(1.0f + t * t);
   IndexedMesh m;
-  m.positions = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                 {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  m.positions = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                 {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
   for (Position &p : m.positions) {
     for (float &x : p) x *= s;
   }
-  const int faces[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                            {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                            {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                            {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  const int faces[20][3] = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                            {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                            {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   for (const auto &f : faces) m.faces.push_back(F(f[0], f[1], f[2]));
   return m;
 }
@@ -60,8 +59,7 @@ IndexedMesh Torus(int nu, int nv, float major_radius, float minor_radius) {
     for (int j = 0; j < nv; ++j) {
       const float u = 2 * pi * i / nu, v = 2 * pi * j / nv;
       m.positions.push_back({(major_radius + minor_radius * std::cos(v)) * std::cos(u),
-                             (major_radius + minor_radius * std::cos(v)) * std::sin(u),
-                             minor_radius * std::sin(v)});
+                             (major_radius + minor_radius * std::cos(v)) * std::sin(u), minor_radius * std::sin(v)});
     }
   }
   auto id = [&](int i, int j) { return static_cast<uint32_t>(((i + nu) % nu) * nv + (j + nv) % nv); };
@@ -74,8 +72,7 @@ IndexedMesh Torus(int nu, int nv, float major_radius, float minor_radius) {
   return m;
 }
 
-IndexedMesh MarchingTetrahedra(const std::function<float(float, float, float)> &field, float extent,
-                               int cells) {
+IndexedMesh MarchingTetrahedra(const std::function<float(float, float, float)> &field, float extent, int cells) {
   const int n = cells + 1;
   const float step = 2 * extent / cells;
   std::vector<float> value(static_cast<size_t>(n) * n * n);
@@ -195,7 +192,8 @@ std::vector<uint8_t> RandomSubdivisionCodes(const CornerTable &coarse, double sp
   std::vector<uint8_t> codes(coarse.num_faces());
   for (uint32_t f = 0; f < coarse.num_faces(); ++f) {
     uint8_t mask = 0;
-    for (int i = 0; i < 3; ++i) mask |= static_cast<uint8_t>(split[3 * f + (i + 2) % 3] << i);  // e_i is opposite corner i + 2
+    for (int i = 0; i < 3; ++i)
+      mask |= static_cast<uint8_t>(split[3 * f + (i + 2) % 3] << i);  // e_i is opposite corner i + 2
     codes[f] = CaseCode(mask, static_cast<uint8_t>(rng() & 1u));
   }
   return codes;
@@ -270,8 +268,8 @@ IndexedMesh Blob(int cells) {
 IndexedMesh GyroidBall(int cells, float periods) {
   const float k = periods * 3.14159265f;
   auto field = [k](float x, float y, float z) {
-    const float gyroid = std::sin(k * x) * std::cos(k * y) + std::sin(k * y) * std::cos(k * z) +
-                         std::sin(k * z) * std::cos(k * x);
+    const float gyroid =
+        std::sin(k * x) * std::cos(k * y) + std::sin(k * y) * std::cos(k * z) + std::sin(k * z) * std::cos(k * x);
     return std::max(gyroid, std::sqrt(x * x + y * y + z * z) - 0.9f);
   };
   return MarchingTetrahedra(field, 1.0f, cells);

@@ -24,8 +24,7 @@ IndexedMesh Torus(int nu, int nv, float major_radius, float minor_radius);
 // Marching tetrahedra (the cube grid cut into 6 tetrahedra along its main diagonal, Kuhn's
 // triangulation) on the zero set of `field` over the cube [-extent, extent]^3 with `cells` cells per
 // axis; faces oriented with the field increasing outwards. Irregular connectivity, as marching cubes.
-IndexedMesh MarchingTetrahedra(const std::function<float(float, float, float)> &field, float extent,
-                               int cells);
+IndexedMesh MarchingTetrahedra(const std::function<float(float, float, float)> &field, float extent, int cells);
 
 // Random consistent subdivision codes for `coarse`: each interior edge split with probability
 // `split_probability`, each 3:1 face's diagonal at random, from a deterministic generator seeded by

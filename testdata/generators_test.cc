@@ -19,8 +19,7 @@ int EulerCharacteristic(const IndexedMesh &m) {
   for (const Face &t : m.faces) {
     for (const VertexIndex &v : t) used.insert(v.value());
   }
-  return static_cast<int>(used.size()) - static_cast<int>(3 * m.faces.size() / 2) +
-         static_cast<int>(m.faces.size());
+  return static_cast<int>(used.size()) - static_cast<int>(3 * m.faces.size() / 2) + static_cast<int>(m.faces.size());
 }
 
 void ExpectClosedValid(const IndexedMesh &m) {
@@ -137,7 +136,8 @@ TEST(GeneratorsTest, OpenSurfacesHaveOneBoundaryLoop) {
     EXPECT_TRUE(t.value().Validate().ok());
     // A disc: V - E + F = 1 with E = (3 F + B) / 2, B the boundary edges.
     int boundary = 0;
-    for (uint32_t c = 0; c < t.value().num_corners(); ++c) boundary += t.value().Opposite(CornerIndex(c)) == kInvalidCornerIndex;
+    for (uint32_t c = 0; c < t.value().num_corners(); ++c)
+      boundary += t.value().Opposite(CornerIndex(c)) == kInvalidCornerIndex;
     const int f = static_cast<int>(m.faces.size());
     EXPECT_EQ(static_cast<int>(m.positions.size()) - (3 * f + boundary) / 2 + f, 1);
   }

@@ -65,8 +65,11 @@ int PrintInfo(const std::string &input, const std::vector<uint8_t> &bytes) {
   nlohmann::json levels = nlohmann::json::array();
   for (size_t j = 0; j < info.levels.size(); ++j) {
     const LevelRange &l = info.levels[j];
-    levels.push_back({{"level", j + 1}, {"begin", l.begin}, {"end", l.end},
-                      {"connectivity_bytes", l.connectivity_bytes}, {"geometry_bytes", l.geometry_bytes}});
+    levels.push_back({{"level", j + 1},
+                      {"begin", l.begin},
+                      {"end", l.end},
+                      {"connectivity_bytes", l.connectivity_bytes},
+                      {"geometry_bytes", l.geometry_bytes}});
   }
   out["whole_levels"] = levels;
   out["next_part_end"] = info.next_part_end;
@@ -149,8 +152,7 @@ int main(int argc, char **argv) {
     std::printf("%s\n", out.dump(2).c_str());
   } else {
     std::printf("Decoded geometry saved to %s (%.0f ms to decode; level %d of %d, %u vertices, %u faces).\n",
-                output.c_str(), 1000 * seconds, result.level, result.num_levels, mesh.num_points(),
-                mesh.num_faces());
+                output.c_str(), 1000 * seconds, result.level, result.num_levels, mesh.num_points(), mesh.num_faces());
     if (prefix_bytes >= 0 && result.level < result.num_levels && result.next_level_end > 0) {
       std::printf("The next level needs the first %zu bytes of the stream.\n", result.next_level_end);
     }

@@ -19,53 +19,54 @@ namespace {
 using namespace draco_iwavelet;
 
 void Usage(FILE *out) {
-  std::fprintf(out,
-               "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-cl N|auto] [--lifting] [--coarse-levels all|auto|fewest]\n"
-               "                        [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]\n"
-               "                        [--threads N] [--part-faces N] [--no-checksums] [--format 0.4|0.5] [--json]\n"
-               "\n"
-               "Encodes the positions and triangles of a mesh (PLY, OBJ, STL, glTF, GLB: what Draco\n"
-               "reads) as an irregular wavelet hierarchy: a Draco edgebreaker base mesh, then one chunk\n"
-               "of connectivity and one of wavelet details per level, lossless at the quantization.\n"
-               "\n"
-               "  -i IN      input mesh\n"
-               "  -o OUT     output stream (written only when complete)\n"
-               "  -qp N      position quantization bits, 1 to 30 (default 11, as draco_encoder)\n"
-               "  -cl N|auto Draco's compression level 0 to 10 for the base mesh; auto (default): the\n"
-               "             smaller of Draco's streams at 7 and at 10\n"
-               "  --lifting  add the wavelet update step (eq. 19-20): smoother coarse levels; for\n"
-               "             lossless size it does not pay (measured +0.01 percent), so it is off by default\n"
-               "  --coarse-levels all|auto|fewest\n"
-               "             all: every level the merge finds, down to the smallest base (small stalled\n"
-               "             levels retried); otherwise the hierarchy stops at the first level that removes\n"
-               "             less than a fifth of its faces (such levels cost more than they save); fewest:\n"
-               "             also leave out the coarse levels wherever Draco codes a finer level as the\n"
-               "             base in fewer bytes (smaller, less progressive); auto (default): fewest for\n"
-               "             meshes of at most 1024 faces\n"
-               "  --predictor auto|butterfly|midpoint\n"
-               "             the wavelet's prediction of each new vertex: butterfly (smooth surfaces) or\n"
-               "             the edge midpoint (flat CAD parts, uneven sampling); auto (default): the\n"
-               "             levels are coded with both and the smaller stream is kept\n"
-               "  --near-midpoints auto|never|always\n"
-               "             always: a vertex splits an edge of the coarser level only near its midpoint\n"
-               "             (within 1/16 of its length), else it stays in a coarser level or the base;\n"
-               "             never: anywhere; auto (default): where at least 8 percent of the splits lie\n"
-               "             outside the sphere over their edge (CAD parts), both are coded and the\n"
-               "             smaller stream is kept\n"
-               "  --threads N  1 to 64 (default 2): 1 runs on one thread; 2 or more code the levels\n"
-               "             with each predictor on a thread of its own while the levels are rebuilt,\n"
-               "             and coarsen the parts of large levels side by side; the stream is the same\n"
-               "             for any N\n"
-               "  --part-faces N  levels of more than N faces (0 to 2^31 - 1; default 131072) are coarsened\n"
-               "             in parts of at most N faces (where at least 30 percent of their vertices are\n"
-               "             irregular); 0: every level whole, on one thread (on the corpus's large\n"
-               "             meshes 0.3 to 0.9 percent smaller, the hierarchy ~1.4 x slower)\n"
-               "  --no-checksums  leave out the CRC-32 of the base and of each level (4 bytes each):\n"
-               "             a damaged stream may then decode to another mesh\n"
-               "  --format 0.4|0.5  the format written (default 0.5; 0.4 has no checksums and no level\n"
-               "             frames, for decoders of that version)\n"
-               "  --json     print the statistics as one JSON object\n"
-               "  -h         this help\n");
+  std::fprintf(
+      out,
+      "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-cl N|auto] [--lifting] [--coarse-levels all|auto|fewest]\n"
+      "                        [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]\n"
+      "                        [--threads N] [--part-faces N] [--no-checksums] [--format 0.4|0.5] [--json]\n"
+      "\n"
+      "Encodes the positions and triangles of a mesh (PLY, OBJ, STL, glTF, GLB: what Draco\n"
+      "reads) as an irregular wavelet hierarchy: a Draco edgebreaker base mesh, then one chunk\n"
+      "of connectivity and one of wavelet details per level, lossless at the quantization.\n"
+      "\n"
+      "  -i IN      input mesh\n"
+      "  -o OUT     output stream (written only when complete)\n"
+      "  -qp N      position quantization bits, 1 to 30 (default 11, as draco_encoder)\n"
+      "  -cl N|auto Draco's compression level 0 to 10 for the base mesh; auto (default): the\n"
+      "             smaller of Draco's streams at 7 and at 10\n"
+      "  --lifting  add the wavelet update step (eq. 19-20): smoother coarse levels; for\n"
+      "             lossless size it does not pay (measured +0.01 percent), so it is off by default\n"
+      "  --coarse-levels all|auto|fewest\n"
+      "             all: every level the merge finds, down to the smallest base (small stalled\n"
+      "             levels retried); otherwise the hierarchy stops at the first level that removes\n"
+      "             less than a fifth of its faces (such levels cost more than they save); fewest:\n"
+      "             also leave out the coarse levels wherever Draco codes a finer level as the\n"
+      "             base in fewer bytes (smaller, less progressive); auto (default): fewest for\n"
+      "             meshes of at most 1024 faces\n"
+      "  --predictor auto|butterfly|midpoint\n"
+      "             the wavelet's prediction of each new vertex: butterfly (smooth surfaces) or\n"
+      "             the edge midpoint (flat CAD parts, uneven sampling); auto (default): the\n"
+      "             levels are coded with both and the smaller stream is kept\n"
+      "  --near-midpoints auto|never|always\n"
+      "             always: a vertex splits an edge of the coarser level only near its midpoint\n"
+      "             (within 1/16 of its length), else it stays in a coarser level or the base;\n"
+      "             never: anywhere; auto (default): where at least 8 percent of the splits lie\n"
+      "             outside the sphere over their edge (CAD parts), both are coded and the\n"
+      "             smaller stream is kept\n"
+      "  --threads N  1 to 64 (default 2): 1 runs on one thread; 2 or more code the levels\n"
+      "             with each predictor on a thread of its own while the levels are rebuilt,\n"
+      "             and coarsen the parts of large levels side by side; the stream is the same\n"
+      "             for any N\n"
+      "  --part-faces N  levels of more than N faces (0 to 2^31 - 1; default 131072) are coarsened\n"
+      "             in parts of at most N faces (where at least 30 percent of their vertices are\n"
+      "             irregular); 0: every level whole, on one thread (on the corpus's large\n"
+      "             meshes 0.3 to 0.9 percent smaller, the hierarchy ~1.4 x slower)\n"
+      "  --no-checksums  leave out the CRC-32 of the base and of each level (4 bytes each):\n"
+      "             a damaged stream may then decode to another mesh\n"
+      "  --format 0.4|0.5  the format written (default 0.5; 0.4 has no checksums and no level\n"
+      "             frames, for decoders of that version)\n"
+      "  --json     print the statistics as one JSON object\n"
+      "  -h         this help\n");
 }
 
 int Fail(const std::string &message) { return tools::Fail("iwavelet_encoder", message); }
@@ -100,9 +101,10 @@ int main(int argc, char **argv) {
     } else if (arg == "--lifting") {
       tuning.lifting = true;
     } else if (arg == "--coarse-levels" && has_value) {
-      if (!tools::ParseChoice(argv[++i],
-                              {{"all", Progression::kAllLevels}, {"auto", Progression::kAuto}, {"fewest", Progression::kSmallest}},
-                              &options.progression)) {
+      if (!tools::ParseChoice(
+              argv[++i],
+              {{"all", Progression::kAllLevels}, {"auto", Progression::kAuto}, {"fewest", Progression::kSmallest}},
+              &options.progression)) {
         return Fail("--coarse-levels must be all, auto or fewest");
       }
     } else if (arg == "--predictor" && has_value) {
@@ -183,8 +185,11 @@ int main(int argc, char **argv) {
     out["predictor"] = stats.predictor;
     out["base_vertices"] = stats.base_vertices;
     out["base_faces"] = stats.base_faces;
-    out["bytes"] = {{"total", stats.total_bytes}, {"header", stats.header_bytes}, {"base", stats.base_bytes},
-                    {"connectivity", stats.connectivity_bytes}, {"geometry", stats.geometry_bytes}};
+    out["bytes"] = {{"total", stats.total_bytes},
+                    {"header", stats.header_bytes},
+                    {"base", stats.base_bytes},
+                    {"connectivity", stats.connectivity_bytes},
+                    {"geometry", stats.geometry_bytes}};
     out["bits_per_vertex"] = 8.0 * stats.total_bytes / stats.vertices;
     out["cleanup"] = {{"input_faces", stats.input_faces},
                       {"input_positions", stats.input_positions},
@@ -193,8 +198,8 @@ int main(int argc, char **argv) {
                       {"split_vertices", stats.split_vertices}};
     out["level_end_bytes"] = stats.level_end_bytes;
     out["encode_seconds"] = seconds;
-    out["stage_seconds"] = {{"cleanup", stats.cleanup_seconds}, {"hierarchy", stats.hierarchy_seconds},
-                            {"coding", stats.coding_seconds}};
+    out["stage_seconds"] = {
+        {"cleanup", stats.cleanup_seconds}, {"hierarchy", stats.hierarchy_seconds}, {"coding", stats.coding_seconds}};
     out["read_seconds"] = read_seconds;
     out["peak_memory_bytes"] = tools::PeakMemoryBytes();
     std::printf("%s\n", out.dump(2).c_str());
@@ -204,16 +209,18 @@ int main(int argc, char **argv) {
                 options.compression_level == EncodeOptions::kAutoCompressionLevel ? " (auto)" : "",
                 options.position_quantization_bits);
     std::printf("Encoded mesh saved to %s (%.0f ms to encode).\n", output.c_str(), 1000 * seconds);
-    std::printf("Encoded size = %zu bytes (%.2f bits per vertex: base %zu, connectivity %zu, geometry %zu, "
-                "header %zu; %u levels, base %u faces%s)\n",
-                stats.total_bytes, 8.0 * stats.total_bytes / stats.vertices, stats.base_bytes,
-                stats.connectivity_bytes, stats.geometry_bytes, stats.header_bytes, stats.levels, stats.base_faces,
-                stats.near_midpoints ? "; splits near midpoints only" : "");
+    std::printf(
+        "Encoded size = %zu bytes (%.2f bits per vertex: base %zu, connectivity %zu, geometry %zu, "
+        "header %zu; %u levels, base %u faces%s)\n",
+        stats.total_bytes, 8.0 * stats.total_bytes / stats.vertices, stats.base_bytes, stats.connectivity_bytes,
+        stats.geometry_bytes, stats.header_bytes, stats.levels, stats.base_faces,
+        stats.near_midpoints ? "; splits near midpoints only" : "");
     const EncodeStats &c = stats;
     if (c.dropped_faces + c.unreferenced_positions + c.split_vertices > 0) {
-      std::printf("As Draco's edgebreaker does: dropped %u faces with a repeated vertex and %u unused positions, "
-                  "split %u vertices at non-manifold edges or vertices\n",
-                  c.dropped_faces, c.unreferenced_positions, c.split_vertices);
+      std::printf(
+          "As Draco's edgebreaker does: dropped %u faces with a repeated vertex and %u unused positions, "
+          "split %u vertices at non-manifold edges or vertices\n",
+          c.dropped_faces, c.unreferenced_positions, c.split_vertices);
     }
   }
   return 0;

@@ -104,7 +104,8 @@ int main(int argc, char **argv) {
       options.max_levels = static_cast<int>(n);
     } else if (arg == "-qp") {
       const char *v = value("-qp");
-      if (!tools::ParseInt(v, 0, 30, &options.quantization_bits)) return Fail(std::string("bad -qp '") + v + "' (0 to 30)");
+      if (!tools::ParseInt(v, 0, 30, &options.quantization_bits))
+        return Fail(std::string("bad -qp '") + v + "' (0 to 30)");
     } else if (arg == "--generate") {
       generate = value("--generate");
     } else if (arg == "--write-input") {
@@ -163,7 +164,8 @@ int main(int argc, char **argv) {
     if (!error.empty()) return Fail(error);
   }
   for (size_t k = 0; k < report.level_meshes.size(); ++k) {
-    const std::string error = tools::WriteMeshFile(prefix + "_level" + std::to_string(k) + ".ply", *report.level_meshes[k]);
+    const std::string error =
+        tools::WriteMeshFile(prefix + "_level" + std::to_string(k) + ".ply", *report.level_meshes[k]);
     if (!error.empty()) return Fail(error);
   }
   const std::vector<LevelReport> &stats = report.levels;
@@ -219,14 +221,15 @@ int main(int argc, char **argv) {
         std::printf("\n");
       }
     }
-    std::printf("levels: %zu, base faces: %zu, code: %.0f bits (%.3f bits per input vertex, %.0f%% of them for "
-                "swaps), %.3f s\n",
-                num_levels, base_faces, total_code_bits,
-                total_code_bits / num_vertices, total_code_bits > 0 ? 100 * total_swap_bits / total_code_bits : 0.0,
-                seconds);
-    std::printf("base mesh as Draco edgebreaker (1-bit positions): %zu bytes; connectivity in all: %.3f bits per "
-                "input vertex\n",
-                base_bytes, (total_code_bits + 8.0 * base_bytes) / num_vertices);
+    std::printf(
+        "levels: %zu, base faces: %zu, code: %.0f bits (%.3f bits per input vertex, %.0f%% of them for "
+        "swaps), %.3f s\n",
+        num_levels, base_faces, total_code_bits, total_code_bits / num_vertices,
+        total_code_bits > 0 ? 100 * total_swap_bits / total_code_bits : 0.0, seconds);
+    std::printf(
+        "base mesh as Draco edgebreaker (1-bit positions): %zu bytes; connectivity in all: %.3f bits per "
+        "input vertex\n",
+        base_bytes, (total_code_bits + 8.0 * base_bytes) / num_vertices);
     std::printf("stopped: %s\n", report.stop_reason.c_str());
     std::printf("finest level rebuilt from the base equals the input: %s\n", exact ? "yes" : "NO");
     if (!prefix.empty()) std::printf("levels written to %s_level<K>.ply\n", prefix.c_str());

@@ -14,8 +14,8 @@
 #endif
 
 #include <algorithm>
-#include <cerrno>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -23,8 +23,8 @@
 #include <cstring>
 #include <fstream>
 #include <initializer_list>
-#include <new>
 #include <iterator>
+#include <new>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -76,8 +76,9 @@ inline void TuneMemory(char **argv) {
   if (!under_valgrind && (tunables == nullptr || std::strstr(tunables, "glibc.malloc.hugetlb") == nullptr)) {
     char self[4096];
     const ssize_t length = readlink("/proc/self/exe", self, sizeof(self) - 1);
-    const std::string value =
-        tunables != nullptr && *tunables != '\0' ? std::string(tunables) + ":glibc.malloc.hugetlb=1" : "glibc.malloc.hugetlb=1";
+    const std::string value = tunables != nullptr && *tunables != '\0'
+                                  ? std::string(tunables) + ":glibc.malloc.hugetlb=1"
+                                  : "glibc.malloc.hugetlb=1";
     if (length > 0 && setenv("GLIBC_TUNABLES", value.c_str(), 1) == 0) {
       self[length] = '\0';
       execv(self, argv);  // returns only when it failed

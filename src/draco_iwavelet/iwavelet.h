@@ -181,7 +181,7 @@ class Decoder {
 
 // A stream's header and layout, read without decoding it (from any prefix that holds the header).
 struct LevelRange {
-  size_t begin = 0, end = 0;                            // the level's bytes in the stream
+  size_t begin = 0, end = 0;                          // the level's bytes in the stream
   size_t connectivity_bytes = 0, geometry_bytes = 0;  // its two chunks
 };
 struct StreamInfo {

@@ -16,9 +16,7 @@
 namespace draco_iwavelet {
 namespace {
 
-draco::Status Invalid(const std::string &message) {
-  return draco::Status(draco::Status::INVALID_PARAMETER, message);
-}
+draco::Status Invalid(const std::string &message) { return draco::Status(draco::Status::INVALID_PARAMETER, message); }
 
 // Draco's edgebreaker bytes of the base with 1-bit positions.
 size_t BaseEdgebreakerBytes(const Hierarchy &hierarchy, const IndexedMesh &mesh) {

@@ -28,7 +28,7 @@ struct HierarchyAnalysisOptions {
   // Levels of more than this many faces are coarsened in parts; -1: the encoder's cut with
   // encoder_stop, else whole levels.
   int64_t part_faces = -1;
-  int threads = 2;              // 1..64; the hierarchy is the same for any number
+  int threads = 2;                 // 1..64; the hierarchy is the same for any number
   bool keep_level_meshes = false;  // fill HierarchyReport::level_meshes
 };
 
@@ -48,7 +48,7 @@ struct HierarchyReport {
   std::vector<LevelReport> levels;               // level 0 (the base) first, the input last
   std::string stop_reason;                       // why no coarser level was built
   double seconds = 0;                            // building the hierarchy
-  bool exact = false;  // the finest level rebuilt from the base has the input's oriented triangles
+  bool exact = false;                   // the finest level rebuilt from the base has the input's oriented triangles
   double code_bits = 0, swap_bits = 0;  // in all levels
   // The base as a Draco edgebreaker stream with 1-bit positions: about what its connectivity costs.
   size_t base_edgebreaker_bytes = 0;

@@ -1,10 +1,9 @@
 // The facade's decoding half (iwavelet.h): Decoder and Inspect, in the decoder-only library.
-#include "draco_iwavelet/iwavelet.h"
-
 #include <string>
 
 #include "draco_iwavelet/bitstream/layout.h"
 #include "draco_iwavelet/codec/decoder.h"
+#include "draco_iwavelet/iwavelet.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 
 namespace draco_iwavelet {

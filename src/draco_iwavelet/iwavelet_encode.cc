@@ -1,10 +1,9 @@
 // The facade's encoding half (iwavelet.h): Encoder, on the codec's encoder (codec/encoder.h).
-#include "draco_iwavelet/iwavelet.h"
-
 #include <chrono>
 #include <string>
 
 #include "draco_iwavelet/codec/encoder.h"
+#include "draco_iwavelet/iwavelet.h"
 #include "draco_iwavelet/iwavelet_tuning.h"
 #include "draco_iwavelet/mesh/input_check.h"
 

@@ -71,7 +71,6 @@ int main(int argc, char **argv) {
   }
 
   std::printf("iwavelet_decoder_consumer: OK: %zu bytes, %llu levels, %u faces (base %u)\n", bytes.size(),
-              static_cast<unsigned long long>(info.value().num_levels), mesh->num_faces(),
-              base.value()->num_faces());
+              static_cast<unsigned long long>(info.value().num_levels), mesh->num_faces(), base.value()->num_faces());
   return 0;
 }

@@ -32,9 +32,8 @@ using FacePositions = std::array<Position, 3>;
 // 20 * 4^times faces, closed and manifold.
 void Icosphere(int times, std::vector<Position> *positions, std::vector<std::array<uint32_t, 3>> *faces) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<std::array<double, 3>> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
-                                          {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
-                                          {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<double, 3>> p = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                                          {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
   std::vector<std::array<uint32_t, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
                                             {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
                                             {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
@@ -168,8 +167,9 @@ int main(int argc, char **argv) {
     if (!out) return Fail("cannot write the stream file");
   }
   const draco_iwavelet::EncodeStats &stats = encoder.last_stats();
-  std::printf("iwavelet_consumer: OK: %u faces, %u vertices; draco_iwavelet %zu bytes (%u levels), Draco %zu bytes; "
-              "positions equal Draco's at qp %d\n",
-              ours->num_faces(), stats.vertices, stream.size(), stats.levels, draco_stream.size(), kQp);
+  std::printf(
+      "iwavelet_consumer: OK: %u faces, %u vertices; draco_iwavelet %zu bytes (%u levels), Draco %zu bytes; "
+      "positions equal Draco's at qp %d\n",
+      ours->num_faces(), stats.vertices, stream.size(), stats.levels, draco_stream.size(), kQp);
   return 0;
 }

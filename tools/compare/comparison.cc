@@ -17,9 +17,7 @@
 namespace draco_iwavelet {
 namespace {
 
-draco::Status Error(const std::string &message) {
-  return draco::Status(draco::Status::DRACO_ERROR, message);
-}
+draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
 
 // Median wall time of `runs` calls after one warm-up call, in milliseconds.
 template <class Fn>
@@ -73,7 +71,7 @@ std::unique_ptr<draco::Mesh> FlatCopy(const draco::Mesh &mesh) {
 }
 
 draco::StatusOr<ErrorStats> MeasureError(const IndexedMesh &original, const IndexedMesh &decoded,
-                                  const SurfaceDistanceOptions &options) {
+                                         const SurfaceDistanceOptions &options) {
   DRACO_ASSIGN_OR_RETURN(const SurfaceDistance d, ComputeSurfaceDistance(decoded, original, options));
   ErrorStats e;
   e.max = d.a_to_b.max;
@@ -193,7 +191,8 @@ draco::StatusOr<MeshComparison> CompareMesh(const std::string &path, const Compa
       p.bytes = stats.level_end_bytes.at(level);
       jobs.push_back([&, level]() -> draco::Status {
         auto at_level = decode(static_cast<int>(level));
-        if (!at_level.ok()) return Error("level " + std::to_string(level) + ": " + at_level.status().error_msg_string());
+        if (!at_level.ok())
+          return Error("level " + std::to_string(level) + ": " + at_level.status().error_msg_string());
         RdPoint &q = out.rate_distortion[level];
         q.vertices = static_cast<uint32_t>(at_level.value().positions.size());
         q.faces = static_cast<uint32_t>(at_level.value().faces.size());

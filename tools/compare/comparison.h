@@ -47,9 +47,9 @@ struct CodecResult {
 };
 
 struct RdPoint {
-  std::string codec;    // "iwavelet" or "draco_cl10"
-  int setting = 0;      // iwavelet: the level decoded (0 = base); Draco: qp
-  size_t bytes = 0;     // iwavelet: the stream prefix a decoder reads for that level
+  std::string codec;  // "iwavelet" or "draco_cl10"
+  int setting = 0;    // iwavelet: the level decoded (0 = base); Draco: qp
+  size_t bytes = 0;   // iwavelet: the stream prefix a decoder reads for that level
   uint32_t vertices = 0, faces = 0;
   ErrorStats error;
 };

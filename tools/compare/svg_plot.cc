@@ -24,7 +24,7 @@ std::string TickText(double v) {
 
 struct Axis {
   bool log = false;
-  double lo = 0, hi = 1;  // in axis units (log10 of the value on a logarithmic axis)
+  double lo = 0, hi = 1;      // in axis units (log10 of the value on a logarithmic axis)
   std::vector<double> ticks;  // values
 
   double Unit(double value) const { return log ? std::log10(value) : value; }
@@ -58,7 +58,8 @@ Axis MakeAxis(bool log, double lo, double hi) {
   }
   axis.lo = std::floor(lo / step) * step;
   axis.hi = std::ceil(hi / step) * step;
-  for (double t = axis.lo; t <= axis.hi + step * 1e-9; t += step) axis.ticks.push_back(std::fabs(t) < step * 1e-9 ? 0 : t);
+  for (double t = axis.lo; t <= axis.hi + step * 1e-9; t += step)
+    axis.ticks.push_back(std::fabs(t) < step * 1e-9 ? 0 : t);
   return axis;
 }
 
@@ -69,12 +70,23 @@ std::string XmlEscape(const std::string &text) {
   out.reserve(text.size());
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -113,13 +125,13 @@ std::string RenderSvgPlot(const PlotOptions &options, const std::vector<PlotSeri
     const double x = px(t);
     svg += "<line x1=\"" + Format("%.1f", x) + "\" y1=\"" + Format("%.1f", top) + "\" x2=\"" + Format("%.1f", x) +
            "\" y2=\"" + Format("%.1f", top + h) + "\" stroke=\"#ddd\"/>\n";
-    svg += "<text x=\"" + Format("%.1f", x) + "\" y=\"" + Format("%.1f", top + h + 16) +
-           "\" text-anchor=\"middle\">" + TickText(t) + "</text>\n";
+    svg += "<text x=\"" + Format("%.1f", x) + "\" y=\"" + Format("%.1f", top + h + 16) + "\" text-anchor=\"middle\">" +
+           TickText(t) + "</text>\n";
   }
   for (const double t : ay.ticks) {
     const double y = py(t);
-    svg += "<line x1=\"" + Format("%.1f", left) + "\" y1=\"" + Format("%.1f", y) + "\" x2=\"" + Format("%.1f", left + w) +
-           "\" y2=\"" + Format("%.1f", y) + "\" stroke=\"#ddd\"/>\n";
+    svg += "<line x1=\"" + Format("%.1f", left) + "\" y1=\"" + Format("%.1f", y) + "\" x2=\"" +
+           Format("%.1f", left + w) + "\" y2=\"" + Format("%.1f", y) + "\" stroke=\"#ddd\"/>\n";
     svg += "<text x=\"" + Format("%.1f", left - 6) + "\" y=\"" + Format("%.1f", y + 4) + "\" text-anchor=\"end\">" +
            TickText(t) + "</text>\n";
   }
@@ -137,14 +149,15 @@ std::string RenderSvgPlot(const PlotOptions &options, const std::vector<PlotSeri
       path += (path.empty() ? "" : " ") + Format("%.1f", px(p.x)) + "," + Format("%.1f", py(p.y));
     }
     if (!path.empty()) {
-      svg += "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" + XmlEscape(s.color) + "\" points=\"" + path + "\"/>\n";
+      svg += "<polyline fill=\"none\" stroke-width=\"2\" stroke=\"" + XmlEscape(s.color) + "\" points=\"" + path +
+             "\"/>\n";
     }
     for (const PlotPoint &p : s.points) {
       if (!usable(p)) continue;
       const std::string cx = Format("%.1f", px(p.x)), cy = Format("%.1f", py(p.y));
       svg += "<circle cx=\"" + cx + "\" cy=\"" + cy + "\" r=\"3.5\" fill=\"" + XmlEscape(s.color) + "\"><title>" +
-             XmlEscape(s.name + (p.label.empty() ? "" : " " + p.label)) + ": " + TickText(p.x) + ", " +
-             TickText(p.y) + "</title></circle>\n";
+             XmlEscape(s.name + (p.label.empty() ? "" : " " + p.label)) + ": " + TickText(p.x) + ", " + TickText(p.y) +
+             "</title></circle>\n";
       if (!p.label.empty()) {
         svg += "<text x=\"" + Format("%.1f", px(p.x) + 5) + "\" y=\"" + Format("%.1f", py(p.y) - 5) +
                "\" font-size=\"10\" fill=\"" + XmlEscape(s.color) + "\">" + XmlEscape(p.label) + "</text>\n";
@@ -154,8 +167,9 @@ std::string RenderSvgPlot(const PlotOptions &options, const std::vector<PlotSeri
   for (size_t i = 0; i < series.size(); ++i) {
     const double y = top + 16 + 18 * static_cast<double>(i);
     const double x = left + w - 170;
-    svg += "<line x1=\"" + Format("%.1f", x) + "\" y1=\"" + Format("%.1f", y - 4) + "\" x2=\"" + Format("%.1f", x + 24) +
-           "\" y2=\"" + Format("%.1f", y - 4) + "\" stroke-width=\"2\" stroke=\"" + XmlEscape(series[i].color) + "\"/>\n";
+    svg += "<line x1=\"" + Format("%.1f", x) + "\" y1=\"" + Format("%.1f", y - 4) + "\" x2=\"" +
+           Format("%.1f", x + 24) + "\" y2=\"" + Format("%.1f", y - 4) + "\" stroke-width=\"2\" stroke=\"" +
+           XmlEscape(series[i].color) + "\"/>\n";
     svg += "<text x=\"" + Format("%.1f", x + 30) + "\" y=\"" + Format("%.1f", y) + "\">" + XmlEscape(series[i].name) +
            "</text>\n";
   }

@@ -13,8 +13,8 @@ struct PlotPoint {
 };
 
 struct PlotSeries {
-  std::string name;   // in the legend
-  std::string color;  // any SVG colour, e.g. "#1f77b4"
+  std::string name;               // in the legend
+  std::string color;              // any SVG colour, e.g. "#1f77b4"
   std::vector<PlotPoint> points;  // joined in this order
 };
 

@@ -9,8 +9,8 @@ namespace {
 
 draco::Status Failure(StreamError kind, const std::string &message, StreamError *error) {
   *error = kind;
-  const draco::Status::Code code = kind == StreamError::kUnsupportedVersion ? draco::Status::UNSUPPORTED_VERSION
-                                                                             : draco::Status::DRACO_ERROR;
+  const draco::Status::Code code =
+      kind == StreamError::kUnsupportedVersion ? draco::Status::UNSUPPORTED_VERSION : draco::Status::DRACO_ERROR;
   return draco::Status(code, "iwavelet stream: " + message);
 }
 

@@ -55,7 +55,8 @@ draco::Status ReadLayout(const uint8_t *data, size_t size, StreamLayout *layout,
     if (h.features.level_frames) {
       // One chunk holding the two, then the checksum.
       const size_t frame_end = ChunkEnd(data, in);
-      layout->next_part_end = frame_end == 0 || !checksums ? frame_end : (frame_end > SIZE_MAX - 4 ? SIZE_MAX : frame_end + 4);
+      layout->next_part_end =
+          frame_end == 0 || !checksums ? frame_end : (frame_end > SIZE_MAX - 4 ? SIZE_MAX : frame_end + 4);
       const uint8_t *frame;
       size_t frame_size;
       if (!in.GetChunk(&frame, &frame_size)) return draco::OkStatus();

@@ -23,9 +23,9 @@ struct ChunkSpan {
 };
 
 struct BaseLayout {
-  ChunkSpan mesh;       // the embedded Draco stream
-  ChunkSpan low_bits;   // only when qp > 16 (size 0 otherwise)
-  size_t end = 0;       // after the base (and its checksum)
+  ChunkSpan mesh;      // the embedded Draco stream
+  ChunkSpan low_bits;  // only when qp > 16 (size 0 otherwise)
+  size_t end = 0;      // after the base (and its checksum)
   bool has_checksum = false;
   uint32_t checksum = 0;  // CRC-32 of bytes [0, checksum's offset): header and base
 };

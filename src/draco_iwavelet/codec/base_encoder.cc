@@ -11,9 +11,7 @@
 namespace draco_iwavelet {
 namespace {
 
-draco::Status Error(const std::string &message) {
-  return draco::Status(draco::Status::DRACO_ERROR, message);
-}
+draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
 
 }  // namespace
 
@@ -36,8 +34,8 @@ draco::StatusOr<std::vector<char>> EncodeBaseWithDraco(const draco::Mesh &mesh, 
 // so that base vertices sharing a position are placed right too), and *decoded is that decode. False when
 // it does not.
 static bool LearnPointOrder(const std::vector<char> &bytes, const std::vector<IntPosition> &base_values,
-                     const std::vector<Face> &faces, int compression_level, std::vector<uint32_t> *order,
-                     std::unique_ptr<draco::Mesh> *decoded) {
+                            const std::vector<Face> &faces, int compression_level, std::vector<uint32_t> *order,
+                            std::unique_ptr<draco::Mesh> *decoded) {
   const uint32_t n = static_cast<uint32_t>(base_values.size());
   auto stand_in_bytes = EncodeWithDraco(*IndexStandIn(n, faces), compression_level, draco::MESH_EDGEBREAKER_ENCODING);
   if (!stand_in_bytes.ok()) return false;
@@ -66,9 +64,9 @@ static bool LearnPointOrder(const std::vector<char> &bytes, const std::vector<In
 
 // The base mesh as an embedded Draco edgebreaker stream, and the base as its decoder will number it
 // (LearnPointOrder). Should that ever fail, the sequential coder, which keeps the order, is used instead.
-draco::Status EncodeBase(const Hierarchy &h, const std::vector<IntPosition> &values, int requested_level,
-                         int low_bits, std::vector<uint8_t> *bytes, std::vector<uint8_t> *low_bytes,
-                         RebuiltLevel *base, int *compression_level_used) {
+draco::Status EncodeBase(const Hierarchy &h, const std::vector<IntPosition> &values, int requested_level, int low_bits,
+                         std::vector<uint8_t> *bytes, std::vector<uint8_t> *low_bytes, RebuiltLevel *base,
+                         int *compression_level_used) {
   const RebuiltLevel first_use = BaseInFirstUseOrder(h);
   const uint32_t n = static_cast<uint32_t>(first_use.input_vertex.size());
   std::vector<IntPosition> base_values(n);
@@ -87,7 +85,8 @@ draco::Status EncodeBase(const Hierarchy &h, const std::vector<IntPosition> &val
     order.resize(n);
     for (uint32_t p = 0; p < n; ++p) order[p] = p;
     auto decoded_or = DecodeWithDraco(buffer);
-    if (!decoded_or.ok()) return Error("the embedded base mesh does not decode: " + decoded_or.status().error_msg_string());
+    if (!decoded_or.ok())
+      return Error("the embedded base mesh does not decode: " + decoded_or.status().error_msg_string());
     decoded_base = std::move(decoded_or).value();
   }
   bytes->assign(buffer.begin(), buffer.end());
@@ -116,7 +115,8 @@ draco::Status EncodeBase(const Hierarchy &h, const std::vector<IntPosition> &val
     low.StartEncoding();
     for (const VertexIndex &v : base->input_vertex) {
       for (int i = 0; i < 3; ++i) {
-        low.EncodeLeastSignificantBits32(low_bits, static_cast<uint32_t>(values[v.value()][i]) & ((1u << low_bits) - 1));
+        low.EncodeLeastSignificantBits32(low_bits,
+                                         static_cast<uint32_t>(values[v.value()][i]) & ((1u << low_bits) - 1));
       }
     }
     draco::EncoderBuffer buffer_low;

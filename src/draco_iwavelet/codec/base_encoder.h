@@ -21,9 +21,9 @@ draco::StatusOr<std::vector<char>> EncodeBaseWithDraco(const draco::Mesh &mesh, 
 // The base of `h` with `values` (the input's quantized positions) shifted right by low_bits: *bytes the
 // Draco stream, *low_bytes the low bits (when low_bits > 0), *base the level as the decoder will number
 // it, *compression_level_used Draco's level.
-draco::Status EncodeBase(const Hierarchy &h, const std::vector<IntPosition> &values, int requested_level,
-                         int low_bits, std::vector<uint8_t> *bytes, std::vector<uint8_t> *low_bytes,
-                         RebuiltLevel *base, int *compression_level_used);
+draco::Status EncodeBase(const Hierarchy &h, const std::vector<IntPosition> &values, int requested_level, int low_bits,
+                         std::vector<uint8_t> *bytes, std::vector<uint8_t> *low_bytes, RebuiltLevel *base,
+                         int *compression_level_used);
 
 // Bytes of the base if `faces` (input indices) were the base.
 draco::StatusOr<size_t> BaseBytesEstimate(const std::vector<Face> &faces, const std::vector<IntPosition> &values,

@@ -29,16 +29,15 @@ Hierarchy WithoutCoarsestLevels(const Hierarchy &h, size_t k, const CornerTable 
 // of level k plus the level bytes of the stream as it is, searched coarse to fine until the cost has
 // risen twice in a row (it rises as soon as the levels pay for themselves).
 draco::StatusOr<size_t> CoarseLevelsToDrop(const Hierarchy &h, const CornerTable &finest,
-                                           const std::vector<IntPosition> &values, int compression_level,
-                                           int low_bits, size_t header_bytes, size_t total_bytes,
-                                           const std::vector<size_t> &prefix) {
+                                           const std::vector<IntPosition> &values, int compression_level, int low_bits,
+                                           size_t header_bytes, size_t total_bytes, const std::vector<size_t> &prefix) {
   if (prefix.size() != h.levels.size() + 1 || h.levels.empty()) return size_t{0};
   const size_t total = total_bytes;
   size_t best = total, best_k = 0;
   int rises = 0;
   for (size_t k = 1; k <= h.levels.size() && rises < 2; ++k) {
-    DRACO_ASSIGN_OR_RETURN(const size_t base, BaseBytesEstimate(LevelFaces(h, k, finest), values,
-                                                                compression_level, low_bits));
+    DRACO_ASSIGN_OR_RETURN(const size_t base,
+                           BaseBytesEstimate(LevelFaces(h, k, finest), values, compression_level, low_bits));
     const size_t cost = header_bytes + base + (total - prefix[k]);
     if (cost < best) {
       best = cost;

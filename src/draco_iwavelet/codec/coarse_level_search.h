@@ -19,8 +19,8 @@ Hierarchy WithoutCoarsestLevels(const Hierarchy &h, size_t k, const CornerTable 
 // of coarsest levels whose leaving out makes it smallest by the base estimate (BaseBytesEstimate at
 // compression_level), searched coarse to fine until the cost has risen twice in a row.
 draco::StatusOr<size_t> CoarseLevelsToDrop(const Hierarchy &h, const CornerTable &finest,
-                                           const std::vector<IntPosition> &values, int compression_level,
-                                           int low_bits, size_t header_bytes, size_t total_bytes,
+                                           const std::vector<IntPosition> &values, int compression_level, int low_bits,
+                                           size_t header_bytes, size_t total_bytes,
                                            const std::vector<size_t> &prefix_bytes);
 
 }  // namespace draco_iwavelet

@@ -1,5 +1,6 @@
-// What the encoder and the decoder must agree on (beside bitstream/): the canonical order of edges, and the per-level connectivity code (split flags, diagonal flags, swap rounds) with its
-// entropy coding. The bitstream is specified in docs/bitstream.md.
+// What the encoder and the decoder must agree on (beside bitstream/): the canonical order of edges, and the per-level
+// connectivity code (split flags, diagonal flags, swap rounds) with its entropy coding. The bitstream is specified in
+// docs/bitstream.md.
 #ifndef DRACO_IWAVELET_CODEC_CODEC_SHARED_H_
 #define DRACO_IWAVELET_CODEC_CODEC_SHARED_H_
 

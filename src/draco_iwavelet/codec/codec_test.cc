@@ -7,19 +7,19 @@
 #include <random>
 #include <set>
 
+#include "draco/compression/bit_coders/rans_bit_encoder.h"
+#include "draco/compression/config/compression_shared.h"
 #include "draco/compression/decode.h"
 #include "draco/compression/encode.h"
+#include "draco/core/varint_encoding.h"
 #include "draco/io/mesh_io.h"
 #include "draco_iwavelet/bitstream/byte_io.h"
 #include "draco_iwavelet/bitstream/header.h"
 #include "draco_iwavelet/bitstream/layout.h"
-#include "draco/compression/config/compression_shared.h"
 #include "draco_iwavelet/codec/codec_shared.h"
-#include "draco/core/varint_encoding.h"
-#include "draco/compression/bit_coders/rans_bit_encoder.h"
-#include "draco_iwavelet/entropy/range_coder.h"
 #include "draco_iwavelet/codec/decoder.h"
 #include "draco_iwavelet/codec/encoder.h"
+#include "draco_iwavelet/entropy/range_coder.h"
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "draco_iwavelet/wavelet/lifting.h"
@@ -107,7 +107,8 @@ TEST(LiftingTest, EveryPredictorIsExactlyInvertibleAtThirtyBits) {
   EXPECT_EQ(PredictMidpoint({top, top, 0}, {top, top - 1, 1}), (IntPosition{top, top - 1, 0}));
   // The butterfly reproduces a linear field exactly: 8 + 8 + 2 + 2 - 4 = 16 parts of a plane.
   std::vector<IntPosition> linear(coarse.num_vertices());
-  for (size_t v = 0; v < linear.size(); ++v) linear[v] = {static_cast<int32_t>(v * 16), 7, static_cast<int32_t>(-32 * v)};
+  for (size_t v = 0; v < linear.size(); ++v)
+    linear[v] = {static_cast<int32_t>(v * 16), 7, static_cast<int32_t>(-32 * v)};
   for (const auto &parents : sub.parents) {
     const IntPosition p = Predict(Predictor::kButterfly, coarse, linear, parents[0], parents[1]);
     EXPECT_EQ(p[1], 7);
@@ -160,12 +161,13 @@ TEST(LiftingTest, RoundingBitsAreTheHalfBitOfTheReferencePrediction) {
       const Eigen::SparseMatrix<int64_t, Eigen::RowMajor> p16 = PredictionMatrix16(predictor, coarse, sub);
       int set = 0;
       for (size_t k = 0; k < sub.parents.size(); ++k) {
-        const ScaledPrediction p =
-            ScaledPredictAtCorner(predictor, coarse, values, sub.parents[k][0], sub.parents[k][1], sub.parent_corners[k]);
+        const ScaledPrediction p = ScaledPredictAtCorner(predictor, coarse, values, sub.parents[k][0],
+                                                         sub.parents[k][1], sub.parent_corners[k]);
         const uint8_t bits = RoundingBits(p);
         for (int i = 0; i < 3; ++i) {
           int64_t sum16 = 0;
-          for (Eigen::SparseMatrix<int64_t, Eigen::RowMajor>::InnerIterator it(p16, static_cast<Eigen::Index>(k)); it; ++it) {
+          for (Eigen::SparseMatrix<int64_t, Eigen::RowMajor>::InnerIterator it(p16, static_cast<Eigen::Index>(k)); it;
+               ++it) {
             sum16 += it.value() * values[it.col()][i];
           }
           EXPECT_EQ(bits >> i & 1, (sum16 >> 3) & 1) << "vertex " << k << " axis " << i;
@@ -186,7 +188,8 @@ TEST(LiftingTest, SynthesisFromCornersEqualsSynthesisBySearch) {
     const SubdivisionResult sub = Subdivide(coarse, testdata::RandomSubdivisionCodes(coarse, 0.6, 9)).value();
     const std::vector<CornerIndex> &corners = sub.parent_corners;
     ASSERT_EQ(corners.size(), sub.parents.size());
-    for (size_t k = 0; k < corners.size(); ++k) EXPECT_EQ(corners[k], coarse.FindHalfEdge(sub.parents[k][0], sub.parents[k][1]));
+    for (size_t k = 0; k < corners.size(); ++k)
+      EXPECT_EQ(corners[k], coarse.FindHalfEdge(sub.parents[k][0], sub.parents[k][1]));
     std::mt19937 rng(9);
     std::vector<IntPosition> values(coarse.num_vertices() + sub.parents.size()), details(sub.parents.size());
     for (IntPosition &v : values) {
@@ -254,7 +257,7 @@ TEST(EntropyTest, DetailsRoundTripIncludingEscapes) {
     for (int i = 0; i < 3; ++i) {
       // Mostly small, some just below and above the escape, some at the 32-bit extremes.
       const int kind = static_cast<int>(rng() % 20);
-      details[k][i] = kind < 16 ? static_cast<int32_t>(rng() % 64) - 32
+      details[k][i] = kind < 16   ? static_cast<int32_t>(rng() % 64) - 32
                       : kind < 18 ? static_cast<int32_t>(rng() % 8192) - 4096
                       : kind < 19 ? INT32_MIN + static_cast<int32_t>(rng() % 3)
                                   : INT32_MAX - static_cast<int32_t>(rng() % 3);
@@ -275,8 +278,10 @@ TEST(EntropyTest, DetailsRoundTripIncludingEscapes) {
 
 TEST(CodecTest, GeneratedMeshesAreLosslessAgainstDraco) {
   const IndexedMesh meshes[] = {testdata::SubdivideUniformly(testdata::Icosahedron(), 4, true),
-                                testdata::Torus(48, 24, 1.0f, 0.35f), testdata::GenusSurface(3, 48),
-                                testdata::Blob(32), testdata::IcosphereWithHole(3),
+                                testdata::Torus(48, 24, 1.0f, 0.35f),
+                                testdata::GenusSurface(3, 48),
+                                testdata::Blob(32),
+                                testdata::IcosphereWithHole(3),
                                 testdata::SubdivideRandomly(testdata::IcosphereWithHole(1), 3, 0.7, 0.7, 5)};
   const char *names[] = {"icosphere4", "torus", "genus3", "blob", "icosphere3 with a hole", "random open"};
   for (int k = 0; k < 6; ++k) {
@@ -313,8 +318,8 @@ TEST(CodecTest, ThirtyBitsRoundTripExactly) {
   const IndexedMesh m = testdata::GenusSurface(3, 40);
   const auto mesh = Generated(m);
   using Near = EncoderOptions::NearMidpoints;
-  for (const auto &[lifting, near] : {std::pair{false, Near::kAuto}, std::pair{true, Near::kAuto},
-                                      std::pair{false, Near::kAlways}}) {
+  for (const auto &[lifting, near] :
+       {std::pair{false, Near::kAuto}, std::pair{true, Near::kAuto}, std::pair{false, Near::kAlways}}) {
     EncoderOptions options;
     options.quantization_bits = 30;
     options.lifting = lifting;
@@ -425,7 +430,8 @@ TEST(CodecTest, EveryPrefixLevelDecodesToAValidCoarserMesh) {
     EXPECT_EQ(decoded.value().level, level);
     EXPECT_GT(decoded.value().mesh.faces.size(), previous);
     previous = decoded.value().mesh.faces.size();
-    auto table = CornerTable::Create(static_cast<uint32_t>(decoded.value().mesh.positions.size()), decoded.value().mesh.faces);
+    auto table =
+        CornerTable::Create(static_cast<uint32_t>(decoded.value().mesh.positions.size()), decoded.value().mesh.faces);
     ASSERT_TRUE(table.ok());
     EXPECT_TRUE(table.value().Validate().ok());
   }
@@ -623,7 +629,8 @@ TEST(CodecTest, FlagRoundsPerLevelAreBounded) {
   // section. 32 such rounds in a level decode; the 33rd is refused, in both versions, so that a hostile
   // stream cannot make the decoder pass over every edge once per face.
   std::vector<Face> faces;
-  for (uint32_t t = 0; t < 40; ++t) faces.push_back({VertexIndex(3 * t), VertexIndex(3 * t + 1), VertexIndex(3 * t + 2)});
+  for (uint32_t t = 0; t < 40; ++t)
+    faces.push_back({VertexIndex(3 * t), VertexIndex(3 * t + 1), VertexIndex(3 * t + 2)});
   CornerTable mesh = CornerTable::Create(120, faces).value();
   const std::vector<IntPosition> values(120, IntPosition{});
   const ConnectivityPositions positions = {&values, &values, 120};
@@ -656,7 +663,8 @@ TEST(CodecTest, FlagRoundsPerLevelAreBounded) {
         EXPECT_TRUE(status.ok()) << status.error_msg_string();
       } else {
         ASSERT_FALSE(status.ok());
-        EXPECT_NE(status.error_msg_string().find("too many flag rounds"), std::string::npos) << status.error_msg_string();
+        EXPECT_NE(status.error_msg_string().find("too many flag rounds"), std::string::npos)
+            << status.error_msg_string();
       }
     }
   }
@@ -873,8 +881,7 @@ TEST_P(CorpusCodecTest, LosslessAgainstDracoAtQp11And14) {
   for (const int qp : {11, 14}) ExpectLosslessAgainstDraco(*mesh.value(), qp);
 }
 
-INSTANTIATE_TEST_SUITE_P(ClosedSingleComponent, CorpusCodecTest,
-                         ::testing::ValuesIn(testdata::kClosedCorpusMeshes));
+INSTANTIATE_TEST_SUITE_P(ClosedSingleComponent, CorpusCodecTest, ::testing::ValuesIn(testdata::kClosedCorpusMeshes));
 
 }  // namespace
 }  // namespace draco_iwavelet

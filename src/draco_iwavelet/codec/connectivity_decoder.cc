@@ -1,8 +1,7 @@
-#include "draco_iwavelet/codec/codec_shared.h"
-
 #include <algorithm>
 #include <string>
 
+#include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/entropy/connectivity_models.h"
 
 // The decoding half of the connectivity stage (codec_shared.h), and format 0.1's detail reader.
@@ -11,13 +10,14 @@ namespace draco_iwavelet {
 using namespace connectivity_internal;
 
 draco::Status DecodeCodes(const FormatFeatures &features, const CornerTable &coarse,
-                          const ConnectivityPositions &geometry, draco::DecoderBuffer *in, std::vector<uint8_t> *codes) {
+                          const ConnectivityPositions &geometry, draco::DecoderBuffer *in,
+                          std::vector<uint8_t> *codes) {
   codes->assign(coarse.num_faces(), 0);
   std::vector<uint8_t> mask(coarse.num_faces(), 0);
   const auto record = [&](uint32_t f, int i, CornerIndex c) {
     mask[f] |= static_cast<uint8_t>(1u << i);
     const CornerIndex o = coarse.Opposite(c);
-    if (o == kInvalidCornerIndex) return;  // a boundary edge: no other face
+    if (o == kInvalidCornerIndex) return;                                          // a boundary edge: no other face
     mask[o.value() / 3] |= static_cast<uint8_t>(1u << ((o.value() % 3 + 1) % 3));  // the edge in the other face
   };
   const auto two_split = [](uint8_t m) { return m == 3 || m == 5 || m == 6; };

@@ -1,8 +1,7 @@
-#include "draco_iwavelet/codec/codec_shared.h"
-
 #include <algorithm>
 #include <string>
 
+#include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/entropy/connectivity_models.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
 
@@ -84,7 +83,8 @@ draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable
                                const ConnectivityPositions &geometry, draco::EncoderBuffer *out) {
   CornerTable mesh = subdivided;
   std::vector<std::vector<CornerIndex>> corners(swap_rounds.size());
-  for (size_t r = swap_rounds.size(); r-- > 0;) DRACO_RETURN_IF_ERROR(UndoSwapRound(swap_rounds[r], &mesh, &corners[r]));
+  for (size_t r = swap_rounds.size(); r-- > 0;)
+    DRACO_RETURN_IF_ERROR(UndoSwapRound(swap_rounds[r], &mesh, &corners[r]));
   return EncodeUndoneLevelSwaps(features, mesh, corners, geometry, out);
 }
 

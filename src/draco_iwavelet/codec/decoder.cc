@@ -133,10 +133,11 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
     return fail(StreamError::kCorrupt, Error("declares more vertices than its faces use"));
   }
   if (!layout.base_complete) {
-    return fail(StreamError::kTruncated,
-                Error("truncated base mesh" + (layout.next_part_end > 0
-                                                   ? " (the stream needs " + std::to_string(layout.next_part_end) + " bytes)"
-                                                   : std::string())));
+    return fail(
+        StreamError::kTruncated,
+        Error("truncated base mesh" + (layout.next_part_end > 0
+                                           ? " (the stream needs " + std::to_string(layout.next_part_end) + " bytes)"
+                                           : std::string())));
   }
   DecodedMesh out;
   out.num_levels = static_cast<int>(header.num_levels);
@@ -149,7 +150,8 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
     last = whole;
   }
   if (last == out.num_levels && layout.trailing_bytes != 0) {
-    return fail(StreamError::kTrailingBytes, Error(std::to_string(layout.trailing_bytes) + " bytes after the last level"));
+    return fail(StreamError::kTrailingBytes,
+                Error(std::to_string(layout.trailing_bytes) + " bytes after the last level"));
   }
   const bool verify = options.verify_checksums && header.checksums();
   if (verify && Crc32(data, layout.base.end - 4) != layout.base.checksum) {

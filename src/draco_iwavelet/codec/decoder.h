@@ -27,9 +27,9 @@ struct DecoderOptions {
 };
 
 struct DecodedMesh {
-  IndexedMesh mesh;     // positions dequantized exactly as Draco's decoder does
-  int level = 0;        // the level decoded (0 = base)
-  int num_levels = 0;   // in the stream
+  IndexedMesh mesh;       // positions dequantized exactly as Draco's decoder does
+  int level = 0;          // the level decoded (0 = base)
+  int num_levels = 0;     // in the stream
   size_t bytes_used = 0;  // the stream's bytes up to the end of that level
   // The stream length that holds the next level whole, when the bytes given tell it (0 when they do not
   // yet, or when there is no next level to decode).

@@ -17,8 +17,8 @@
 #include "draco_iwavelet/bitstream/checksum.h"
 #include "draco_iwavelet/bitstream/header.h"
 #include "draco_iwavelet/codec/base_encoder.h"
-#include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/codec/coarse_level_search.h"
+#include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/codec/level_stages.h"
 #include "draco_iwavelet/codec/run_alongside.h"
 #include "draco_iwavelet/mesh/draco_cleanup.h"
@@ -29,14 +29,10 @@
 namespace draco_iwavelet {
 namespace {
 
-draco::Status Error(const std::string &message) {
-  return draco::Status(draco::Status::DRACO_ERROR, message);
-}
+draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
 
 using Clock = std::chrono::steady_clock;
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // The stream of a built hierarchy: header, base, levels. stats, when given, gets everything but the
 // clean-up.
@@ -250,8 +246,8 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
         const LevelRecord &r = records[j];
         const std::vector<IntPosition> &fine_values = j + 1 < num_levels ? records[j + 1].coarse_values : finest_values;
         const Slot slot(take_slot, give_slot);
-        DRACO_RETURN_IF_ERROR(code_level(j, predictor, r.coarse_values, &fine_values, &details, nullptr,
-                                         &stages, &predicted, &rounding, coded));
+        DRACO_RETURN_IF_ERROR(code_level(j, predictor, r.coarse_values, &fine_values, &details, nullptr, &stages,
+                                         &predicted, &rounding, coded));
       }
       return draco::OkStatus();
     }
@@ -272,8 +268,8 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       draco::EncoderBuffer codes;
       DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, records[j].coarse, records[j].coarse_codes, &lifted[j], &codes));
       const std::vector<uint8_t> lifted_codes(codes.data(), codes.data() + codes.size());
-      DRACO_RETURN_IF_ERROR(code_level(j, predictor, lifted[j], nullptr, &level_details[j], &lifted_codes,
-                                       &stages, &predicted, &rounding, coded));
+      DRACO_RETURN_IF_ERROR(code_level(j, predictor, lifted[j], nullptr, &level_details[j], &lifted_codes, &stages,
+                                       &predicted, &rounding, coded));
     }
     return draco::OkStatus();
   };
@@ -287,8 +283,9 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   CodedLevels coded, other_coded;
   draco::Status status, other_status;
   bool out_of_memory = false;
-  RunAlongside(options.threads, rebuild, [&] { status = code_levels(predictor, &coded); },
-               [&] { other_status = both ? code_levels(other, &other_coded) : draco::OkStatus(); }, &out_of_memory);
+  RunAlongside(
+      options.threads, rebuild, [&] { status = code_levels(predictor, &coded); },
+      [&] { other_status = both ? code_levels(other, &other_coded) : draco::OkStatus(); }, &out_of_memory);
   DRACO_RETURN_IF_ERROR(rebuild_status);
   if (out_of_memory) return Error("out of memory while coding the levels");
   DRACO_RETURN_IF_ERROR(status);
@@ -365,9 +362,9 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   DRACO_ASSIGN_OR_RETURN(const IndexedMesh mesh, CleanUpAsDraco(input, &cleanup));
   DRACO_ASSIGN_OR_RETURN(const QuantizationParams params, ComputeQuantization(input, options.quantization_bits));
   DRACO_ASSIGN_OR_RETURN(const std::vector<IntPosition> values, Quantize(params, mesh.positions));
-  auto table_or =
-      CornerTable::Create(static_cast<uint32_t>(mesh.positions.size()), mesh.faces, options.threads);
-  if (!table_or.ok()) return Error("Draco's clean-up left a mesh this codec cannot take: " + table_or.status().error_msg_string());
+  auto table_or = CornerTable::Create(static_cast<uint32_t>(mesh.positions.size()), mesh.faces, options.threads);
+  if (!table_or.ok())
+    return Error("Draco's clean-up left a mesh this codec cannot take: " + table_or.status().error_msg_string());
   const CornerTable table = std::move(table_or).value();
   const double cleanup_seconds = SecondsSince(start);
   double hierarchy_seconds = 0, coding_seconds = 0;
@@ -378,21 +375,23 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   DRACO_ASSIGN_OR_RETURN(const FormatFeatures features,
                          FeaturesOfVersion(kVersionMajor, static_cast<uint8_t>(options.format_minor)));
   using Drop = EncoderOptions::DropCoarseLevels;
-  const bool try_dropping = options.drop_costly_coarse_levels == Drop::kAlways ||
-                            (options.drop_costly_coarse_levels == Drop::kSmallMeshes &&
-                             table.num_faces() <= EncoderOptions::kSmallMeshFaces);
+  const bool try_dropping =
+      options.drop_costly_coarse_levels == Drop::kAlways ||
+      (options.drop_costly_coarse_levels == Drop::kSmallMeshes && table.num_faces() <= EncoderOptions::kSmallMeshFaces);
   // The stream of one hierarchy, without the coarse levels that cost more than they save on the base
   // where try_dropping (kept only when the stream gets smaller).
   auto encode_hierarchy = [&](const Hierarchy &h, EncoderStats *out) -> draco::StatusOr<std::vector<uint8_t>> {
-    DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes, EncodeHierarchy(h, table, params, values, features, options, out));
+    DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes,
+                           EncodeHierarchy(h, table, params, values, features, options, out));
     if (!try_dropping) return bytes;
     DRACO_ASSIGN_OR_RETURN(const size_t drop,
                            CoarseLevelsToDrop(h, table, values, options.compression_level, BaseLowBits(params.bits),
                                               out->header_bytes, out->total_bytes, out->prefix_bytes));
     if (drop == 0) return bytes;
     EncoderStats shorter_stats;
-    DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> shorter, EncodeHierarchy(WithoutCoarsestLevels(h, drop, table), table, params,
-                                                                         values, features, options, &shorter_stats));
+    DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> shorter,
+                           EncodeHierarchy(WithoutCoarsestLevels(h, drop, table), table, params, values, features,
+                                           options, &shorter_stats));
     if (shorter.size() >= bytes.size()) return bytes;
     *out = std::move(shorter_stats);
     return shorter;
@@ -405,7 +404,8 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   EncoderStats local;
   EncoderStats &out_stats = stats != nullptr ? *stats : local;
   start = Clock::now();
-  const Hierarchy h = BuildHierarchy(table, options.near_midpoints == Near::kAlways ? near_options : hierarchy_options, &values);
+  const Hierarchy h =
+      BuildHierarchy(table, options.near_midpoints == Near::kAlways ? near_options : hierarchy_options, &values);
   const uint32_t far_split_percent = FarSplitPercent(h, values, options.threads);
   hierarchy_seconds += SecondsSince(start);
   start = Clock::now();

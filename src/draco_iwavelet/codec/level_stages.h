@@ -34,9 +34,9 @@ namespace draco_iwavelet {
 struct LevelState {
   const FormatFeatures *features = nullptr;
   Predictor predictor = Predictor::kButterfly;
-  bool lifting = false;          // the update step of eq. 19-20
-  uint32_t base_vertices = 0;    // the update never changes them
-  const CornerTable *coarse = nullptr;                       // level j - 1
+  bool lifting = false;                                     // the update step of eq. 19-20
+  uint32_t base_vertices = 0;                               // the update never changes them
+  const CornerTable *coarse = nullptr;                      // level j - 1
   const std::vector<IntPosition> *coarse_values = nullptr;  // as the decoder holds them before level j
 
   // The subdivision: the new vertices' coarse edges and their corners, the new vertex of each coarse

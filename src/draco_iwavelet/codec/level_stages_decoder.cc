@@ -47,8 +47,8 @@ class ConnectivityStageDecoder final : public LevelStageDecoder {
     level->fine = &sub.mesh;
     // The swaps, with contexts from the coarse positions and the predictions of the new vertices.
     if (UsesPredictions(features)) {
-      PredictLevel(level->predictor, coarse, *level->coarse_values, sub.parents, sub.parent_corners,
-                   level->predicted, features.rounding_contexts ? level->rounding : nullptr);
+      PredictLevel(level->predictor, coarse, *level->coarse_values, sub.parents, sub.parent_corners, level->predicted,
+                   features.rounding_contexts ? level->rounding : nullptr);
       positions.fine_values = level->predicted;
     }
     return DecodeAndUndoSwaps(features, positions, &in, &sub.mesh);
@@ -73,11 +73,10 @@ class PositionStageDecoder final : public LevelStageDecoder {
       draco::DecoderBuffer buffer = ChunkBuffer(chunk, size);
       DRACO_RETURN_IF_ERROR(DecodeDetails(level->parents->size(), &buffer, &details_));
     } else {
-      DRACO_RETURN_IF_ERROR(coder_.Decode({&coarse, &values, level->parents, level->parent_corners,
-                                           level->edge_vertex, level->fine, level->predictor,
-                                           predictions ? level->predicted : nullptr,
-                                           predictions ? level->rounding : nullptr},
-                                          chunk, size, &details_));
+      DRACO_RETURN_IF_ERROR(coder_.Decode(
+          {&coarse, &values, level->parents, level->parent_corners, level->edge_vertex, level->fine, level->predictor,
+           predictions ? level->predicted : nullptr, predictions ? level->rounding : nullptr},
+          chunk, size, &details_));
     }
     if (level->lifting) {
       ComputeUpdate(*level->parents, details_, level->base_vertices, coarse.num_vertices(), &update_);
@@ -98,8 +97,7 @@ class PositionStageDecoder final : public LevelStageDecoder {
           values[first_new + k][i] = static_cast<int32_t>(v);
         }
       }
-    } else if (!SynthesizeLevel(level->predictor, coarse, *level->parents, *level->parent_corners, details_,
-                                &values)) {
+    } else if (!SynthesizeLevel(level->predictor, coarse, *level->parents, *level->parent_corners, details_, &values)) {
       return Error("a detail leaves the 32-bit range");
     }
     return draco::OkStatus();

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <optional>
 #include <string>
+
 #include "draco/compression/bit_coders/direct_bit_decoder.h"
 #include "draco/compression/bit_coders/direct_bit_encoder.h"
 #include "draco/compression/bit_coders/rans_bit_decoder.h"
@@ -18,18 +19,16 @@
 #include "draco/core/varint_decoding.h"
 #include "draco/core/varint_encoding.h"
 #include "draco_iwavelet/bitstream/byte_io.h"
+#include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/entropy/range_coder.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
 #include "draco_iwavelet/hierarchy/subdivision_cases.h"
 #include "draco_iwavelet/wavelet/lifting.h"
-#include "draco_iwavelet/codec/codec_shared.h"
 
 namespace draco_iwavelet {
 namespace connectivity_internal {
 
-inline draco::Status Error(const std::string &message) {
-  return draco::Status(draco::Status::DRACO_ERROR, message);
-}
+inline draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
 
 // The edges whose split flags are coded: every edge, or only the interior ones before 0.2.
 template <class Fn>
@@ -161,8 +160,8 @@ inline int LengthClass(const CornerTable &m, const std::vector<IntPosition> &v, 
     longest = std::max(longest, std::max(SquaredLength(a, y), SquaredLength(b, y)));
   }
   if (length >= longest) return 3;
-  if (length >= longest - length) return 2;                  // at least half as long
-  return length >= (longest >> 2) ? 1 : 0;                   // at least a quarter
+  if (length >= longest - length) return 2;  // at least half as long
+  return length >= (longest >> 2) ? 1 : 0;   // at least a quarter
 }
 
 // The models of one level's split flags and their contexts: split edges nearby (0..4) x length class
@@ -174,7 +173,9 @@ constexpr int kFanClasses = 4;
 class SplitFlagModels {
  public:
   SplitFlagModels(const FormatFeatures &features, const CornerTable &coarse, const std::vector<IntPosition> &values)
-      : coarse_(coarse), values_(values), fans_(features.fan_split_contexts),
+      : coarse_(coarse),
+        values_(values),
+        fans_(features.fan_split_contexts),
         models_(kSplitNeighbourContexts * kLengthClasses * (fans_ ? kFanClasses : 1)) {
     if (!fans_) return;
     faces_.assign(coarse.num_vertices(), 0);
@@ -184,7 +185,8 @@ class SplitFlagModels {
   BitModel *For(const SplitContext &context, uint32_t f, int i, CornerIndex c) {
     int k = context.SplitNeighbours(f, i, c) * kLengthClasses + LengthClass(coarse_, values_, c);
     if (fans_) {
-      const uint64_t n = uint64_t{faces_[coarse_.Vertex(Next(c)).value()]} + faces_[coarse_.Vertex(Previous(c)).value()];
+      const uint64_t n =
+          uint64_t{faces_[coarse_.Vertex(Next(c)).value()]} + faces_[coarse_.Vertex(Previous(c)).value()];
       k = k * kFanClasses + (n <= 9 ? 0 : n <= 11 ? 1 : n <= 13 ? 2 : 3);
     }
     return &models_[k];

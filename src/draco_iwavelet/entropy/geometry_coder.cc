@@ -6,9 +6,7 @@
 namespace draco_iwavelet {
 namespace {
 
-draco::Status Error(const std::string &message) {
-  return draco::Status(draco::Status::DRACO_ERROR, message);
-}
+draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
 
 inline int BitLength(uint64_t x) {
 #if defined(__GNUC__)
@@ -33,7 +31,6 @@ inline uint64_t Abs64(int64_t x) {
 inline int64_t ShiftTowardZero(int64_t x, int s) {
   return x < 0 ? -static_cast<int64_t>(Abs64(x) >> s) : static_cast<int64_t>(static_cast<uint64_t>(x) >> s);
 }
-
 
 // Per new vertex: the axis order and the tangent-plane prediction of the last coded component.
 struct Frame {
@@ -113,9 +110,9 @@ inline int64_t FloorShift12(int64_t x) {
 // The ring prediction's weight, 7/8 divided by the ring's size m, in 1/65536: (114688 + m) / (2 m) in
 // integers (57344 / m rounded half up), from this table for m < 32.
 constexpr uint32_t kRingWeights = 32;
-constexpr int64_t kRingWeight[kRingWeights] = {
-    0, 57344, 28672, 19115, 14336, 11469, 9557, 8192, 7168, 6372, 5734, 5213, 4779, 4411, 4096, 3823,
-    3584, 3373, 3186, 3018, 2867, 2731, 2607, 2493, 2389, 2294, 2206, 2124, 2048, 1977, 1911, 1850};
+constexpr int64_t kRingWeight[kRingWeights] = {0,    57344, 28672, 19115, 14336, 11469, 9557, 8192, 7168, 6372, 5734,
+                                               5213, 4779,  4411,  4096,  3823,  3584,  3373, 3186, 3018, 2867, 2731,
+                                               2607, 2493,  2389,  2294,  2206,  2124,  2048, 1977, 1911, 1850};
 
 constexpr bool RingWeightsFollowTheFormula() {
   for (uint32_t m = 1; m < kRingWeights; ++m) {
@@ -144,12 +141,12 @@ struct DecodeSide {
 
 // The models one value is coded with.
 struct ValueModels {
-  BitModel *tree;      // the bit-length tree's nodes 1..7
-  BitModel *zero_one;  // in place of tree[4], the node that tells bit length 0 from 1
-  BitModel *extra;     // the unary bins beyond bit length 7
-  BitModel *mantissa;  // per bit length, the bit below the leading one
-  BitModel *sign_one;  // the sign of magnitude 1; nullptr: a direct bit
-  BitModel *sign_more; // the sign of larger magnitudes; nullptr: a direct bit
+  BitModel *tree;       // the bit-length tree's nodes 1..7
+  BitModel *zero_one;   // in place of tree[4], the node that tells bit length 0 from 1
+  BitModel *extra;      // the unary bins beyond bit length 7
+  BitModel *mantissa;   // per bit length, the bit below the leading one
+  BitModel *sign_one;   // the sign of magnitude 1; nullptr: a direct bit
+  BitModel *sign_more;  // the sign of larger magnitudes; nullptr: a direct bit
 };
 
 // One signed value: its magnitude's bit length L (0..39) as S = min(L, 7) in a three-level binary tree
@@ -302,7 +299,8 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, Side *side, std::vecto
       ++ring_count;
     });
     if (ring_count != 0) {
-      const int64_t weight = ring_count < kRingWeights ? kRingWeight[ring_count] : (114688 + int64_t{ring_count}) / (2 * int64_t{ring_count});
+      const int64_t weight = ring_count < kRingWeights ? kRingWeight[ring_count]
+                                                       : (114688 + int64_t{ring_count}) / (2 * int64_t{ring_count});
       const IntPosition &pk = predicted_[first_new + k];
       int64_t t[3];
       for (int role = 0; role < 2; ++role) {
@@ -344,7 +342,8 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, Side *side, std::vecto
       const int64_t u = x + s[f.axis[0]], v = y + s[f.axis[1]], z = TangentPrediction(f, x, y) + r + s[f.axis[2]];
       // A detail minus the neighbour prediction stays below 2^32 in magnitude; this bounds the products below.
       if (Abs64(x) >> 33 != 0 || Abs64(y) >> 33 != 0) return false;
-      if (u < INT32_MIN || u > INT32_MAX || v < INT32_MIN || v > INT32_MAX || z < INT32_MIN || z > INT32_MAX) return false;
+      if (u < INT32_MIN || u > INT32_MAX || v < INT32_MIN || v > INT32_MAX || z < INT32_MIN || z > INT32_MAX)
+        return false;
       d[f.axis[0]] = static_cast<int32_t>(u);
       d[f.axis[1]] = static_cast<int32_t>(v);
       d[f.axis[2]] = static_cast<int32_t>(z);
@@ -352,8 +351,7 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, Side *side, std::vecto
       const int64_t x = d[f.axis[0]] - s[f.axis[0]], y = d[f.axis[1]] - s[f.axis[1]];
       EncodeValue(&side->rc, models[0], x);
       EncodeValue(&side->rc, models[1], y);
-      EncodeValue(&side->rc, models[2],
-                  d[f.axis[2]] - s[f.axis[2]] - TangentPrediction(f, x, y), f.flip);
+      EncodeValue(&side->rc, models[2], d[f.axis[2]] - s[f.axis[2]] - TangentPrediction(f, x, y), f.flip);
     }
   }
   return true;

@@ -7,8 +7,8 @@
 // normal of the split edge's faces and z the axis where |n| is largest: the two other components x, y are
 // coded as they are, then z as its difference from the value that puts the detail into the tangent plane,
 // round(-(n_x x + n_y y) / n_z), all in integers, so it inverts exactly. The magnitudes are binarized as
-// bit length (a binary tree up to 7, unary beyond) plus mantissa plus sign; the bit-length bins of each role have their own models per
-// bit length of the split edge's L1 length in quantized units (longer edges, larger details).
+// bit length (a binary tree up to 7, unary beyond) plus mantissa plus sign; the bit-length bins of each role have their
+// own models per bit length of the split edge's L1 length in quantized units (longer edges, larger details).
 #ifndef DRACO_IWAVELET_ENTROPY_GEOMETRY_CODER_H_
 #define DRACO_IWAVELET_ENTROPY_GEOMETRY_CODER_H_
 
@@ -66,9 +66,9 @@ class GeometryCoder {
   // truncated, over-long or inconsistent data is an error, never a read outside the buffer.
   draco::Status Decode(const LevelGeometry &level, const uint8_t *data, size_t size, std::vector<IntPosition> *details);
 
-  static constexpr int kRoles = 3;         // first tangential axis, second, then the normal-axis residual
+  static constexpr int kRoles = 3;  // first tangential axis, second, then the normal-axis residual
   static constexpr int kLengthClasses = 24;
-  static constexpr int kMaxBitLength = 40; // of a coded magnitude
+  static constexpr int kMaxBitLength = 40;  // of a coded magnitude
 
  private:
   draco::Status Prepare(const LevelGeometry &level, size_t num_details);

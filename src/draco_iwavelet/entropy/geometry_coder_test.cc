@@ -34,8 +34,8 @@ Level MakeLevel(uint32_t seed, int bits, size_t cut, Detail detail) {
   level.values.resize(level.coarse.num_vertices());
   for (size_t v = 0; v < level.values.size(); ++v) {
     for (int i = 0; i < 3; ++i) {
-      level.values[v][i] = static_cast<int32_t>(bits == 30 && v % 5 == 0 ? (v % 2 ? (1 << 30) - 1 : 0)
-                                                                      : rng() % (uint32_t{1} << bits));
+      level.values[v][i] =
+          static_cast<int32_t>(bits == 30 && v % 5 == 0 ? (v % 2 ? (1 << 30) - 1 : 0) : rng() % (uint32_t{1} << bits));
     }
   }
   level.details.resize(level.sub.parents.size());
@@ -92,9 +92,8 @@ void ExpectRoundTrip(const std::vector<Level> &levels) {
 TEST(GeometryCoderTest, SmallDetailsRoundTripOverLevelsWithBoundaries) {
   std::vector<Level> levels;
   for (uint32_t seed = 1; seed <= 4; ++seed) {
-    levels.push_back(MakeLevel(seed, 12, seed % 2 ? 0 : 5, [](std::mt19937 &rng) {
-      return static_cast<int32_t>(rng() % 41) - 20;
-    }));
+    levels.push_back(
+        MakeLevel(seed, 12, seed % 2 ? 0 : 5, [](std::mt19937 &rng) { return static_cast<int32_t>(rng() % 41) - 20; }));
   }
   ExpectRoundTrip(levels);
 }
@@ -116,9 +115,8 @@ TEST(GeometryCoderTest, ThirtyBitAndExtremeDetailsRoundTrip) {
 }
 
 TEST(GeometryCoderTest, TruncatedAndCorruptChunksFailCleanly) {
-  std::vector<Level> levels = {MakeLevel(21, 12, 0, [](std::mt19937 &rng) {
-    return static_cast<int32_t>(rng() % 200) - 100;
-  })};
+  std::vector<Level> levels = {
+      MakeLevel(21, 12, 0, [](std::mt19937 &rng) { return static_cast<int32_t>(rng() % 200) - 100; })};
   for (const bool rounding : {false, true}) {
     SCOPED_TRACE(rounding ? "rounding contexts" : "without rounding contexts");
     const std::vector<uint8_t> bytes = EncodeLevels(levels, rounding);

@@ -54,7 +54,8 @@ bool DecodeOps(const std::vector<Op> &ops, const uint8_t *data, size_t size) {
   BitModel models[8];
   bool same = true;
   for (const Op &op : ops) {
-    const uint32_t v = op.model < 0 ? dec.DecodeDirectBits(op.count) : static_cast<uint32_t>(dec.DecodeBit(&models[op.model]));
+    const uint32_t v =
+        op.model < 0 ? dec.DecodeDirectBits(op.count) : static_cast<uint32_t>(dec.DecodeBit(&models[op.model]));
     same &= v == op.value;
   }
   return dec.Finish() && same;

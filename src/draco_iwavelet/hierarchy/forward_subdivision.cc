@@ -8,9 +8,7 @@
 namespace draco_iwavelet {
 namespace {
 
-draco::Status Error(const std::string &message) {
-  return draco::Status(draco::Status::DRACO_ERROR, message);
-}
+draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
 
 // What subdividing one coarse face by a case code does, independent of the vertex numbers: the fine
 // faces' corners as symbols (0..2 the coarse corners v_i, 3..5 the new vertices m_i), and for each fine
@@ -74,8 +72,7 @@ const std::array<CasePattern, kNumSubdivisionCases> &CasePatterns() {
 draco::StatusOr<SubdivisionResult> Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &codes) {
   const uint32_t nf = coarse.num_faces();
   if (codes.size() != nf) {
-    return Error("subdivision: " + std::to_string(codes.size()) + " case codes for " + std::to_string(nf) +
-                 " faces");
+    return Error("subdivision: " + std::to_string(codes.size()) + " case codes for " + std::to_string(nf) + " faces");
   }
   SubdivisionResult result;
   result.edge_vertex.assign(3 * static_cast<size_t>(nf), kInvalidVertexIndex);
@@ -122,8 +119,8 @@ draco::StatusOr<SubdivisionResult> Subdivide(const CornerTable &coarse, const st
   const std::array<CasePattern, kNumSubdivisionCases> &patterns = CasePatterns();
   for (uint32_t f = 0; f < nf; ++f) {
     const Face v = coarse.FaceVertices(FaceIndex(f));
-    const VertexIndex symbols[6] = {v[0], v[1], v[2], result.edge_vertex[3 * f], result.edge_vertex[3 * f + 1],
-                                    result.edge_vertex[3 * f + 2]};
+    const VertexIndex symbols[6] = {
+        v[0], v[1], v[2], result.edge_vertex[3 * f], result.edge_vertex[3 * f + 1], result.edge_vertex[3 * f + 2]};
     const CasePattern &p = patterns[codes[f]];
     const uint32_t first = static_cast<uint32_t>(corner_vertex.size());
     for (int c = 0; c < 3 * p.num_faces; ++c) {

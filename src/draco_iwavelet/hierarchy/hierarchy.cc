@@ -10,9 +10,7 @@
 namespace draco_iwavelet {
 namespace {
 
-draco::Status Error(const std::string &message) {
-  return draco::Status(draco::Status::DRACO_ERROR, message);
-}
+draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
 
 // Rotation r that brings the smallest index of t first: t[r] is the smallest.
 int SmallestFirst(const Face &t) {
@@ -43,7 +41,8 @@ void UndoSwaps(const LevelCode &code, CornerTable *mesh) {
 
 }  // namespace
 
-Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &options, const std::vector<IntPosition> *positions) {
+Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &options,
+                         const std::vector<IntPosition> *positions) {
   const bool guided = positions != nullptr && positions->size() == input.num_vertices();
   std::vector<IntPosition> level_positions;  // of the current level's vertices
   Hierarchy h;
@@ -161,8 +160,7 @@ draco::Status RebuildLevels(const Hierarchy &h, const std::function<void(Rebuilt
   return RebuildLevels(h, std::move(base), visit);
 }
 
-draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
-                            const std::function<void(RebuiltLevel &)> &visit) {
+draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level, const std::function<void(RebuiltLevel &)> &visit) {
   std::vector<uint32_t> to_rebuilt(h.num_vertices, UINT32_MAX);
   for (uint32_t v = 0; v < level.input_vertex.size(); ++v) {
     const VertexIndex input_v = level.input_vertex[v];
@@ -186,7 +184,8 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
     }
     const LevelCode &code = h.levels[j];
     const uint32_t num_vertices = level.mesh.num_vertices();
-    if (code.faces.size() != level.mesh.num_faces()) return Error("level " + std::to_string(j) + ": face count differs");
+    if (code.faces.size() != level.mesh.num_faces())
+      return Error("level " + std::to_string(j) + ": face count differs");
     keys.resize(code.faces.size());
     by_corner.resize(code.faces.size());
     bucket.assign(num_vertices + 1, 0);
@@ -195,7 +194,8 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
       for (int i = 0; i < 3; ++i) {
         const uint32_t v = code.faces[k].corner[i].value();
         if (v >= h.num_vertices || to_rebuilt[v] >= num_vertices) {
-          return Error("level " + std::to_string(j) + ": face " + std::to_string(k) + " refers to a vertex the level does not have");
+          return Error("level " + std::to_string(j) + ": face " + std::to_string(k) +
+                       " refers to a vertex the level does not have");
         }
         t[i] = VertexIndex(to_rebuilt[v]);
       }
@@ -210,7 +210,8 @@ draco::Status RebuildLevels(const Hierarchy &h, RebuiltLevel level,
     constexpr uint32_t kScanned = 8;
     const auto by_next = [&](uint32_t a, uint32_t b) { return keys[a][1] < keys[b][1]; };
     for (uint32_t v = 0; v < num_vertices; ++v) {
-      if (bucket[v + 1] - bucket[v] > kScanned) std::sort(by_corner.begin() + bucket[v], by_corner.begin() + bucket[v + 1], by_next);
+      if (bucket[v + 1] - bucket[v] > kScanned)
+        std::sort(by_corner.begin() + bucket[v], by_corner.begin() + bucket[v + 1], by_next);
     }
     level.codes.resize(level.mesh.num_faces());
     std::vector<std::array<int, 2>> face_frame(level.mesh.num_faces());  // (code face, rotation)
@@ -387,8 +388,8 @@ std::vector<LevelStats> ComputeLevelStats(const Hierarchy &h) {
     for (const uint32_t kind : {s.cases[0], two_to_one, three_to_one, s.cases[10]}) {
       if (kind) case_bits -= kind * std::log2(static_cast<double>(kind) / code.faces.size());
     }
-    const double edge_bits = BinaryEntropyBits(new_vertices, uint64_t{3} * s.faces / 2) +
-                             BinaryEntropyBits(diagonal_ones, three_to_one);
+    const double edge_bits =
+        BinaryEntropyBits(new_vertices, uint64_t{3} * s.faces / 2) + BinaryEntropyBits(diagonal_ones, three_to_one);
     s.case_bits = std::min(case_bits, edge_bits);
     // Swaps as one flag per fine edge and round (the rounds undone last first).
     std::vector<uint64_t> per_round;

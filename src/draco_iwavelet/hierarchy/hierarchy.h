@@ -49,7 +49,7 @@ Hierarchy BuildHierarchy(const CornerTable &input, const HierarchyOptions &optio
 
 // One level as a decoder rebuilds it: vertices numbered as forward subdivision numbers them.
 struct RebuiltLevel {
-  int level = 0;                          // 0 is the base
+  int level = 0;  // 0 is the base
   CornerTable mesh;
   std::vector<VertexIndex> input_vertex;  // input vertex of each vertex of mesh
   std::vector<uint8_t> codes;             // S^level in mesh's face order (empty for the finest level)
@@ -84,9 +84,9 @@ std::vector<Face> InputFaces(const RebuiltLevel &level);
 // Rebuilds every level from the base, coarse to fine, by forward subdivision with the codes put into
 // decoder face order, then undoing the swaps; calls visit(level) for each, base first. Fails when the
 // hierarchy is inconsistent (a face or swap of a level that the rebuilt mesh does not have). visit may
-// move parents, parent_corners, edge_vertex, swap_rounds and swap_corners out of the level (they are not read again, which
-// saves copying them per level), and at the finest level everything; elsewhere mesh, input_vertex and
-// codes it must leave as they are.
+// move parents, parent_corners, edge_vertex, swap_rounds and swap_corners out of the level (they are not read again,
+// which saves copying them per level), and at the finest level everything; elsewhere mesh, input_vertex and codes it
+// must leave as they are.
 draco::Status RebuildLevels(const Hierarchy &hierarchy, const std::function<void(RebuiltLevel &)> &visit);
 // The same from a base in any numbering (base.mesh and base.input_vertex set), as an encoder does from
 // the base its embedded Draco stream decodes to.

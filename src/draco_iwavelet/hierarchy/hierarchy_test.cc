@@ -69,7 +69,8 @@ void ExpectExactRebuild(const Hierarchy &h, const CornerTable &input) {
   int visited = 0;
   const draco::Status s = RebuildLevels(h, [&](const RebuiltLevel &level) {
     ++visited;
-    ASSERT_TRUE(level.mesh.Validate().ok()) << "level " << level.level << ": " << level.mesh.Validate().error_msg_string();
+    ASSERT_TRUE(level.mesh.Validate().ok())
+        << "level " << level.level << ": " << level.mesh.Validate().error_msg_string();
     EXPECT_EQ(EulerCharacteristic(level.mesh), euler) << "level " << level.level;
     EXPECT_EQ(BoundaryLoops(level.mesh), loops) << "level " << level.level;
     if (level.level != static_cast<int>(h.levels.size())) return;
@@ -183,7 +184,8 @@ TEST(HierarchyTest, EncoderStopKeepsTheLevelsThatRemoveAFifth) {
   HierarchyOptions deeper;
   deeper.stall_retries = 0;
   int shorter = 0;
-  for (const IndexedMesh &m : {testdata::GenusSurface(3, 56), testdata::Blob(40), testdata::Torus(48, 24, 1.0f, 0.35f)}) {
+  for (const IndexedMesh &m :
+       {testdata::GenusSurface(3, 56), testdata::Blob(40), testdata::Torus(48, 24, 1.0f, 0.35f)}) {
     const CornerTable input = Table(m);
     const Hierarchy codec = BuildHierarchy(input, CodecHierarchyOptions());
     const Hierarchy deep = BuildHierarchy(input, deeper);
@@ -279,8 +281,8 @@ TEST(CorpusTest, EveryMeshIsExactOrRefusedWithAReason) {
     auto table = CornerTable::Create(static_cast<uint32_t>(read.value().positions.size()), read.value().faces, &split);
     if (!table.ok()) {
       const std::string why = table.status().error_msg_string();
-      EXPECT_TRUE(why.find("repeats a vertex") != std::string::npos ||
-                  why.find("same direction") != std::string::npos) << why;
+      EXPECT_TRUE(why.find("repeats a vertex") != std::string::npos || why.find("same direction") != std::string::npos)
+          << why;
       ++refused;
       continue;
     }

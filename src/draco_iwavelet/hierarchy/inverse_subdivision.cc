@@ -169,8 +169,8 @@ class LevelBuilder {
   using SwapUndo = InverseSubdivisionWorkspace::Arrays::SwapUndo;
 
   bool IsOddWithParents(VertexIndex w, VertexIndex a, VertexIndex b) const {
-    return label_[w] == kOdd && ((parents_[w][0] == a && parents_[w][1] == b) ||
-                                 (parents_[w][0] == b && parents_[w][1] == a));
+    return label_[w] == kOdd &&
+           ((parents_[w][0] == a && parents_[w][1] == b) || (parents_[w][0] == b && parents_[w][1] == a));
   }
   // An odd vertex one of whose sides no live coarse face covers yet (a boundary vertex has one side).
   bool IsOpen(VertexIndex w) const { return label_[w] == kOdd && mid_refs_[w] < (on_boundary_[w] ? 1 : 2); }
@@ -191,8 +191,7 @@ class LevelBuilder {
     return held == 0 || (valence_[m] >= held + 2 && valence_[m] <= held + kMaxOpenFaces);
   }
   bool Usable(FaceIndex f, bool final_pass) const {
-    return face_group_[f] == kNoGroup &&
-           (final_pass || face_releases_[f] < options_.max_releases_per_face);
+    return face_group_[f] == kNoGroup && (final_pass || face_releases_[f] < options_.max_releases_per_face);
   }
 
   // The fine faces the caller has at hand (looking them up walks fans about vertices the caller has not
@@ -279,14 +278,14 @@ class LevelBuilder {
   using PerFace = InverseSubdivisionWorkspace::Arrays::PerFace<T>;
   // The workspace's arrays under the builder's names.
   PerVertex<uint8_t> &label_;
-  PerVertex<uint8_t> &removable_;          // vertices with faces (on a boundary, if allowed): they can split a coarse edge
+  PerVertex<uint8_t> &removable_;  // vertices with faces (on a boundary, if allowed): they can split a coarse edge
   PerVertex<uint8_t> &on_boundary_;
   // Of a boundary vertex: its boundary neighbours {a, b}, the ends of the coarse boundary edge a->b it
   // can split (the edge of the coarse face that covers its whole fan).
   PerVertex<std::array<VertexIndex, 2>> &boundary_ends_;
   PerVertex<std::array<VertexIndex, 2>> &parents_;
-  PerVertex<uint8_t> &mid_refs_;           // live coarse faces that split an edge at the vertex (0, 1, 2)
-  PerVertex<uint32_t> &corner_refs_;       // live coarse faces with the vertex as a corner
+  PerVertex<uint8_t> &mid_refs_;      // live coarse faces that split an edge at the vertex (0, 1, 2)
+  PerVertex<uint32_t> &corner_refs_;  // live coarse faces with the vertex as a corner
   // CornerTable::Valence of every vertex, kept up to date by DoSwap and UndoSwapsSince (the only changes
   // to the mesh): the passes over leftover vertices read it for every vertex, a fan walk each.
   PerVertex<uint32_t> &valence_;
@@ -304,8 +303,8 @@ class LevelBuilder {
   std::vector<EdgeSwap> swaps_;
   std::vector<SwapUndo> &swap_undo_;
   PerFace<uint32_t> &face_rounds_;  // 1 + the round of the last swap on the face, 0 for none
-  EdgeSet &split_pairs_;    // parents of every odd vertex
-  EdgeSet &removed_edges_;  // edges swapped away at this level
+  EdgeSet &split_pairs_;            // parents of every odd vertex
+  EdgeSet &removed_edges_;          // edges swapped away at this level
 };
 
 bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, bool final_pass,
@@ -353,8 +352,8 @@ bool LevelBuilder::TryGroup(const Face &corner, const Face &mid, uint8_t mask, b
   // with no fan walk to find it.
   for (int i = 0; i < 3; ++i) {
     if (!(mask >> i & 1u) || label_[mid[i]] != kFree || on_boundary_[mid[i]]) continue;
-    const CornerIndex first = known_quad ? m_.SwingCcw(CornerAt(known->face[i], mid[i]))
-                                                    : m_.FindHalfEdge(mid[i], corner[i]);
+    const CornerIndex first =
+        known_quad ? m_.SwingCcw(CornerAt(known->face[i], mid[i])) : m_.FindHalfEdge(mid[i], corner[i]);
     if (!CanClose(mid[i], corner[i], corner[(i + 1) % 3], first)) return false;
   }
   // The coarse edge a-b must not exist twice: not split by another odd vertex, and where the patch
@@ -395,8 +394,8 @@ bool LevelBuilder::CanClose(VertexIndex m, VertexIndex p, VertexIndex q, CornerI
   auto is = [&](VertexIndex w, uint8_t l) { return label_[w] == l; };
   const VertexIndex x = m_.Vertex(Previous(s.corner[0]));
   if (s.num_faces == 2) {
-    return !is(x, kOdd) || (!on_boundary_[x] && (parents_[x][0] == p || parents_[x][1] == p ||
-                                                 parents_[x][0] == q || parents_[x][1] == q));
+    return !is(x, kOdd) || (!on_boundary_[x] &&
+                            (parents_[x][0] == p || parents_[x][1] == p || parents_[x][0] == q || parents_[x][1] == q));
   }
   const VertexIndex y = m_.Vertex(Previous(s.corner[1]));
   const CornerIndex across = m_.Opposite(s.corner[1]);
@@ -894,8 +893,7 @@ draco::StatusOr<LevelCode> LevelBuilder::Run() {
       const VertexIndex vi(vertex_order(i));
       if (label_[vi] != kFree || !removable_[vi]) continue;
       const uint32_t valence = valence_[vi];
-      const bool take = pass == 0 ? valence >= 6 : pass == 1 ? valence == 5 : pass == 2 ? valence == 4
-                                                                                       : valence == 3;
+      const bool take = pass == 0 ? valence >= 6 : pass == 1 ? valence == 5 : pass == 2 ? valence == 4 : valence == 3;
       if (take) RemoveLeftoverVertex(vi);
     }
   }
@@ -984,8 +982,9 @@ draco::StatusOr<LevelCode> InverseSubdivideInParts(CornerTable *fine, const Inve
 
   for (uint32_t p = 0; p < num_parts; ++p) {
     if (!results[p].status.ok()) {
-      return draco::Status(draco::Status::DRACO_ERROR, "part " + std::to_string(p) + " of " + std::to_string(num_parts) +
-                                                           ": " + results[p].status.error_msg_string());
+      return draco::Status(draco::Status::DRACO_ERROR, "part " + std::to_string(p) + " of " +
+                                                           std::to_string(num_parts) + ": " +
+                                                           results[p].status.error_msg_string());
     }
   }
   LevelCode code;
@@ -1014,7 +1013,8 @@ draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubd
 }
 
 draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options,
-                                            const std::vector<IntPosition> *positions, InverseSubdivisionWorkspace *workspace) {
+                                            const std::vector<IntPosition> *positions,
+                                            InverseSubdivisionWorkspace *workspace) {
   if (NumLevelParts(fine->num_faces(), options.part_faces) > 1 &&
       IrregularVertexPercent(*fine) >= kMinIrregularPercentForParts) {
     return InverseSubdivideInParts(fine, options, positions, workspace);

@@ -88,7 +88,6 @@ struct InverseSubdivisionOptions {
   int threads = 1;
 };
 
-
 // |p - q|^2 and |2 v - p - q|^2 of guide positions (v's offset from the midpoint of p and q, doubled):
 // below 3 x 2^60 and 3 x 2^62 for positions of up to 30 bits, so exact in unsigned 64 bits.
 inline uint64_t GuideSquaredDistance(const std::array<int32_t, 3> &p, const std::array<int32_t, 3> &q) {
@@ -133,7 +132,8 @@ class InverseSubdivisionWorkspace {
 };
 
 draco::StatusOr<LevelCode> InverseSubdivide(CornerTable *fine, const InverseSubdivisionOptions &options,
-                                            const std::vector<IntPosition> *positions, InverseSubdivisionWorkspace *workspace);
+                                            const std::vector<IntPosition> *positions,
+                                            InverseSubdivisionWorkspace *workspace);
 
 }  // namespace draco_iwavelet
 

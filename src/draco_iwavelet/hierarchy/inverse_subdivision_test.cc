@@ -155,7 +155,8 @@ TEST(InverseSubdivisionTest, RandomSubdivisionsWithBoundarySplitsAreInverted) {
       const CornerTable &fine = sub.value().mesh;
       const Hierarchy h = OneLevel(fine, true);
       ASSERT_EQ(h.levels.size(), 1u);
-      EXPECT_LE(h.levels[0].faces.size() * 8, fine.num_faces() * 5) << "trial " << trial << ", " << fine.num_faces() << " fine faces";
+      EXPECT_LE(h.levels[0].faces.size() * 8, fine.num_faces() * 5)
+          << "trial " << trial << ", " << fine.num_faces() << " fine faces";
       boundary_merges += FacesWithSplitBoundaryEdges(h.levels[0], fine);
     }
     EXPECT_GT(boundary_merges, 30) << "boundary vertices are rarely removed";
@@ -165,13 +166,16 @@ TEST(InverseSubdivisionTest, RandomSubdivisionsWithBoundarySplitsAreInverted) {
 TEST(InverseSubdivisionTest, BoundaryVertexOfTwoOrThreeFacesIsRemoved) {
   // A split boundary edge of a 2:1 face: its midpoint has 2 faces and goes, the coarse edge joins its
   // boundary neighbours.
-  const std::vector<Face> two = {{VertexIndex(0), VertexIndex(3), VertexIndex(2)}, {VertexIndex(3), VertexIndex(1), VertexIndex(2)}};
+  const std::vector<Face> two = {{VertexIndex(0), VertexIndex(3), VertexIndex(2)},
+                                 {VertexIndex(3), VertexIndex(1), VertexIndex(2)}};
   Hierarchy h = OneLevel(CornerTable::Create(4, two).value(), true);
   ASSERT_EQ(h.levels.size(), 1u);
   ASSERT_EQ(h.base_faces.size(), 1u);
   // A 4:1 single triangle: three boundary midpoints of 3 faces each.
-  const std::vector<Face> tri = {{VertexIndex(0), VertexIndex(3), VertexIndex(5)}, {VertexIndex(3), VertexIndex(1), VertexIndex(4)},
-                                 {VertexIndex(5), VertexIndex(4), VertexIndex(2)}, {VertexIndex(3), VertexIndex(4), VertexIndex(5)}};
+  const std::vector<Face> tri = {{VertexIndex(0), VertexIndex(3), VertexIndex(5)},
+                                 {VertexIndex(3), VertexIndex(1), VertexIndex(4)},
+                                 {VertexIndex(5), VertexIndex(4), VertexIndex(2)},
+                                 {VertexIndex(3), VertexIndex(4), VertexIndex(5)}};
   h = OneLevel(CornerTable::Create(6, tri).value(), true);
   ASSERT_EQ(h.levels.size(), 1u);
   ASSERT_EQ(h.base_faces.size(), 1u);
@@ -264,7 +268,8 @@ TEST(InverseSubdivisionTest, PositionsPutNewVerticesNearerTheMidpointsOfTheirPar
   auto deviation = [&](const Hierarchy &h) {
     double sum = 0;
     ForEachSplit(h, [&](VertexIndex a, VertexIndex b, VertexIndex mid) {
-      for (int k = 0; k < 3; ++k) sum += std::pow(2.0 * guide[mid.value()][k] - guide[a.value()][k] - guide[b.value()][k], 2);
+      for (int k = 0; k < 3; ++k)
+        sum += std::pow(2.0 * guide[mid.value()][k] - guide[a.value()][k] - guide[b.value()][k], 2);
     });
     return sum;
   };
@@ -337,7 +342,8 @@ TEST(InverseSubdivisionTest, MostSwapsAreInTheFirstRound) {
       all += level.swaps.size();
     }
     ASSERT_GT(all, 100u);
-    EXPECT_LT(later * 10, all) << later << " of " << all;  // measured: 25 of 1133, 22 of 1147 (4-face sides: 250 of 1330)
+    EXPECT_LT(later * 10, all) << later << " of "
+                               << all;  // measured: 25 of 1133, 22 of 1147 (4-face sides: 250 of 1330)
   }
 }
 
@@ -368,7 +374,8 @@ TEST(InverseSubdivisionTest, LevelsInPartsAreExactKeepTheirCutsAndDoNotDependOnT
     const std::vector<IntPosition> positions = Guide(m);
     const bool irregular = IrregularVertexPercent(input) >= kMinIrregularPercentForParts;
     for (const uint32_t part_faces : {input.num_faces() / 5, 64u}) {
-      for (const std::vector<IntPosition> *guide : {&positions, static_cast<const std::vector<IntPosition> *>(nullptr)}) {
+      for (const std::vector<IntPosition> *guide :
+           {&positions, static_cast<const std::vector<IntPosition> *>(nullptr)}) {
         SCOPED_TRACE("mesh " + std::to_string(i) + ", parts of at most " + std::to_string(part_faces) + " faces" +
                      (guide ? ", guided" : ""));
         HierarchyOptions options;
@@ -381,7 +388,8 @@ TEST(InverseSubdivisionTest, LevelsInPartsAreExactKeepTheirCutsAndDoNotDependOnT
         const Hierarchy three = BuildHierarchy(input, options, guide);
         ASSERT_EQ(three.levels.size(), one.levels.size());
         EXPECT_EQ(three.base_faces, one.base_faces);
-        for (size_t j = 0; j < one.levels.size(); ++j) EXPECT_TRUE(SameCode(three.levels[j], one.levels[j])) << "level " << j;
+        for (size_t j = 0; j < one.levels.size(); ++j)
+          EXPECT_TRUE(SameCode(three.levels[j], one.levels[j])) << "level " << j;
         const LevelCode &first = one.levels.back();
         if (!irregular) {
           options.level.part_faces = 0;

@@ -69,7 +69,7 @@ void BisectByPosition(const CornerTable &m, const Positions &positions, uint32_t
       cut.axis = axes[odd_phase ? 1 : 0];
       const auto before = [&](const Sample &a, const Sample &b) {
         return a.centroid[cut.axis] != b.centroid[cut.axis] ? a.centroid[cut.axis] < b.centroid[cut.axis]
-                                                              : a.face < b.face;
+                                                            : a.face < b.face;
       };
       std::nth_element(samples.begin() + range.begin, samples.begin() + half, samples.begin() + range.end, before);
       if (half < range.end) cut = {cut.axis, samples[half].centroid[cut.axis], samples[half].face};

@@ -63,11 +63,11 @@ class LevelPartition {
 
  private:
   const CornerTable &level_;
-  std::vector<uint32_t> part_of_, local_face_;   // per level face: its part, its index there
-  std::vector<uint8_t> cut_;                     // per level vertex
-  std::vector<uint32_t> vertex_in_part_;         // per uncut level vertex: its part vertex
-  std::vector<uint32_t> corner_vertex_;          // per level corner at a cut vertex: its part vertex
-  std::vector<std::vector<FaceIndex>> faces_;    // per part
+  std::vector<uint32_t> part_of_, local_face_;  // per level face: its part, its index there
+  std::vector<uint8_t> cut_;                    // per level vertex
+  std::vector<uint32_t> vertex_in_part_;        // per uncut level vertex: its part vertex
+  std::vector<uint32_t> corner_vertex_;         // per level corner at a cut vertex: its part vertex
+  std::vector<std::vector<FaceIndex>> faces_;   // per part
   std::vector<std::vector<VertexIndex>> vertices_;
   std::vector<std::vector<uint8_t>> frozen_;
 };

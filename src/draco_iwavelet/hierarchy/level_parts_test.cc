@@ -41,7 +41,8 @@ std::vector<Shape> Shapes() {
 }
 
 // The level faces of each part, every face once, and each part's table a faithful copy of its faces.
-void ExpectFaithfulParts(const CornerTable &level, uint32_t max_part_faces, const Positions *positions, uint32_t phase) {
+void ExpectFaithfulParts(const CornerTable &level, uint32_t max_part_faces, const Positions *positions,
+                         uint32_t phase) {
   LevelPartition partition(level, max_part_faces, positions, phase);
   const uint32_t num_parts = partition.num_parts();
   ASSERT_EQ(num_parts, NumLevelParts(level.num_faces(), max_part_faces));

@@ -37,11 +37,16 @@ constexpr uint8_t Diagonal(uint8_t code) { return code >= 4 && code <= 9 ? (code
 // Code from a split mask and a diagonal bit (ignored unless exactly two edges are split).
 constexpr uint8_t CaseCode(uint8_t split_mask, uint8_t diagonal) {
   switch (split_mask & 7u) {
-    case 0: return 0;
-    case 1: return 1;
-    case 2: return 2;
-    case 4: return 3;
-    case 7: return 10;
+    case 0:
+      return 0;
+    case 1:
+      return 1;
+    case 2:
+      return 2;
+    case 4:
+      return 3;
+    case 7:
+      return 10;
     default: {
       const int unsplit = (split_mask & 1u) == 0 ? 0 : (split_mask & 2u) == 0 ? 1 : 2;
       return static_cast<uint8_t>(4 + 2 * unsplit + (diagonal & 1u));

@@ -3,13 +3,10 @@
 #include <array>
 #include <string>
 
-
 namespace draco_iwavelet {
 namespace {
 
-draco::Status Error(const std::string &message) {
-  return draco::Status(draco::Status::DRACO_ERROR, message);
-}
+draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
 
 // Vertex i as three small integers (10, 10 and 12 bits), so Draco's integer coder sees small numbers.
 constexpr int kDigitBits = 10;
@@ -53,7 +50,8 @@ draco::StatusOr<IndexedMesh> CleanUpAsDraco(const draco::Mesh &mesh, CleanupStat
   auto encoded = EncodeWithDraco(*stand_in, 0, draco::MESH_EDGEBREAKER_ENCODING);
   if (!encoded.ok()) return Error("Draco's edgebreaker refuses the mesh: " + encoded.status().error_msg_string());
   auto decoded_or = DecodeWithDraco(encoded.value());
-  if (!decoded_or.ok()) return Error("Draco's edgebreaker round trip failed: " + decoded_or.status().error_msg_string());
+  if (!decoded_or.ok())
+    return Error("Draco's edgebreaker round trip failed: " + decoded_or.status().error_msg_string());
   const draco::Mesh &decoded = *decoded_or.value();
   if (decoded.num_faces() == 0) return Error("no triangle is left once faces with a repeated vertex are dropped");
   DRACO_ASSIGN_OR_RETURN(const std::vector<uint32_t> sources, StandInSources(decoded, num_values));

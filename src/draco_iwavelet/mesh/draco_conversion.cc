@@ -1,12 +1,10 @@
 #include "draco_iwavelet/mesh/draco_conversion.h"
 
-#include "draco/compression/expert_encode.h"
-
-#include "draco/compression/decode.h"
-
 #include <algorithm>
 #include <cstdio>
 
+#include "draco/compression/decode.h"
+#include "draco/compression/expert_encode.h"
 #include "draco/io/mesh_io.h"
 #include "draco/io/obj_encoder.h"
 #include "draco/io/ply_encoder.h"
@@ -14,9 +12,7 @@
 namespace draco_iwavelet {
 namespace {
 
-draco::Status Error(const std::string &message) {
-  return draco::Status(draco::Status::DRACO_ERROR, message);
-}
+draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
 
 bool EndsWith(const std::string &s, const std::string &suffix) {
   if (s.size() < suffix.size()) return false;
@@ -61,8 +57,7 @@ draco::StatusOr<IndexedMesh> FromDracoMesh(const draco::Mesh &mesh) {
   return out;
 }
 
-std::unique_ptr<draco::Mesh> ToDracoMesh(const std::vector<Position> &positions,
-                                         const std::vector<Face> &faces) {
+std::unique_ptr<draco::Mesh> ToDracoMesh(const std::vector<Position> &positions, const std::vector<Face> &faces) {
   auto mesh = std::make_unique<draco::Mesh>();
   mesh->set_num_points(static_cast<uint32_t>(positions.size()));
   draco::GeometryAttribute ga;
@@ -93,8 +88,8 @@ std::unique_ptr<draco::Mesh> ToIntegerDracoMesh(const std::vector<std::array<int
   mesh->SetNumFaces(faces.size());
   for (uint32_t f = 0; f < faces.size(); ++f) {
     const Face &t = faces[f];
-    mesh->SetFace(draco::FaceIndex(f), {draco::PointIndex(t[0].value()), draco::PointIndex(t[1].value()),
-                                        draco::PointIndex(t[2].value())});
+    mesh->SetFace(draco::FaceIndex(f),
+                  {draco::PointIndex(t[0].value()), draco::PointIndex(t[1].value()), draco::PointIndex(t[2].value())});
   }
   return mesh;
 }

@@ -33,8 +33,7 @@ std::vector<PositionTriangle> CanonicalTriangles(const IndexedMesh &mesh);
 draco::StatusOr<IndexedMesh> FromDracoMesh(const draco::Mesh &mesh);
 
 // A draco::Mesh with one float position attribute and the given faces; vertices keep their indices.
-std::unique_ptr<draco::Mesh> ToDracoMesh(const std::vector<Position> &positions,
-                                         const std::vector<Face> &faces);
+std::unique_ptr<draco::Mesh> ToDracoMesh(const std::vector<Position> &positions, const std::vector<Face> &faces);
 
 // A draco::Mesh with one INT32 position attribute (three components, not quantized: Draco codes
 // integers exactly) and the given faces; vertex i is point i.

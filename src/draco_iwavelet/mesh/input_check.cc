@@ -28,12 +28,8 @@ namespace {
 
 namespace parser = draco::parser;
 
-draco::Status Error(const std::string &message) {
-  return draco::Status(draco::Status::DRACO_ERROR, message);
-}
-draco::Status IoError(const std::string &message) {
-  return draco::Status(draco::Status::IO_ERROR, message);
-}
+draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
+draco::Status IoError(const std::string &message) { return draco::Status(draco::Status::IO_ERROR, message); }
 
 std::string Quoted(const std::string &path) { return "'" + path + "'"; }
 
@@ -49,17 +45,28 @@ std::string AxisName(int component) {
 
 std::string DataTypeName(draco::DataType type) {
   switch (type) {
-    case draco::DT_INT8: return "int8";
-    case draco::DT_UINT8: return "uint8";
-    case draco::DT_INT16: return "int16";
-    case draco::DT_UINT16: return "uint16";
-    case draco::DT_INT32: return "int32";
-    case draco::DT_UINT32: return "uint32";
-    case draco::DT_INT64: return "int64";
-    case draco::DT_UINT64: return "uint64";
-    case draco::DT_FLOAT64: return "64-bit floats";
-    case draco::DT_BOOL: return "bool";
-    default: return "Draco data type " + std::to_string(type);
+    case draco::DT_INT8:
+      return "int8";
+    case draco::DT_UINT8:
+      return "uint8";
+    case draco::DT_INT16:
+      return "int16";
+    case draco::DT_UINT16:
+      return "uint16";
+    case draco::DT_INT32:
+      return "int32";
+    case draco::DT_UINT32:
+      return "uint32";
+    case draco::DT_INT64:
+      return "int64";
+    case draco::DT_UINT64:
+      return "uint64";
+    case draco::DT_FLOAT64:
+      return "64-bit floats";
+    case draco::DT_BOOL:
+      return "bool";
+    default:
+      return "Draco data type " + std::to_string(type);
   }
 }
 
@@ -165,26 +172,70 @@ bool IsFloatType(draco::DataType type) { return type == draco::DT_FLOAT32 || typ
 // The range of an integer PLY type.
 void IntegerTypeRange(draco::DataType type, double *lo, double *hi) {
   switch (type) {
-    case draco::DT_INT8: *lo = -128, *hi = 127; return;
-    case draco::DT_UINT8: *lo = 0, *hi = 255; return;
-    case draco::DT_INT16: *lo = -32768, *hi = 32767; return;
-    case draco::DT_UINT16: *lo = 0, *hi = 65535; return;
-    case draco::DT_INT32: *lo = -2147483648.0, *hi = 2147483647.0; return;
-    default: *lo = 0, *hi = 4294967295.0; return;
+    case draco::DT_INT8:
+      *lo = -128, *hi = 127;
+      return;
+    case draco::DT_UINT8:
+      *lo = 0, *hi = 255;
+      return;
+    case draco::DT_INT16:
+      *lo = -32768, *hi = 32767;
+      return;
+    case draco::DT_UINT16:
+      *lo = 0, *hi = 65535;
+      return;
+    case draco::DT_INT32:
+      *lo = -2147483648.0, *hi = 2147483647.0;
+      return;
+    default:
+      *lo = 0, *hi = 4294967295.0;
+      return;
   }
 }
 
 // A value of a binary PLY property of `type` at `data`, as a double (exact for every PLY type).
 double BinaryValue(draco::DataType type, const char *data) {
   switch (type) {
-    case draco::DT_INT8: { int8_t v; std::memcpy(&v, data, 1); return v; }
-    case draco::DT_UINT8: { uint8_t v; std::memcpy(&v, data, 1); return v; }
-    case draco::DT_INT16: { int16_t v; std::memcpy(&v, data, 2); return v; }
-    case draco::DT_UINT16: { uint16_t v; std::memcpy(&v, data, 2); return v; }
-    case draco::DT_INT32: { int32_t v; std::memcpy(&v, data, 4); return v; }
-    case draco::DT_UINT32: { uint32_t v; std::memcpy(&v, data, 4); return v; }
-    case draco::DT_FLOAT32: { float v; std::memcpy(&v, data, 4); return v; }
-    default: { double v; std::memcpy(&v, data, 8); return v; }
+    case draco::DT_INT8: {
+      int8_t v;
+      std::memcpy(&v, data, 1);
+      return v;
+    }
+    case draco::DT_UINT8: {
+      uint8_t v;
+      std::memcpy(&v, data, 1);
+      return v;
+    }
+    case draco::DT_INT16: {
+      int16_t v;
+      std::memcpy(&v, data, 2);
+      return v;
+    }
+    case draco::DT_UINT16: {
+      uint16_t v;
+      std::memcpy(&v, data, 2);
+      return v;
+    }
+    case draco::DT_INT32: {
+      int32_t v;
+      std::memcpy(&v, data, 4);
+      return v;
+    }
+    case draco::DT_UINT32: {
+      uint32_t v;
+      std::memcpy(&v, data, 4);
+      return v;
+    }
+    case draco::DT_FLOAT32: {
+      float v;
+      std::memcpy(&v, data, 4);
+      return v;
+    }
+    default: {
+      double v;
+      std::memcpy(&v, data, 8);
+      return v;
+    }
   }
 }
 
@@ -358,8 +409,8 @@ draco::Status PrescanPly(const std::vector<char> &data) {
       }
       if (!has_list) {
         if (element.count > buffer.remaining_size() / std::max<int64_t>(entry_bytes, 1)) {
-          return Error("the binary PLY data ends inside " + in + " (" + std::to_string(element.count) +
-                       " entries of " + std::to_string(entry_bytes) + " bytes)");
+          return Error("the binary PLY data ends inside " + in + " (" + std::to_string(element.count) + " entries of " +
+                       std::to_string(entry_bytes) + " bytes)");
         }
         buffer.Advance(element.count * entry_bytes);
         continue;
@@ -527,7 +578,8 @@ draco::Status ScanObjPass(const std::vector<char> &data, const std::string &path
       if (num_indices != words || buffer.decoded_size() != words_buffer.decoded_size()) {
         // Draco's first pass counted triangles (and points) for every word, its second sets fewer.
         return Error("line " + std::to_string(line) + ": a face line of " + std::to_string(words) + " words of which " +
-                     std::to_string(num_indices) + " are vertex indices (text after the indices?): Draco's reader "
+                     std::to_string(num_indices) +
+                     " are vertex indices (text after the indices?): Draco's reader "
                      "would leave corners without a vertex");
       }
       counts->faces += num_indices - 2;
@@ -550,7 +602,8 @@ draco::Status ScanObjPass(const std::vector<char> &data, const std::string &path
       std::string name;
       parser::ParseLine(&line_buffer, &name);
       if (name.empty()) {
-        return Error("line " + std::to_string(line) + ": 'usemtl' without a material name (Draco's reader "
+        return Error("line " + std::to_string(line) +
+                     ": 'usemtl' without a material name (Draco's reader "
                      "would skip the next line in one of its passes)");
       }
     } else if (has6 && std::memcmp(c6.data(), "mtllib", 6) == 0) {
@@ -596,8 +649,8 @@ draco::Status PrescanObj(const std::vector<char> &data, const std::string &path)
   ObjCounts first, second;
   DRACO_RETURN_IF_ERROR(ScanObjPass(data, path, true, ObjCounts(), &first));
   DRACO_RETURN_IF_ERROR(ScanObjPass(data, path, false, first, &second));
-  if (first.positions != second.positions || first.tex_coords != second.tex_coords ||
-      first.normals != second.normals || first.faces != second.faces) {
+  if (first.positions != second.positions || first.tex_coords != second.tex_coords || first.normals != second.normals ||
+      first.faces != second.faces) {
     return Error("Draco's OBJ reader would count the file's definitions differently in its two passes");
   }
   return draco::OkStatus();
@@ -624,8 +677,7 @@ draco::Status PrescanStl(const std::string &path) {
   std::memcpy(&num_triangles, header.data() + 80, 4);
   const uintmax_t holds = (size - header.size()) / 50;
   if (num_triangles > holds) {
-    return Error("the STL declares " + std::to_string(num_triangles) + " triangles but holds " +
-                 std::to_string(holds));
+    return Error("the STL declares " + std::to_string(num_triangles) + " triangles but holds " + std::to_string(holds));
   }
   if (num_triangles > kMaxInputFaces) {
     return Error("the STL has more than " + std::to_string(kMaxInputFaces) + " triangles");
@@ -702,8 +754,8 @@ draco::Status CheckMeshForEncoding(const draco::Mesh &mesh) {
       const uint32_t v = pos->mapped_index(face[c]).value();
       if (v >= num_values) {
         return Error("face " + std::to_string(f) + " corner " + std::to_string(c) + ": point " + std::to_string(p) +
-                     " has position value " + PointIndexText(v) + ", but the mesh has " +
-                     std::to_string(num_values) + " positions");
+                     " has position value " + PointIndexText(v) + ", but the mesh has " + std::to_string(num_values) +
+                     " positions");
       }
     }
   }

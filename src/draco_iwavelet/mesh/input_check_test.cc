@@ -29,13 +29,12 @@ std::unique_ptr<draco::Mesh> MeshOf(const std::vector<Vertex> &positions,
   mesh->set_num_points(static_cast<uint32_t>(positions.size()));
   draco::GeometryAttribute ga;
   ga.Init(draco::GeometryAttribute::POSITION, nullptr, 3, draco::DT_FLOAT32, false, sizeof(Vertex), 0);
-  draco::PointAttribute *att =
-      mesh->attribute(mesh->AddAttribute(ga, true, static_cast<uint32_t>(positions.size())));
+  draco::PointAttribute *att = mesh->attribute(mesh->AddAttribute(ga, true, static_cast<uint32_t>(positions.size())));
   for (uint32_t i = 0; i < positions.size(); ++i) att->SetAttributeValue(draco::AttributeValueIndex(i), &positions[i]);
   mesh->SetNumFaces(faces.size());
   for (uint32_t f = 0; f < faces.size(); ++f) {
-    mesh->SetFace(draco::FaceIndex(f), {draco::PointIndex(faces[f][0]), draco::PointIndex(faces[f][1]),
-                                        draco::PointIndex(faces[f][2])});
+    mesh->SetFace(draco::FaceIndex(f),
+                  {draco::PointIndex(faces[f][0]), draco::PointIndex(faces[f][1]), draco::PointIndex(faces[f][2])});
   }
   return mesh;
 }

@@ -55,8 +55,7 @@ double DoubleArea(const std::array<Point, 3> &t) {
 }
 
 draco::Status Error(const char *mesh_name, const std::string &problem) {
-  return draco::Status(draco::Status::DRACO_ERROR,
-                       std::string("Surface distance: mesh ") + mesh_name + problem);
+  return draco::Status(draco::Status::DRACO_ERROR, std::string("Surface distance: mesh ") + mesh_name + problem);
 }
 
 // Checks what the sampling and the tree rely on; returns the number of non-degenerate faces.
@@ -72,8 +71,7 @@ draco::StatusOr<size_t> Validate(const IndexedMesh &mesh, const char *name) {
       }
       for (const float c : mesh.positions[v.value()]) {
         if (!std::isfinite(c)) {
-          return Error(name,
-                       ": vertex " + std::to_string(v.value()) + " has a coordinate that is not finite.");
+          return Error(name, ": vertex " + std::to_string(v.value()) + " has a coordinate that is not finite.");
         }
       }
     }
@@ -134,9 +132,10 @@ OneSidedDistance SampleDistances(const IndexedMesh &from, const IndexedMesh &to,
   std::vector<bool> vertex_done(from.positions.size(), false);
   std::vector<Point> vertex_nearest(from.positions.size());  // where vertex_done: the vertex's nearest point
   const double total_area = options.min_face_samples > 0 ? TotalArea(from) : 0;
-  const size_t stride = options.max_sampled_faces > 0 && from.faces.size() > static_cast<size_t>(options.max_sampled_faces)
-                            ? (from.faces.size() + options.max_sampled_faces - 1) / options.max_sampled_faces
-                            : 1;
+  const size_t stride =
+      options.max_sampled_faces > 0 && from.faces.size() > static_cast<size_t>(options.max_sampled_faces)
+          ? (from.faces.size() + options.max_sampled_faces - 1) / options.max_sampled_faces
+          : 1;
   for (size_t f = 0; f < from.faces.size(); f += stride) {
     const Face &face = from.faces[f];
     const std::array<Point, 3> t = Corners(from, face);

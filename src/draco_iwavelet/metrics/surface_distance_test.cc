@@ -98,9 +98,9 @@ OneSidedDistance BruteForce(const IndexedMesh &from, const IndexedMesh &to, int 
   const auto distance_to = [&to](const Vec &p) {
     double best = std::numeric_limits<double>::infinity();
     for (const Face &f : to.faces) {
-      best = std::min(best, SquaredDistanceToTriangle(p, ToVec(to.positions[f[0].value()]),
-                                                      ToVec(to.positions[f[1].value()]),
-                                                      ToVec(to.positions[f[2].value()])));
+      best = std::min(best,
+                      SquaredDistanceToTriangle(p, ToVec(to.positions[f[0].value()]), ToVec(to.positions[f[1].value()]),
+                                                ToVec(to.positions[f[2].value()])));
     }
     return std::sqrt(best);
   };
@@ -196,9 +196,8 @@ TEST(SurfaceDistanceTest, BumpIsReachedFromTheBumpedSideOnly) {
   // mean height is h / 3, so the mean is (h / 3) (area of the raised faces) / (area of the bumped mesh).
   double raised_area = 0, area = 0;
   for (const Face &f : bumped.faces) {
-    const double face_area =
-        TriangleArea(ToVec(bumped.positions[f[0].value()]), ToVec(bumped.positions[f[1].value()]),
-                     ToVec(bumped.positions[f[2].value()]));
+    const double face_area = TriangleArea(ToVec(bumped.positions[f[0].value()]), ToVec(bumped.positions[f[1].value()]),
+                                          ToVec(bumped.positions[f[2].value()]));
     area += face_area;
     if (std::find(f.begin(), f.end(), VertexIndex(raised)) != f.end()) raised_area += face_area;
   }
@@ -220,8 +219,7 @@ TEST(SurfaceDistanceTest, MatchesBruteForceOnIrregularMeshes) {
   const IndexedMesh sphere = testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
   const IndexedMesh blob = testdata::Blob(10);
   const IndexedMesh torus = Translated(testdata::Torus(12, 8, 0.8f, 0.3f), 0.2f);
-  for (const auto &[a, b] :
-       {std::pair{&sphere, &blob}, std::pair{&blob, &torus}, std::pair{&torus, &sphere}}) {
+  for (const auto &[a, b] : {std::pair{&sphere, &blob}, std::pair{&blob, &torus}, std::pair{&torus, &sphere}}) {
     for (const int n : {1, 3}) {
       const SurfaceDistance d = Compute(*a, *b, n);
       const OneSidedDistance reference[2] = {BruteForce(*a, *b, n), BruteForce(*b, *a, n)};

@@ -86,9 +86,11 @@ void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
 }
 
 void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
-                  const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<CornerIndex> &parent_corners,
-                  const std::vector<IntPosition> &values, std::vector<IntPosition> *details) {
-  AnalyzeLevelAt(predictor, coarse, parents, [&](size_t k) { return parent_corners[k]; }, values, details);
+                  const std::vector<std::array<VertexIndex, 2>> &parents,
+                  const std::vector<CornerIndex> &parent_corners, const std::vector<IntPosition> &values,
+                  std::vector<IntPosition> *details) {
+  AnalyzeLevelAt(
+      predictor, coarse, parents, [&](size_t k) { return parent_corners[k]; }, values, details);
 }
 
 bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
@@ -109,8 +111,9 @@ bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
 }
 
 bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
-                     const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<CornerIndex> &parent_corners,
-                     const std::vector<IntPosition> &details, std::vector<IntPosition> *values) {
+                     const std::vector<std::array<VertexIndex, 2>> &parents,
+                     const std::vector<CornerIndex> &parent_corners, const std::vector<IntPosition> &details,
+                     std::vector<IntPosition> *values) {
   const uint32_t first_new = coarse.num_vertices();
   if (details.size() != parents.size() || parent_corners.size() != parents.size() ||
       values->size() < first_new + parents.size()) {

@@ -50,7 +50,8 @@ IntPosition RoundDown(const ScaledPrediction &p);
 // there the detail leans to the positive side (format 0.4's rounding contexts).
 inline uint8_t RoundingBits(const ScaledPrediction &p) {
   uint8_t bits = 0;
-  for (int i = 0; i < 3; ++i) bits |= static_cast<uint8_t>((static_cast<uint64_t>(p.sum[i]) >> (p.shift - 1) & 1u) << i);
+  for (int i = 0; i < 3; ++i)
+    bits |= static_cast<uint8_t>((static_cast<uint64_t>(p.sum[i]) >> (p.shift - 1) & 1u) << i);
   return bits;
 }
 
@@ -77,8 +78,9 @@ void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
                   std::vector<IntPosition> *details);
 // As above, with parent_corners[k] = coarse.FindHalfEdge(parents[k][0], parents[k][1]) given (no search).
 void AnalyzeLevel(Predictor predictor, const CornerTable &coarse,
-                  const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<CornerIndex> &parent_corners,
-                  const std::vector<IntPosition> &values, std::vector<IntPosition> *details);
+                  const std::vector<std::array<VertexIndex, 2>> &parents,
+                  const std::vector<CornerIndex> &parent_corners, const std::vector<IntPosition> &values,
+                  std::vector<IntPosition> *details);
 // Synthesis: values[first_new + k] from the details and the coarse values (values must hold the coarse
 // vertices and room for the new ones). Fails on bad parents or a value that would leave 32 bits.
 bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
@@ -88,8 +90,9 @@ bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
 // As above, with parent_corners[k] = coarse.FindHalfEdge(parents[k][0], parents[k][1]) given
 // (SubdivisionResult::parent_corners), so there is no search per vertex. Checks each corner.
 bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
-                     const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<CornerIndex> &parent_corners,
-                     const std::vector<IntPosition> &details, std::vector<IntPosition> *values);
+                     const std::vector<std::array<VertexIndex, 2>> &parents,
+                     const std::vector<CornerIndex> &parent_corners, const std::vector<IntPosition> &details,
+                     std::vector<IntPosition> *values);
 
 // The lifted update (eq. 19-20): C^j = A_lazy C^{j+1} + floor(alpha D^j), with alpha spreading every
 // detail over its two parents: each coarse vertex v gets floor(sum of its children's details / (2 m_v)),

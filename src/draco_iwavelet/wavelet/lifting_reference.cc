@@ -42,8 +42,8 @@ Eigen::SparseMatrix<int64_t> PredictionMatrix16(Predictor predictor, const Corne
   return p;
 }
 
-std::vector<IntPosition> ReferenceDetails(const Eigen::SparseMatrix<int64_t> &p16, const std::vector<IntPosition> &values,
-                                          uint32_t first_new) {
+std::vector<IntPosition> ReferenceDetails(const Eigen::SparseMatrix<int64_t> &p16,
+                                          const std::vector<IntPosition> &values, uint32_t first_new) {
   std::vector<IntPosition> details(static_cast<size_t>(p16.rows()));
   for (int i = 0; i < 3; ++i) {
     Eigen::Matrix<int64_t, Eigen::Dynamic, 1> c(first_new);

@@ -17,8 +17,8 @@ Eigen::SparseMatrix<int64_t> PredictionMatrix16(Predictor predictor, const Corne
                                                 const SubdivisionResult &sub);
 
 // details = new values - floor(P16 C / 16), per coordinate.
-std::vector<IntPosition> ReferenceDetails(const Eigen::SparseMatrix<int64_t> &p16, const std::vector<IntPosition> &values,
-                                          uint32_t first_new);
+std::vector<IntPosition> ReferenceDetails(const Eigen::SparseMatrix<int64_t> &p16,
+                                          const std::vector<IntPosition> &values, uint32_t first_new);
 
 }  // namespace draco_iwavelet
 

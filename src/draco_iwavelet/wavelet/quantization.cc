@@ -10,9 +10,7 @@
 namespace draco_iwavelet {
 namespace {
 
-draco::Status Error(const std::string &message) {
-  return draco::Status(draco::Status::DRACO_ERROR, message);
-}
+draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
 
 // A position attribute of `type` holding `values` (three components each), one value per point.
 template <class T>
@@ -68,7 +66,8 @@ draco::StatusOr<std::vector<IntPosition>> Quantize(const QuantizationParams &par
   if (!SetTransform(params, &t)) return Error("invalid quantization parameters");
   for (size_t i = 0; i < positions.size(); ++i) {
     for (const float x : positions[i]) {
-      if (!std::isfinite(x)) return Error("position " + std::to_string(i) + " is not a finite number (NaN or infinity)");
+      if (!std::isfinite(x))
+        return Error("position " + std::to_string(i) + " is not a finite number (NaN or infinity)");
     }
   }
   const auto source = AttributeOf(draco::DT_FLOAT32, positions);
