@@ -17,8 +17,15 @@ if(IWAVELET_BUILD_FUZZERS)
   endif()
   # UBSan stops at the first report (so that libFuzzer records it as a crash); frame pointers and debug
   # information for readable stacks.
-  set(IWAVELET_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
-      -fno-omit-frame-pointer -g)
+  # IWAVELET_FUZZ_SANITIZERS empty: coverage alone, for throughput (the round trip runs about 30 x
+  # faster than under ASan and UBSan: tools/fuzz.sh --fast).
+  set(IWAVELET_FUZZ_SANITIZERS "address,undefined" CACHE STRING "Sanitizers of the fuzzers (empty: none)")
+  if(IWAVELET_FUZZ_SANITIZERS)
+    set(IWAVELET_SANITIZE_FLAGS -fsanitize=${IWAVELET_FUZZ_SANITIZERS} -fno-sanitize-recover=undefined
+        -fno-omit-frame-pointer -g)
+  else()
+    set(IWAVELET_SANITIZE_FLAGS -fno-omit-frame-pointer -g)
+  endif()
   foreach(lib iwavelet_decoding iwavelet iwavelet_testdata)
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${IWAVELET_SANITIZE_FLAGS})
   endforeach()
