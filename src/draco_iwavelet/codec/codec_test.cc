@@ -514,6 +514,39 @@ TEST(CodecTest, MustFailStreamsFailCleanly) {
   }
 }
 
+TEST(CodecTest, BaseMeshCountsAreCheckedBeforeDracosDecoderAllocates) {
+  // A base chunk whose Draco connectivity header declares 2^28 faces (Draco would size its corner table by
+  // it: 3 GB) is refused by its counts, in a stream without checksums (with them, its checksum fails first).
+  const auto mesh = Generated(testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true));
+  EncoderOptions options;
+  options.quantization_bits = 11;
+  options.checksums = false;
+  const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, options);
+  StreamLayout layout;
+  StreamError error;
+  ASSERT_TRUE(ReadLayout(bytes.data(), bytes.size(), &layout, &error).ok());
+  const uint8_t *base = bytes.data() + layout.base.mesh.offset;
+  ASSERT_EQ(std::string(reinterpret_cast<const char *>(base), 5), "DRACO");
+  ASSERT_EQ(base[8], 1);  // edgebreaker: traversal type, vertices, faces
+  ByteReader counts(base + 12, layout.base.mesh.size - 12);
+  uint64_t vertices, faces;
+  ASSERT_TRUE(counts.GetVarint(&vertices) && counts.GetVarint(&faces));
+  ByteWriter hostile_base;
+  hostile_base.PutBytes(base, 12);
+  hostile_base.PutVarint(vertices);
+  hostile_base.PutVarint(uint64_t{1} << 28);
+  hostile_base.PutBytes(counts.position(), layout.base.mesh.size - (counts.position() - base));
+  ByteWriter stream;
+  WriteHeader(layout.header, &stream);
+  stream.PutChunk(hostile_base.data());
+  stream.PutBytes(bytes.data() + layout.base.end, bytes.size() - layout.base.end);
+  auto r = Decode(stream.data().data(), stream.data().size(), DecoderOptions(), &error);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().error_msg_string().find("base mesh declares 268435456 faces"), std::string::npos)
+      << r.status().error_msg_string();
+  EXPECT_EQ(error, StreamError::kCorrupt);
+}
+
 TEST(CodecTest, ErrorKindsNameWhatIsWrong) {
   const auto mesh = Generated(testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true));
   const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 11);

@@ -1,6 +1,7 @@
 #include "draco_iwavelet/codec/decoder.h"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "draco/compression/bit_coders/direct_bit_decoder.h"
@@ -39,9 +40,41 @@ struct DecoderState {
   std::vector<uint8_t> rounding;
 };
 
+// The counts the embedded Draco stream declares, checked against the header's before Draco's decoder
+// allocates for them: Draco 1.5.5 sizes its corner table by the face count it reads (bounded only by
+// 4/3 of its symbol count, which entropy coding makes nearly free), so a base chunk of a few bytes could
+// make it allocate gigabytes. What this codec's encoder writes: Draco 2.2, a triangle mesh, edgebreaker
+// (traversal type, then varint vertices and faces) or sequential (varint faces, then points), no metadata.
+draco::Status CheckBaseCounts(const uint8_t *data, size_t size, const StreamHeader &header) {
+  ByteReader in(data, size);
+  uint8_t magic[5], major, minor, encoder_type, method, flags_low, flags_high;
+  for (uint8_t &b : magic) {
+    if (!in.GetU8(&b)) return Error("base mesh: truncated Draco header");
+  }
+  if (std::memcmp(magic, "DRACO", 5) != 0) return Error("base mesh: not a Draco stream");
+  if (!in.GetU8(&major) || !in.GetU8(&minor) || !in.GetU8(&encoder_type) || !in.GetU8(&method) ||
+      !in.GetU8(&flags_low) || !in.GetU8(&flags_high)) {
+    return Error("base mesh: truncated Draco header");
+  }
+  if (major != 2 || minor != 2 || encoder_type != 1 || method > 1 || flags_low != 0 || flags_high != 0) {
+    return Error("base mesh: not a Draco 2.2 triangle mesh stream of the kind this format embeds");
+  }
+  uint64_t vertices = 0, faces = 0;
+  uint8_t traversal = 0;
+  const bool counts = method == 1 ? in.GetU8(&traversal) && in.GetVarint(&vertices) && in.GetVarint(&faces)
+                                  : in.GetVarint(&faces) && in.GetVarint(&vertices);
+  if (!counts) return Error("base mesh: truncated Draco connectivity header");
+  if (faces > header.num_faces || vertices > 3 * header.num_vertices + 3) {
+    return Error("base mesh declares " + std::to_string(faces) + " faces and " + std::to_string(vertices) +
+                 " vertices, more than the stream's " + std::to_string(header.num_faces) + " faces");
+  }
+  return draco::OkStatus();
+}
+
 // The base: the embedded Draco stream with integer positions, and their low bits above 16 bits.
 draco::Status DecodeBase(const uint8_t *stream, const BaseLayout &layout, DecoderState *state) {
   const StreamHeader &header = state->header;
+  DRACO_RETURN_IF_ERROR(CheckBaseCounts(stream + layout.mesh.offset, layout.mesh.size, header));
   draco::DecoderBuffer base_buffer;
   base_buffer.Init(reinterpret_cast<const char *>(stream + layout.mesh.offset), layout.mesh.size);
   draco::Decoder draco_decoder;
