@@ -3,7 +3,9 @@
 // given (sorted, not recursive; names starting with '.' skipped), so that the seed corpora and the saved
 // findings run as ordinary tests (ctest fuzz_replay_decode, fuzz_replay_round_trip). A directory that does
 // not exist is noted and skipped (the findings directories exist only once something was found). A
-// property violation aborts, as under libFuzzer; the exit status is 0 after all inputs ran.
+// property violation aborts, as under libFuzzer; an input that runs longer than libFuzzer's -timeout of
+// tools/fuzz.sh (1 s; a finding saved as timeout-* is one such) fails the replay, so that a fixed hang
+// stays fixed. The exit status is 0 after all inputs ran in time.
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -17,6 +19,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 namespace {
+
+// libFuzzer's -timeout in tools/fuzz.sh; the replay build has no sanitizers, so it is a generous bound.
+constexpr double kTimeoutSeconds = 1.0;
 
 bool ReadFile(const std::filesystem::path &path, std::vector<uint8_t> *bytes) {
   std::ifstream in(path, std::ios::binary);
@@ -53,6 +58,7 @@ int main(int argc, char **argv) {
   }
   const auto start = std::chrono::steady_clock::now();
   std::vector<uint8_t> bytes;
+  bool failed = false;
   for (const fs::path &path : inputs) {
     if (!ReadFile(path, &bytes)) {
       std::fprintf(stderr, "replay: cannot read %s\n", path.string().c_str());
@@ -64,9 +70,17 @@ int main(int argc, char **argv) {
     // under libFuzzer, a pointer that is not null for an empty input).
     static const uint8_t kEmpty = 0;
     std::vector<uint8_t> exact(bytes);
+    const auto input_start = std::chrono::steady_clock::now();
     LLVMFuzzerTestOneInput(exact.empty() ? &kEmpty : exact.data(), exact.size());
+    const double input_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - input_start).count();
+    if (input_seconds > kTimeoutSeconds) {
+      std::fprintf(stderr, "replay: %s took %.2f s, more than the fuzzers' timeout of %.0f s\n",
+                   path.string().c_str(), input_seconds, kTimeoutSeconds);
+      failed = true;
+    }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("replay: %zu inputs, %.2f s\n", inputs.size(), seconds);
-  return 0;
+  return failed ? 1 : 0;
 }
