@@ -148,8 +148,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
       FUZZ_CHECK(prefix_info.next_level_end == info.next_part_end);
       FUZZ_CHECK(prefix_info.next_level_end == 0 || prefix_info.next_level_end > size);
     } else {
-      FUZZ_CHECK_MSG(decoded.ok(), "DecodePrefix decodes every level but Decode fails: " +
-                                       decoded.status().error_msg_string());
+      FUZZ_CHECK_MSG(decoded.ok(),
+                     "DecodePrefix decodes every level but Decode fails: " + decoded.status().error_msg_string());
       FUZZ_CHECK(prefix_info.next_level_end == 0);
       FUZZ_CHECK(prefix_info.bytes_used == full_info.bytes_used);
       FUZZ_CHECK(prefix_mesh == full_mesh);
@@ -174,8 +174,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
       Decoder cut;
       cut.SetOptions(Options());
       auto cut_decoded = cut.DecodePrefix(data, LevelEnd(info, k));
-      FUZZ_CHECK_MSG(cut_decoded.ok(), "prefix to level " + std::to_string(k) + " of a stream that decodes: " +
-                                           cut_decoded.status().error_msg_string());
+      FUZZ_CHECK_MSG(cut_decoded.ok(), "prefix to level " + std::to_string(k) +
+                                           " of a stream that decodes: " + cut_decoded.status().error_msg_string());
       FUZZ_CHECK(cut.last_info().level == k);
       FUZZ_CHECK(cut.last_info().bytes_used == LevelEnd(info, k));
       FUZZ_CHECK(CheckedPlainMesh(*cut_decoded.value()) == coarse_mesh);

@@ -18,18 +18,17 @@ namespace fuzz {
 
 // A violated property: print where and what, then abort() (libFuzzer saves the input as a crash).
 [[noreturn]] inline void Fail(const char *file, int line, const char *what, const char *detail) {
-  std::fprintf(stderr, "%s:%d: fuzz property violated: %s%s%s\n", file, line, what, detail[0] ? ": " : "",
-               detail);
+  std::fprintf(stderr, "%s:%d: fuzz property violated: %s%s%s\n", file, line, what, detail[0] ? ": " : "", detail);
   std::fflush(stderr);
   std::abort();
 }
 
-#define FUZZ_CHECK(cond) \
-  do { \
+#define FUZZ_CHECK(cond)                                                      \
+  do {                                                                        \
     if (!(cond)) ::draco_iwavelet::fuzz::Fail(__FILE__, __LINE__, #cond, ""); \
   } while (0)
-#define FUZZ_CHECK_MSG(cond, detail) \
-  do { \
+#define FUZZ_CHECK_MSG(cond, detail)                                                                   \
+  do {                                                                                                 \
     if (!(cond)) ::draco_iwavelet::fuzz::Fail(__FILE__, __LINE__, #cond, std::string(detail).c_str()); \
   } while (0)
 
@@ -66,9 +65,9 @@ inline PlainMesh CheckedPlainMesh(const draco::Mesh &mesh) {
   for (uint32_t f = 0; f < mesh.num_faces(); ++f) {
     const draco::Mesh::Face &face = mesh.face(draco::FaceIndex(f));
     for (int i = 0; i < 3; ++i) {
-      FUZZ_CHECK_MSG(face[i].value() < mesh.num_points(),
-                     "face " + std::to_string(f) + " corner " + std::to_string(i) + " is point " +
-                         std::to_string(face[i].value()) + " of " + std::to_string(mesh.num_points()));
+      FUZZ_CHECK_MSG(face[i].value() < mesh.num_points(), "face " + std::to_string(f) + " corner " + std::to_string(i) +
+                                                              " is point " + std::to_string(face[i].value()) + " of " +
+                                                              std::to_string(mesh.num_points()));
       out.faces[f][i] = face[i].value();
     }
   }

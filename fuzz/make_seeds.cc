@@ -121,7 +121,8 @@ int main(int argc, char **argv) {
     const std::vector<uint8_t> bytes = Encode(seed);
     if (bytes.empty()) return 1;
     ok &= Write(decode_dir + "/" + seed.name + ".iwv", bytes);
-    if (std::string(seed.name) == "irregular_qp11_all_levels" || std::string(seed.name) == "open_qp12_v04_butterfly_lifting") {
+    if (std::string(seed.name) == "irregular_qp11_all_levels" ||
+        std::string(seed.name) == "open_qp12_v04_butterfly_lifting") {
       // Cut short: inside the header, inside the base, inside the last level, and one byte too many.
       draco_iwavelet::StreamError error;
       const auto info = draco_iwavelet::Inspect(bytes.data(), bytes.size(), &error);

@@ -72,11 +72,10 @@ int main(int argc, char **argv) {
     std::vector<uint8_t> exact(bytes);
     const auto input_start = std::chrono::steady_clock::now();
     LLVMFuzzerTestOneInput(exact.empty() ? &kEmpty : exact.data(), exact.size());
-    const double input_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - input_start).count();
+    const double input_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - input_start).count();
     if (input_seconds > kTimeoutSeconds) {
-      std::fprintf(stderr, "replay: %s took %.2f s, more than the fuzzers' timeout of %.0f s\n",
-                   path.string().c_str(), input_seconds, kTimeoutSeconds);
+      std::fprintf(stderr, "replay: %s took %.2f s, more than the fuzzers' timeout of %.0f s\n", path.string().c_str(),
+                   input_seconds, kTimeoutSeconds);
       failed = true;
     }
   }

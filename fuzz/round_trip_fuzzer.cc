@@ -106,10 +106,11 @@ IndexedMesh Generated(Choices *in, int shape) {
     case 4: {  // a torus of nu x nv <= 256 vertices, 3..16 each way
       const int nu = 3 + a % 14, nv = 3 + b % 14;
       return nu * nv <= static_cast<int>(kMaxVertices) ? testdata::Torus(nu, nv, 1.0f, 0.25f + (b >> 4) / 32.0f)
-                                                     : testdata::Torus(nu, 256 / nu, 1.0f, 0.4f);
+                                                       : testdata::Torus(nu, 256 / nu, 1.0f, 0.4f);
     }
     case 5:  // the icosahedron subdivided 0..2 times, closed or with a hole
-      return a & 4 ? testdata::IcosphereWithHole(a % 3) : testdata::SubdivideUniformly(testdata::Icosahedron(), a % 3, true);
+      return a & 4 ? testdata::IcosphereWithHole(a % 3)
+                   : testdata::SubdivideUniformly(testdata::Icosahedron(), a % 3, true);
     case 6:  // two apexes about a ring of 3..254 vertices
       return testdata::DoubleCone(3 + a % 252);
     default: {  // random irregular subdivision (what the hierarchy inverts), with boundary splits
@@ -231,14 +232,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     // Refused only what Draco's own round trip keeps no triangle of.
     FUZZ_CHECK_MSG(!reference.ok() || reference.value().faces.empty(),
                    "the encoder refuses a mesh Draco round-trips (" +
-                       std::to_string(reference.ok() ? reference.value().faces.size() : 0) +
-                       " faces): " + message);
+                       std::to_string(reference.ok() ? reference.value().faces.size() : 0) + " faces): " + message);
     return 0;
   }
   FUZZ_CHECK(stream.size() == again.size());
   FUZZ_CHECK(std::memcmp(stream.data(), again.data(), stream.size()) == 0);
-  FUZZ_CHECK_MSG(reference.ok(), "the encoder codes a mesh Draco's round trip fails on: " +
-                                     reference.status().error_msg_string());
+  FUZZ_CHECK_MSG(reference.ok(),
+                 "the encoder codes a mesh Draco's round trip fails on: " + reference.status().error_msg_string());
   const uint8_t *bytes = reinterpret_cast<const uint8_t *>(stream.data());
   const size_t length = stream.size();
   const draco_iwavelet::EncodeStats &stats = encoder.last_stats();
@@ -256,12 +256,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   // (c) Lossless against Draco's round trip at the same qp.
   const IndexedMesh ours = ToIndexed(decoded_mesh);
   const IndexedMesh &theirs = reference.value();
-  FUZZ_CHECK_MSG(ours.faces.size() == theirs.faces.size(),
-                 std::to_string(ours.faces.size()) + " faces decoded, Draco's round trip " +
-                     std::to_string(theirs.faces.size()));
-  FUZZ_CHECK_MSG(ours.positions.size() == theirs.positions.size(),
-                 std::to_string(ours.positions.size()) + " vertices decoded, Draco's round trip " +
-                     std::to_string(theirs.positions.size()));
+  FUZZ_CHECK_MSG(
+      ours.faces.size() == theirs.faces.size(),
+      std::to_string(ours.faces.size()) + " faces decoded, Draco's round trip " + std::to_string(theirs.faces.size()));
+  FUZZ_CHECK_MSG(ours.positions.size() == theirs.positions.size(), std::to_string(ours.positions.size()) +
+                                                                       " vertices decoded, Draco's round trip " +
+                                                                       std::to_string(theirs.positions.size()));
   FUZZ_CHECK_MSG(draco_iwavelet::CanonicalTriangles(ours) == draco_iwavelet::CanonicalTriangles(theirs),
                  "the decoded triangles differ from Draco's round trip at qp " + std::to_string(qp));
 
