@@ -1,17 +1,11 @@
 #include "draco_iwavelet/codec/encoder.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <functional>
 #include <mutex>
-#include <new>
 #include <string>
-#include <system_error>
-#include <thread>
 
-#include "draco/compression/bit_coders/direct_bit_encoder.h"
 #include "draco/core/encoder_buffer.h"
 #include "draco_iwavelet/bitstream/byte_io.h"
 #include "draco_iwavelet/bitstream/checksum.h"
@@ -20,6 +14,7 @@
 #include "draco_iwavelet/codec/coarse_level_search.h"
 #include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/codec/level_stages.h"
+#include "draco_iwavelet/codec/rebuild_progress.h"
 #include "draco_iwavelet/codec/run_alongside.h"
 #include "draco_iwavelet/mesh/draco_cleanup.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
@@ -34,6 +29,86 @@ draco::Status Error(const std::string &message) { return draco::Status(draco::St
 using Clock = std::chrono::steady_clock;
 double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// The levels in the decoder's numbering, from the base the decoder will see. records[j] takes level j
+// to level j + 1; the rebuild makes them coarse to fine, and without the update step each level can be
+// coded as soon as it and the next exist: the two predictors' codings then follow the rebuild on their
+// own threads. With the update step the geometry is analysed finest first (the update changes the
+// coarse values each coarser level starts from), after the whole rebuild.
+struct LevelRecord {
+  CornerTable coarse;
+  std::vector<uint8_t> coarse_codes;
+  std::vector<std::array<VertexIndex, 2>> parents;
+  std::vector<std::vector<CornerIndex>> swap_corners;
+  // The coarse level's values (the input's, in this numbering).
+  std::vector<IntPosition> coarse_values;
+  // From the rebuild's subdivision: the corner of each new vertex's coarse edge, the new vertex of each
+  // coarse corner's edge.
+  std::vector<CornerIndex> parent_corners;
+  std::vector<VertexIndex> edge_vertex;
+  // Made by the first coding to need them (the same for either predictor): without the update step the
+  // split and diagonal flags as coded (a coded section is never empty).
+  std::once_flag prepared;
+  draco::Status prepare_status;
+  std::vector<uint8_t> codes;
+};
+
+// The chunks of every level coded with one predictor; level_ends[j] is where level j + 1 ends.
+struct CodedLevels {
+  ByteWriter chunks;
+  std::vector<size_t> level_ends;
+  std::array<size_t, kLevelChunks> stage_bytes{};  // the chunks of each stage, in all levels
+};
+
+// The stream from its parts: header, base (and its checksum), the levels coded with `predictor`; stats,
+// when given, gets everything but the clean-up.
+std::vector<uint8_t> AssembleStream(const Hierarchy &h, const CornerTable &table, const QuantizationParams &params,
+                                    const FormatFeatures &features, const EncoderOptions &options, Predictor predictor,
+                                    const std::vector<uint8_t> &base_bytes, const std::vector<uint8_t> &base_low_bytes,
+                                    const CodedLevels &coded, int base_compression_level, uint32_t base_vertices,
+                                    EncoderStats *stats) {
+  // Vertices without faces are not coded (Draco drops them too).
+  uint32_t referenced = 0;
+  for (uint32_t v = 0; v < table.num_vertices(); ++v) referenced += !table.IsIsolated(VertexIndex(v));
+  StreamHeader header;
+  header.version_minor = static_cast<uint8_t>(options.format_minor);
+  header.quantization_bits = static_cast<uint8_t>(params.bits);
+  header.predictor = static_cast<uint8_t>(predictor);
+  header.lifting = options.lifting;
+  header.flags = features.level_frames && options.checksums ? kFlagChecksums : 0;
+  header.origin = params.origin;
+  header.range = params.range;
+  header.num_vertices = referenced;
+  header.num_faces = table.num_faces();
+  header.num_levels = h.levels.size();
+  ByteWriter out;
+  WriteHeader(header, &out);
+  const size_t header_bytes = out.data().size();
+  out.PutChunk(base_bytes);
+  if (BaseLowBits(params.bits) > 0) out.PutChunk(base_low_bytes);
+  if (header.checksums()) out.PutU32(Crc32(out.data().data(), out.data().size()));
+  std::vector<size_t> prefix_bytes = {out.data().size()};
+  for (const size_t end : coded.level_ends) prefix_bytes.push_back(prefix_bytes.front() + end);
+  out.PutBytes(coded.chunks.data().data(), coded.chunks.data().size());
+  const size_t connectivity_bytes = coded.stage_bytes[0], geometry_bytes = coded.stage_bytes[1];
+
+  if (stats != nullptr) {
+    stats->vertices = referenced;
+    stats->faces = table.num_faces();
+    stats->levels = static_cast<uint32_t>(h.levels.size());
+    stats->base_faces = static_cast<uint32_t>(h.base_faces.size());
+    stats->base_vertices = base_vertices;
+    stats->header_bytes = header_bytes;
+    stats->base_bytes = base_bytes.size() + base_low_bytes.size();
+    stats->connectivity_bytes = connectivity_bytes;
+    stats->geometry_bytes = geometry_bytes;
+    stats->total_bytes = out.data().size();
+    stats->prefix_bytes = std::move(prefix_bytes);
+    stats->predictor = predictor;
+    stats->base_compression_level = base_compression_level;
+  }
+  return out.data();
+}
+
 // The stream of a built hierarchy: header, base, levels. stats, when given, gets everything but the
 // clean-up.
 draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const CornerTable &table,
@@ -47,81 +122,15 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   DRACO_RETURN_IF_ERROR(EncodeBase(h, values, options.compression_level, BaseLowBits(params.bits), &base_bytes,
                                    &base_low_bytes, &base, &base_compression_level));
 
-  // The levels in the decoder's numbering, from the base the decoder will see. records[j] takes level j
-  // to level j + 1; the rebuild makes them coarse to fine, and without the update step each level can be
-  // coded as soon as it and the next exist: the two predictors' codings then follow the rebuild on their
-  // own threads. With the update step the geometry is analysed finest first (the update changes the
-  // coarse values each coarser level starts from), after the whole rebuild.
-  struct LevelRecord {
-    CornerTable coarse;
-    std::vector<uint8_t> coarse_codes;
-    std::vector<std::array<VertexIndex, 2>> parents;
-    std::vector<std::vector<CornerIndex>> swap_corners;
-    // The coarse level's values (the input's, in this numbering).
-    std::vector<IntPosition> coarse_values;
-    // From the rebuild's subdivision: the corner of each new vertex's coarse edge, the new vertex of each
-    // coarse corner's edge.
-    std::vector<CornerIndex> parent_corners;
-    std::vector<VertexIndex> edge_vertex;
-    // Made by the first coding to need them (the same for either predictor): without the update step the
-    // split and diagonal flags as coded (a coded section is never empty).
-    std::once_flag prepared;
-    draco::Status prepare_status;
-    std::vector<uint8_t> codes;
-  };
   const size_t num_levels = h.levels.size();
   std::vector<LevelRecord> records(num_levels);
   CornerTable finest;                      // the input in this numbering
   std::vector<IntPosition> finest_values;  // and its values
   const uint32_t base_vertices = base.mesh.num_vertices();
-  // `ready`: after the rebuild's visit of level L, L + 1: records 0 .. L - 1 are complete, and level L's
-  // own mesh, values and codes are in records[L] (in `finest` for the finest level), all that a coding
-  // of record L - 1 needs besides it. `done` says the rebuild has ended (when early, it failed).
-  std::mutex mutex;
-  std::condition_variable changed;
-  size_t ready = 0;
-  bool done = false;
-  auto publish = [&](size_t items, bool finished) {
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      ready = items;
-      done = finished;
-    }
-    changed.notify_all();
-  };
-  auto wait_for = [&](size_t items) {
-    std::unique_lock<std::mutex> lock(mutex);
-    changed.wait(lock, [&] { return ready >= items || done; });
-    return ready >= items;
-  };
-  auto has = [&](size_t items) {
-    std::lock_guard<std::mutex> lock(mutex);
-    return ready >= items;
-  };
-  // While the rebuild runs, the codings share threads - 1 cores (at least one), so that the rebuild, on
-  // which every coding waits, has a core of its own: three threads on two cores gave it two thirds of
-  // one, and the codings of dragon_vrip's second finest level waited for it with a core idle. Each
-  // coding holds a slot while it works on a level; the rebuild's end opens them all.
-  const int coding_slots = std::max(1, options.threads - 1);
-  int busy_slots = 0;
-  auto take_slot = [&] {
-    std::unique_lock<std::mutex> lock(mutex);
-    changed.wait(lock, [&] { return done || busy_slots < coding_slots; });
-    ++busy_slots;
-  };
-  auto give_slot = [&] {
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      --busy_slots;
-    }
-    changed.notify_all();
-  };
-  // A slot for the scope of one level's work.
-  struct Slot {
-    Slot(const std::function<void()> &take, std::function<void()> give) : give_(std::move(give)) { take(); }
-    ~Slot() { give_(); }
-    std::function<void()> give_;
-  };
+  // After the rebuild's visit of level L, L + 1 items are ready: records 0 .. L - 1 are complete, and level
+  // L's own mesh, values and codes are in records[L] (in `finest` for the finest level), all that a coding
+  // of record L - 1 needs besides it.
+  RebuildProgress progress(options.threads);
   // Each level as the rebuild visits it completes the record below it and starts its own, so that the
   // codings of record L - 1 run while the rebuild makes level L + 1 (dragon_vrip's coding stage: the
   // codings of its second finest level used to wait for the finest one to be rebuilt).
@@ -146,24 +155,18 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       records[l].coarse = level.mesh;
       records[l].coarse_codes = level.codes;
     }
-    publish(l + 1, false);
+    progress.Publish(l + 1, false);
   };
   auto rebuild = [&]() {
     try {
       rebuild_status = RebuildLevels(h, std::move(base), visit_level);
     } catch (...) {
-      publish(ready, true);  // the codings stop waiting
+      progress.Publish(progress.ready(), true);  // the codings stop waiting
       throw;
     }
-    publish(rebuild_status.ok() ? num_levels + 1 : ready, true);
+    progress.Publish(rebuild_status.ok() ? num_levels + 1 : progress.ready(), true);
   };
 
-  // The chunks of every level coded with one predictor; level_ends[j] is where level j + 1 ends.
-  struct CodedLevels {
-    ByteWriter chunks;
-    std::vector<size_t> level_ends;
-    std::array<size_t, kLevelChunks> stage_bytes{};  // the chunks of each stage, in all levels
-  };
   // Record j's split and diagonal flags as coded without the update step, made once by whichever coding
   // needs them first.
   auto prepare = [&](size_t j) -> draco::Status {
@@ -237,21 +240,21 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     if (!options.lifting) {
       for (size_t j = 0; j < num_levels; ++j) {
         // Record j's codes need level j only: made here when the next level is still being rebuilt.
-        if (!wait_for(j + 1)) return Error("the levels could not be rebuilt");
-        if (!has(j + 2)) {
-          const Slot slot(take_slot, give_slot);
+        if (!progress.WaitFor(j + 1)) return Error("the levels could not be rebuilt");
+        if (!progress.Has(j + 2)) {
+          const RebuildProgress::Slot slot(&progress);
           DRACO_RETURN_IF_ERROR(prepare(j));
         }
-        if (!wait_for(j + 2)) return Error("the levels could not be rebuilt");
+        if (!progress.WaitFor(j + 2)) return Error("the levels could not be rebuilt");
         const LevelRecord &r = records[j];
         const std::vector<IntPosition> &fine_values = j + 1 < num_levels ? records[j + 1].coarse_values : finest_values;
-        const Slot slot(take_slot, give_slot);
+        const RebuildProgress::Slot slot(&progress);
         DRACO_RETURN_IF_ERROR(code_level(j, predictor, r.coarse_values, &fine_values, &details, nullptr, &stages,
                                          &predicted, &rounding, coded));
       }
       return draco::OkStatus();
     }
-    if (!wait_for(num_levels + 1)) return Error("the levels could not be rebuilt");
+    if (!progress.WaitFor(num_levels + 1)) return Error("the levels could not be rebuilt");
     // lifted[j]: level j's values after the update steps of the levels above it.
     std::vector<std::vector<IntPosition>> level_details(num_levels), lifted(num_levels);
     std::vector<IntPosition> level_values = finest_values, update;
@@ -295,47 +298,8 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     coded = std::move(other_coded);
   }
 
-  // Vertices without faces are not coded (Draco drops them too).
-  uint32_t referenced = 0;
-  for (uint32_t v = 0; v < table.num_vertices(); ++v) referenced += !table.IsIsolated(VertexIndex(v));
-  StreamHeader header;
-  header.version_minor = static_cast<uint8_t>(options.format_minor);
-  header.quantization_bits = static_cast<uint8_t>(params.bits);
-  header.predictor = static_cast<uint8_t>(predictor);
-  header.lifting = options.lifting;
-  header.flags = features.level_frames && options.checksums ? kFlagChecksums : 0;
-  header.origin = params.origin;
-  header.range = params.range;
-  header.num_vertices = referenced;
-  header.num_faces = table.num_faces();
-  header.num_levels = h.levels.size();
-  ByteWriter out;
-  WriteHeader(header, &out);
-  const size_t header_bytes = out.data().size();
-  out.PutChunk(base_bytes);
-  if (BaseLowBits(params.bits) > 0) out.PutChunk(base_low_bytes);
-  if (header.checksums()) out.PutU32(Crc32(out.data().data(), out.data().size()));
-  std::vector<size_t> prefix_bytes = {out.data().size()};
-  for (const size_t end : coded.level_ends) prefix_bytes.push_back(prefix_bytes.front() + end);
-  out.PutBytes(coded.chunks.data().data(), coded.chunks.data().size());
-  const size_t connectivity_bytes = coded.stage_bytes[0], geometry_bytes = coded.stage_bytes[1];
-
-  if (stats != nullptr) {
-    stats->vertices = referenced;
-    stats->faces = table.num_faces();
-    stats->levels = static_cast<uint32_t>(h.levels.size());
-    stats->base_faces = static_cast<uint32_t>(h.base_faces.size());
-    stats->base_vertices = base_vertices;
-    stats->header_bytes = header_bytes;
-    stats->base_bytes = base_bytes.size() + base_low_bytes.size();
-    stats->connectivity_bytes = connectivity_bytes;
-    stats->geometry_bytes = geometry_bytes;
-    stats->total_bytes = out.data().size();
-    stats->prefix_bytes = std::move(prefix_bytes);
-    stats->predictor = predictor;
-    stats->base_compression_level = base_compression_level;
-  }
-  return out.data();
+  return AssembleStream(h, table, params, features, options, predictor, base_bytes, base_low_bytes, coded,
+                        base_compression_level, base_vertices, stats);
 }
 
 }  // namespace
