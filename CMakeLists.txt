@@ -214,7 +214,8 @@ endif()
 if(IWAVELET_INSTALL)
   include(CMakePackageConfigHelpers)
   set(IWAVELET_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/draco_iwavelet)
-  install(FILES src/draco_iwavelet/iwavelet.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/draco_iwavelet)
+  install(FILES src/draco_iwavelet/iwavelet.h src/draco_iwavelet/iwavelet_analysis.h
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/draco_iwavelet)
   install(FILES src/draco_iwavelet/bitstream/stream_error.h
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/draco_iwavelet/bitstream)
   install(TARGETS iwavelet iwavelet_decoding iwavelet_third_party_draco EXPORT draco_iwavelet_targets

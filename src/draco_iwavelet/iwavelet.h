@@ -146,8 +146,9 @@ struct DecodeInfo {
   int level = 0;          // the level decoded (0 = base)
   int num_levels = 0;     // in the stream
   size_t bytes_used = 0;  // the stream's bytes up to the end of that level
-  // For a prefix: the stream length that holds the next level whole, when the bytes given tell it; 0 when
-  // they do not yet (fetch a few more), or when there is no next level to decode.
+  // For a prefix: the stream length that holds the next level whole (after a kTruncated failure: the
+  // base, or the level the call needs), when the bytes given tell it; 0 when they do not yet (fetch a few
+  // more), or when there is no next level to decode.
   size_t next_level_end = 0;
   StreamError error = StreamError::kNone;  // the kind of the last failure
 };

@@ -23,7 +23,15 @@ draco::StatusOr<std::unique_ptr<draco::Mesh>> Decoder::Run(const uint8_t *data, 
   options.verify_checksums = options_.verify_checksums;
   options.allow_prefix = prefix;
   auto decoded = draco_iwavelet::Decode(data, size, options, &info_.error);
-  if (!decoded.ok()) return decoded.status();
+  if (!decoded.ok()) {
+    if (info_.error == StreamError::kTruncated) {
+      // How long the stream must be for the part it lacks, when its size field is there.
+      StreamLayout layout;
+      StreamError ignored;
+      if (ReadLayout(data, size, &layout, &ignored).ok()) info_.next_level_end = layout.next_part_end;
+    }
+    return decoded.status();
+  }
   const DecodedMesh &d = decoded.value();
   info_.level = d.level;
   info_.num_levels = d.num_levels;

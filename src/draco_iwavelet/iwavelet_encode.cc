@@ -1,5 +1,6 @@
 // The facade's encoding half (iwavelet.h): Encoder, on the codec's encoder (codec/encoder.h).
 #include <chrono>
+#include <new>
 #include <string>
 
 #include "draco_iwavelet/codec/encoder.h"
@@ -90,7 +91,12 @@ draco::Status Encoder::EncodeMeshToBuffer(const draco::Mesh &mesh, draco::Encode
   DRACO_RETURN_IF_ERROR(CheckMeshForEncoding(mesh));
   EncodeStats stats;
   EncoderStats codec_stats;
-  DRACO_ASSIGN_OR_RETURN(const std::vector<uint8_t> bytes, draco_iwavelet::Encode(mesh, options, &codec_stats));
+  std::vector<uint8_t> bytes;
+  try {
+    DRACO_ASSIGN_OR_RETURN(bytes, draco_iwavelet::Encode(mesh, options, &codec_stats));
+  } catch (const std::bad_alloc &) {
+    return draco::Status(draco::Status::DRACO_ERROR, "out of memory while encoding the mesh");
+  }
   stats.input_faces = codec_stats.cleanup.input_faces;
   stats.input_positions = codec_stats.cleanup.input_values;
   stats.vertices = codec_stats.vertices;

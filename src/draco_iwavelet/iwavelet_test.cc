@@ -107,6 +107,11 @@ TEST(FacadeTest, InspectGivesEveryLevelsByteRange) {
     EXPECT_EQ(info.value().levels[j].end, stats.level_end_bytes[j + 1]);
   }
   EXPECT_EQ(info.value().trailing_bytes, 0u);
+  // One byte short of the base: truncated, and last_info says where the base ends (its checksum included).
+  Decoder decoder;
+  EXPECT_FALSE(decoder.DecodePrefix(data, info.value().base_end - 1).ok());
+  EXPECT_EQ(decoder.last_info().error, StreamError::kTruncated);
+  EXPECT_EQ(decoder.last_info().next_level_end, info.value().base_end);
   // From a prefix that holds only the header: nothing whole yet, and no error.
   auto header_only = Inspect(data, info.value().header_bytes);
   ASSERT_TRUE(header_only.ok());
@@ -160,6 +165,10 @@ void ExpectEveryPrefixDecodes(const std::vector<uint8_t> &bytes) {
     if (expected < 0) {
       ASSERT_FALSE(decoded.ok()) << n << " bytes";
       ASSERT_EQ(decoder.last_info().error, StreamError::kTruncated) << n << " bytes";
+      // Where the base ends, once its size fields are there (0 before).
+      if (decoder.last_info().next_level_end != 0) {
+        ASSERT_EQ(decoder.last_info().next_level_end, level_end[0]) << n;
+      }
       continue;
     }
     ASSERT_TRUE(decoded.ok()) << n << " bytes: " << decoded.status().error_msg_string();

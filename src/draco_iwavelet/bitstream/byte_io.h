@@ -75,7 +75,9 @@ class ByteReader {
     std::memcpy(v, &bits, 4);
     return true;
   }
+  // Fails when the bytes end first, and on a malformed varint (MalformedVarint).
   bool GetVarint(uint64_t *v) {
+    if (MalformedVarint()) return false;
     uint64_t out = 0;
     for (int shift = 0; shift < 64; shift += 7) {
       uint8_t byte;
@@ -87,6 +89,17 @@ class ByteReader {
       }
     }
     return false;  // more than 10 bytes
+  }
+  // Whether the bytes here cannot start a varint however many bytes follow: ten bytes that all have the
+  // continuation bit, or a tenth byte with bits beyond 64. (False when the bytes end before that can be
+  // told: more bytes may complete the varint.)
+  bool MalformedVarint() const {
+    for (size_t i = 0; i < 10 && i < remaining(); ++i) {
+      const uint8_t b = p_[i];
+      if (i == 9) return b > 1;
+      if (!(b & 0x80)) return false;
+    }
+    return false;
   }
   // A chunk written by PutChunk; fails when it declares more bytes than are left.
   bool GetChunk(const uint8_t **data, size_t *size) {

@@ -18,6 +18,9 @@ constexpr uint8_t kVersionMajor = 0;
 constexpr uint8_t kVersionMinor = 5;
 constexpr uint8_t kOldestVersionMinor = 1;
 constexpr uint32_t kMaxLevels = 64;
+// No stream has more faces, whatever a decoder's limit: Draco and the corner tables count corners in
+// 32-bit integers (3 faces + 3 stays below 2^31).
+constexpr uint64_t kMaxStreamFaces = 0x7fffffff / 3 - 1;
 // The chunks of a level, one per stage of codec/level_stages.h: connectivity, then positions.
 constexpr size_t kLevelChunks = 2;
 // The embedded Draco base stream carries positions at no more than this many bits (Draco's symbol coder

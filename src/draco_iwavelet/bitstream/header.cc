@@ -67,8 +67,9 @@ draco::Status ReadHeader(ByteReader *in, StreamHeader *header, StreamError *erro
   for (const float v : {h.origin[0], h.origin[1], h.origin[2], h.range}) {
     if (!std::isfinite(v)) return Failure(StreamError::kCorrupt, "quantization parameters are not finite", error);
   }
-  if (!in->GetVarint(&h.num_vertices) || !in->GetVarint(&h.num_faces) || !in->GetVarint(&h.num_levels)) {
-    return truncated();
+  for (uint64_t *count : {&h.num_vertices, &h.num_faces, &h.num_levels}) {
+    if (in->MalformedVarint()) return Failure(StreamError::kCorrupt, "a malformed count in the header", error);
+    if (!in->GetVarint(count)) return truncated();
   }
   if (h.num_levels > kMaxLevels) {
     return Failure(StreamError::kOverLimit,

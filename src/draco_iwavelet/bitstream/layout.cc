@@ -17,6 +17,11 @@ size_t ChunkEnd(const uint8_t *stream, const ByteReader &in) {
   return end == 0 ? 0 : (end > SIZE_MAX - here ? SIZE_MAX : here + end);
 }
 
+draco::Status Malformed(const std::string &where, StreamError *error) {
+  *error = StreamError::kCorrupt;
+  return draco::Status(draco::Status::DRACO_ERROR, "iwavelet stream: " + where + ": a malformed size field");
+}
+
 }  // namespace
 
 draco::Status ReadLayout(const uint8_t *data, size_t size, StreamLayout *layout, StreamError *error) {
@@ -31,11 +36,19 @@ draco::Status ReadLayout(const uint8_t *data, size_t size, StreamLayout *layout,
   BaseLayout &base = layout->base;
   const uint8_t *chunk;
   size_t chunk_size;
-  layout->next_part_end = ChunkEnd(data, in);
+  // The stream length at which the base is whole, once the size fields tell it.
+  const bool low = BaseLowBits(h.quantization_bits) > 0;
+  const size_t checksum_bytes = checksums ? 4 : 0;
+  const auto base_end_after = [&](size_t chunk_end) {
+    return chunk_end == 0 ? 0 : (chunk_end > SIZE_MAX - checksum_bytes ? SIZE_MAX : chunk_end + checksum_bytes);
+  };
+  layout->next_part_end = low ? 0 : base_end_after(ChunkEnd(data, in));
+  if (in.MalformedVarint()) return Malformed("base mesh", error);
   if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
   base.mesh = SpanOf(data, chunk, chunk_size);
-  if (BaseLowBits(h.quantization_bits) > 0) {
-    layout->next_part_end = ChunkEnd(data, in);
+  if (low) {
+    layout->next_part_end = base_end_after(ChunkEnd(data, in));
+    if (in.MalformedVarint()) return Malformed("base low bits", error);
     if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
     base.low_bits = SpanOf(data, chunk, chunk_size);
   }
@@ -59,6 +72,7 @@ draco::Status ReadLayout(const uint8_t *data, size_t size, StreamLayout *layout,
           frame_end == 0 || !checksums ? frame_end : (frame_end > SIZE_MAX - 4 ? SIZE_MAX : frame_end + 4);
       const uint8_t *frame;
       size_t frame_size;
+      if (in.MalformedVarint()) return Malformed("level " + std::to_string(j + 1), error);
       if (!in.GetChunk(&frame, &frame_size)) return draco::OkStatus();
       if (checksums) {
         if (!in.GetU32(&level.checksum)) return draco::OkStatus();
@@ -81,6 +95,7 @@ draco::Status ReadLayout(const uint8_t *data, size_t size, StreamLayout *layout,
       layout->next_part_end = 0;
       for (size_t i = 0; i < kLevelChunks; ++i) {
         if (i + 1 == kLevelChunks) layout->next_part_end = ChunkEnd(data, in);
+        if (in.MalformedVarint()) return Malformed("level " + std::to_string(j + 1), error);
         if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
         level.chunks[i] = SpanOf(data, chunk, chunk_size);
       }

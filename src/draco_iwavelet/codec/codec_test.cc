@@ -14,6 +14,7 @@
 #include "draco/core/varint_encoding.h"
 #include "draco/io/mesh_io.h"
 #include "draco_iwavelet/bitstream/byte_io.h"
+#include "draco_iwavelet/bitstream/checksum.h"
 #include "draco_iwavelet/bitstream/header.h"
 #include "draco_iwavelet/bitstream/layout.h"
 #include "draco_iwavelet/codec/codec_shared.h"
@@ -545,6 +546,100 @@ TEST(CodecTest, BaseMeshCountsAreCheckedBeforeDracosDecoderAllocates) {
   EXPECT_NE(r.status().error_msg_string().find("base mesh declares 268435456 faces"), std::string::npos)
       << r.status().error_msg_string();
   EXPECT_EQ(error, StreamError::kCorrupt);
+}
+
+// A stream re-framed from a layout with one chunk replaced (checksums recomputed): the chunk's bytes are
+// `chunk` (the base's Draco stream for part 0, level j's connectivity for part j).
+std::vector<uint8_t> WithChunk(const std::vector<uint8_t> &bytes, const StreamLayout &layout, size_t part,
+                               const std::vector<uint8_t> &chunk) {
+  ByteWriter out;
+  WriteHeader(layout.header, &out);
+  const auto span = [&](const ChunkSpan &c) {
+    return std::vector<uint8_t>(bytes.begin() + c.offset, bytes.begin() + c.offset + c.size);
+  };
+  out.PutChunk(part == 0 ? chunk : span(layout.base.mesh));
+  if (layout.base.low_bits.size > 0) out.PutChunk(span(layout.base.low_bits));
+  out.PutU32(Crc32(out.data().data(), out.data().size()));
+  for (size_t j = 0; j < layout.levels.size(); ++j) {
+    ByteWriter frame;
+    frame.PutChunk(part == j + 1 ? chunk : span(layout.levels[j].chunks[0]));
+    frame.PutChunk(span(layout.levels[j].chunks[1]));
+    const size_t begin = out.data().size();
+    out.PutChunk(frame.data());
+    out.PutU32(Crc32(out.data().data() + begin, out.data().size() - begin));
+  }
+  return out.data();
+}
+
+TEST(CodecTest, ChunksWithBytesLeftOverAreCorrupt) {
+  const auto mesh = Generated(testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true));
+  const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 11);
+  StreamLayout layout;
+  StreamError error;
+  ASSERT_TRUE(ReadLayout(bytes.data(), bytes.size(), &layout, &error).ok());
+  ASSERT_GE(layout.levels.size(), 2u);
+  const auto chunk = [&](const ChunkSpan &c) {
+    return std::vector<uint8_t>(bytes.begin() + c.offset, bytes.begin() + c.offset + c.size);
+  };
+  // Re-framed as it is, the stream is the same bytes: WithChunk frames as the encoder does.
+  ASSERT_EQ(WithChunk(bytes, layout, 1, chunk(layout.levels[0].chunks[0])), bytes);
+  for (size_t part : {size_t{0}, size_t{1}, layout.levels.size()}) {
+    SCOPED_TRACE("part " + std::to_string(part));
+    std::vector<uint8_t> padded = chunk(part == 0 ? layout.base.mesh : layout.levels[part - 1].chunks[0]);
+    padded.push_back(0);
+    const std::vector<uint8_t> stream = WithChunk(bytes, layout, part, padded);
+    auto r = Decode(stream.data(), stream.size(), DecoderOptions(), &error);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(error, StreamError::kCorrupt) << r.status().error_msg_string();
+    EXPECT_NE(r.status().error_msg_string().find("after"), std::string::npos) << r.status().error_msg_string();
+  }
+}
+
+TEST(CodecTest, MalformedSizeFieldsAreCorruptNotTruncated) {
+  const auto mesh = Generated(testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true));
+  const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 11);
+  StreamLayout layout;
+  StreamError error;
+  ASSERT_TRUE(ReadLayout(bytes.data(), bytes.size(), &layout, &error).ok());
+  ASSERT_FALSE(layout.levels.empty());
+  // Twelve continuation bytes where level 1's frame size starts.
+  std::vector<uint8_t> b(bytes.begin(), bytes.begin() + layout.levels[0].begin);
+  b.insert(b.end(), 12, 0x80);
+  b.insert(b.end(), bytes.begin() + layout.levels[0].begin, bytes.end());
+  EXPECT_FALSE(ReadLayout(b.data(), b.size(), &layout, &error).ok());
+  EXPECT_EQ(error, StreamError::kCorrupt);
+  EXPECT_FALSE(Decode(b.data(), b.size(), DecoderOptions(), &error).ok());
+  EXPECT_EQ(error, StreamError::kCorrupt);
+  DecoderOptions prefix;
+  prefix.allow_prefix = true;
+  EXPECT_FALSE(Decode(b.data(), b.size(), prefix, &error).ok());
+  EXPECT_EQ(error, StreamError::kCorrupt);
+  // A tenth byte with bits beyond 64.
+  ByteWriter w;
+  for (int i = 0; i < 9; ++i) w.PutU8(0xFF);
+  w.PutU8(0x02);
+  ByteReader r(w.data().data(), w.data().size());
+  uint64_t v;
+  EXPECT_TRUE(r.MalformedVarint());
+  EXPECT_FALSE(r.GetVarint(&v));
+}
+
+TEST(CodecTest, AVeryLargeFaceLimitDoesNotOverflowTheChecks) {
+  const auto mesh = Generated(testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true));
+  const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 11);
+  StreamLayout layout;
+  StreamError error;
+  ASSERT_TRUE(ReadLayout(bytes.data(), bytes.size(), &layout, &error).ok());
+  StreamHeader header = layout.header;
+  header.num_faces = uint64_t{1} << 62;
+  header.num_vertices = uint64_t{1} << 63;
+  ByteWriter w;
+  WriteHeader(header, &w);
+  w.PutBytes(bytes.data() + layout.header_bytes, bytes.size() - layout.header_bytes);
+  DecoderOptions options;
+  options.max_faces = UINT64_MAX;
+  EXPECT_FALSE(Decode(w.data().data(), w.data().size(), options, &error).ok());
+  EXPECT_EQ(error, StreamError::kOverLimit);
 }
 
 TEST(CodecTest, ErrorKindsNameWhatIsWrong) {

@@ -80,6 +80,9 @@ draco::Status DecodeBase(const uint8_t *stream, const BaseLayout &layout, Decode
   draco::Decoder draco_decoder;
   auto base_or = draco_decoder.DecodeMeshFromBuffer(&base_buffer);
   if (!base_or.ok()) return Error("base mesh: " + base_or.status().error_msg_string());
+  if (base_buffer.remaining_size() != 0) {
+    return Error("base mesh: " + std::to_string(base_buffer.remaining_size()) + " bytes after the Draco stream");
+  }
   const draco::Mesh &base = *base_or.value();
   const draco::PointAttribute *pos = base.GetNamedAttribute(draco::GeometryAttribute::POSITION);
   if (pos == nullptr || pos->data_type() != draco::DT_INT32 || pos->num_components() != 3) {
@@ -104,6 +107,8 @@ draco::Status DecodeBase(const uint8_t *stream, const BaseLayout &layout, Decode
         x = static_cast<int32_t>((static_cast<uint32_t>(x) << low_bits) | bits);
       }
     }
+    low.EndDecoding();
+    if (low_buffer.remaining_size() != 0) return Error("base low bits: bytes after the last position");
   }
   std::vector<Face> faces(base.num_faces());
   for (uint32_t f = 0; f < base.num_faces(); ++f) {
@@ -158,9 +163,10 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
   StreamLayout layout;
   DRACO_RETURN_IF_ERROR(ReadLayout(data, size, &layout, &kind));
   const StreamHeader &header = layout.header;
-  if (header.num_faces > options.max_faces) {
+  const uint64_t max_faces = std::min<uint64_t>(options.max_faces, kMaxStreamFaces);
+  if (header.num_faces > max_faces) {
     return fail(StreamError::kOverLimit, Error("declares " + std::to_string(header.num_faces) +
-                                               " faces, more than the limit of " + std::to_string(options.max_faces)));
+                                               " faces, more than the limit of " + std::to_string(max_faces)));
   }
   if (header.num_vertices > 3 * header.num_faces + 3) {
     return fail(StreamError::kCorrupt, Error("declares more vertices than its faces use"));
@@ -191,6 +197,9 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
     return fail(StreamError::kCorrupt, Error("the header or the base fails its checksum"));
   }
   DecoderState state(header);
+  if (state.stages.size() != kLevelChunks) {
+    return fail(StreamError::kInvalidArgument, Error("the level stages do not match the level chunks"));
+  }
   draco::Status status = DecodeBase(data, layout.base, &state);
   if (!status.ok()) return fail(StreamError::kCorrupt, status);
   for (int j = 0; j < last; ++j) {

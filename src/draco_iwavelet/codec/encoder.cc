@@ -237,6 +237,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     std::vector<IntPosition> details, predicted;
     std::vector<uint8_t> rounding;
     std::vector<std::unique_ptr<LevelStageEncoder>> stages = MakeLevelStageEncoders(features);
+    if (stages.size() != kLevelChunks) return Error("the level stages do not match the level chunks");
     if (!options.lifting) {
       for (size_t j = 0; j < num_levels; ++j) {
         // Record j's codes need level j only: made here when the next level is still being rebuilt.

@@ -84,12 +84,10 @@ class LevelStageDecoder {
 };
 
 // The stages of a format version, in chunk order: one set per stream and side (a stage may carry state
-// from level to level, as the position stage's adaptive models do).
+// from level to level, as the position stage's adaptive models do). As many as a level has chunks
+// (kLevelChunks, bitstream/format.h: a new stage means a new format version); the drivers check it.
 std::vector<std::unique_ptr<LevelStageEncoder>> MakeLevelStageEncoders(const FormatFeatures &features);
 std::vector<std::unique_ptr<LevelStageDecoder>> MakeLevelStageDecoders(const FormatFeatures &features);
-
-// How many chunks a level holds.
-constexpr size_t kLevelStages = 2;
 
 }  // namespace draco_iwavelet
 

@@ -51,7 +51,11 @@ class ConnectivityStageDecoder final : public LevelStageDecoder {
                    features.rounding_contexts ? level->rounding : nullptr);
       positions.fine_values = level->predicted;
     }
-    return DecodeAndUndoSwaps(features, positions, &in, &sub.mesh);
+    DRACO_RETURN_IF_ERROR(DecodeAndUndoSwaps(features, positions, &in, &sub.mesh));
+    if (in.remaining_size() != 0) {
+      return Error("the connectivity chunk has " + std::to_string(in.remaining_size()) + " bytes after its flags");
+    }
+    return draco::OkStatus();
   }
 
  private:

@@ -42,8 +42,8 @@ void RunAlongside(int threads, Main main_task, A a, B b, bool *out_of_memory) {
   };
   try {
     main_task();
-    if (!thread_a.joinable()) a();
-    if (!thread_b.joinable()) b();
+    if (!thread_a.joinable()) guarded(a)();
+    if (!thread_b.joinable()) guarded(b)();
   } catch (...) {
     join();
     throw;
