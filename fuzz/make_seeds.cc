@@ -6,6 +6,7 @@
 // (the golden streams of testdata/golden are copied into the decode seeds by hand).
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -81,6 +82,9 @@ int main(int argc, char **argv) {
     return 2;
   }
   const std::string decode_dir = argv[1], round_trip_dir = argv[2];
+  std::error_code ec;
+  std::filesystem::create_directories(decode_dir, ec);
+  std::filesystem::create_directories(round_trip_dir, ec);
   bool ok = true;
 
   using Tuning = draco_iwavelet::Encoder::Tuning;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzes the codec with libFuzzer (fuzz/): tools/fuzz.sh MINUTES [decode|round_trip|both]
+# Fuzzes the codec with libFuzzer (fuzz/): tools/fuzz.sh MINUTES [decode|round_trip|both] [--fast]
 #
 # Installs clang 14 and its libFuzzer runtime when missing, configures ./build-fuzz with clang++-14
 # (IWAVELET_BUILD_FUZZERS: ASan + UBSan + libFuzzer; the codec's libraries instrumented for coverage),
@@ -8,16 +8,29 @@
 # seeded from testdata/fuzz/<target> and testdata/fuzz/findings/<target> (the repository's corpora are
 # only read). A crash, timeout or out-of-memory input is copied into testdata/fuzz/findings/<target>/ and
 # the fuzzer restarts for the rest of its minutes. At the end: executions, exec/s, coverage (cov, ft),
-# corpus size and peak RSS from libFuzzer's final statistics, per target. Extra libFuzzer flags:
-# FUZZ_FLAGS="-max_len=4096 ..."; the exit status is 1 when anything was found.
+# corpus size and peak RSS from libFuzzer's final statistics, per target.
+#
+# --fast: the same targets without ASan and UBSan (IWAVELET_FUZZ_SANITIZERS empty), in ./build-fuzz-fast
+# with a corpus of their own there: the round trip runs about 15 times faster, for the properties the
+# targets check themselves (lossless, deterministic, prefixes), not for memory errors.
+#
+# Environment: FUZZ_FORK=N runs N worker processes per target (libFuzzer -fork=N, which also keeps going
+# after a crash, a timeout or an out-of-memory input; its status lines count cov differently and give no
+# final statistics, so the summary has the last status line's executions and no peak RSS); FUZZ_FLAGS="-max_len=4096 ..." passes more flags
+# to libFuzzer. An interrupt (Ctrl-C, or SIGINT to a fuzzer) ends that target's run early with its
+# statistics. The exit status is 1 when anything was found.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-root=$(pwd)
 
-usage() { echo "usage: tools/fuzz.sh MINUTES [decode|round_trip|both]" >&2; exit 2; }
-[ $# -ge 1 ] && [ $# -le 2 ] || usage
-minutes=$1
-which=${2:-both}
+usage() { echo "usage: tools/fuzz.sh MINUTES [decode|round_trip|both] [--fast]" >&2; exit 2; }
+fast=0
+args=()
+for a in "$@"; do
+  if [ "$a" = --fast ]; then fast=1; else args+=("$a"); fi
+done
+[ ${#args[@]} -ge 1 ] && [ ${#args[@]} -le 2 ] || usage
+minutes=${args[0]}
+which=${args[1]:-both}
 [[ "$minutes" =~ ^[0-9]+([.][0-9]+)?$ ]] || usage
 case "$which" in
   decode | round_trip) targets=("$which") ;;
@@ -25,6 +38,8 @@ case "$which" in
   *) usage ;;
 esac
 seconds=$(awk -v m="$minutes" 'BEGIN { s = int(m * 60 + 0.5); print (s < 1 ? 1 : s) }')
+fork=${FUZZ_FORK:-0}
+[[ "$fork" =~ ^[0-9]+$ ]] || { echo "FUZZ_FORK must be a number of workers" >&2; exit 2; }
 
 # clang and libFuzzer (Debian: clang, libclang-rt-14-dev), as tools/setup.sh installs packages.
 if ! command -v clang++-14 > /dev/null ||
@@ -38,12 +53,17 @@ if ! command -v clang++-14 > /dev/null ||
 fi
 tools/setup.sh  # the project's own build dependencies (Draco and the rest)
 
-build=build-fuzz
+if [ "$fast" = 1 ]; then
+  build=build-fuzz-fast sanitizers="" what="libFuzzer, no sanitizers"
+else
+  build=build-fuzz sanitizers="address,undefined" what="libFuzzer, ASan, UBSan"
+fi
 mkdir -p "$build"
-echo "fuzz: configuring and building $build (clang++-14, libFuzzer, ASan, UBSan)"
+echo "fuzz: configuring and building $build (clang++-14, $what)"
 CXX=clang++-14 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIWAVELET_BUILD_FUZZERS=ON \
-  -DIWAVELET_BUILD_TESTS=OFF -DIWAVELET_BUILD_TOOLS=OFF -DIWAVELET_BUILD_BENCHMARKS=OFF \
-  -DIWAVELET_INSTALL=OFF > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
+  "-DIWAVELET_FUZZ_SANITIZERS=$sanitizers" -DIWAVELET_BUILD_TESTS=OFF -DIWAVELET_BUILD_TOOLS=OFF \
+  -DIWAVELET_BUILD_BENCHMARKS=OFF -DIWAVELET_INSTALL=OFF > "$build/configure.log" 2>&1 ||
+  { cat "$build/configure.log"; exit 1; }
 fuzzer_targets=()
 for t in "${targets[@]}"; do fuzzer_targets+=("${t}_fuzzer"); done
 cmake --build "$build" -j "$(nproc)" --target "${fuzzer_targets[@]}" > "$build/build.log" 2>&1 ||
@@ -54,6 +74,9 @@ cmake --build "$build" -j "$(nproc)" --target "${fuzzer_targets[@]}" > "$build/b
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:quarantine_size_mb=32}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 read -r -a extra_flags <<< "${FUZZ_FLAGS:-}"
+if [ "$fork" -gt 0 ]; then
+  extra_flags+=(-fork="$fork" -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
+fi
 
 # Runs one target for $seconds in all, restarting after each finding; writes its summary to
 # $build/logs/<target>.summary.
@@ -73,15 +96,16 @@ run_target() {
     local status=0
     "$build/fuzz/${t}_fuzzer" -rss_limit_mb=512 -timeout=1 -max_total_time="$left" -print_final_stats=1 \
       -artifact_prefix="$artifacts/" "${extra_flags[@]}" "$corpus" "${seeds[@]}" > "$log" 2>&1 || status=$?
-    local n
+    # Executions: the final statistics, or (fork mode, which prints none) the last status line's count.
+    local n line
     n=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-    execs=$((execs + ${n:-0}))
-    local line
     line=$(grep -E '^#[0-9]+.*cov: [0-9]+ ft: [0-9]+' "$log" | tail -1 || true)
+    [ -z "$n" ] && [ -n "$line" ] && n=$(sed -E 's/^#([0-9]+).*/\1/' <<< "$line")
+    execs=$((execs + ${n:-0}))
     if [ -n "$line" ]; then
       cov=$(sed -E 's/.*cov: ([0-9]+).*/\1/' <<< "$line")
       ft=$(sed -E 's/.*ft: ([0-9]+).*/\1/' <<< "$line")
-      corp=$(sed -E 's/.*corp: ([0-9]+\/[0-9]+[a-zA-Z]*).*/\1/' <<< "$line")
+      corp=$(sed -E 's/.*corp: ([0-9]+(\/[0-9]+[a-zA-Z]*)?).*/\1/' <<< "$line")
     fi
     local r
     r=$(sed -n 's/^stat::peak_rss_mb: *//p' "$log" | tail -1)
@@ -99,6 +123,10 @@ run_target() {
       new=$((new + 1))
     done
     found=$((found + new))
+    if grep -q 'libFuzzer: run interrupted' "$log"; then
+      echo "fuzz: $t: interrupted"
+      break
+    fi
     if [ "$status" -ne 0 ] && [ "$new" -eq 0 ]; then
       echo "fuzz: $t: the fuzzer failed (status $status) without an artifact; see $log" >&2
       tail -20 "$log" >&2
