@@ -18,8 +18,7 @@ if(IWAVELET_BUILD_FUZZERS)
   # UBSan stops at the first report (so that libFuzzer records it as a crash); frame pointers and debug
   # information for readable stacks.
   # IWAVELET_FUZZ_SANITIZERS empty: coverage alone, for throughput (the round trip runs about 13 x
-  # faster than under ASan and UBSan; configure a build directory of its own with
-  # -DIWAVELET_FUZZ_SANITIZERS=).
+  # faster than under ASan and UBSan: tools/fuzz.sh MINUTES round_trip --fast).
   set(IWAVELET_FUZZ_SANITIZERS "address,undefined" CACHE STRING "Sanitizers of the fuzzers (empty: none)")
   if(IWAVELET_FUZZ_SANITIZERS)
     set(IWAVELET_SANITIZE_FLAGS -fsanitize=${IWAVELET_FUZZ_SANITIZERS} -fno-sanitize-recover=undefined
