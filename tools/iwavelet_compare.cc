@@ -51,10 +51,6 @@ void Usage(FILE *out) {
 
 int Fail(const std::string &message) { return tools::Fail("iwavelet_compare", message); }
 
-bool EndsWith(const std::string &s, const std::string &suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 // The meshes of a corpus directory: its manifest's 'file' column, or its mesh files in name order.
 bool CorpusMeshes(const std::string &dir, std::vector<std::string> *paths) {
   std::ifstream manifest(dir + "/manifest.tsv");
@@ -88,7 +84,7 @@ bool CorpusMeshes(const std::string &dir, std::vector<std::string> *paths) {
     while (const dirent *e = readdir(d)) {
       const std::string name = e->d_name;
       for (const char *ext : {".ply", ".obj", ".stl", ".glb", ".gltf"}) {
-        if (EndsWith(name, ext)) found.push_back(dir + "/" + name);
+        if (tools::EndsWith(name, ext)) found.push_back(dir + "/" + name);
       }
     }
     closedir(d);

@@ -35,10 +35,6 @@ void Usage(FILE *out) {
 
 int Fail(const std::string &message) { return tools::Fail("iwavelet_decoder", message); }
 
-bool EndsWith(const std::string &s, const std::string &suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 int PrintInfo(const std::string &input, const std::vector<uint8_t> &bytes) {
   StreamError error = StreamError::kNone;
   auto info_or = Inspect(bytes.data(), bytes.size(), &error);
@@ -115,7 +111,7 @@ int main(int argc, char **argv) {
     Usage(stderr);
     return Fail(info ? "-i is required" : "-i and -o are required");
   }
-  if (!output.empty() && !EndsWith(output, ".ply") && !EndsWith(output, ".obj")) {
+  if (!output.empty() && !tools::EndsWith(output, ".ply") && !tools::EndsWith(output, ".obj")) {
     return Fail("cannot write '" + output + "': the extension must be .ply or .obj");
   }
   std::vector<uint8_t> bytes;

@@ -4,7 +4,6 @@
 #define DRACO_IWAVELET_TOOLS_TOOL_COMMON_H_
 
 #include <sys/resource.h>
-#include <sys/stat.h>
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
@@ -15,7 +14,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -34,6 +32,7 @@
 #include "draco/io/obj_encoder.h"
 #include "draco/io/ply_encoder.h"
 #include "draco/mesh/mesh.h"
+#include "draco_iwavelet/mesh/input_check.h"
 
 namespace draco_iwavelet {
 namespace tools {
@@ -192,27 +191,11 @@ bool ParseChoice(const std::string &text, std::initializer_list<std::pair<const 
   return false;
 }
 
-// Reads a whole file; "" on success, else a message naming the file and what is wrong (missing, a
-// directory or other non-regular file, unreadable). Never throws.
+// Reads a whole file (mesh/input_check.h's ReadRegularFile: a directory, a FIFO or a missing file is
+// refused by name); "" on success, else the message. Never throws.
 inline std::string ReadFile(const std::string &path, std::vector<uint8_t> *bytes) {
-  struct stat info {};
-  if (stat(path.c_str(), &info) != 0) return "cannot read '" + path + "': " + std::strerror(errno);
-  if (S_ISDIR(info.st_mode)) return "cannot read '" + path + "': it is a directory";
-  if (!S_ISREG(info.st_mode)) return "cannot read '" + path + "': not a regular file";
-  std::FILE *file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) return "cannot read '" + path + "': " + std::strerror(errno);
-  bytes->clear();
-  try {
-    bytes->resize(static_cast<size_t>(info.st_size));
-  } catch (const std::bad_alloc &) {
-    std::fclose(file);
-    return "cannot read '" + path + "': too large for memory";
-  }
-  const size_t got = bytes->empty() ? 0 : std::fread(bytes->data(), 1, bytes->size(), file);
-  const bool failed = std::ferror(file) != 0;
-  std::fclose(file);
-  if (failed || got != bytes->size()) return "cannot read '" + path + "': read error";
-  return "";
+  const draco::Status read = ReadRegularFile(path, bytes);
+  return read.ok() ? std::string() : read.error_msg_string();
 }
 
 // Writes to path.partial and renames it over path only when complete.
@@ -241,18 +224,18 @@ inline bool WriteFileAtomically(const std::string &path, const std::string &text
   return WriteFileAtomically(path, text.data(), text.size());
 }
 
+inline bool EndsWith(const std::string &s, const std::string &suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 // Writes a mesh as PLY or OBJ (by the extension) through Draco's writers, atomically; "" on success, else
 // a message naming the file.
 inline std::string WriteMeshFile(const std::string &path, const draco::Mesh &mesh) {
-  const auto ends_with = [&path](const char *suffix) {
-    const size_t n = std::strlen(suffix);
-    return path.size() >= n && path.compare(path.size() - n, n, suffix) == 0;
-  };
   draco::EncoderBuffer buffer;
   bool ok = false;
-  if (ends_with(".ply")) {
+  if (EndsWith(path, ".ply")) {
     ok = draco::PlyEncoder().EncodeToBuffer(mesh, &buffer);
-  } else if (ends_with(".obj")) {
+  } else if (EndsWith(path, ".obj")) {
     ok = draco::ObjEncoder().EncodeToBuffer(mesh, &buffer);
   } else {
     return "cannot write '" + path + "': the extension must be .ply or .obj";

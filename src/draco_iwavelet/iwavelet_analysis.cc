@@ -21,17 +21,9 @@ draco::Status Invalid(const std::string &message) { return draco::Status(draco::
 // Draco's edgebreaker bytes of the base with 1-bit positions.
 size_t BaseEdgebreakerBytes(const Hierarchy &hierarchy, const IndexedMesh &mesh) {
   std::vector<Face> base_faces = hierarchy.base_faces;
-  std::vector<uint32_t> compact(mesh.positions.size(), UINT32_MAX);
-  std::vector<Position> base_positions;
-  for (Face &t : base_faces) {
-    for (VertexIndex &v : t) {
-      if (compact[v.value()] == UINT32_MAX) {
-        compact[v.value()] = static_cast<uint32_t>(base_positions.size());
-        base_positions.push_back(mesh.positions[v.value()]);
-      }
-      v = VertexIndex(compact[v.value()]);
-    }
-  }
+  const std::vector<uint32_t> sources = RenumberByFirstUse(static_cast<uint32_t>(mesh.positions.size()), &base_faces);
+  std::vector<Position> base_positions(sources.size());
+  for (size_t v = 0; v < sources.size(); ++v) base_positions[v] = mesh.positions[sources[v]];
   const std::unique_ptr<draco::Mesh> base = ToDracoMesh(base_positions, base_faces);
   draco::Encoder encoder;
   encoder.SetSpeedOptions(0, 0);

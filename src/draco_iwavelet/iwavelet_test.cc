@@ -149,12 +149,14 @@ void ExpectEveryPrefixDecodes(const std::vector<uint8_t> &bytes) {
   for (const LevelRange &l : info.value().levels) level_end.push_back(l.end);
   ASSERT_EQ(level_end.back(), bytes.size());
   std::vector<std::vector<PositionTriangle>> levels;
+  std::vector<uint32_t> level_points;
   for (int k = 0; k <= num_levels; ++k) {
     Decoder decoder;
     decoder.SetMaxLevel(k);
     auto decoded = decoder.Decode(bytes.data(), bytes.size());
     ASSERT_TRUE(decoded.ok());
     levels.push_back(TrianglesOf(*decoded.value()));
+    level_points.push_back(decoded.value()->num_points());
   }
   int expected = -1;
   for (size_t n = 0; n <= bytes.size(); ++n) {
@@ -177,7 +179,10 @@ void ExpectEveryPrefixDecodes(const std::vector<uint8_t> &bytes) {
     if (expected < num_levels && decoder.last_info().next_level_end != 0) {
       ASSERT_EQ(decoder.last_info().next_level_end, level_end[expected + 1]) << n << " bytes";
     }
-    // Decoding is the expensive part; each level's mesh is compared once, at its first prefix.
+    // Every prefix gives the level's size; its triangles (the expensive comparison) are compared once,
+    // at the level's first prefix.
+    ASSERT_EQ(decoded.value()->num_faces(), levels[expected].size()) << n << " bytes";
+    ASSERT_EQ(decoded.value()->num_points(), level_points[expected]) << n << " bytes";
     if (n == level_end[expected]) {
       ASSERT_TRUE(TrianglesOf(*decoded.value()) == levels[expected]) << n;
     }

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <vector>
 
+#include "draco/compression/config/compression_shared.h"
 #include "draco/core/decoder_buffer.h"
 #include "draco/core/encoder_buffer.h"
 
@@ -126,6 +127,14 @@ class ByteReader {
   const uint8_t *p_;
   const uint8_t *end_;
 };
+
+// A chunk's bytes as a Draco buffer, for Draco's bit and symbol decoders (which need the mesh bitstream
+// version: with the default 0, DecodeSymbols fails and RAnsBitDecoder misreads its size field).
+inline draco::DecoderBuffer DracoDecoderBuffer(const uint8_t *data, size_t size) {
+  draco::DecoderBuffer buffer;
+  buffer.Init(reinterpret_cast<const char *>(data), size, draco::kDracoMeshBitstreamVersion);
+  return buffer;
+}
 
 // The same chunk framing on Draco's buffers (the connectivity code's sections).
 inline void PutChunk(const uint8_t *chunk, size_t size, draco::EncoderBuffer *out) {

@@ -131,19 +131,11 @@ draco::Status EncodeBase(const Hierarchy &h, const std::vector<IntPosition> &val
 // decoder numbers it, which Draco's size hardly depends on).
 draco::StatusOr<size_t> BaseBytesEstimate(const std::vector<Face> &faces, const std::vector<IntPosition> &values,
                                           int compression_level, int low_bits) {
-  std::vector<uint32_t> compact(values.size(), UINT32_MAX);
-  std::vector<IntPosition> base_values;
   std::vector<Face> base_faces = faces;
-  for (Face &t : base_faces) {
-    for (VertexIndex &v : t) {
-      if (compact[v.value()] == UINT32_MAX) {
-        compact[v.value()] = static_cast<uint32_t>(base_values.size());
-        IntPosition value = values[v.value()];
-        for (int32_t &x : value) x >>= low_bits;
-        base_values.push_back(value);
-      }
-      v = VertexIndex(compact[v.value()]);
-    }
+  const std::vector<uint32_t> sources = RenumberByFirstUse(static_cast<uint32_t>(values.size()), &base_faces);
+  std::vector<IntPosition> base_values(sources.size());
+  for (size_t v = 0; v < sources.size(); ++v) {
+    for (int i = 0; i < 3; ++i) base_values[v][i] = values[sources[v]][i] >> low_bits;
   }
   int used = 0;
   DRACO_ASSIGN_OR_RETURN(const std::vector<char> bytes,

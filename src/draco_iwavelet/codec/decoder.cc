@@ -5,8 +5,8 @@
 #include <string>
 
 #include "draco/compression/bit_coders/direct_bit_decoder.h"
-#include "draco/compression/config/compression_shared.h"
 #include "draco/compression/decode.h"
+#include "draco_iwavelet/bitstream/byte_io.h"
 #include "draco_iwavelet/bitstream/checksum.h"
 #include "draco_iwavelet/bitstream/layout.h"
 #include "draco_iwavelet/codec/codec_shared.h"
@@ -19,12 +19,6 @@ namespace {
 
 draco::Status Error(const std::string &message) {
   return draco::Status(draco::Status::DRACO_ERROR, "iwavelet stream: " + message);
-}
-
-draco::DecoderBuffer ChunkBuffer(const uint8_t *data, size_t size) {
-  draco::DecoderBuffer buffer;
-  buffer.Init(reinterpret_cast<const char *>(data), size, draco::kDracoMeshBitstreamVersion);
-  return buffer;
 }
 
 // What the decoder holds between levels: the level decoded last, and the stages with their state.
@@ -96,7 +90,7 @@ draco::Status DecodeBase(const uint8_t *stream, const BaseLayout &layout, Decode
   for (uint32_t p = 0; p < base.num_points(); ++p) pos->GetMappedValue(draco::PointIndex(p), values[p].data());
   const int low_bits = BaseLowBits(header.quantization_bits);
   if (low_bits > 0) {
-    draco::DecoderBuffer low_buffer = ChunkBuffer(stream + layout.low_bits.offset, layout.low_bits.size);
+    draco::DecoderBuffer low_buffer = DracoDecoderBuffer(stream + layout.low_bits.offset, layout.low_bits.size);
     draco::DirectBitDecoder low;
     if (!low.StartDecoding(&low_buffer)) return Error("base low bits: truncated");
     for (IntPosition &v : values) {
@@ -180,7 +174,9 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
   }
   DecodedMesh out;
   out.num_levels = static_cast<int>(header.num_levels);
-  int last = options.max_level < 0 ? out.num_levels : std::min(options.max_level, out.num_levels);
+  // The levels the call asks for, and of them the ones it decodes (a prefix: those it holds whole).
+  const int wanted = options.max_level < 0 ? out.num_levels : std::min(options.max_level, out.num_levels);
+  int last = wanted;
   const int whole = static_cast<int>(layout.levels.size());
   if (whole < last) {
     if (!options.allow_prefix) {
@@ -217,8 +213,7 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
   }
   out.level = last;
   out.bytes_used = last == 0 ? layout.base.end : layout.levels[last - 1].end;
-  const int wanted = options.max_level < 0 ? out.num_levels : std::min(options.max_level, out.num_levels);
-  if (last < wanted) out.next_level_end = last < whole ? layout.levels[last].end : layout.next_part_end;
+  if (last < wanted) out.next_level_end = layout.next_part_end;  // last == whole: the next level is cut short
   QuantizationParams quantization;
   quantization.bits = header.quantization_bits;
   quantization.origin = header.origin;

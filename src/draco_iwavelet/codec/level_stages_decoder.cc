@@ -1,8 +1,8 @@
 // The decoding halves of the level stages (level_stages.h).
 #include <string>
 
-#include "draco/compression/config/compression_shared.h"
 #include "draco/core/decoder_buffer.h"
+#include "draco_iwavelet/bitstream/byte_io.h"
 #include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/codec/level_stages.h"
 #include "draco_iwavelet/hierarchy/subdivision_cases.h"
@@ -11,12 +11,6 @@ namespace draco_iwavelet {
 namespace {
 
 draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
-
-draco::DecoderBuffer ChunkBuffer(const uint8_t *data, size_t size) {
-  draco::DecoderBuffer buffer;
-  buffer.Init(reinterpret_cast<const char *>(data), size, draco::kDracoMeshBitstreamVersion);
-  return buffer;
-}
 
 // Whether the stream's connectivity contexts or geometry coder read the new vertices' predictions (0.2 on).
 bool UsesPredictions(const FormatFeatures &features) {
@@ -30,7 +24,7 @@ class ConnectivityStageDecoder final : public LevelStageDecoder {
   draco::Status Decode(LevelState *level, const uint8_t *chunk, size_t size) override {
     const FormatFeatures &features = *level->features;
     const CornerTable &coarse = *level->coarse;
-    draco::DecoderBuffer in = ChunkBuffer(chunk, size);
+    draco::DecoderBuffer in = DracoDecoderBuffer(chunk, size);
     ConnectivityPositions positions = {level->coarse_values, nullptr, coarse.num_vertices()};
     DRACO_RETURN_IF_ERROR(DecodeCodes(features, coarse, positions, &in, &codes_));
     uint64_t fine_faces = 0;
@@ -74,7 +68,7 @@ class PositionStageDecoder final : public LevelStageDecoder {
     const bool predictions = UsesPredictions(features);
     if (!features.context_geometry) {
       // 0.1: Draco's symbol coder, no context.
-      draco::DecoderBuffer buffer = ChunkBuffer(chunk, size);
+      draco::DecoderBuffer buffer = DracoDecoderBuffer(chunk, size);
       DRACO_RETURN_IF_ERROR(DecodeDetails(level->parents->size(), &buffer, &details_));
     } else {
       DRACO_RETURN_IF_ERROR(coder_.Decode(

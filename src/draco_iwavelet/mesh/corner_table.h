@@ -33,6 +33,24 @@ using draco::VertexIndex;
 // Three vertex indices of an oriented triangle.
 using Face = std::array<VertexIndex, 3>;
 
+// Renumbers the vertices of *faces 0, 1, ... in order of first use (faces in order, corners in order) and
+// returns, for each new vertex, its old index (each below num_vertices): the faces of a sub-mesh over
+// vertices of their own.
+inline std::vector<uint32_t> RenumberByFirstUse(uint32_t num_vertices, std::vector<Face> *faces) {
+  std::vector<uint32_t> new_index(num_vertices, UINT32_MAX), old_index;
+  for (Face &t : *faces) {
+    for (VertexIndex &v : t) {
+      uint32_t &n = new_index[v.value()];
+      if (n == UINT32_MAX) {
+        n = static_cast<uint32_t>(old_index.size());
+        old_index.push_back(v.value());
+      }
+      v = VertexIndex(n);
+    }
+  }
+  return old_index;
+}
+
 inline CornerIndex Next(CornerIndex c) {
   const uint32_t v = c.value();
   return CornerIndex(v % 3 == 2 ? v - 2 : v + 1);

@@ -80,7 +80,8 @@ std::string PointIndexText(uint32_t p) {
 }
 
 // The whole of a regular file.
-draco::Status ReadWholeFile(const std::string &path, std::vector<char> *data) {
+template <class Byte>
+draco::Status ReadWholeFile(const std::string &path, std::vector<Byte> *data) {
   std::error_code error;
   const uintmax_t size = std::filesystem::file_size(path, error);
   if (error) return IoError("cannot read the file: " + error.message());
@@ -798,6 +799,13 @@ draco::Status CheckRegularFile(const std::string &path) {
   FILE *file = std::fopen(path.c_str(), "rb");
   if (file == nullptr) return IoError("cannot read " + Quoted(path) + ": " + std::strerror(errno));
   std::fclose(file);
+  return draco::OkStatus();
+}
+
+draco::Status ReadRegularFile(const std::string &path, std::vector<uint8_t> *bytes) {
+  DRACO_RETURN_IF_ERROR(CheckRegularFile(path));
+  const draco::Status read = ReadWholeFile(path, bytes);
+  if (!read.ok()) return draco::Status(read.code(), Quoted(path) + ": " + read.error_msg_string());
   return draco::OkStatus();
 }
 

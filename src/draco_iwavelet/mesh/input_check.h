@@ -32,6 +32,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "draco/core/status.h"
 #include "draco/core/status_or.h"
@@ -60,6 +61,10 @@ draco::Status CheckMeshForEncoding(const draco::Mesh &mesh);
 // regular file (a FIFO, a socket or a device)", "cannot read 'PATH': Permission denied" (or whatever the
 // system says). The file can still change before it is read.
 draco::Status CheckRegularFile(const std::string &path);
+
+// The whole of `path`, a regular file (CheckRegularFile), into *bytes; the messages of a failure start with
+// the path in quotes. Allocates the file's size once.
+draco::Status ReadRegularFile(const std::string &path, std::vector<uint8_t> *bytes);
 
 // Draco's reader for the file's extension (LowercaseFileExtension), checked before it runs: for PLY
 // (ASCII and binary little endian), OBJ and STL, a scan of the file with Draco's own parsing rules, in
