@@ -33,6 +33,8 @@ add_library(iwavelet_decoding
   src/draco_iwavelet/bitstream/format.cc
   src/draco_iwavelet/bitstream/header.cc
   src/draco_iwavelet/bitstream/layout.cc
+  src/draco_iwavelet/attributes/attribute_quantization.cc
+  src/draco_iwavelet/attributes/attribute_coder.cc
   src/draco_iwavelet/mesh/corner_table.cc
   src/draco_iwavelet/mesh/draco_conversion.cc
   src/draco_iwavelet/hierarchy/subdivision_cases.cc
@@ -47,6 +49,7 @@ add_library(iwavelet_decoding
 )
 # The whole codec (draco_iwavelet::iwavelet): the encoder on top of the decoder.
 add_library(iwavelet
+  src/draco_iwavelet/mesh/corner_matching.cc
   src/draco_iwavelet/mesh/draco_cleanup.cc
   src/draco_iwavelet/mesh/input_check.cc
   src/draco_iwavelet/hierarchy/level_parts.cc
@@ -90,7 +93,7 @@ endif()
 
 # Mesh generators shared by tests, benchmarks and tools (icosphere, torus, genus-n, marching cubes).
 if(IWAVELET_BUILD_TOOLS OR IWAVELET_BUILD_TESTS OR IWAVELET_BUILD_BENCHMARKS OR IWAVELET_BUILD_FUZZERS)
-add_library(iwavelet_testdata STATIC testdata/generators.cc testdata/draco_reference.cc
+add_library(iwavelet_testdata STATIC testdata/generators.cc testdata/draco_reference.cc testdata/attribute_meshes.cc
             src/draco_iwavelet/wavelet/lifting_reference.cc)
 target_include_directories(iwavelet_testdata PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(iwavelet_testdata PUBLIC iwavelet)
@@ -128,6 +131,7 @@ if(IWAVELET_BUILD_TESTS)
     src/draco_iwavelet/hierarchy/inverse_subdivision_test.cc
     src/draco_iwavelet/hierarchy/hierarchy_test.cc
     src/draco_iwavelet/codec/codec_test.cc
+    src/draco_iwavelet/codec/attribute_test.cc
     src/draco_iwavelet/iwavelet_test.cc
     src/draco_iwavelet/entropy/geometry_coder_test.cc
     src/draco_iwavelet/entropy/range_coder_test.cc

@@ -15,8 +15,9 @@
 //   DRACO_ASSIGN_OR_RETURN(std::unique_ptr<draco::Mesh> decoded, decoder.DecodeMeshFromBuffer(&in));
 //
 // What is coded: the positions and triangles of the mesh, as Draco's edgebreaker round trip at the same
-// quantization keeps them (docs/input.md); the decoded positions are the floats Draco's decoder returns.
-// Other attributes are not coded yet (they are dropped, and EncodeStats says which).
+// quantization keeps them (docs/input.md), and every other attribute per corner (normals, texture
+// coordinates, colours, generic, tangents, joints, weights, with their seams); the decoded values are the
+// ones Draco's decoder returns at the same settings, and every level of a stream has all of them.
 //
 // Thread safety: Encoder and Decoder objects hold only their settings and the last call's statistics;
 // calls on different objects may run concurrently. The free functions are safe to call from any thread.
@@ -26,6 +27,7 @@
 #ifndef DRACO_IWAVELET_IWAVELET_H_
 #define DRACO_IWAVELET_IWAVELET_H_
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -44,7 +46,7 @@ namespace draco_iwavelet {
 
 // The format version the encoder writes (docs/bitstream.md); decoders read 0.1 up to it.
 constexpr int kFormatVersionMajor = 0;
-constexpr int kFormatVersionMinor = 5;
+constexpr int kFormatVersionMinor = 6;
 
 // How much of the hierarchy a stream keeps: the trade between size and progressiveness.
 enum class Progression : uint8_t {
@@ -58,6 +60,14 @@ enum class Progression : uint8_t {
 
 struct EncodeOptions {
   int position_quantization_bits = 11;  // 1..30, as draco_encoder -qp
+  // Per attribute type besides POSITION (indexed by draco::GeometryAttribute::Type): the bits of Draco's
+  // quantization of its float attributes (normals in Draco's octahedral coordinates), as draco_encoder's
+  // -qn -qc -qt -qg and draco_transcoder's -qtg -qw; the decoded values are Draco's at the same bits. 0
+  // carries the floats exactly; a negative value drops the type's attributes. Integer attributes (joints,
+  // integer colours, ...) are carried exactly. Defaults: draco_transcoder's (normal 8, colour 8, texture
+  // coordinates 10, generic 8, tangent 8, weights 8).
+  std::array<int, draco::GeometryAttribute::NAMED_ATTRIBUTES_COUNT> attribute_quantization_bits = {11, 8, 8, 10, 8,
+                                                                                                   8,  8, 8, 8};
   // Draco's compression level 0..10 for the embedded base mesh; kAutoCompressionLevel: the smaller of
   // Draco's streams at 7 and at 10.
   static constexpr int kAutoCompressionLevel = -1;
@@ -81,7 +91,10 @@ struct EncodeStats {
   // level_end_bytes[k]: the stream's length up to the end of level k (0: header and base): all that a
   // decoder needs to reconstruct level k.
   std::vector<size_t> level_end_bytes;
-  // Attributes of the input other than positions, which this version does not code.
+  // Per attribute coded besides the positions (in the stream's order): its type and its bytes (base and
+  // every level); the types of the attributes dropped (by a negative bit count, or by format 0.5 or older).
+  std::vector<draco::GeometryAttribute::Type> attribute_types;
+  std::vector<size_t> attribute_bytes;
   std::vector<draco::GeometryAttribute::Type> dropped_attributes;
   // The encoder's choices: the wavelet predictor ("butterfly" or "midpoint"), whether the hierarchy
   // splits edges near their midpoints only, and the share of far splits that decided it; the part size
@@ -98,7 +111,8 @@ class Encoder {
  public:
   Encoder() = default;
 
-  // As draco::Encoder. Only POSITION is coded; other types are accepted and ignored until attributes are.
+  // As draco::Encoder, for POSITION and every other type (EncodeOptions::attribute_quantization_bits;
+  // a negative value drops the type's attributes).
   void SetAttributeQuantization(draco::GeometryAttribute::Type type, int quantization_bits);
   // As draco::Encoder: compression_level = 10 - encoding_speed for the base mesh (0..10; the decoding
   // speed is not used).
@@ -183,7 +197,8 @@ class Decoder {
 // A stream's header and layout, read without decoding it (from any prefix that holds the header).
 struct LevelRange {
   size_t begin = 0, end = 0;                          // the level's bytes in the stream
-  size_t connectivity_bytes = 0, geometry_bytes = 0;  // its two chunks
+  size_t connectivity_bytes = 0, geometry_bytes = 0;  // its connectivity and position chunks
+  size_t attribute_bytes = 0;                         // its attribute chunks (0.6 on)
 };
 struct StreamInfo {
   int version_major = 0, version_minor = 0;

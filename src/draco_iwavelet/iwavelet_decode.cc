@@ -1,6 +1,8 @@
 // The facade's decoding half (iwavelet.h): Decoder and Inspect, in the decoder-only library.
+#include <algorithm>
 #include <string>
 
+#include "draco_iwavelet/attributes/attribute_quantization.h"
 #include "draco_iwavelet/bitstream/layout.h"
 #include "draco_iwavelet/codec/decoder.h"
 #include "draco_iwavelet/iwavelet.h"
@@ -11,6 +13,69 @@ namespace {
 
 draco::Status InvalidArgument(const std::string &message) {
   return draco::Status(draco::Status::INVALID_PARAMETER, message);
+}
+
+// The decoded level as a draco::Mesh: one point per distinct corner (vertex and the value of every
+// attribute), the attributes' values as Draco's decoder gives them back.
+draco::StatusOr<std::unique_ptr<draco::Mesh>> ToDracoMesh(const DecodedMesh &d) {
+  if (d.attributes.empty()) return draco_iwavelet::ToDracoMesh(d.mesh.positions, d.mesh.faces);
+  const size_t num_attributes = d.attributes.size(), width = num_attributes + 1;
+  const uint32_t num_corners = static_cast<uint32_t>(3 * d.mesh.faces.size());
+  for (const AttributeState &a : d.attributes) {
+    if (a.corner_value.size() != num_corners) return draco::Status(draco::Status::DRACO_ERROR, "attributes lost");
+  }
+  // Per corner its key (vertex, then each attribute's value); points are the distinct keys.
+  std::vector<uint32_t> keys(size_t{num_corners} * width);
+  for (uint32_t c = 0; c < num_corners; ++c) {
+    keys[c * width] = d.mesh.faces[c / 3][c % 3].value();
+    for (size_t i = 0; i < num_attributes; ++i) keys[c * width + 1 + i] = d.attributes[i].corner_value[c];
+  }
+  std::vector<uint32_t> order(num_corners);
+  for (uint32_t c = 0; c < num_corners; ++c) order[c] = c;
+  const auto less = [&](uint32_t a, uint32_t b) {
+    return std::lexicographical_compare(&keys[a * width], &keys[a * width] + width, &keys[b * width],
+                                        &keys[b * width] + width);
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<uint32_t> point(num_corners), first_corner;
+  for (uint32_t k = 0; k < num_corners; ++k) {
+    if (k == 0 || less(order[k - 1], order[k])) first_corner.push_back(order[k]);
+    point[order[k]] = static_cast<uint32_t>(first_corner.size() - 1);
+  }
+  const uint32_t num_points = static_cast<uint32_t>(first_corner.size());
+  auto mesh = std::make_unique<draco::Mesh>();
+  mesh->set_num_points(num_points);
+  draco::GeometryAttribute ga;
+  ga.Init(draco::GeometryAttribute::POSITION, nullptr, 3, draco::DT_FLOAT32, false, sizeof(Position), 0);
+  draco::PointAttribute *pos =
+      mesh->attribute(mesh->AddAttribute(ga, false, static_cast<uint32_t>(d.mesh.positions.size())));
+  for (uint32_t v = 0; v < d.mesh.positions.size(); ++v) {
+    pos->SetAttributeValue(draco::AttributeValueIndex(v), d.mesh.positions[v].data());
+  }
+  pos->SetExplicitMapping(num_points);
+  for (uint32_t p = 0; p < num_points; ++p) {
+    pos->SetPointMapEntry(draco::PointIndex(p), draco::AttributeValueIndex(keys[first_corner[p] * width]));
+  }
+  for (size_t i = 0; i < num_attributes; ++i) {
+    const AttributeDescriptor &desc = d.attribute_descriptors[i];
+    const AttributeState &a = d.attributes[i];
+    const size_t count = a.values.size() / desc.coded_components();
+    DRACO_ASSIGN_OR_RETURN(std::unique_ptr<draco::PointAttribute> attribute,
+                           MakeDracoAttribute(desc, a.values.data(), count));
+    attribute->SetExplicitMapping(num_points);
+    for (uint32_t p = 0; p < num_points; ++p) {
+      attribute->SetPointMapEntry(draco::PointIndex(p),
+                                  draco::AttributeValueIndex(keys[first_corner[p] * width + 1 + i]));
+    }
+    const int id = mesh->AddAttribute(std::move(attribute));
+    mesh->attribute(id)->set_unique_id(desc.unique_id);
+  }
+  mesh->SetNumFaces(d.mesh.faces.size());
+  for (uint32_t f = 0; f < d.mesh.faces.size(); ++f) {
+    mesh->SetFace(draco::FaceIndex(f), {draco::PointIndex(point[3 * f]), draco::PointIndex(point[3 * f + 1]),
+                                        draco::PointIndex(point[3 * f + 2])});
+  }
+  return mesh;
 }
 
 }  // namespace
@@ -37,7 +102,9 @@ draco::StatusOr<std::unique_ptr<draco::Mesh>> Decoder::Run(const uint8_t *data, 
   info_.num_levels = d.num_levels;
   info_.bytes_used = d.bytes_used;
   info_.next_level_end = d.next_level_end;
-  return ToDracoMesh(d.mesh.positions, d.mesh.faces);
+  auto mesh = ToDracoMesh(d);
+  if (!mesh.ok()) info_.error = StreamError::kCorrupt;
+  return mesh;
 }
 
 draco::StatusOr<std::unique_ptr<draco::Mesh>> Decoder::Decode(const uint8_t *data, size_t size) {
@@ -87,7 +154,9 @@ draco::StatusOr<StreamInfo> Inspect(const uint8_t *data, size_t size, StreamErro
   info.base_complete = layout.base_complete;
   info.base_end = layout.base.end;
   for (const LevelLayout &level : layout.levels) {
-    info.levels.push_back({level.begin, level.end, level.chunks[0].size, level.chunks[1].size});
+    size_t attribute_bytes = 0;
+    for (size_t i = kLevelChunks; i < level.chunks.size(); ++i) attribute_bytes += level.chunks[i].size;
+    info.levels.push_back({level.begin, level.end, level.chunks[0].size, level.chunks[1].size, attribute_bytes});
   }
   info.next_part_end = layout.next_part_end;
   info.trailing_bytes = layout.trailing_bytes;

@@ -3,6 +3,7 @@
 #include <new>
 #include <string>
 
+#include "draco_iwavelet/attributes/attribute_quantization.h"
 #include "draco_iwavelet/codec/encoder.h"
 #include "draco_iwavelet/iwavelet.h"
 #include "draco_iwavelet/iwavelet_tuning.h"
@@ -29,8 +30,15 @@ draco::StatusOr<EncoderOptions> CodecOptions(const EncodeOptions &options, const
   if (options.threads < 1 || options.threads > 64) {
     return InvalidArgument("threads must be 1 to 64, not " + std::to_string(options.threads));
   }
-  if (tuning.format_minor != 4 && tuning.format_minor != kFormatVersionMinor) {
-    return InvalidArgument("the encoder writes format 0.4 or 0." + std::to_string(kFormatVersionMinor));
+  if (tuning.format_minor < 4 || tuning.format_minor > kFormatVersionMinor) {
+    return InvalidArgument("the encoder writes format 0.4 to 0." + std::to_string(kFormatVersionMinor));
+  }
+  for (int type = 1; type < draco::GeometryAttribute::NAMED_ATTRIBUTES_COUNT; ++type) {
+    const int bits = options.attribute_quantization_bits[type];
+    if (bits > 30) {
+      return InvalidArgument(AttributeTypeName(type) + " quantization must be at most 30 bits, not " +
+                             std::to_string(bits));
+    }
   }
   EncoderOptions o;
   o.quantization_bits = options.position_quantization_bits;
@@ -40,6 +48,9 @@ draco::StatusOr<EncoderOptions> CodecOptions(const EncodeOptions &options, const
   o.threads = options.threads;
   o.checksums = options.checksums;
   o.format_minor = tuning.format_minor;
+  for (int type = 1; type < draco::GeometryAttribute::NAMED_ATTRIBUTES_COUNT; ++type) {
+    o.attribute_bits[type] = options.attribute_quantization_bits[type];
+  }
   using Drop = EncoderOptions::DropCoarseLevels;
   switch (options.progression) {
     case Progression::kAuto:
@@ -75,7 +86,11 @@ draco::StatusOr<EncoderOptions> CodecOptions(const EncodeOptions &options, const
 }  // namespace
 
 void Encoder::SetAttributeQuantization(draco::GeometryAttribute::Type type, int quantization_bits) {
-  if (type == draco::GeometryAttribute::POSITION) options_.position_quantization_bits = quantization_bits;
+  if (type == draco::GeometryAttribute::POSITION) {
+    options_.position_quantization_bits = quantization_bits;
+  } else if (type > draco::GeometryAttribute::POSITION && type < draco::GeometryAttribute::NAMED_ATTRIBUTES_COUNT) {
+    options_.attribute_quantization_bits[type] = quantization_bits;
+  }
 }
 
 void Encoder::SetSpeedOptions(int encoding_speed, int /*decoding_speed*/) {
@@ -121,10 +136,11 @@ draco::Status Encoder::EncodeMeshToBuffer(const draco::Mesh &mesh, draco::Encode
   stats.cleanup_seconds = codec_stats.cleanup_seconds;
   stats.hierarchy_seconds = codec_stats.hierarchy_seconds;
   stats.coding_seconds = codec_stats.coding_seconds;
-  for (int32_t i = 0; i < mesh.num_attributes(); ++i) {
-    const draco::GeometryAttribute::Type type = mesh.attribute(i)->attribute_type();
-    if (type != draco::GeometryAttribute::POSITION) stats.dropped_attributes.push_back(type);
+  for (size_t i = 0; i < codec_stats.attributes.size(); ++i) {
+    stats.attribute_types.push_back(static_cast<draco::GeometryAttribute::Type>(codec_stats.attributes[i].type));
+    stats.attribute_bytes.push_back(codec_stats.attribute_bytes[i]);
   }
+  stats.dropped_attributes = codec_stats.dropped_attributes;
   if (!out_buffer->Encode(bytes.data(), bytes.size())) return draco::Status(draco::Status::DRACO_ERROR, "cannot write");
   stats.encode_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats_ = std::move(stats);

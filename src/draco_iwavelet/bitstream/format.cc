@@ -16,6 +16,7 @@ draco::StatusOr<FormatFeatures> FeaturesOfVersion(uint8_t major, uint8_t minor) 
   features.fan_split_contexts = minor >= 3;
   features.rounding_contexts = minor >= 4;
   features.level_frames = minor >= 5;
+  features.attributes = minor >= 6;
   return features;
 }
 

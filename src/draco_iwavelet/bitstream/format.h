@@ -14,15 +14,18 @@ namespace draco_iwavelet {
 
 constexpr char kMagic[4] = {'I', 'W', 'V', 'L'};
 constexpr uint8_t kVersionMajor = 0;
-// The version the encoder writes by default. A decoder reads 0.1 to 0.5.
-constexpr uint8_t kVersionMinor = 5;
+// The version the encoder writes by default. A decoder reads 0.1 to 0.6.
+constexpr uint8_t kVersionMinor = 6;
 constexpr uint8_t kOldestVersionMinor = 1;
 constexpr uint32_t kMaxLevels = 64;
 // No stream has more faces, whatever a decoder's limit: Draco and the corner tables count corners in
 // 32-bit integers (3 faces + 3 stays below 2^31).
 constexpr uint64_t kMaxStreamFaces = 0x7fffffff / 3 - 1;
-// The chunks of a level, one per stage of codec/level_stages.h: connectivity, then positions.
+// The chunks of a level, one per stage of codec/level_stages.h: connectivity, then positions, then (0.6
+// on) one per attribute of the header.
 constexpr size_t kLevelChunks = 2;
+// Attributes besides the positions a stream may declare (0.6 on).
+constexpr size_t kMaxAttributes = 32;
 // The embedded Draco base stream carries positions at no more than this many bits (Draco's symbol coder
 // slows down sharply on larger values); the bits below follow in a chunk of their own.
 constexpr int kBaseDracoBits = 16;
@@ -50,6 +53,10 @@ struct FormatFeatures {
   // connectivity and geometry chunks (so a loader knows a level's size from its first bytes), and, when
   // the checksum flag is set, a CRC-32 after the base and after every level (bitstream/checksum.h).
   bool level_frames = true;
+  // 0.6 on: the header lists the attributes besides the positions (bitstream/header.h), the base has one
+  // more chunk with their base values, and each level frame one more chunk per attribute
+  // (attributes/attribute_coder.h).
+  bool attributes = true;
 };
 
 // The features of version major.minor; an error naming the version for one this decoder does not read.

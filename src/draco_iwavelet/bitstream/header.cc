@@ -4,6 +4,9 @@
 #include <cstring>
 #include <string>
 
+#include "draco/attributes/geometry_attribute.h"
+#include "draco/core/draco_types.h"
+
 namespace draco_iwavelet {
 namespace {
 
@@ -29,6 +32,96 @@ void WriteHeader(const StreamHeader &header, ByteWriter *out) {
   out->PutVarint(header.num_vertices);
   out->PutVarint(header.num_faces);
   out->PutVarint(header.num_levels);
+  if (header.version_minor < 6) return;
+  out->PutVarint(header.attributes.size());
+  for (const AttributeDescriptor &a : header.attributes) {
+    out->PutU8(a.type);
+    out->PutU8(a.data_type);
+    out->PutU8(a.components);
+    out->PutU8(a.normalized ? 1 : 0);
+    out->PutVarint(a.unique_id);
+    out->PutU8(static_cast<uint8_t>(a.transform));
+    out->PutU8(a.bits);
+    if (a.transform == AttributeTransform::kQuantization) {
+      for (int i = 0; i < a.components; ++i) out->PutF32(a.min[i]);
+      out->PutF32(a.range);
+    }
+  }
+}
+
+bool IsCodedDataType(uint8_t data_type) {
+  switch (data_type) {
+    case draco::DT_INT8:
+    case draco::DT_UINT8:
+    case draco::DT_INT16:
+    case draco::DT_UINT16:
+    case draco::DT_INT32:
+    case draco::DT_UINT32:
+    case draco::DT_FLOAT32:
+    case draco::DT_BOOL:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The attribute list of 0.6 on; each descriptor checked on its own.
+static draco::Status ReadAttributes(ByteReader *in, StreamHeader *h, StreamError *error) {
+  const auto truncated = [error] { return Failure(StreamError::kTruncated, "truncated header", error); };
+  const auto corrupt = [error](size_t i, const std::string &what) {
+    return Failure(StreamError::kCorrupt, "attribute " + std::to_string(i) + ": " + what, error);
+  };
+  uint64_t count = 0;
+  if (in->MalformedVarint()) return Failure(StreamError::kCorrupt, "a malformed attribute count", error);
+  if (!in->GetVarint(&count)) return truncated();
+  if (count > kMaxAttributes) {
+    return Failure(StreamError::kOverLimit,
+                   "declares " + std::to_string(count) + " attributes, more than " + std::to_string(kMaxAttributes),
+                   error);
+  }
+  h->attributes.resize(static_cast<size_t>(count));
+  for (size_t i = 0; i < h->attributes.size(); ++i) {
+    AttributeDescriptor &a = h->attributes[i];
+    uint8_t normalized = 0, transform = 0;
+    uint64_t unique_id = 0;
+    if (!in->GetU8(&a.type) || !in->GetU8(&a.data_type) || !in->GetU8(&a.components) || !in->GetU8(&normalized)) {
+      return truncated();
+    }
+    if (in->MalformedVarint()) return corrupt(i, "a malformed unique id");
+    if (!in->GetVarint(&unique_id) || !in->GetU8(&transform) || !in->GetU8(&a.bits)) return truncated();
+    if (a.type == draco::GeometryAttribute::POSITION || a.type >= draco::GeometryAttribute::NAMED_ATTRIBUTES_COUNT) {
+      return corrupt(i, "type " + std::to_string(a.type) + " is not an attribute this format codes");
+    }
+    if (!IsCodedDataType(a.data_type)) return corrupt(i, "data type " + std::to_string(a.data_type) + " not coded");
+    if (a.components < 1 || a.components > 4) return corrupt(i, std::to_string(a.components) + " components");
+    if (normalized > 1 || transform > 2 || unique_id > UINT32_MAX) return corrupt(i, "a field out of range");
+    a.normalized = normalized == 1;
+    a.unique_id = static_cast<uint32_t>(unique_id);
+    a.transform = static_cast<AttributeTransform>(transform);
+    const bool is_float = a.data_type == draco::DT_FLOAT32;
+    switch (a.transform) {
+      case AttributeTransform::kNone:
+        if (a.bits != 0) return corrupt(i, "bits without a transform");
+        break;
+      case AttributeTransform::kQuantization:
+        if (!is_float || a.bits < 1 || a.bits > 30) return corrupt(i, "a quantization that Draco does not make");
+        for (int c = 0; c < a.components; ++c) {
+          if (!in->GetF32(&a.min[c])) return truncated();
+        }
+        if (!in->GetF32(&a.range)) return truncated();
+        for (int c = 0; c < a.components; ++c) {
+          if (!std::isfinite(a.min[c])) return corrupt(i, "quantization parameters are not finite");
+        }
+        if (!std::isfinite(a.range)) return corrupt(i, "quantization parameters are not finite");
+        break;
+      case AttributeTransform::kOctahedron:
+        if (!is_float || a.components != 3 || a.bits < 2 || a.bits > 30) {
+          return corrupt(i, "an octahedral transform that Draco does not make");
+        }
+        break;
+    }
+  }
+  return draco::OkStatus();
 }
 
 draco::Status ReadHeader(ByteReader *in, StreamHeader *header, StreamError *error) {
@@ -76,6 +169,7 @@ draco::Status ReadHeader(ByteReader *in, StreamHeader *header, StreamError *erro
                    "declares " + std::to_string(h.num_levels) + " levels, more than " + std::to_string(kMaxLevels),
                    error);
   }
+  if (h.features.attributes) DRACO_RETURN_IF_ERROR(ReadAttributes(in, &h, error));
   *header = h;
   *error = StreamError::kNone;
   return draco::OkStatus();

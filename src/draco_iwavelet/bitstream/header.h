@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "draco/core/status.h"
 #include "draco_iwavelet/bitstream/byte_io.h"
@@ -17,6 +18,29 @@ namespace draco_iwavelet {
 constexpr uint8_t kFlagChecksums = 1;
 constexpr uint8_t kKnownFlags = kFlagChecksums;
 
+// How an attribute's values are coded (0.6 on): as integers, one per coded component.
+enum class AttributeTransform : uint8_t {
+  kNone = 0,          // the values themselves: integers as they are, 32-bit floats as their bit patterns
+  kQuantization = 1,  // Draco's AttributeQuantizationTransform: origin `min`, `range`, `bits`
+  kOctahedron = 2,    // Draco's AttributeOctahedronTransform of unit 3-vectors: two coordinates of `bits`
+};
+
+// One attribute besides the positions, as the header declares it: what the decoder gives back (Draco's
+// type, data type and components, its unique id) and how its values are coded.
+struct AttributeDescriptor {
+  uint8_t type = 0;        // draco::GeometryAttribute::Type, not POSITION
+  uint8_t data_type = 0;   // draco::DataType of the decoded values
+  uint8_t components = 0;  // 1..4 (3 for kOctahedron)
+  bool normalized = false;
+  uint32_t unique_id = 0;
+  AttributeTransform transform = AttributeTransform::kNone;
+  uint8_t bits = 0;  // kQuantization: 1..30; kOctahedron: 2..30; kNone: 0
+  std::array<float, 4> min = {0, 0, 0, 0};
+  float range = 0;
+
+  int coded_components() const { return transform == AttributeTransform::kOctahedron ? 2 : components; }
+};
+
 struct StreamHeader {
   uint8_t version_major = kVersionMajor;
   uint8_t version_minor = kVersionMinor;
@@ -27,13 +51,17 @@ struct StreamHeader {
   // Draco's quantization of the positions: origin (minimum per axis) and range.
   std::array<float, 3> origin = {0, 0, 0};
   float range = 0;
-  uint64_t num_vertices = 0, num_faces = 0;  // of the finest level
-  uint64_t num_levels = 0;                   // after the base, at most kMaxLevels
+  uint64_t num_vertices = 0, num_faces = 0;     // of the finest level
+  uint64_t num_levels = 0;                      // after the base, at most kMaxLevels
+  std::vector<AttributeDescriptor> attributes;  // 0.6 on, at most kMaxAttributes
   // What the version codes differently (set by ReadHeader; WriteHeader writes the version above).
   FormatFeatures features;
 
   bool checksums() const { return (flags & kFlagChecksums) != 0; }
 };
+
+// The data types whose values a stream can carry (8 to 32-bit integers, bool, 32-bit float).
+bool IsCodedDataType(uint8_t data_type);
 
 // Appends the header in the layout of header.version_minor (no flags byte before 0.5).
 void WriteHeader(const StreamHeader &header, ByteWriter *out);

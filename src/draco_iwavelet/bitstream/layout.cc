@@ -42,15 +42,22 @@ draco::Status ReadLayout(const uint8_t *data, size_t size, StreamLayout *layout,
   const auto base_end_after = [&](size_t chunk_end) {
     return chunk_end == 0 ? 0 : (chunk_end > SIZE_MAX - checksum_bytes ? SIZE_MAX : chunk_end + checksum_bytes);
   };
-  layout->next_part_end = low ? 0 : base_end_after(ChunkEnd(data, in));
+  const bool more = low || !h.attributes.empty();  // chunks after the Draco stream
+  layout->next_part_end = more ? 0 : base_end_after(ChunkEnd(data, in));
   if (in.MalformedVarint()) return Malformed("base mesh", error);
   if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
   base.mesh = SpanOf(data, chunk, chunk_size);
   if (low) {
-    layout->next_part_end = base_end_after(ChunkEnd(data, in));
+    layout->next_part_end = h.attributes.empty() ? base_end_after(ChunkEnd(data, in)) : 0;
     if (in.MalformedVarint()) return Malformed("base low bits", error);
     if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
     base.low_bits = SpanOf(data, chunk, chunk_size);
+  }
+  if (!h.attributes.empty()) {
+    layout->next_part_end = base_end_after(ChunkEnd(data, in));
+    if (in.MalformedVarint()) return Malformed("base attributes", error);
+    if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
+    base.attributes = SpanOf(data, chunk, chunk_size);
   }
   if (checksums) {
     layout->next_part_end = static_cast<size_t>(in.position() - data) + 4;
@@ -61,12 +68,14 @@ draco::Status ReadLayout(const uint8_t *data, size_t size, StreamLayout *layout,
   layout->base_complete = true;
 
   layout->levels.reserve(static_cast<size_t>(h.num_levels));
+  const size_t num_chunks = kLevelChunks + h.attributes.size();
   for (uint64_t j = 0; j < h.num_levels; ++j) {
     LevelLayout level;
+    level.chunks.resize(num_chunks);
     level.begin = static_cast<size_t>(in.position() - data);
     ByteReader body = in;
     if (h.features.level_frames) {
-      // One chunk holding the two, then the checksum.
+      // One chunk holding the level's chunks, then the checksum.
       const size_t frame_end = ChunkEnd(data, in);
       layout->next_part_end =
           frame_end == 0 || !checksums ? frame_end : (frame_end > SIZE_MAX - 4 ? SIZE_MAX : frame_end + 4);

@@ -934,16 +934,18 @@ TEST(CodecTest, NearMidpointHierarchyIsTriedWhereManySplitsLieFar) {
   }
 }
 
-TEST(CodecTest, GoldenStreamsOfFormats02To04KeepDecoding) {
+TEST(CodecTest, GoldenStreamsOfFormats02To05KeepDecoding) {
   // Written from the genus-3 surface below at qp 12 by earlier encoders: genus3_24_qp12_v0.2.iwv by format
   // 0.2's first (butterfly, 12 levels), genus3_24_qp12_v0.2_midpoint.iwv by its last (the position-guided
   // hierarchy and the midpoint predictor), genus3_24_qp12_v0.3.iwv by the last of format 0.3,
-  // genus3_24_qp12_v0.4.iwv by the last of format 0.4. Frozen: they must keep decoding to Draco's round trip.
+  // genus3_24_qp12_v0.4.iwv by the last of format 0.4, genus3_24_qp12_v0.5.iwv by the last of 0.5.
+  // Frozen: they must keep decoding to Draco's round trip.
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
   const std::pair<const char *, uint8_t> goldens[] = {{"genus3_24_qp12_v0.2.iwv", 2},
                                                       {"genus3_24_qp12_v0.2_midpoint.iwv", 2},
                                                       {"genus3_24_qp12_v0.3.iwv", 3},
-                                                      {"genus3_24_qp12_v0.4.iwv", 4}};
+                                                      {"genus3_24_qp12_v0.4.iwv", 4},
+                                                      {"genus3_24_qp12_v0.5.iwv", 5}};
   for (const auto &[name, minor] : goldens) {
     SCOPED_TRACE(name);
     const std::vector<uint8_t> golden = Golden(name);
@@ -970,13 +972,16 @@ TEST(CodecTest, EncoderWritesTheGoldenStream) {
   EXPECT_EQ(encoded, golden);
 }
 
-TEST(CodecTest, EncoderStillWritesTheFrozenFormat04Stream) {
+TEST(CodecTest, EncoderStillWritesTheFrozenFormat04And05Streams) {
   // The encoder writes 0.4 on request (no level frames, no checksums), byte for byte as 0.4's last encoder.
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
   EncoderOptions options;
   options.quantization_bits = 12;
   options.format_minor = 4;
   EXPECT_EQ(EncodeOrDie(*mesh, options), Golden("genus3_24_qp12_v0.4.iwv"));
+  // And 0.5 (level frames and checksums, no attributes), byte for byte as 0.5's last encoder.
+  options.format_minor = 5;
+  EXPECT_EQ(EncodeOrDie(*mesh, options), Golden("genus3_24_qp12_v0.5.iwv"));
 }
 
 // Every mesh of the corpus manifest (boundaries, many components, non-manifold edges and vertices, flipped

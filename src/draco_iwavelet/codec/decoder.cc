@@ -23,7 +23,8 @@ draco::Status Error(const std::string &message) {
 
 // What the decoder holds between levels: the level decoded last, and the stages with their state.
 struct DecoderState {
-  explicit DecoderState(const StreamHeader &h) : header(h), stages(MakeLevelStageDecoders(h.features)) {}
+  explicit DecoderState(const StreamHeader &h)
+      : header(h), stages(MakeLevelStageDecoders(h.features, h.attributes)), attributes(h.attributes.size()) {}
   const StreamHeader &header;
   CornerTable mesh;
   std::vector<IntPosition> values;
@@ -32,7 +33,31 @@ struct DecoderState {
   SubdivisionResult subdivided;
   std::vector<IntPosition> predicted;
   std::vector<uint8_t> rounding;
+  std::vector<AttributeState> attributes;  // per attribute of the header, at the level decoded last
+  std::vector<uint32_t> face_parent;
 };
+
+// The base's attribute chunk: one chunk per attribute stage, in order.
+draco::Status DecodeBaseAttributes(const uint8_t *stream, const BaseLayout &layout, DecoderState *state) {
+  LevelState base;
+  base.features = &state->header.features;
+  base.fine = &state->mesh;
+  base.fine_positions = &state->values;
+  base.attributes = &state->attributes;
+  ByteReader in(stream + layout.attributes.offset, layout.attributes.size);
+  for (size_t i = kLevelChunks; i < state->stages.size(); ++i) {
+    const uint8_t *chunk;
+    size_t size;
+    if (!state->stages[i]->CodesBase() || !in.GetChunk(&chunk, &size)) {
+      return Error("base attributes: fewer chunks than attributes");
+    }
+    const draco::Status status = state->stages[i]->DecodeBase(&base, chunk, size);
+    if (!status.ok())
+      return Error("base attribute " + std::to_string(i - kLevelChunks) + ": " + status.error_msg_string());
+  }
+  if (in.remaining() != 0) return Error("base attributes: bytes after the last attribute");
+  return draco::OkStatus();
+}
 
 // The counts the embedded Draco stream declares, checked against the header's before Draco's decoder
 // allocates for them: Draco 1.5.5 sizes its corner table by the face count it reads (bounded only by
@@ -133,6 +158,9 @@ draco::Status DecodeLevel(const std::string &where, const uint8_t *stream, const
   level.max_vertices = header.num_vertices;
   level.values = &state->values;
   level.subdivided = &state->subdivided;
+  level.fine_positions = &state->values;  // the position stage makes them level j's
+  if (!state->attributes.empty()) level.face_parent_out = &state->face_parent;
+  level.attributes = &state->attributes;
   for (size_t i = 0; i < state->stages.size(); ++i) {
     const ChunkSpan &chunk = layout.chunks[i];
     const draco::Status status = state->stages[i]->Decode(&level, stream + chunk.offset, chunk.size);
@@ -193,10 +221,11 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
     return fail(StreamError::kCorrupt, Error("the header or the base fails its checksum"));
   }
   DecoderState state(header);
-  if (state.stages.size() != kLevelChunks) {
+  if (state.stages.size() != kLevelChunks + header.attributes.size()) {
     return fail(StreamError::kInvalidArgument, Error("the level stages do not match the level chunks"));
   }
   draco::Status status = DecodeBase(data, layout.base, &state);
+  if (status.ok() && !header.attributes.empty()) status = DecodeBaseAttributes(data, layout.base, &state);
   if (!status.ok()) return fail(StreamError::kCorrupt, status);
   for (int j = 0; j < last; ++j) {
     const LevelLayout &level = layout.levels[j];
@@ -222,6 +251,8 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
   if (!positions.ok()) return fail(StreamError::kCorrupt, positions.status());
   out.mesh.positions = std::move(positions).value();
   out.mesh.faces = state.mesh.Faces();
+  out.attribute_descriptors = header.attributes;
+  out.attributes = std::move(state.attributes);
   return out;
 }
 

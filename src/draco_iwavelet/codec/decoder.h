@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "draco/core/status_or.h"
+#include "draco_iwavelet/bitstream/header.h"
 #include "draco_iwavelet/bitstream/stream_error.h"
+#include "draco_iwavelet/codec/level_stages.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 
 namespace draco_iwavelet {
@@ -27,7 +29,12 @@ struct DecoderOptions {
 };
 
 struct DecodedMesh {
-  IndexedMesh mesh;       // positions dequantized exactly as Draco's decoder does
+  IndexedMesh mesh;  // positions dequantized exactly as Draco's decoder does
+  // The attributes besides the positions (0.6 on): as the header declares them, and per attribute the
+  // value of every corner of mesh.faces (corner 3 f + k) and the values, still as coded integers
+  // (MakeDracoAttribute, attributes/attribute_quantization.h, gives Draco's floats).
+  std::vector<AttributeDescriptor> attribute_descriptors;
+  std::vector<AttributeState> attributes;
   int level = 0;          // the level decoded (0 = base)
   int num_levels = 0;     // in the stream
   size_t bytes_used = 0;  // the stream's bytes up to the end of that level

@@ -16,6 +16,7 @@
 #include "draco_iwavelet/codec/level_stages.h"
 #include "draco_iwavelet/codec/rebuild_progress.h"
 #include "draco_iwavelet/codec/run_alongside.h"
+#include "draco_iwavelet/mesh/corner_matching.h"
 #include "draco_iwavelet/mesh/draco_cleanup.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "draco_iwavelet/wavelet/lifting.h"
@@ -52,20 +53,69 @@ struct LevelRecord {
   std::vector<uint8_t> codes;
 };
 
-// The chunks of every level coded with one predictor; level_ends[j] is where level j + 1 ends.
+// The chunks of every level coded with one predictor: chunks[j][i] is stage i's of record j (the
+// attribute stages' are added once the predictor is chosen).
 struct CodedLevels {
-  ByteWriter chunks;
-  std::vector<size_t> level_ends;
-  std::array<size_t, kLevelChunks> stage_bytes{};  // the chunks of each stage, in all levels
+  std::vector<std::vector<std::vector<uint8_t>>> chunks;
+  // With the update step: lifted[j], level j's positions as the decoder has them (the attributes are
+  // predicted from them).
+  std::vector<std::vector<IntPosition>> lifted;
+  size_t bytes() const {
+    size_t n = 0;
+    for (const auto &level : chunks) {
+      for (const auto &chunk : level) n += chunk.size();
+    }
+    return n;
+  }
+  size_t stage_bytes(size_t stage) const {
+    size_t n = 0;
+    for (const auto &level : chunks) n += stage < level.size() ? level[stage].size() : 0;
+    return n;
+  }
 };
+
+// The attributes as the encoder codes them: per attribute its descriptor, its distinct values, and the
+// value of every corner of the clean-up's mesh (mesh/draco_cleanup.h).
+struct EncoderAttributes {
+  std::vector<AttributeDescriptor> descriptors;
+  std::vector<std::vector<int32_t>> values;
+  std::vector<std::vector<uint32_t>> corner_values;
+};
+
+// Level j's value per corner from level j + 1's: coarse corner (F, v) takes the value of v's corner in
+// the first fine face that came from F and holds v (each fine face comes from one coarse face, so a
+// wedge that does not change keeps its value); where swaps left no such face, the value of v's first
+// fine corner.
+void CoarseCornerValues(const CornerTable &coarse, const CornerTable &fine, const std::vector<uint32_t> &face_parent,
+                        const std::vector<uint32_t> &fine_value, std::vector<uint32_t> *coarse_value) {
+  coarse_value->assign(coarse.num_corners(), UINT32_MAX);
+  const uint32_t first_new = coarse.num_vertices();
+  for (uint32_t f = 0; f < fine.num_faces(); ++f) {
+    const CornerIndex first = FirstCorner(FaceIndex(face_parent[f]));
+    for (uint32_t k = 0; k < 3; ++k) {
+      const VertexIndex v = fine.Vertex(CornerIndex(3 * f + k));
+      if (v.value() >= first_new) continue;
+      for (uint32_t i = 0; i < 3; ++i) {
+        uint32_t &value = (*coarse_value)[first.value() + i];
+        if (coarse.Vertex(first + i) == v && value == UINT32_MAX) value = fine_value[3 * f + k];
+      }
+    }
+  }
+  for (uint32_t c = 0; c < coarse.num_corners(); ++c) {
+    uint32_t &value = (*coarse_value)[c];
+    if (value == UINT32_MAX) value = fine_value[fine.VertexCorner(coarse.Vertex(CornerIndex(c))).value()];
+  }
+}
 
 // The stream from its parts: header, base (and its checksum), the levels coded with `predictor`; stats,
 // when given, gets everything but the clean-up.
 std::vector<uint8_t> AssembleStream(const Hierarchy &h, const CornerTable &table, const QuantizationParams &params,
                                     const FormatFeatures &features, const EncoderOptions &options, Predictor predictor,
                                     const std::vector<uint8_t> &base_bytes, const std::vector<uint8_t> &base_low_bytes,
-                                    const CodedLevels &coded, int base_compression_level, uint32_t base_vertices,
-                                    EncoderStats *stats) {
+                                    const std::vector<AttributeDescriptor> &attributes,
+                                    const std::vector<uint8_t> &base_attribute_bytes,
+                                    const std::vector<size_t> &attribute_bytes, const CodedLevels &coded,
+                                    int base_compression_level, uint32_t base_vertices, EncoderStats *stats) {
   // Vertices without faces are not coded (Draco drops them too).
   uint32_t referenced = 0;
   for (uint32_t v = 0; v < table.num_vertices(); ++v) referenced += !table.IsIsolated(VertexIndex(v));
@@ -80,16 +130,29 @@ std::vector<uint8_t> AssembleStream(const Hierarchy &h, const CornerTable &table
   header.num_vertices = referenced;
   header.num_faces = table.num_faces();
   header.num_levels = h.levels.size();
+  header.attributes = attributes;
   ByteWriter out;
   WriteHeader(header, &out);
   const size_t header_bytes = out.data().size();
   out.PutChunk(base_bytes);
   if (BaseLowBits(params.bits) > 0) out.PutChunk(base_low_bytes);
+  if (!attributes.empty()) out.PutChunk(base_attribute_bytes);
   if (header.checksums()) out.PutU32(Crc32(out.data().data(), out.data().size()));
   std::vector<size_t> prefix_bytes = {out.data().size()};
-  for (const size_t end : coded.level_ends) prefix_bytes.push_back(prefix_bytes.front() + end);
-  out.PutBytes(coded.chunks.data().data(), coded.chunks.data().size());
-  const size_t connectivity_bytes = coded.stage_bytes[0], geometry_bytes = coded.stage_bytes[1];
+  for (const auto &level : coded.chunks) {
+    if (features.level_frames) {
+      // One frame holding the stages' chunks, then its checksum (bitstream/layout.h).
+      ByteWriter frame;
+      for (const auto &chunk : level) frame.PutChunk(chunk);
+      const size_t begin = out.data().size();
+      out.PutChunk(frame.data());
+      if (header.checksums()) out.PutU32(Crc32(out.data().data() + begin, out.data().size() - begin));
+    } else {
+      for (const auto &chunk : level) out.PutChunk(chunk);
+    }
+    prefix_bytes.push_back(out.data().size());
+  }
+  const size_t connectivity_bytes = coded.stage_bytes(0), geometry_bytes = coded.stage_bytes(1);
 
   if (stats != nullptr) {
     stats->vertices = referenced;
@@ -103,6 +166,8 @@ std::vector<uint8_t> AssembleStream(const Hierarchy &h, const CornerTable &table
     stats->geometry_bytes = geometry_bytes;
     stats->total_bytes = out.data().size();
     stats->prefix_bytes = std::move(prefix_bytes);
+    stats->attributes = attributes;
+    stats->attribute_bytes = attribute_bytes;
     stats->predictor = predictor;
     stats->base_compression_level = base_compression_level;
   }
@@ -114,6 +179,7 @@ std::vector<uint8_t> AssembleStream(const Hierarchy &h, const CornerTable &table
 draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const CornerTable &table,
                                                       const QuantizationParams &params,
                                                       const std::vector<IntPosition> &values,
+                                                      const EncoderAttributes &attributes,
                                                       const FormatFeatures &features, const EncoderOptions &options,
                                                       EncoderStats *stats) {
   std::vector<uint8_t> base_bytes, base_low_bytes;
@@ -124,8 +190,9 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
 
   const size_t num_levels = h.levels.size();
   std::vector<LevelRecord> records(num_levels);
-  CornerTable finest;                      // the input in this numbering
-  std::vector<IntPosition> finest_values;  // and its values
+  CornerTable finest;                            // the input in this numbering
+  std::vector<IntPosition> finest_values;        // and its values
+  std::vector<VertexIndex> finest_input_vertex;  // and the input vertex of each of its vertices
   const uint32_t base_vertices = base.mesh.num_vertices();
   // After the rebuild's visit of level L, L + 1 items are ready: records 0 .. L - 1 are complete, and level
   // L's own mesh, values and codes are in records[L] (in `finest` for the finest level), all that a coding
@@ -150,6 +217,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     for (uint32_t v = 0; v < n; ++v) level_values[v] = values[level.input_vertex[v].value()];
     if (l == num_levels) {
       finest = std::move(level.mesh);
+      if (!attributes.descriptors.empty()) finest_input_vertex = std::move(level.input_vertex);
     } else {
       // A copy: the rebuild subdivides this level next, while the codings of the record below read it.
       records[l].coarse = level.mesh;
@@ -211,32 +279,17 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     };
     level.fine_values = fine_values;
     level.details = details;
-    ByteWriter frame;
-    std::vector<uint8_t> chunk;
-    for (size_t i = 0; i < stages->size(); ++i) {
-      DRACO_RETURN_IF_ERROR((*stages)[i]->Encode(&level, &chunk));
-      frame.PutChunk(chunk);
-      coded->stage_bytes[i] += chunk.size();
-    }
-    if (features.level_frames) {
-      // One frame holding the stages' chunks, then its checksum (bitstream/layout.h).
-      const size_t begin = coded->chunks.data().size();
-      coded->chunks.PutChunk(frame.data());
-      if (options.checksums) {
-        const uint8_t *bytes = coded->chunks.data().data() + begin;
-        coded->chunks.PutU32(Crc32(bytes, coded->chunks.data().size() - begin));
-      }
-    } else {
-      coded->chunks.PutBytes(frame.data().data(), frame.data().size());
-    }
-    coded->level_ends.push_back(coded->chunks.data().size());
+    std::vector<std::vector<uint8_t>> chunks(kLevelChunks);
+    for (size_t i = 0; i < kLevelChunks; ++i) DRACO_RETURN_IF_ERROR((*stages)[i]->Encode(&level, &chunks[i]));
+    coded->chunks.push_back(std::move(chunks));
     return draco::OkStatus();
   };
   // Every level with one predictor, coarse to fine, each as soon as the rebuild has it and the next.
   auto code_levels = [&](Predictor predictor, CodedLevels *coded) -> draco::Status {
     std::vector<IntPosition> details, predicted;
     std::vector<uint8_t> rounding;
-    std::vector<std::unique_ptr<LevelStageEncoder>> stages = MakeLevelStageEncoders(features);
+    // The attribute stages run once the predictor is chosen (code_attributes).
+    std::vector<std::unique_ptr<LevelStageEncoder>> stages = MakeLevelStageEncoders(features, {});
     if (stages.size() != kLevelChunks) return Error("the level stages do not match the level chunks");
     if (!options.lifting) {
       for (size_t j = 0; j < num_levels; ++j) {
@@ -275,6 +328,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       DRACO_RETURN_IF_ERROR(code_level(j, predictor, lifted[j], nullptr, &level_details[j], &lifted_codes, &stages,
                                        &predicted, &rounding, coded));
     }
+    coded->lifted = std::move(lifted);
     return draco::OkStatus();
   };
   // The butterfly predicts smooth, evenly sampled surfaces better, the midpoint flat CAD parts and uneven
@@ -294,13 +348,84 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   if (out_of_memory) return Error("out of memory while coding the levels");
   DRACO_RETURN_IF_ERROR(status);
   DRACO_RETURN_IF_ERROR(other_status);
-  if (both && other_coded.chunks.data().size() < coded.chunks.data().size()) {
+  if (both && other_coded.bytes() < coded.bytes()) {
     predictor = other;
     coded = std::move(other_coded);
   }
 
-  return AssembleStream(h, table, params, features, options, predictor, base_bytes, base_low_bytes, coded,
-                        base_compression_level, base_vertices, stats);
+  // The attributes: every level's value per corner, from the finest level down, then the base's chunk
+  // and one chunk per attribute and level, all through the attribute stages.
+  const size_t num_attributes = attributes.descriptors.size();
+  std::vector<uint8_t> base_attribute_bytes;
+  std::vector<size_t> attribute_bytes(num_attributes, 0);
+  if (num_attributes > 0) {
+    std::vector<Face> finest_faces = finest.Faces();
+    for (Face &t : finest_faces) {
+      for (VertexIndex &v : t) v = finest_input_vertex[v.value()];
+    }
+    auto match = MatchCorners(finest_faces, table.Faces());
+    if (!match.ok()) return Error("the rebuilt mesh lost a face of the input: " + match.status().error_msg_string());
+    // corner_values[a][j]: attribute a's value per corner of level j (j = num_levels: the finest).
+    std::vector<std::vector<std::vector<uint32_t>>> corner_values(num_attributes);
+    std::vector<std::vector<uint32_t>> face_parents(num_levels);
+    for (size_t j = 0; j < num_levels; ++j) FaceParents(records[j].coarse_codes, &face_parents[j]);
+    const auto level_mesh = [&](size_t j) -> const CornerTable & {
+      return j < num_levels ? records[j].coarse : finest;
+    };
+    for (size_t a = 0; a < num_attributes; ++a) {
+      std::vector<std::vector<uint32_t>> &levels = corner_values[a];
+      levels.resize(num_levels + 1);
+      levels[num_levels].resize(match.value().size());
+      for (size_t c = 0; c < match.value().size(); ++c) {
+        levels[num_levels][c] = attributes.corner_values[a][match.value()[c]];
+      }
+      for (size_t j = num_levels; j-- > 0;) {
+        CoarseCornerValues(records[j].coarse, level_mesh(j + 1), face_parents[j], levels[j + 1], &levels[j]);
+      }
+    }
+    // Level j's positions as the decoder has them when it codes the level's attributes.
+    const auto level_positions = [&](size_t j) -> const std::vector<IntPosition> & {
+      if (j == num_levels) return finest_values;
+      return options.lifting && j > 0 ? coded.lifted[j] : records[j].coarse_values;
+    };
+    std::vector<std::unique_ptr<LevelStageEncoder>> stages = MakeLevelStageEncoders(features, attributes.descriptors);
+    if (stages.size() != kLevelChunks + num_attributes) return Error("the level stages do not match the attributes");
+    std::vector<AttributeLevelValues> level_values(num_attributes);
+    LevelState base;
+    base.features = &features;
+    base.fine = &level_mesh(0);
+    base.fine_positions = &level_positions(0);
+    base.attribute_values = &level_values;
+    ByteWriter base_chunks;
+    std::vector<uint8_t> chunk;
+    for (size_t a = 0; a < num_attributes; ++a) {
+      level_values[a] = {&attributes.values[a], nullptr, corner_values[a][0].data()};
+      DRACO_RETURN_IF_ERROR(stages[kLevelChunks + a]->EncodeBase(&base, &chunk));
+      base_chunks.PutChunk(chunk);
+      attribute_bytes[a] += chunk.size();
+    }
+    base_attribute_bytes = base_chunks.data();
+    for (size_t j = 0; j < num_levels; ++j) {
+      LevelState level;
+      level.features = &features;
+      level.coarse = &records[j].coarse;
+      level.fine = &level_mesh(j + 1);
+      level.parents = &records[j].parents;
+      level.face_parent = &face_parents[j];
+      level.fine_positions = &level_positions(j + 1);
+      level.attribute_values = &level_values;
+      for (size_t a = 0; a < num_attributes; ++a) {
+        level_values[a] = {&attributes.values[a], corner_values[a][j].data(), corner_values[a][j + 1].data()};
+        DRACO_RETURN_IF_ERROR(stages[kLevelChunks + a]->Encode(&level, &chunk));
+        attribute_bytes[a] += chunk.size();
+        coded.chunks[j].push_back(chunk);
+      }
+    }
+  }
+
+  return AssembleStream(h, table, params, features, options, predictor, base_bytes, base_low_bytes,
+                        attributes.descriptors, base_attribute_bytes, attribute_bytes, coded, base_compression_level,
+                        base_vertices, stats);
 }
 
 }  // namespace
@@ -323,8 +448,42 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   // What Draco's edgebreaker keeps of the input (faces with a repeated vertex dropped, non-manifold places
   // split), quantized over the input's own range as Draco quantizes it.
   Clock::time_point start = Clock::now();
+  if (options.format_minor < 4 || options.format_minor > kVersionMinor) {
+    return Error("the encoder writes format 0.4 to 0." + std::to_string(kVersionMinor));
+  }
+  DRACO_ASSIGN_OR_RETURN(const FormatFeatures features,
+                         FeaturesOfVersion(kVersionMajor, static_cast<uint8_t>(options.format_minor)));
+  // The attributes besides the positions, quantized as Draco quantizes them (formats before 0.6: none).
+  std::vector<draco::GeometryAttribute::Type> dropped;
+  std::vector<QuantizedAttribute> quantized;
+  if (features.attributes) {
+    DRACO_ASSIGN_OR_RETURN(quantized, QuantizeAttributes(input, options.attribute_bits, &dropped));
+    if (quantized.size() > kMaxAttributes) {
+      return Error("the mesh has " + std::to_string(quantized.size()) +
+                   " attributes besides its positions, more than " + std::to_string(kMaxAttributes));
+    }
+  } else {
+    for (int32_t i = 0; i < input.num_attributes(); ++i) {
+      const draco::GeometryAttribute::Type type = input.attribute(i)->attribute_type();
+      if (type != draco::GeometryAttribute::POSITION) dropped.push_back(type);
+    }
+  }
   CleanupStats cleanup;
-  DRACO_ASSIGN_OR_RETURN(const IndexedMesh mesh, CleanUpAsDraco(input, &cleanup));
+  std::vector<uint32_t> input_corners;
+  DRACO_ASSIGN_OR_RETURN(const IndexedMesh mesh,
+                         CleanUpAsDraco(input, &cleanup, quantized.empty() ? nullptr : &input_corners));
+  EncoderAttributes attributes;
+  for (QuantizedAttribute &q : quantized) {
+    std::vector<uint32_t> corner_values(input_corners.size());
+    for (size_t c = 0; c < input_corners.size(); ++c) {
+      const draco::PointIndex p = input.face(draco::FaceIndex(input_corners[c] / 3))[input_corners[c] % 3];
+      corner_values[c] = q.point_value[p.value()];
+    }
+    attributes.descriptors.push_back(q.descriptor);
+    attributes.values.push_back(std::move(q.values));
+    attributes.corner_values.push_back(std::move(corner_values));
+  }
+  quantized.clear();
   DRACO_ASSIGN_OR_RETURN(const QuantizationParams params, ComputeQuantization(input, options.quantization_bits));
   DRACO_ASSIGN_OR_RETURN(const std::vector<IntPosition> values, Quantize(params, mesh.positions));
   auto table_or = CornerTable::Create(static_cast<uint32_t>(mesh.positions.size()), mesh.faces, options.threads);
@@ -334,11 +493,6 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   const double cleanup_seconds = SecondsSince(start);
   double hierarchy_seconds = 0, coding_seconds = 0;
 
-  if (options.format_minor < 4 || options.format_minor > kVersionMinor) {
-    return Error("the encoder writes format 0.4 or 0." + std::to_string(kVersionMinor));
-  }
-  DRACO_ASSIGN_OR_RETURN(const FormatFeatures features,
-                         FeaturesOfVersion(kVersionMajor, static_cast<uint8_t>(options.format_minor)));
   using Drop = EncoderOptions::DropCoarseLevels;
   const bool try_dropping =
       options.drop_costly_coarse_levels == Drop::kAlways ||
@@ -347,7 +501,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   // where try_dropping (kept only when the stream gets smaller).
   auto encode_hierarchy = [&](const Hierarchy &h, EncoderStats *out) -> draco::StatusOr<std::vector<uint8_t>> {
     DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes,
-                           EncodeHierarchy(h, table, params, values, features, options, out));
+                           EncodeHierarchy(h, table, params, values, attributes, features, options, out));
     if (!try_dropping) return bytes;
     DRACO_ASSIGN_OR_RETURN(const size_t drop,
                            CoarseLevelsToDrop(h, table, values, options.compression_level, BaseLowBits(params.bits),
@@ -355,8 +509,8 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
     if (drop == 0) return bytes;
     EncoderStats shorter_stats;
     DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> shorter,
-                           EncodeHierarchy(WithoutCoarsestLevels(h, drop, table), table, params, values, features,
-                                           options, &shorter_stats));
+                           EncodeHierarchy(WithoutCoarsestLevels(h, drop, table), table, params, values, attributes,
+                                           features, options, &shorter_stats));
     if (shorter.size() >= bytes.size()) return bytes;
     *out = std::move(shorter_stats);
     return shorter;
@@ -392,6 +546,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
     }
   }
   out_stats.cleanup = cleanup;
+  out_stats.dropped_attributes = std::move(dropped);
   out_stats.far_split_percent = far_split_percent;
   out_stats.cleanup_seconds = cleanup_seconds;
   out_stats.hierarchy_seconds = hierarchy_seconds;

@@ -7,6 +7,7 @@
 
 #include "draco/core/status_or.h"
 #include "draco/mesh/mesh.h"
+#include "draco_iwavelet/attributes/attribute_quantization.h"
 #include "draco_iwavelet/bitstream/format.h"
 #include "draco_iwavelet/hierarchy/hierarchy.h"
 #include "draco_iwavelet/mesh/draco_cleanup.h"
@@ -69,8 +70,12 @@ struct EncoderOptions {
   // the same for any number.
   int threads = 2;
   HierarchyOptions hierarchy = CodecHierarchyOptions();
-  // The format written: 5 (the default, kVersionMinor) or 4 (no level frames, no checksums).
+  // The format written: 6 (the default, kVersionMinor), 5 (no attributes) or 4 (no level frames, no
+  // checksums, no attributes).
   int format_minor = kVersionMinor;
+  // Bits per attribute type besides POSITION (attributes/attribute_quantization.h: negative drops, 0
+  // carries floats exactly); formats before 0.6 drop every attribute.
+  AttributeBits attribute_bits = DefaultAttributeBits();
   // 0.5: a CRC-32 after the base and after every level, so that a damaged stream is refused instead of
   // decoding to another mesh (docs/bitstream.md, "Checksums": 4 bytes a level, on by default).
   bool checksums = true;
@@ -88,6 +93,11 @@ struct EncoderStats {
   // prefix_bytes[k]: the bytes up to the end of level k (0: header and base), all a decoder reads to
   // reconstruct level k.
   std::vector<size_t> prefix_bytes;
+  // The attributes coded (their descriptors, in stream order) and each one's bytes, base and levels; the
+  // types of those dropped.
+  std::vector<AttributeDescriptor> attributes;
+  std::vector<size_t> attribute_bytes;
+  std::vector<draco::GeometryAttribute::Type> dropped_attributes;
   // Wall time of the encoder's stages: the clean-up (Draco's round trip of the stand-in, quantization,
   // corner table), building the hierarchies, and coding them (base, levels, both predictors).
   double cleanup_seconds = 0, hierarchy_seconds = 0, coding_seconds = 0;

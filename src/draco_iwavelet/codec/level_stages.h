@@ -7,7 +7,9 @@
 // The connectivity stage (S^{j-1}: split and diagonal flags, subdivision, swaps; codec_shared.h) gives
 // the later stages the fine level and the wavelet prediction of its new vertices from the coarse values
 // (PredictLevel, wavelet/lifting.h); the position stage codes the details against that prediction
-// (geometry_coder.h) and, on decoding, undoes the update step and makes the new vertices' values.
+// (geometry_coder.h) and, on decoding, undoes the update step and makes the new vertices' values. An
+// attribute stage (0.6 on, one per attribute of the header) codes the attribute's seams and values at the
+// level (attributes/attribute_coder.h); it codes the base's values too, in the base's attribute chunk.
 #ifndef DRACO_IWAVELET_CODEC_LEVEL_STAGES_H_
 #define DRACO_IWAVELET_CODEC_LEVEL_STAGES_H_
 
@@ -19,6 +21,7 @@
 
 #include "draco/core/status.h"
 #include "draco_iwavelet/bitstream/format.h"
+#include "draco_iwavelet/bitstream/header.h"
 #include "draco_iwavelet/entropy/geometry_coder.h"
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "draco_iwavelet/mesh/corner_table.h"
@@ -26,6 +29,21 @@
 #include "draco_iwavelet/wavelet/lifting.h"
 
 namespace draco_iwavelet {
+
+// One attribute as the decoder holds it: per corner of its current level the index of its value, and the
+// values (coded_components() integers each).
+struct AttributeState {
+  std::vector<uint32_t> corner_value;
+  std::vector<int32_t> values;
+};
+
+// One attribute at one level as the encoder gives it: its distinct values, and per corner of the coarse
+// and the fine level the index of its value (coarse_value null for the base).
+struct AttributeLevelValues {
+  const std::vector<int32_t> *values = nullptr;
+  const uint32_t *coarse_value = nullptr;
+  const uint32_t *fine_value = nullptr;
+};
 
 // One level as its stages see it. The driver sets the first group for every level; the decoder's
 // connectivity stage makes the subdivision (into `subdivided`) and points the second group at it, where
@@ -45,6 +63,11 @@ struct LevelState {
   const std::vector<CornerIndex> *parent_corners = nullptr;
   const std::vector<VertexIndex> *edge_vertex = nullptr;
   const CornerTable *fine = nullptr;
+  // With attributes: the coarse face of each fine face (FaceParents), and level j's positions as the
+  // decoder has them after the position stage (the decoder points it at `values`). For the base: coarse,
+  // parents and face_parent null, fine the base, fine_positions its positions.
+  const std::vector<uint32_t> *face_parent = nullptr;
+  const std::vector<IntPosition> *fine_positions = nullptr;
 
   // PredictLevel of the coarse values (the coarse values, then each new vertex's prediction) and its
   // rounding bits (with rounding contexts).
@@ -59,12 +82,16 @@ struct LevelState {
   std::function<draco::StatusOr<const std::vector<uint8_t> *>()> split_codes;
   const std::vector<IntPosition> *fine_values = nullptr;
   std::vector<IntPosition> *details = nullptr;
+  // Per attribute of the header.
+  const std::vector<AttributeLevelValues> *attribute_values = nullptr;
 
   // Decoder only: the header's counts, which no level may exceed; the level's values (in: the coarse
   // ones, out: level j's); where the connectivity stage keeps the subdivision it makes.
   uint64_t max_faces = 0, max_vertices = 0;
   std::vector<IntPosition> *values = nullptr;
   SubdivisionResult *subdivided = nullptr;
+  std::vector<uint32_t> *face_parent_out = nullptr;   // where the connectivity stage puts face_parent
+  std::vector<AttributeState> *attributes = nullptr;  // per attribute of the header: in coarse, out fine
 };
 
 // A stage's two halves, each in the library of its side (level_stages_encoder.cc in the encoder's,
@@ -74,6 +101,12 @@ class LevelStageEncoder {
   virtual ~LevelStageEncoder() = default;
   // Codes the stage's part of a level (every field of `level` set but the decoder's) into *chunk.
   virtual draco::Status Encode(LevelState *level, std::vector<uint8_t> *chunk) = 0;
+  // Stages that code the base too (the attributes') do it here, before any level; the others leave
+  // *chunk empty (the base's connectivity and positions are the embedded Draco stream).
+  virtual draco::Status EncodeBase(LevelState * /*base*/, std::vector<uint8_t> *chunk) {
+    chunk->clear();
+    return draco::OkStatus();
+  }
 };
 
 class LevelStageDecoder {
@@ -81,13 +114,20 @@ class LevelStageDecoder {
   virtual ~LevelStageDecoder() = default;
   // Reads the stage's chunk, all of its bytes and no more. Safe for untrusted input.
   virtual draco::Status Decode(LevelState *level, const uint8_t *chunk, size_t size) = 0;
+  // What EncodeBase wrote; false from stages without a base part (they must not be given one).
+  virtual bool CodesBase() const { return false; }
+  virtual draco::Status DecodeBase(LevelState * /*base*/, const uint8_t * /*chunk*/, size_t /*size*/) {
+    return draco::OkStatus();
+  }
 };
 
-// The stages of a format version, in chunk order: one set per stream and side (a stage may carry state
-// from level to level, as the position stage's adaptive models do). As many as a level has chunks
-// (kLevelChunks, bitstream/format.h: a new stage means a new format version); the drivers check it.
-std::vector<std::unique_ptr<LevelStageEncoder>> MakeLevelStageEncoders(const FormatFeatures &features);
-std::vector<std::unique_ptr<LevelStageDecoder>> MakeLevelStageDecoders(const FormatFeatures &features);
+// The stages of a stream, in chunk order: connectivity, positions, then one per attribute. One set per
+// stream and side (a stage may carry state from level to level, as the position stage's adaptive models
+// do). As many as a level has chunks (kLevelChunks plus the attributes); the drivers check it.
+std::vector<std::unique_ptr<LevelStageEncoder>> MakeLevelStageEncoders(
+    const FormatFeatures &features, const std::vector<AttributeDescriptor> &attributes);
+std::vector<std::unique_ptr<LevelStageDecoder>> MakeLevelStageDecoders(
+    const FormatFeatures &features, const std::vector<AttributeDescriptor> &attributes);
 
 }  // namespace draco_iwavelet
 

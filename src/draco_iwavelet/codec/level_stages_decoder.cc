@@ -2,6 +2,7 @@
 #include <string>
 
 #include "draco/core/decoder_buffer.h"
+#include "draco_iwavelet/attributes/attribute_coder.h"
 #include "draco_iwavelet/bitstream/byte_io.h"
 #include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/codec/level_stages.h"
@@ -33,6 +34,10 @@ class ConnectivityStageDecoder final : public LevelStageDecoder {
       return Error("grows beyond the declared " + std::to_string(level->max_faces) + " faces");
     }
     DRACO_ASSIGN_OR_RETURN(*level->subdivided, Subdivide(coarse, codes_));
+    if (level->face_parent_out != nullptr) {
+      FaceParents(codes_, level->face_parent_out);
+      level->face_parent = level->face_parent_out;
+    }
     SubdivisionResult &sub = *level->subdivided;
     if (sub.mesh.num_vertices() > level->max_vertices) return Error("more vertices than declared");
     level->parents = &sub.parents;
@@ -106,12 +111,40 @@ class PositionStageDecoder final : public LevelStageDecoder {
   std::vector<IntPosition> details_, update_;
 };
 
+// One attribute's seams and values at the level, and at the base.
+class AttributeStageDecoder final : public LevelStageDecoder {
+ public:
+  AttributeStageDecoder(size_t index, const AttributeDescriptor &descriptor) : index_(index), coder_(descriptor) {}
+
+  draco::Status Decode(LevelState *level, const uint8_t *chunk, size_t size) override {
+    const AttributeLevel at = {level->coarse, level->fine, level->face_parent, level->parents, level->fine_positions};
+    AttributeState &state = (*level->attributes)[index_];
+    return coder_.Decode(at, chunk, size, &state.corner_value, &state.values);
+  }
+  bool CodesBase() const override { return true; }
+  draco::Status DecodeBase(LevelState *base, const uint8_t *chunk, size_t size) override {
+    const AttributeLevel at = {nullptr, base->fine, nullptr, nullptr, base->fine_positions};
+    AttributeState &state = (*base->attributes)[index_];
+    state.corner_value.clear();
+    state.values.clear();
+    return coder_.Decode(at, chunk, size, &state.corner_value, &state.values);
+  }
+
+ private:
+  const size_t index_;
+  AttributeCoder coder_;  // its models carry over from the base through every level
+};
+
 }  // namespace
 
-std::vector<std::unique_ptr<LevelStageDecoder>> MakeLevelStageDecoders(const FormatFeatures &features) {
+std::vector<std::unique_ptr<LevelStageDecoder>> MakeLevelStageDecoders(
+    const FormatFeatures &features, const std::vector<AttributeDescriptor> &attributes) {
   std::vector<std::unique_ptr<LevelStageDecoder>> stages;
   stages.push_back(std::make_unique<ConnectivityStageDecoder>());
   stages.push_back(std::make_unique<PositionStageDecoder>(features));
+  for (size_t i = 0; i < attributes.size(); ++i) {
+    stages.push_back(std::make_unique<AttributeStageDecoder>(i, attributes[i]));
+  }
   return stages;
 }
 

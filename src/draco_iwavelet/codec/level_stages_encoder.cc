@@ -2,6 +2,7 @@
 #include <string>
 
 #include "draco/core/encoder_buffer.h"
+#include "draco_iwavelet/attributes/attribute_coder.h"
 #include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/codec/level_stages.h"
 
@@ -58,12 +59,37 @@ class PositionStageEncoder final : public LevelStageEncoder {
   GeometryCoder coder_;  // its models carry over from level to level
 };
 
+// One attribute's seams and values at the level, and at the base.
+class AttributeStageEncoder final : public LevelStageEncoder {
+ public:
+  AttributeStageEncoder(size_t index, const AttributeDescriptor &descriptor) : index_(index), coder_(descriptor) {}
+
+  draco::Status Encode(LevelState *level, std::vector<uint8_t> *chunk) override {
+    const AttributeLevel at = {level->coarse, level->fine, level->face_parent, level->parents, level->fine_positions};
+    const AttributeLevelValues &v = (*level->attribute_values)[index_];
+    return coder_.Encode(at, v.coarse_value, v.fine_value, *v.values, chunk);
+  }
+  draco::Status EncodeBase(LevelState *base, std::vector<uint8_t> *chunk) override {
+    const AttributeLevel at = {nullptr, base->fine, nullptr, nullptr, base->fine_positions};
+    const AttributeLevelValues &v = (*base->attribute_values)[index_];
+    return coder_.Encode(at, nullptr, v.fine_value, *v.values, chunk);
+  }
+
+ private:
+  const size_t index_;
+  AttributeCoder coder_;  // its models carry over from the base through every level
+};
+
 }  // namespace
 
-std::vector<std::unique_ptr<LevelStageEncoder>> MakeLevelStageEncoders(const FormatFeatures &features) {
+std::vector<std::unique_ptr<LevelStageEncoder>> MakeLevelStageEncoders(
+    const FormatFeatures &features, const std::vector<AttributeDescriptor> &attributes) {
   std::vector<std::unique_ptr<LevelStageEncoder>> stages;
   stages.push_back(std::make_unique<ConnectivityStageEncoder>());
   stages.push_back(std::make_unique<PositionStageEncoder>(features));
+  for (size_t i = 0; i < attributes.size(); ++i) {
+    stages.push_back(std::make_unique<AttributeStageEncoder>(i, attributes[i]));
+  }
   return stages;
 }
 

@@ -18,6 +18,7 @@
 
 #include "draco/core/status.h"
 #include "draco_iwavelet/entropy/range_coder.h"
+#include "draco_iwavelet/entropy/value_coding.h"
 #include "draco_iwavelet/mesh/corner_table.h"
 #include "draco_iwavelet/wavelet/lifting.h"
 #include "draco_iwavelet/wavelet/quantization.h"
@@ -68,7 +69,7 @@ class GeometryCoder {
 
   static constexpr int kRoles = 3;  // first tangential axis, second, then the normal-axis residual
   static constexpr int kLengthClasses = 24;
-  static constexpr int kMaxBitLength = 40;  // of a coded magnitude
+  static constexpr int kMaxBitLength = kMaxValueBitLength;  // of a coded magnitude
 
  private:
   draco::Status Prepare(const LevelGeometry &level, size_t num_details);

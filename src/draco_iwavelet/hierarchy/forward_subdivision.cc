@@ -152,4 +152,9 @@ draco::StatusOr<SubdivisionResult> Subdivide(const CornerTable &coarse, const st
   return result;
 }
 
+void FaceParents(const std::vector<uint8_t> &codes, std::vector<uint32_t> *parents) {
+  parents->clear();
+  for (uint32_t f = 0; f < codes.size(); ++f) parents->insert(parents->end(), NumFineFaces(codes[f]), f);
+}
+
 }  // namespace draco_iwavelet

@@ -30,6 +30,11 @@ struct SubdivisionResult {
 // wrong number of codes, a code out of range, or an edge split on one side and not the other.
 draco::StatusOr<SubdivisionResult> Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &codes);
 
+// The coarse face each fine face of Subdivide(coarse, codes) lies in (swaps keep face indices, so this
+// holds for the level with its swaps undone too, though a swapped face may then reach outside it).
+// The codes must be valid (Subdivide accepted them).
+void FaceParents(const std::vector<uint8_t> &codes, std::vector<uint32_t> *parents);
+
 }  // namespace draco_iwavelet
 
 #endif  // DRACO_IWAVELET_HIERARCHY_FORWARD_SUBDIVISION_H_

@@ -3,6 +3,8 @@
 #include <array>
 #include <string>
 
+#include "draco_iwavelet/mesh/corner_matching.h"
+
 namespace draco_iwavelet {
 namespace {
 
@@ -39,7 +41,8 @@ draco::StatusOr<std::vector<uint32_t>> StandInSources(const draco::Mesh &decoded
   return sources;
 }
 
-draco::StatusOr<IndexedMesh> CleanUpAsDraco(const draco::Mesh &mesh, CleanupStats *stats) {
+draco::StatusOr<IndexedMesh> CleanUpAsDraco(const draco::Mesh &mesh, CleanupStats *stats,
+                                            std::vector<uint32_t> *input_corners) {
   DRACO_ASSIGN_OR_RETURN(const IndexedMesh input, FromDracoMesh(mesh));
   const uint32_t num_values = static_cast<uint32_t>(input.positions.size());
   if (uint64_t{num_values} > (uint64_t{1} << 31)) return Error("the mesh has too many positions (over 2^31)");
@@ -69,6 +72,16 @@ draco::StatusOr<IndexedMesh> CleanUpAsDraco(const draco::Mesh &mesh, CleanupStat
   for (uint32_t f = 0; f < decoded.num_faces(); ++f) {
     const draco::Mesh::Face &face = decoded.face(draco::FaceIndex(f));
     for (int k = 0; k < 3; ++k) out.faces[f][k] = VertexIndex(face[k].value());
+  }
+  if (input_corners != nullptr) {
+    // Draco keeps each face's orientation, so every kept face is an input face over the same values.
+    std::vector<Face> over_values(out.faces.size());
+    for (size_t f = 0; f < out.faces.size(); ++f) {
+      for (int k = 0; k < 3; ++k) over_values[f][k] = VertexIndex(sources[out.faces[f][k].value()]);
+    }
+    auto corners = MatchCorners(over_values, input.faces);
+    if (!corners.ok()) return Error("Draco's clean-up made a face the input does not have");
+    *input_corners = std::move(corners).value();
   }
   if (stats != nullptr) {
     stats->input_faces = static_cast<uint32_t>(input.faces.size());

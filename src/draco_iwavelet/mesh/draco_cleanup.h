@@ -33,8 +33,11 @@ struct CleanupStats {
 // The mesh as Draco's edgebreaker round trip gives it: `positions` are copies of the input's position values
 // (a value split into several vertices is copied once per vertex), `faces` Draco's triangles with their
 // orientation. Each vertex of the result is manifold, and no face repeats a vertex. Fails with a message
-// when the mesh has no position attribute, no faces, or no face Draco keeps.
-draco::StatusOr<IndexedMesh> CleanUpAsDraco(const draco::Mesh &mesh, CleanupStats *stats);
+// when the mesh has no position attribute, no faces, or no face Draco keeps. input_corners, when given,
+// gets for every corner 3 f + k of the result the corner 3 g + i of the input mesh it comes from (the
+// input's face g, its point face(g)[i]): where the attributes of the corner are.
+draco::StatusOr<IndexedMesh> CleanUpAsDraco(const draco::Mesh &mesh, CleanupStats *stats,
+                                            std::vector<uint32_t> *input_corners = nullptr);
 
 // The stand-in itself, for any faces over vertices 0..num_vertices-1 (at most 2^31): a Draco mesh whose INT32
 // position of vertex i encodes i. Draco's edgebreaker orders and splits vertices by connectivity alone, so

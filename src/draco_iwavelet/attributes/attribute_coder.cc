@@ -1,0 +1,376 @@
+#include "draco_iwavelet/attributes/attribute_coder.h"
+
+#include <algorithm>
+#include <string>
+
+namespace draco_iwavelet {
+namespace {
+
+draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
+
+constexpr uint32_t kUnset = UINT32_MAX;
+
+// Seam flag contexts: the fine edge lies on a coarse edge that was no seam / was a seam; lies inside a
+// coarse face; lies on a coarse edge its face's parent does not hold (a swap moved it); the base.
+constexpr int kOnPlainEdge = 0, kOnSeamEdge = 1, kInside = 2, kUnmatched = 3, kBaseSeam = 4;
+// Value classes: a coarse vertex's changed value; a new vertex's, by the bit length of its parents'
+// difference (1 + 0..15); a base vertex's.
+constexpr int kChangedClass = 0, kBaseClass = 17;
+
+// floor(a / b) for b > 0.
+inline int64_t FloorDiv(int64_t a, int64_t b) {
+  const int64_t q = a / b, r = a % b;
+  return q - (r < 0 ? 1 : 0);
+}
+
+inline int64_t ShiftTowardZero(int64_t x, int s) {
+  return x < 0 ? -static_cast<int64_t>(Abs64(x) >> s) : static_cast<int64_t>(static_cast<uint64_t>(x) >> s);
+}
+
+// The corner of coarse face `face` at vertex v, or kInvalidCornerIndex.
+inline CornerIndex CornerAt(const CornerTable &t, uint32_t face, VertexIndex v) {
+  const CornerIndex c = FirstCorner(FaceIndex(face));
+  if (t.Vertex(c) == v) return c;
+  if (t.Vertex(c + 1) == v) return c + 1;
+  if (t.Vertex(c + 2) == v) return c + 2;
+  return kInvalidCornerIndex;
+}
+
+// The affine prediction of a new vertex at position m from the coarse triangle (a, b, x): m - a written
+// as s (b - a) + t (x - a) in the least-squares sense, the same s and t applied to the values. All in
+// integers. False when the triangle is degenerate or m lies far outside it (the caller falls back).
+struct AffineWeights {
+  int64_t s, t, det;  // s / det and t / det, det in [2^23, 2^24) or smaller when exact
+};
+inline bool Affine(const IntPosition &pa, const IntPosition &pb, const IntPosition &px, const IntPosition &pm,
+                   AffineWeights *w) {
+  int64_t e1[3], e2[3], d[3];
+  uint64_t big = 0;
+  for (int i = 0; i < 3; ++i) {
+    e1[i] = int64_t{pb[i]} - pa[i];
+    e2[i] = int64_t{px[i]} - pa[i];
+    d[i] = int64_t{pm[i]} - pa[i];
+    big |= Abs64(e1[i]) | Abs64(e2[i]) | Abs64(d[i]);
+  }
+  const int bits = BitLength(big);
+  if (bits > 14) {
+    for (int i = 0; i < 3; ++i) {
+      e1[i] = ShiftTowardZero(e1[i], bits - 14);
+      e2[i] = ShiftTowardZero(e2[i], bits - 14);
+      d[i] = ShiftTowardZero(d[i], bits - 14);
+    }
+  }
+  int64_t a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;  // each below 3 * 2^28
+  for (int i = 0; i < 3; ++i) {
+    a11 += e1[i] * e1[i];
+    a12 += e1[i] * e2[i];
+    a22 += e2[i] * e2[i];
+    b1 += e1[i] * d[i];
+    b2 += e2[i] * d[i];
+  }
+  int64_t det = a11 * a22 - a12 * a12;  // below 2^60
+  if (det <= 0) return false;
+  int64_t s = a22 * b1 - a12 * b2, t = a11 * b2 - a12 * b1;
+  if (Abs64(s) > 4 * static_cast<uint64_t>(det) || Abs64(t) > 4 * static_cast<uint64_t>(det)) return false;
+  const int r = BitLength(static_cast<uint64_t>(det)) - 24;
+  if (r > 0) {
+    det >>= r;
+    s = ShiftTowardZero(s, r);
+    t = ShiftTowardZero(t, r);
+  }
+  *w = {s, t, det};
+  return true;
+}
+
+struct EncodeSide {
+  static constexpr bool kDecoding = false;
+  EncodeSide(std::vector<uint8_t> *out, const uint32_t *coarse, const uint32_t *fine, const std::vector<int32_t> &v)
+      : rc(out), coarse_value(coarse), fine_value(fine), values(v) {}
+  RangeEncoder rc;
+  const uint32_t *coarse_value;
+  const uint32_t *fine_value;
+  const std::vector<int32_t> &values;
+};
+
+struct DecodeSide {
+  static constexpr bool kDecoding = true;
+  DecodeSide(const uint8_t *data, size_t size, const uint32_t *coarse, std::vector<uint32_t> *fine,
+             std::vector<int32_t> *v)
+      : rc(data, size), coarse_value(coarse), fine_value(fine), values(v) {}
+  RangeDecoder rc;
+  const uint32_t *coarse_value;
+  std::vector<uint32_t> *fine_value;
+  std::vector<int32_t> *values;
+};
+
+}  // namespace
+
+AttributeCoder::AttributeCoder(const AttributeDescriptor &descriptor)
+    : descriptor_(descriptor), components_(descriptor.coded_components()) {}
+
+template <class Side>
+bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
+  const CornerTable &fine = *level.fine;
+  const CornerTable *coarse = level.coarse;
+  const int n = components_;
+  const uint32_t num_corners = fine.num_corners();
+  const uint32_t first_new = coarse == nullptr ? 0 : coarse->num_vertices();
+  const std::vector<IntPosition> &positions = *level.positions;
+  // The range of a value, where the transform bounds it.
+  const bool bounded = descriptor_.transform != AttributeTransform::kNone;
+  const int64_t top = bounded ? (int64_t{1} << descriptor_.bits) - 1 : INT32_MAX;
+  const int64_t bottom = bounded ? 0 : INT32_MIN;
+
+  const auto components = [&](uint32_t value) -> const int32_t * {
+    if constexpr (Side::kDecoding) {
+      return side->values->data() + size_t{value} * n;
+    } else {
+      return side->values.data() + size_t{value} * n;
+    }
+  };
+  const auto fine_value = [&](CornerIndex c) -> uint32_t {
+    if constexpr (Side::kDecoding) {
+      return (*side->fine_value)[c.value()];
+    } else {
+      return side->fine_value[c.value()];
+    }
+  };
+  const auto same = [&](uint32_t x, uint32_t y) {
+    if (x == y) return true;
+    const int32_t *p = components(x), *q = components(y);
+    for (int i = 0; i < n; ++i) {
+      if (p[i] != q[i]) return false;
+    }
+    return true;
+  };
+
+  // The coarse level's seams, per coarse corner (the edge opposite it).
+  if (coarse != nullptr) {
+    coarse_seam_.assign(coarse->num_corners(), 0);
+    const uint32_t *cv = side->coarse_value;
+    for (uint32_t i = 0; i < coarse->num_corners(); ++i) {
+      const CornerIndex c(i), o = coarse->Opposite(c);
+      if (o == kInvalidCornerIndex || o < c) continue;
+      const uint8_t seam = !same(cv[Next(c).value()], cv[Previous(o).value()]) ||
+                           !same(cv[Previous(c).value()], cv[Next(o).value()]);
+      coarse_seam_[i] = coarse_seam_[o.value()] = seam;
+    }
+  }
+
+  // 1. The seam flags of the level's interior edges.
+  seam_.assign(num_corners, 0);
+  for (uint32_t i = 0; i < num_corners; ++i) {
+    const CornerIndex c(i), o = fine.Opposite(c);
+    if (o == kInvalidCornerIndex || o < c) continue;
+    int context = kBaseSeam;
+    if (coarse != nullptr) {
+      const VertexIndex u = fine.Vertex(Next(c)), w = fine.Vertex(Previous(c));
+      VertexIndex p = kInvalidVertexIndex, q = kInvalidVertexIndex;
+      if (u.value() < first_new && w.value() < first_new) {
+        p = u;
+        q = w;
+      } else if (u.value() >= first_new && w.value() < first_new) {
+        const auto &e = (*level.parents)[u.value() - first_new];
+        if (e[0] == w || e[1] == w) p = e[0], q = e[1];
+      } else if (w.value() >= first_new && u.value() < first_new) {
+        const auto &e = (*level.parents)[w.value() - first_new];
+        if (e[0] == u || e[1] == u) p = e[0], q = e[1];
+      }
+      if (p == kInvalidVertexIndex) {
+        context = kInside;
+      } else {
+        const uint32_t face = (*level.face_parent)[FaceOf(c).value()];
+        const CornerIndex cp = CornerAt(*coarse, face, p), cq = CornerAt(*coarse, face, q);
+        if (cp == kInvalidCornerIndex || cq == kInvalidCornerIndex) {
+          context = kUnmatched;
+        } else {
+          // The third corner of the coarse face is opposite the edge p-q.
+          const uint32_t third = 3 * face + 3 - (cp.value() - 3 * face) - (cq.value() - 3 * face);
+          context = coarse_seam_[third] ? kOnSeamEdge : kOnPlainEdge;
+        }
+      }
+    }
+    int bit;
+    if constexpr (Side::kDecoding) {
+      bit = side->rc.DecodeBit(&seam_models_[context]);
+    } else {
+      bit = !same(fine_value(Next(c)), fine_value(Previous(o))) || !same(fine_value(Previous(c)), fine_value(Next(o)));
+      side->rc.EncodeBit(&seam_models_[context], bit);
+    }
+    seam_[i] = seam_[o.value()] = static_cast<uint8_t>(bit);
+  }
+  if constexpr (Side::kDecoding) {
+    if (side->rc.overrun()) return false;
+    side->fine_value->assign(num_corners, kUnset);
+  }
+
+  // 2. The wedges in the order of their first corners, each with its value.
+  std::vector<uint8_t> &done = seam_done_;
+  done.assign(num_corners, 0);
+  int64_t prediction[kMaxComponents];
+  for (uint32_t i = 0; i < num_corners; ++i) {
+    if (done[i]) continue;
+    const CornerIndex c0(i);
+    // The wedge: from c0 counter-clockwise, then clockwise, up to a seam or the boundary.
+    wedge_corners_.clear();
+    wedge_corners_.push_back(i);
+    done[i] = 2;  // in the wedge being coded; 1 once coded
+    for (CornerIndex c = c0;;) {
+      if (seam_[Next(c).value()]) break;
+      const CornerIndex d = fine.SwingCcw(c);
+      if (d == kInvalidCornerIndex || d == c0) break;
+      wedge_corners_.push_back(d.value());
+      done[d.value()] = 2;
+      c = d;
+    }
+    for (CornerIndex c = c0;;) {
+      if (seam_[Previous(c).value()]) break;
+      const CornerIndex d = fine.SwingCw(c);
+      if (d == kInvalidCornerIndex || done[d.value()]) break;
+      wedge_corners_.push_back(d.value());
+      done[d.value()] = 2;
+      c = d;
+    }
+    const VertexIndex v = fine.Vertex(c0);
+    const uint32_t face = coarse == nullptr ? 0 : (*level.face_parent)[FaceOf(c0).value()];
+    uint32_t value = kUnset;  // the wedge's, once known
+    int value_class[kMaxComponents] = {kBaseClass, kBaseClass, kBaseClass, kBaseClass};
+    if (coarse != nullptr && v.value() < first_new) {
+      // A coarse vertex: the value it had in the coarse face this one came from.
+      CornerIndex cc = CornerAt(*coarse, face, v);
+      const int found = cc != kInvalidCornerIndex;
+      if (!found) cc = coarse->VertexCorner(v);
+      if (cc == kInvalidCornerIndex) return false;  // no value to keep (a valid level never gets here)
+      const uint32_t kept = side->coarse_value[cc.value()];
+      int keep;
+      if constexpr (Side::kDecoding) {
+        keep = side->rc.DecodeBit(&keep_models_[found]);
+      } else {
+        keep = same(fine_value(c0), kept);
+        side->rc.EncodeBit(&keep_models_[found], keep);
+      }
+      if (keep) {
+        value = kept;
+      } else {
+        const int32_t *p = components(kept);
+        for (int k = 0; k < n; ++k) {
+          prediction[k] = p[k];
+          value_class[k] = kChangedClass;
+        }
+      }
+    } else if (coarse != nullptr) {
+      // A new vertex: the affine prediction from its parents' coarse face.
+      const auto &e = (*level.parents)[v.value() - first_new];
+      const CornerIndex ca = CornerAt(*coarse, face, e[0]), cb = CornerAt(*coarse, face, e[1]);
+      const uint32_t va = side->coarse_value[(ca != kInvalidCornerIndex ? ca : coarse->VertexCorner(e[0])).value()];
+      const uint32_t vb = side->coarse_value[(cb != kInvalidCornerIndex ? cb : coarse->VertexCorner(e[1])).value()];
+      const int32_t *pa = components(va), *pb = components(vb);
+      AffineWeights w;
+      bool affine = false;
+      const int32_t *px = nullptr;
+      if (ca != kInvalidCornerIndex && cb != kInvalidCornerIndex) {
+        const CornerIndex cx(3 * face + 3 - (ca.value() - 3 * face) - (cb.value() - 3 * face));
+        px = components(side->coarse_value[cx.value()]);
+        affine = Affine(positions[e[0].value()], positions[e[1].value()], positions[coarse->Vertex(cx).value()],
+                        positions[v.value()], &w);
+      }
+      for (int k = 0; k < n; ++k) {
+        const int64_t a = pa[k], b = pb[k];
+        prediction[k] = affine ? a + FloorDiv(2 * (w.s * (b - a) + w.t * (px[k] - a)) + w.det, 2 * w.det)
+                               : FloorDiv(a + b, 2);
+        value_class[k] = 1 + std::min(BitLength(Abs64(b - a)), 15);
+      }
+    } else {
+      // A base vertex: the parallelogram across the edge opposite c0 where the face beyond is coded and
+      // no seam lies between, else the mean of the face's coded corners, else the last value coded.
+      const CornerIndex o = fine.Opposite(c0);
+      const auto coded = [&](CornerIndex c) { return done[c.value()] == 1; };
+      const CornerIndex cn = Next(c0), cp = Previous(c0);
+      if (o != kInvalidCornerIndex && !seam_[i] && coded(o) && coded(Next(o)) && coded(Previous(o))) {
+        const int32_t *a = components(fine_value(Next(o))), *b = components(fine_value(Previous(o))),
+                      *x = components(fine_value(o));
+        for (int k = 0; k < n; ++k) prediction[k] = int64_t{a[k]} + b[k] - x[k];
+      } else if (coded(cn) && coded(cp)) {
+        const int32_t *a = components(fine_value(cn)), *b = components(fine_value(cp));
+        for (int k = 0; k < n; ++k) prediction[k] = FloorDiv(int64_t{a[k]} + b[k], 2);
+      } else if (coded(cn) || coded(cp)) {
+        const int32_t *a = components(fine_value(coded(cn) ? cn : cp));
+        for (int k = 0; k < n; ++k) prediction[k] = a[k];
+      } else {
+        for (int k = 0; k < n; ++k) prediction[k] = last_[k];
+      }
+    }
+    if (value == kUnset) {
+      // The value as its difference from the prediction.
+      int32_t decoded[kMaxComponents];
+      for (int k = 0; k < n; ++k) {
+        const int64_t pk = std::min(std::max(prediction[k], bottom), top);
+        Models &m = models_[k][value_class[k]];
+        const ValueModels models = {m.tree, &m.zero_one, m.extra, m.mantissa, &m.sign_one, &m.sign_more};
+        if constexpr (Side::kDecoding) {
+          int64_t r;
+          if (!DecodeValue(&side->rc, models, &r)) return false;
+          const int64_t x = pk + r;
+          if (x < bottom || x > top) return false;
+          decoded[k] = static_cast<int32_t>(x);
+        } else {
+          EncodeValue(&side->rc, models, int64_t{components(fine_value(c0))[k]} - pk);
+        }
+      }
+      if constexpr (Side::kDecoding) {
+        if (side->rc.overrun()) return false;
+        value = static_cast<uint32_t>(side->values->size() / n);
+        side->values->insert(side->values->end(), decoded, decoded + n);
+      } else {
+        value = fine_value(c0);
+      }
+    }
+    const int32_t *p = components(value);
+    for (int k = 0; k < n; ++k) last_[k] = p[k];
+    for (const uint32_t c : wedge_corners_) done[c] = 1;
+    if constexpr (Side::kDecoding) {
+      for (const uint32_t c : wedge_corners_) (*side->fine_value)[c] = value;
+    } else {
+      for (const uint32_t c : wedge_corners_) {
+        if (!same(side->fine_value[c], value)) return false;  // not one value per wedge: a bad level
+      }
+    }
+  }
+  return true;
+}
+
+draco::Status AttributeCoder::Encode(const AttributeLevel &level, const uint32_t *coarse_value,
+                                     const uint32_t *fine_value, const std::vector<int32_t> &values,
+                                     std::vector<uint8_t> *out) {
+  if (level.fine == nullptr || level.positions == nullptr || level.positions->size() < level.fine->num_vertices() ||
+      (level.coarse != nullptr && (coarse_value == nullptr || level.face_parent == nullptr || level.parents == nullptr ||
+                                   level.face_parent->size() != level.fine->num_faces()))) {
+    return Error("attribute: the level's tables do not match");
+  }
+  out->clear();
+  EncodeSide side(out, coarse_value, fine_value, values);
+  if (!Code(level, &side)) return Error("attribute: a wedge with more than one value");
+  side.rc.Finish();
+  return draco::OkStatus();
+}
+
+draco::Status AttributeCoder::Decode(const AttributeLevel &level, const uint8_t *data, size_t size,
+                                     std::vector<uint32_t> *corner_value, std::vector<int32_t> *values) {
+  if (level.fine == nullptr || level.positions == nullptr || level.positions->size() < level.fine->num_vertices() ||
+      (level.coarse != nullptr &&
+       (level.face_parent == nullptr || level.parents == nullptr ||
+        level.face_parent->size() != level.fine->num_faces() || corner_value->size() != level.coarse->num_corners() ||
+        level.parents->size() + level.coarse->num_vertices() != level.fine->num_vertices()))) {
+    return Error("attribute: the level's tables do not match");
+  }
+  coarse_copy_.swap(*corner_value);
+  DecodeSide side(data, size, coarse_copy_.data(), corner_value, values);
+  if (!Code(level, &side)) return Error("attribute: corrupt values");
+  if (!side.rc.Finish()) return Error("attribute: the chunk does not end where its values do");
+  return draco::OkStatus();
+}
+
+template bool AttributeCoder::Code<EncodeSide>(const AttributeLevel &, EncodeSide *);
+template bool AttributeCoder::Code<DecodeSide>(const AttributeLevel &, DecodeSide *);
+
+}  // namespace draco_iwavelet
