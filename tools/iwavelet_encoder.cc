@@ -1,8 +1,10 @@
 // iwavelet_encoder: encodes a mesh into the progressive iwavelet stream, where draco_encoder is used.
 //
-//   iwavelet_encoder -i IN -o OUT [-qp N] [-cl N|auto] [--lifting] [--coarse-levels all|auto|fewest]
-//                    [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]
-//                    [--threads N] [--part-faces N] [--no-checksums] [--format 0.4|0.5] [--json]
+//   iwavelet_encoder -i IN -o OUT [-qp N] [-qt N] [-qn N] [-qc N] [-qg N] [-qtg N] [-qw N]
+//                    [--skip NORMAL|TEX_COORD|COLOR|GENERIC|TANGENT|WEIGHTS] [-cl N|auto] [--lifting]
+//                    [--coarse-levels all|auto|fewest] [--predictor auto|butterfly|midpoint]
+//                    [--near-midpoints auto|never|always] [--threads N] [--part-faces N] [--no-checksums]
+//                    [--format 0.4|0.5|0.6] [--json]
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -19,54 +21,67 @@ namespace {
 using namespace draco_iwavelet;
 
 void Usage(FILE *out) {
-  std::fprintf(
-      out,
-      "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-cl N|auto] [--lifting] [--coarse-levels all|auto|fewest]\n"
-      "                        [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]\n"
-      "                        [--threads N] [--part-faces N] [--no-checksums] [--format 0.4|0.5] [--json]\n"
-      "\n"
-      "Encodes the positions and triangles of a mesh (PLY, OBJ, STL, glTF, GLB: what Draco\n"
-      "reads) as an irregular wavelet hierarchy: a Draco edgebreaker base mesh, then one chunk\n"
-      "of connectivity and one of wavelet details per level, lossless at the quantization.\n"
-      "\n"
-      "  -i IN      input mesh\n"
-      "  -o OUT     output stream (written only when complete)\n"
-      "  -qp N      position quantization bits, 1 to 30 (default 11, as draco_encoder)\n"
-      "  -cl N|auto Draco's compression level 0 to 10 for the base mesh; auto (default): the\n"
-      "             smaller of Draco's streams at 7 and at 10\n"
-      "  --lifting  add the wavelet update step (eq. 19-20): smoother coarse levels; for\n"
-      "             lossless size it does not pay (measured +0.01 percent), so it is off by default\n"
-      "  --coarse-levels all|auto|fewest\n"
-      "             all: every level the merge finds, down to the smallest base (small stalled\n"
-      "             levels retried); otherwise the hierarchy stops at the first level that removes\n"
-      "             less than a fifth of its faces (such levels cost more than they save); fewest:\n"
-      "             also leave out the coarse levels wherever Draco codes a finer level as the\n"
-      "             base in fewer bytes (smaller, less progressive); auto (default): fewest for\n"
-      "             meshes of at most 1024 faces\n"
-      "  --predictor auto|butterfly|midpoint\n"
-      "             the wavelet's prediction of each new vertex: butterfly (smooth surfaces) or\n"
-      "             the edge midpoint (flat CAD parts, uneven sampling); auto (default): the\n"
-      "             levels are coded with both and the smaller stream is kept\n"
-      "  --near-midpoints auto|never|always\n"
-      "             always: a vertex splits an edge of the coarser level only near its midpoint\n"
-      "             (within 1/16 of its length), else it stays in a coarser level or the base;\n"
-      "             never: anywhere; auto (default): where at least 8 percent of the splits lie\n"
-      "             outside the sphere over their edge (CAD parts), both are coded and the\n"
-      "             smaller stream is kept\n"
-      "  --threads N  1 to 64 (default 2): 1 runs on one thread; 2 or more code the levels\n"
-      "             with each predictor on a thread of its own while the levels are rebuilt,\n"
-      "             and coarsen the parts of large levels side by side; the stream is the same\n"
-      "             for any N\n"
-      "  --part-faces N  levels of more than N faces (0 to 2^31 - 1; default 131072) are coarsened\n"
-      "             in parts of at most N faces (where at least 30 percent of their vertices are\n"
-      "             irregular); 0: every level whole, on one thread (on the corpus's large\n"
-      "             meshes 0.3 to 0.9 percent smaller, the hierarchy ~1.4 x slower)\n"
-      "  --no-checksums  leave out the CRC-32 of the base and of each level (4 bytes each):\n"
-      "             a damaged stream may then decode to another mesh\n"
-      "  --format 0.4|0.5  the format written (default 0.5; 0.4 has no checksums and no level\n"
-      "             frames, for decoders of that version)\n"
-      "  --json     print the statistics as one JSON object\n"
-      "  -h         this help\n");
+  std::fprintf(out,
+               "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-qt N] [-qn N] [-qc N] [-qg N] [-qtg N] [-qw N]\n"
+               "                        [--skip NORMAL|TEX_COORD|COLOR|GENERIC|TANGENT|WEIGHTS] [-cl N|auto]\n"
+               "                        [--lifting] [--coarse-levels all|auto|fewest]\n"
+               "                        [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]\n"
+               "                        [--threads N] [--part-faces N] [--no-checksums] [--format 0.4|0.5|0.6]\n"
+               "                        [--json]\n"
+               "\n"
+               "Encodes a mesh (PLY, OBJ, STL, glTF, GLB: what Draco reads) as an irregular wavelet\n"
+               "hierarchy: a Draco edgebreaker base mesh, then per level one chunk of connectivity, one\n"
+               "of wavelet details and one per attribute, lossless at the quantization: every level\n"
+               "decodes with all its attributes, equal to Draco's decode at the same settings.\n"
+               "\n"
+               "  -i IN      input mesh\n"
+               "  -o OUT     output stream (written only when complete)\n"
+               "  -qp N      position quantization bits, 1 to 30 (default 11, as draco_encoder)\n"
+               "  -qt N      texture coordinate quantization bits (default 10)\n"
+               "  -qn N      normal quantization bits, octahedral as Draco's, 2 to 30 (default 8)\n"
+               "  -qc N      colour quantization bits (default 8)\n"
+               "  -qg N      generic attribute quantization bits (default 8)\n"
+               "  -qtg N     tangent quantization bits (default 8)\n"
+               "  -qw N      joint weight quantization bits (default 8)\n"
+               "             for all of these: 0 keeps the float values exactly, a negative value drops\n"
+               "             the attributes of the type; integer attributes are always kept exactly\n"
+               "  --skip T   drop the attributes of type T (NORMAL, TEX_COORD, COLOR, GENERIC, TANGENT,\n"
+               "             WEIGHTS, JOINTS, MATERIAL); may be repeated\n"
+               "  -cl N|auto Draco's compression level 0 to 10 for the base mesh; auto (default): the\n"
+               "             smaller of Draco's streams at 7 and at 10\n"
+               "  --lifting  add the wavelet update step (eq. 19-20): smoother coarse levels; for\n"
+               "             lossless size it does not pay (measured +0.01 percent), so it is off by default\n"
+               "  --coarse-levels all|auto|fewest\n"
+               "             all: every level the merge finds, down to the smallest base (small stalled\n"
+               "             levels retried); otherwise the hierarchy stops at the first level that removes\n"
+               "             less than a fifth of its faces (such levels cost more than they save); fewest:\n"
+               "             also leave out the coarse levels wherever Draco codes a finer level as the\n"
+               "             base in fewer bytes (smaller, less progressive); auto (default): fewest for\n"
+               "             meshes of at most 1024 faces\n"
+               "  --predictor auto|butterfly|midpoint\n"
+               "             the wavelet's prediction of each new vertex: butterfly (smooth surfaces) or\n"
+               "             the edge midpoint (flat CAD parts, uneven sampling); auto (default): the\n"
+               "             levels are coded with both and the smaller stream is kept\n"
+               "  --near-midpoints auto|never|always\n"
+               "             always: a vertex splits an edge of the coarser level only near its midpoint\n"
+               "             (within 1/16 of its length), else it stays in a coarser level or the base;\n"
+               "             never: anywhere; auto (default): where at least 8 percent of the splits lie\n"
+               "             outside the sphere over their edge (CAD parts), both are coded and the\n"
+               "             smaller stream is kept\n"
+               "  --threads N  1 to 64 (default 2): 1 runs on one thread; 2 or more code the levels\n"
+               "             with each predictor on a thread of its own while the levels are rebuilt,\n"
+               "             and coarsen the parts of large levels side by side; the stream is the same\n"
+               "             for any N\n"
+               "  --part-faces N  levels of more than N faces (0 to 2^31 - 1; default 131072) are coarsened\n"
+               "             in parts of at most N faces (where at least 30 percent of their vertices are\n"
+               "             irregular); 0: every level whole, on one thread (on the corpus's large\n"
+               "             meshes 0.3 to 0.9 percent smaller, the hierarchy ~1.4 x slower)\n"
+               "  --no-checksums  leave out the CRC-32 of the base and of each level (4 bytes each):\n"
+               "             a damaged stream may then decode to another mesh\n"
+               "  --format 0.4|0.5|0.6  the format written (default 0.6; 0.5 and 0.4 carry no attributes,\n"
+               "             0.4 no checksums and no level frames, for decoders of those versions)\n"
+               "  --json     print the statistics as one JSON object\n"
+               "  -h         this help\n");
 }
 
 int Fail(const std::string &message) { return tools::Fail("iwavelet_encoder", message); }
@@ -98,6 +113,34 @@ int main(int argc, char **argv) {
       } else if (!tools::ParseInt(v.c_str(), 0, 10, &options.compression_level)) {
         return Fail("-cl must be 0 to 10 or auto");
       }
+    } else if ((arg == "-qt" || arg == "-qn" || arg == "-qc" || arg == "-qg" || arg == "-qtg" || arg == "-qw") &&
+               has_value) {
+      using T = draco::GeometryAttribute;
+      const T::Type type = arg == "-qt"    ? T::TEX_COORD
+                           : arg == "-qn"  ? T::NORMAL
+                           : arg == "-qc"  ? T::COLOR
+                           : arg == "-qg"  ? T::GENERIC
+                           : arg == "-qtg" ? T::TANGENT
+                                           : T::WEIGHTS;
+      if (!tools::ParseInt(argv[++i], -1, 30, &options.attribute_quantization_bits[type])) {
+        return Fail(arg + " must be -1 to 30 (0: exact, negative: dropped)");
+      }
+    } else if (arg == "--skip" && has_value) {
+      using T = draco::GeometryAttribute;
+      T::Type type;
+      if (!tools::ParseChoice(argv[++i],
+                              {{"NORMAL", T::NORMAL},
+                               {"TEX_COORD", T::TEX_COORD},
+                               {"COLOR", T::COLOR},
+                               {"GENERIC", T::GENERIC},
+                               {"TANGENT", T::TANGENT},
+                               {"WEIGHTS", T::WEIGHTS},
+                               {"JOINTS", T::JOINTS},
+                               {"MATERIAL", T::MATERIAL}},
+                              &type)) {
+        return Fail("--skip takes NORMAL, TEX_COORD, COLOR, GENERIC, TANGENT, WEIGHTS, JOINTS or MATERIAL");
+      }
+      options.attribute_quantization_bits[type] = -1;
     } else if (arg == "--lifting") {
       tuning.lifting = true;
     } else if (arg == "--coarse-levels" && has_value) {
@@ -128,8 +171,8 @@ int main(int argc, char **argv) {
     } else if (arg == "--no-checksums") {
       options.checksums = false;
     } else if (arg == "--format" && has_value) {
-      if (!tools::ParseChoice(argv[++i], {{"0.4", 4}, {"0.5", 5}}, &tuning.format_minor)) {
-        return Fail("--format must be 0.4 or 0.5");
+      if (!tools::ParseChoice(argv[++i], {{"0.4", 4}, {"0.5", 5}, {"0.6", 6}}, &tuning.format_minor)) {
+        return Fail("--format must be 0.4, 0.5 or 0.6");
       }
     } else if (arg == "--json") {
       json = true;
@@ -197,6 +240,14 @@ int main(int argc, char **argv) {
                       {"unreferenced_positions", stats.unreferenced_positions},
                       {"split_vertices", stats.split_vertices}};
     out["level_end_bytes"] = stats.level_end_bytes;
+    nlohmann::json attributes = nlohmann::json::array(), dropped = nlohmann::json::array();
+    for (size_t a = 0; a < stats.attribute_types.size(); ++a) {
+      attributes.push_back(
+          {{"type", AttributeTypeName(stats.attribute_types[a])}, {"bytes", stats.attribute_bytes[a]}});
+    }
+    for (const auto type : stats.dropped_attributes) dropped.push_back(AttributeTypeName(type));
+    out["attributes"] = attributes;
+    out["dropped_attributes"] = dropped;
     out["encode_seconds"] = seconds;
     out["stage_seconds"] = {
         {"cleanup", stats.cleanup_seconds}, {"hierarchy", stats.hierarchy_seconds}, {"coding", stats.coding_seconds}};
@@ -215,6 +266,11 @@ int main(int argc, char **argv) {
         stats.total_bytes, 8.0 * stats.total_bytes / stats.vertices, stats.base_bytes, stats.connectivity_bytes,
         stats.geometry_bytes, stats.header_bytes, stats.levels, stats.base_faces,
         stats.near_midpoints ? "; splits near midpoints only" : "");
+    for (size_t a = 0; a < stats.attribute_types.size(); ++a) {
+      std::printf("  %s: %zu bytes\n", AttributeTypeName(stats.attribute_types[a]).c_str(), stats.attribute_bytes[a]);
+    }
+    for (const auto type : stats.dropped_attributes)
+      std::printf("Dropped the %s attribute\n", AttributeTypeName(type).c_str());
     const EncodeStats &c = stats;
     if (c.dropped_faces + c.unreferenced_positions + c.split_vertices > 0) {
       std::printf(

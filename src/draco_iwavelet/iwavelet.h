@@ -141,6 +141,9 @@ class Encoder {
   std::shared_ptr<const Tuning> tuning_;
 };
 
+// The name of an attribute type as Draco's enum spells it ("NORMAL", "TEX_COORD", "JOINTS", ...).
+std::string AttributeTypeName(int type);
+
 // Reads a mesh file as draco::ReadMeshFromFile does (PLY, OBJ, STL, glTF, GLB), made safe: the path must
 // be a regular file, PLY, OBJ and STL files are checked with Draco's own parsing rules before Draco's
 // reader runs (Draco 1.5.5's readers crash or allocate without bound on some bad files: a face index of

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include "draco/compression/attributes/normal_compression_utils.h"
+
 namespace draco_iwavelet {
 namespace {
 
@@ -82,6 +84,48 @@ inline bool Affine(const IntPosition &pa, const IntPosition &pb, const IntPositi
   return true;
 }
 
+// The normal of a wedge from the level's positions, in Draco's octahedral coordinates: the sum of its
+// faces' area-weighted normals (the corners' cross products), L1-normalized with Draco's integer
+// canonicalization, all in integers.
+void GeometricNormal(const CornerTable &fine, const std::vector<IntPosition> &positions,
+                     const std::vector<uint32_t> &corners, const draco::OctahedronToolBox &octahedron, int64_t *st) {
+  // Each cross product below 2^(2 bits + 1), their sum below 2^62.
+  const int bits = std::max(1, (60 - BitLength(corners.size())) / 2);
+  int64_t n[3] = {0, 0, 0};
+  for (const uint32_t i : corners) {
+    const CornerIndex c(i);
+    const IntPosition &p = positions[fine.Vertex(c).value()], &q = positions[fine.Vertex(Next(c)).value()],
+                      &r = positions[fine.Vertex(Previous(c)).value()];
+    int64_t a[3], b[3];
+    uint64_t big = 0;
+    for (int k = 0; k < 3; ++k) {
+      a[k] = int64_t{q[k]} - p[k];
+      b[k] = int64_t{r[k]} - p[k];
+      big |= Abs64(a[k]) | Abs64(b[k]);
+    }
+    const int excess = BitLength(big) - bits;
+    if (excess > 0) {
+      for (int k = 0; k < 3; ++k) {
+        a[k] = ShiftTowardZero(a[k], excess);
+        b[k] = ShiftTowardZero(b[k], excess);
+      }
+    }
+    n[0] += a[1] * b[2] - a[2] * b[1];
+    n[1] += a[2] * b[0] - a[0] * b[2];
+    n[2] += a[0] * b[1] - a[1] * b[0];
+  }
+  // Below 2^31 before the canonicalization multiplies by its center value (below 2^30).
+  const int excess = BitLength(Abs64(n[0]) | Abs64(n[1]) | Abs64(n[2])) - 31;
+  int64_t v[3];
+  for (int k = 0; k < 3; ++k) v[k] = excess > 0 ? ShiftTowardZero(n[k], excess) : n[k];
+  octahedron.CanonicalizeIntegerVector(v);
+  const int32_t w[3] = {static_cast<int32_t>(v[0]), static_cast<int32_t>(v[1]), static_cast<int32_t>(v[2])};
+  int32_t s, t;
+  octahedron.IntegerVectorToQuantizedOctahedralCoords(w, &s, &t);
+  st[0] = s;
+  st[1] = t;
+}
+
 struct EncodeSide {
   static constexpr bool kDecoding = false;
   EncodeSide(std::vector<uint8_t> *out, const uint32_t *coarse, const uint32_t *fine, const std::vector<int32_t> &v)
@@ -106,7 +150,9 @@ struct DecodeSide {
 }  // namespace
 
 AttributeCoder::AttributeCoder(const AttributeDescriptor &descriptor)
-    : descriptor_(descriptor), components_(descriptor.coded_components()) {}
+    : descriptor_(descriptor), components_(descriptor.coded_components()) {
+  if (descriptor.transform == AttributeTransform::kOctahedron) octahedron_.SetQuantizationBits(descriptor.bits);
+}
 
 template <class Side>
 bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
@@ -121,6 +167,13 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
   const int64_t top = bounded ? (int64_t{1} << descriptor_.bits) - 1 : INT32_MAX;
   const int64_t bottom = bounded ? 0 : INT32_MIN;
 
+  // The chunk's first bit: whether new values are predicted through affine maps of the positions (1) or
+  // by the parallelogram and the midpoint (0), whichever the encoder found smaller.
+  if constexpr (Side::kDecoding) {
+    affine_ = side->rc.DecodeDirectBit() == 1;
+  } else {
+    side->rc.EncodeDirectBit(affine_ ? 1 : 0);
+  }
   const auto components = [&](uint32_t value) -> const int32_t * {
     if constexpr (Side::kDecoding) {
       return side->values->data() + size_t{value} * n;
@@ -151,8 +204,8 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
     for (uint32_t i = 0; i < coarse->num_corners(); ++i) {
       const CornerIndex c(i), o = coarse->Opposite(c);
       if (o == kInvalidCornerIndex || o < c) continue;
-      const uint8_t seam = !same(cv[Next(c).value()], cv[Previous(o).value()]) ||
-                           !same(cv[Previous(c).value()], cv[Next(o).value()]);
+      const uint8_t seam =
+          !same(cv[Next(c).value()], cv[Previous(o).value()]) || !same(cv[Previous(c).value()], cv[Next(o).value()]);
       coarse_seam_[i] = coarse_seam_[o.value()] = seam;
     }
   }
@@ -268,7 +321,7 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
       AffineWeights w;
       bool affine = false;
       const int32_t *px = nullptr;
-      if (ca != kInvalidCornerIndex && cb != kInvalidCornerIndex) {
+      if (affine_ && ca != kInvalidCornerIndex && cb != kInvalidCornerIndex) {
         const CornerIndex cx(3 * face + 3 - (ca.value() - 3 * face) - (cb.value() - 3 * face));
         px = components(side->coarse_value[cx.value()]);
         affine = Affine(positions[e[0].value()], positions[e[1].value()], positions[coarse->Vertex(cx).value()],
@@ -276,8 +329,8 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
       }
       for (int k = 0; k < n; ++k) {
         const int64_t a = pa[k], b = pb[k];
-        prediction[k] = affine ? a + FloorDiv(2 * (w.s * (b - a) + w.t * (px[k] - a)) + w.det, 2 * w.det)
-                               : FloorDiv(a + b, 2);
+        prediction[k] =
+            affine ? a + FloorDiv(2 * (w.s * (b - a) + w.t * (px[k] - a)) + w.det, 2 * w.det) : FloorDiv(a + b, 2);
         value_class[k] = 1 + std::min(BitLength(Abs64(b - a)), 15);
       }
     } else {
@@ -287,9 +340,20 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
       const auto coded = [&](CornerIndex c) { return done[c.value()] == 1; };
       const CornerIndex cn = Next(c0), cp = Previous(c0);
       if (o != kInvalidCornerIndex && !seam_[i] && coded(o) && coded(Next(o)) && coded(Previous(o))) {
+        // The affine map of the face beyond (its positions to its values) applied to v's position; the
+        // parallelogram where that face is degenerate.
         const int32_t *a = components(fine_value(Next(o))), *b = components(fine_value(Previous(o))),
                       *x = components(fine_value(o));
-        for (int k = 0; k < n; ++k) prediction[k] = int64_t{a[k]} + b[k] - x[k];
+        AffineWeights w;
+        if (affine_ && Affine(positions[fine.Vertex(Next(o)).value()], positions[fine.Vertex(Previous(o)).value()],
+                              positions[fine.Vertex(o).value()], positions[v.value()], &w)) {
+          for (int k = 0; k < n; ++k) {
+            const int64_t ak = a[k];
+            prediction[k] = ak + FloorDiv(2 * (w.s * (b[k] - ak) + w.t * (x[k] - ak)) + w.det, 2 * w.det);
+          }
+        } else {
+          for (int k = 0; k < n; ++k) prediction[k] = int64_t{a[k]} + b[k] - x[k];
+        }
       } else if (coded(cn) && coded(cp)) {
         const int32_t *a = components(fine_value(cn)), *b = components(fine_value(cp));
         for (int k = 0; k < n; ++k) prediction[k] = FloorDiv(int64_t{a[k]} + b[k], 2);
@@ -299,6 +363,25 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
       } else {
         for (int k = 0; k < n; ++k) prediction[k] = last_[k];
       }
+    }
+    if (value == kUnset && wedge_corners_.size() == 1 &&
+        (done[Next(c0).value()] == 1 || done[Previous(c0).value()] == 1)) {
+      // A wedge of one corner (seams on both its edges, as on a flat-shaded face): often the value of
+      // another corner of its face.
+      const CornerIndex other = done[Next(c0).value()] == 1 ? Next(c0) : Previous(c0);
+      const uint32_t candidate = fine_value(other);
+      int equal;
+      if constexpr (Side::kDecoding) {
+        equal = side->rc.DecodeBit(&face_value_models_[coarse == nullptr]);
+      } else {
+        equal = same(fine_value(c0), candidate);
+        side->rc.EncodeBit(&face_value_models_[coarse == nullptr], equal);
+      }
+      if (equal) value = candidate;
+    }
+    if (value == kUnset && descriptor_.transform == AttributeTransform::kOctahedron) {
+      // Normals: the normal of the wedge's faces at this level (Draco predicts from the geometry too).
+      GeometricNormal(fine, positions, wedge_corners_, octahedron_, prediction);
     }
     if (value == kUnset) {
       // The value as its difference from the prediction.
@@ -343,14 +426,25 @@ draco::Status AttributeCoder::Encode(const AttributeLevel &level, const uint32_t
                                      const uint32_t *fine_value, const std::vector<int32_t> &values,
                                      std::vector<uint8_t> *out) {
   if (level.fine == nullptr || level.positions == nullptr || level.positions->size() < level.fine->num_vertices() ||
-      (level.coarse != nullptr && (coarse_value == nullptr || level.face_parent == nullptr || level.parents == nullptr ||
-                                   level.face_parent->size() != level.fine->num_faces()))) {
+      (level.coarse != nullptr && (coarse_value == nullptr || level.face_parent == nullptr ||
+                                   level.parents == nullptr || level.face_parent->size() != level.fine->num_faces()))) {
     return Error("attribute: the level's tables do not match");
   }
-  out->clear();
-  EncodeSide side(out, coarse_value, fine_value, values);
-  if (!Code(level, &side)) return Error("attribute: a wedge with more than one value");
-  side.rc.Finish();
+  // Both predictions, from the same models; the smaller chunk is kept, with its models.
+  AttributeCoder linear = *this;
+  std::vector<uint8_t> other;
+  for (AttributeCoder *coder : {this, &linear}) {
+    coder->affine_ = coder == this;
+    std::vector<uint8_t> *bytes = coder == this ? out : &other;
+    bytes->clear();
+    EncodeSide side(bytes, coarse_value, fine_value, values);
+    if (!coder->Code(level, &side)) return Error("attribute: a wedge with more than one value");
+    side.rc.Finish();
+  }
+  if (other.size() < out->size()) {
+    *this = std::move(linear);
+    out->swap(other);
+  }
   return draco::OkStatus();
 }
 

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "draco/compression/attributes/normal_compression_utils.h"
 #include "draco/core/status.h"
 #include "draco_iwavelet/bitstream/header.h"
 #include "draco_iwavelet/entropy/range_coder.h"
@@ -69,13 +70,16 @@ class AttributeCoder {
     BitModel tree[8], zero_one, extra[8], mantissa[kMaxValueBitLength + 1], sign_one, sign_more;
   };
 
-  const AttributeDescriptor descriptor_;
-  const int components_;
+  AttributeDescriptor descriptor_;
+  int components_;
+  bool affine_ = true;  // the prediction of the chunk being coded
   BitModel seam_models_[kSeamContexts];
-  BitModel keep_models_[2];  // a coarse vertex's wedge keeps its value: [the coarse face holds it]
+  BitModel keep_models_[2];        // a coarse vertex's wedge keeps its value: [the coarse face holds it]
+  BitModel face_value_models_[2];  // a one-corner wedge has another corner's value: [base]
   Models models_[kMaxComponents][kValueClasses];
   // Per level, reused: coarse seams per coarse corner, fine seams per fine corner, each fine corner's
   // wedge's value (kUnset until its wedge is coded).
+  draco::OctahedronToolBox octahedron_;  // normals only
   std::vector<uint8_t> coarse_seam_, seam_, seam_done_;
   int64_t last_[kMaxComponents] = {0, 0, 0, 0};  // the last value coded (the base's first prediction)
   std::vector<uint32_t> wedge_corners_, coarse_copy_;

@@ -176,8 +176,7 @@ draco::StatusOr<std::unique_ptr<draco::PointAttribute>> MakeDracoAttribute(const
                                                                            const int32_t *values, size_t count) {
   auto attribute = std::make_unique<draco::PointAttribute>();
   const draco::DataType data_type = static_cast<draco::DataType>(d.data_type);
-  attribute->Init(static_cast<draco::GeometryAttribute::Type>(d.type), d.components, data_type, d.normalized,
-                  count);
+  attribute->Init(static_cast<draco::GeometryAttribute::Type>(d.type), d.components, data_type, d.normalized, count);
   attribute->set_unique_id(d.unique_id);
   const int n = d.coded_components();
   if (d.transform == AttributeTransform::kOctahedron) {

@@ -16,6 +16,7 @@
 #include "draco/core/status_or.h"
 #include "draco/mesh/mesh.h"
 #include "draco_iwavelet/bitstream/header.h"
+#include "draco_iwavelet/iwavelet.h"  // AttributeTypeName
 
 namespace draco_iwavelet {
 
@@ -26,9 +27,6 @@ using AttributeBits = std::array<int, draco::GeometryAttribute::NAMED_ATTRIBUTES
 // Draco's command-line defaults: normals 8, texture coordinates 10, colours 8, generic 8, tangents 8,
 // weights 8 (joints and materials are integers).
 AttributeBits DefaultAttributeBits();
-
-// The name Draco gives a type ("NORMAL", "TEX_COORD", ...), for messages.
-std::string AttributeTypeName(int type);
 
 // One attribute of a mesh as integers: every distinct coded value once.
 struct QuantizedAttribute {

@@ -26,12 +26,14 @@ Key MakeKey(const Face &t, uint32_t face) {
 draco::StatusOr<std::vector<uint32_t>> MatchCorners(const std::vector<Face> &from, const std::vector<Face> &to) {
   std::vector<Key> keys(to.size());
   for (uint32_t f = 0; f < to.size(); ++f) keys[f] = MakeKey(to[f], f);
-  std::sort(keys.begin(), keys.end(), [](const Key &a, const Key &b) { return a.v != b.v ? a.v < b.v : a.face < b.face; });
+  std::sort(keys.begin(), keys.end(),
+            [](const Key &a, const Key &b) { return a.v != b.v ? a.v < b.v : a.face < b.face; });
   std::vector<uint8_t> used(keys.size(), 0);
   std::vector<uint32_t> corners(3 * from.size());
   for (uint32_t f = 0; f < from.size(); ++f) {
     const Key k = MakeKey(from[f], f);
-    auto it = std::lower_bound(keys.begin(), keys.end(), k.v, [](const Key &a, const std::array<uint32_t, 3> &v) { return a.v < v; });
+    auto it = std::lower_bound(keys.begin(), keys.end(), k.v,
+                               [](const Key &a, const std::array<uint32_t, 3> &v) { return a.v < v; });
     while (it != keys.end() && it->v == k.v && used[it - keys.begin()]) ++it;
     if (it == keys.end() || it->v != k.v) {
       return draco::Status(draco::Status::DRACO_ERROR, "face " + std::to_string(f) + " has no equal to match");
