@@ -132,6 +132,7 @@ if(IWAVELET_BUILD_TESTS)
     src/draco_iwavelet/hierarchy/hierarchy_test.cc
     src/draco_iwavelet/codec/codec_test.cc
     src/draco_iwavelet/codec/attribute_test.cc
+    src/draco_iwavelet/attributes/attribute_coder_test.cc
     src/draco_iwavelet/iwavelet_test.cc
     src/draco_iwavelet/entropy/geometry_coder_test.cc
     src/draco_iwavelet/entropy/range_coder_test.cc

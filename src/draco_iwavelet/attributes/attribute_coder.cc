@@ -84,14 +84,16 @@ inline bool Affine(const IntPosition &pa, const IntPosition &pb, const IntPositi
   return true;
 }
 
-// The normal of a wedge from the level's positions, in Draco's octahedral coordinates: the sum of its
-// faces' area-weighted normals (the corners' cross products), L1-normalized with Draco's integer
+// The normal of a wedge from the level's positions as an integer vector of L1 norm center_value: the sum
+// of its faces' area-weighted normals (the corners' cross products), normalized with Draco's integer
 // canonicalization, all in integers.
 void GeometricNormal(const CornerTable &fine, const std::vector<IntPosition> &positions,
-                     const std::vector<uint32_t> &corners, const draco::OctahedronToolBox &octahedron, int64_t *st) {
+                     const std::vector<uint32_t> &corners, const draco::OctahedronToolBox &octahedron, int32_t *vector,
+                     int *area_bits) {
   // Each cross product below 2^(2 bits + 1), their sum below 2^62.
   const int bits = std::max(1, (60 - BitLength(corners.size())) / 2);
   int64_t n[3] = {0, 0, 0};
+  int shifted = 0;  // the most any cross product's inputs were shifted
   for (const uint32_t i : corners) {
     const CornerIndex c(i);
     const IntPosition &p = positions[fine.Vertex(c).value()], &q = positions[fine.Vertex(Next(c)).value()],
@@ -104,6 +106,7 @@ void GeometricNormal(const CornerTable &fine, const std::vector<IntPosition> &po
       big |= Abs64(a[k]) | Abs64(b[k]);
     }
     const int excess = BitLength(big) - bits;
+    shifted = std::max(shifted, excess);
     if (excess > 0) {
       for (int k = 0; k < 3; ++k) {
         a[k] = ShiftTowardZero(a[k], excess);
@@ -115,15 +118,79 @@ void GeometricNormal(const CornerTable &fine, const std::vector<IntPosition> &po
     n[2] += a[0] * b[1] - a[1] * b[0];
   }
   // Below 2^31 before the canonicalization multiplies by its center value (below 2^30).
-  const int excess = BitLength(Abs64(n[0]) | Abs64(n[1]) | Abs64(n[2])) - 31;
+  const int length = BitLength(Abs64(n[0]) | Abs64(n[1]) | Abs64(n[2]));
+  *area_bits = length + 2 * std::max(shifted, 0);  // of twice the area, about
+  const int excess = length - 31;
   int64_t v[3];
   for (int k = 0; k < 3; ++k) v[k] = excess > 0 ? ShiftTowardZero(n[k], excess) : n[k];
   octahedron.CanonicalizeIntegerVector(v);
-  const int32_t w[3] = {static_cast<int32_t>(v[0]), static_cast<int32_t>(v[1]), static_cast<int32_t>(v[2])};
-  int32_t s, t;
-  octahedron.IntegerVectorToQuantizedOctahedralCoords(w, &s, &t);
-  st[0] = s;
-  st[1] = t;
+  for (int k = 0; k < 3; ++k) vector[k] = static_cast<int32_t>(v[k]);
+}
+
+// Draco's octahedral coordinates are one-to-one on the vectors of L1 norm center_value (OctahedralToVector
+// inverts them), but jump where a normal crosses the square's outer edges (there
+// lie five of the six axis directions). So a normal's residual is taken in a frame of its prediction p:
+// the axis of p's largest |component| first and made non-negative, so that p sits near the square's
+// centre and a nearby normal around it.
+struct NormalFrame {
+  int axis = 0, sign = 1;
+  explicit NormalFrame(const int32_t *p) {
+    const int32_t a0 = std::abs(p[0]), a1 = std::abs(p[1]), a2 = std::abs(p[2]);
+    axis = a1 > a0 ? 1 : 0;
+    if (a2 > std::max(a0, a1)) axis = 2;
+    sign = p[axis] < 0 ? -1 : 1;
+  }
+  void To(const int32_t *v, int32_t *u) const {
+    u[0] = sign * v[axis];
+    u[1] = v[(axis + 1) % 3];
+    u[2] = v[(axis + 2) % 3];
+  }
+  void From(const int32_t *u, int32_t *v) const {
+    v[axis] = sign * u[0];
+    v[(axis + 1) % 3] = u[1];
+    v[(axis + 2) % 3] = u[2];
+  }
+};
+
+// A face's normal (its corners' cross product) with every component below 2^13 in magnitude.
+void SmallFaceNormal(const CornerTable &t, const std::vector<IntPosition> &positions, FaceIndex f, int64_t *n) {
+  const Face v = t.FaceVertices(f);
+  const IntPosition &p = positions[v[0].value()], &q = positions[v[1].value()], &r = positions[v[2].value()];
+  int64_t a[3], b[3];
+  uint64_t big = 0;
+  for (int k = 0; k < 3; ++k) {
+    a[k] = int64_t{q[k]} - p[k];
+    b[k] = int64_t{r[k]} - p[k];
+    big |= Abs64(a[k]) | Abs64(b[k]);
+  }
+  const int excess = BitLength(big) - 28;  // products below 2^57
+  if (excess > 0) {
+    for (int k = 0; k < 3; ++k) {
+      a[k] = ShiftTowardZero(a[k], excess);
+      b[k] = ShiftTowardZero(b[k], excess);
+    }
+  }
+  n[0] = a[1] * b[2] - a[2] * b[1];
+  n[1] = a[2] * b[0] - a[0] * b[2];
+  n[2] = a[0] * b[1] - a[1] * b[0];
+  const int over = BitLength(Abs64(n[0]) | Abs64(n[1]) | Abs64(n[2])) - 13;
+  if (over > 0) {
+    for (int k = 0; k < 3; ++k) n[k] = ShiftTowardZero(n[k], over);
+  }
+}
+
+// How the two faces of the edge opposite corner c meet: 0 nearly flat (within about 7 degrees: cos^2 at
+// least 63/64), 1 at a sharper angle, 2 folded back (90 degrees or more, or a degenerate face). Seams
+// of normals lie on creases; integers only (products below 2^61).
+int DihedralClass(const CornerTable &t, const std::vector<IntPosition> &positions, CornerIndex c, CornerIndex o) {
+  int64_t n1[3], n2[3];
+  SmallFaceNormal(t, positions, FaceOf(c), n1);
+  SmallFaceNormal(t, positions, FaceOf(o), n2);
+  const int64_t dot = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
+  const int64_t l1 = n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2], l2 = n2[0] * n2[0] + n2[1] * n2[1] + n2[2] * n2[2];
+  if (dot <= 0 || l1 == 0 || l2 == 0) return 2;
+  // 64 dot^2 >= 63 l1 l2, with dot^2 and l1 l2 below 2^55 (each |n_k| < 2^13).
+  return 64 * dot * dot >= 63 * l1 * l2 ? 0 : 1;
 }
 
 struct EncodeSide {
@@ -148,6 +215,50 @@ struct DecodeSide {
 };
 
 }  // namespace
+
+// The vector of L1 norm center_value whose octahedral coordinates (Draco's
+// IntegerVectorToQuantizedOctahedralCoords) are (s, t); false when no vector has them.
+bool OctahedralToVector(const draco::OctahedronToolBox &octahedron, int32_t s, int32_t t, int32_t *v) {
+  const int32_t c = octahedron.center_value(), m = octahedron.max_value();
+  if (s < 0 || s > m || t < 0 || t > m) return false;
+  // The coordinates before Draco's canonicalization of the square's edges, then both hemispheres.
+  int32_t raw[5][2] = {{s, t}, {0, 0}, {0, 0}, {0, 0}, {0, 0}};
+  int candidates = 1;
+  if (s == m && t == m) {
+    raw[candidates][0] = 0, raw[candidates++][1] = 0;
+    raw[candidates][0] = 0, raw[candidates++][1] = m;
+    raw[candidates][0] = m, raw[candidates++][1] = 0;
+  }
+  if (s == 0 || s == m) raw[candidates][0] = s, raw[candidates++][1] = 2 * c - t;
+  if (t == 0 || t == m) raw[candidates][0] = 2 * c - s, raw[candidates++][1] = t;
+  for (int i = 0; i < candidates; ++i) {
+    const int32_t rs = raw[i][0], rt = raw[i][1];
+    for (int hemisphere = 0; hemisphere < 2; ++hemisphere) {
+      int32_t x, y, z;
+      if (hemisphere == 0) {
+        y = rs - c;
+        z = rt - c;
+        x = c - std::abs(y) - std::abs(z);
+        if (x < 0) continue;
+      } else {
+        if (rs == c || rt == c) continue;
+        const int32_t abs_z = rs < c ? rs : m - rs, abs_y = rt < c ? rt : m - rt;
+        y = rs < c ? -abs_y : abs_y;
+        z = rt < c ? -abs_z : abs_z;
+        x = -(c - abs_y - abs_z);
+        if (x >= 0) continue;
+      }
+      const int32_t w[3] = {x, y, z};
+      int32_t ws, wt;
+      octahedron.IntegerVectorToQuantizedOctahedralCoords(w, &ws, &wt);
+      if (ws == s && wt == t) {
+        v[0] = x, v[1] = y, v[2] = z;
+        return true;
+      }
+    }
+  }
+  return false;
+}
 
 AttributeCoder::AttributeCoder(const AttributeDescriptor &descriptor)
     : descriptor_(descriptor), components_(descriptor.coded_components()) {
@@ -243,12 +354,13 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         }
       }
     }
+    BitModel *model = &seam_models_[context][DihedralClass(fine, positions, c, o)];
     int bit;
     if constexpr (Side::kDecoding) {
-      bit = side->rc.DecodeBit(&seam_models_[context]);
+      bit = side->rc.DecodeBit(model);
     } else {
       bit = !same(fine_value(Next(c)), fine_value(Previous(o))) || !same(fine_value(Previous(c)), fine_value(Next(o)));
-      side->rc.EncodeBit(&seam_models_[context], bit);
+      side->rc.EncodeBit(model, bit);
     }
     seam_[i] = seam_[o.value()] = static_cast<uint8_t>(bit);
   }
@@ -379,12 +491,33 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
       }
       if (equal) value = candidate;
     }
-    if (value == kUnset && descriptor_.transform == AttributeTransform::kOctahedron) {
-      // Normals: the normal of the wedge's faces at this level (Draco predicts from the geometry too).
-      GeometricNormal(fine, positions, wedge_corners_, octahedron_, prediction);
+    const bool normal = value == kUnset && descriptor_.transform == AttributeTransform::kOctahedron;
+    int32_t predicted_normal[3] = {0, 0, 0};
+    if (normal) {
+      // Normals: the normal of the wedge's faces at this level (Draco predicts from the geometry too),
+      // in the frame of that prediction (NormalFrame).
+      int area_bits = 0;
+      GeometricNormal(fine, positions, wedge_corners_, octahedron_, predicted_normal, &area_bits);
+      (void)area_bits;
+      int32_t u[3], st[2];
+      NormalFrame(predicted_normal).To(predicted_normal, u);
+      octahedron_.IntegerVectorToQuantizedOctahedralCoords(u, &st[0], &st[1]);
+      prediction[0] = st[0];
+      prediction[1] = st[1];
     }
     if (value == kUnset) {
       // The value as its difference from the prediction.
+      int32_t target[kMaxComponents];  // encoder: the value, in the normal's frame for normals
+      if constexpr (!Side::kDecoding) {
+        const int32_t *actual = components(fine_value(c0));
+        for (int k = 0; k < n; ++k) target[k] = actual[k];
+        if (normal) {
+          int32_t v[3], u[3];
+          if (!OctahedralToVector(octahedron_, actual[0], actual[1], v)) return false;
+          NormalFrame(predicted_normal).To(v, u);
+          octahedron_.IntegerVectorToQuantizedOctahedralCoords(u, &target[0], &target[1]);
+        }
+      }
       int32_t decoded[kMaxComponents];
       for (int k = 0; k < n; ++k) {
         const int64_t pk = std::min(std::max(prediction[k], bottom), top);
@@ -397,10 +530,16 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
           if (x < bottom || x > top) return false;
           decoded[k] = static_cast<int32_t>(x);
         } else {
-          EncodeValue(&side->rc, models, int64_t{components(fine_value(c0))[k]} - pk);
+          EncodeValue(&side->rc, models, int64_t{target[k]} - pk);
         }
       }
       if constexpr (Side::kDecoding) {
+        if (normal) {
+          int32_t u[3], v[3];
+          if (!OctahedralToVector(octahedron_, decoded[0], decoded[1], u)) return false;
+          NormalFrame(predicted_normal).From(u, v);
+          octahedron_.IntegerVectorToQuantizedOctahedralCoords(v, &decoded[0], &decoded[1]);
+        }
         if (side->rc.overrun()) return false;
         value = static_cast<uint32_t>(side->values->size() / n);
         side->values->insert(side->values->end(), decoded, decoded + n);

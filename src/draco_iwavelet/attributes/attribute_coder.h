@@ -30,6 +30,12 @@
 
 namespace draco_iwavelet {
 
+// The vector of L1 norm octahedron.center_value() whose octahedral coordinates (Draco's
+// IntegerVectorToQuantizedOctahedralCoords) are (s, t): Draco's map is one to one on those vectors, and
+// this is its inverse. False for coordinates no vector has. (Normals are coded in the frame of their
+// prediction, which needs the vector back.)
+bool OctahedralToVector(const draco::OctahedronToolBox &octahedron, int32_t s, int32_t t, int32_t *v);
+
 // What both sides know of a level before its attribute chunks.
 struct AttributeLevel {
   const CornerTable *coarse = nullptr;  // level j - 1; null for the base
@@ -72,10 +78,10 @@ class AttributeCoder {
 
   AttributeDescriptor descriptor_;
   int components_;
-  bool affine_ = true;  // the prediction of the chunk being coded
-  BitModel seam_models_[kSeamContexts];
-  BitModel keep_models_[2];        // a coarse vertex's wedge keeps its value: [the coarse face holds it]
-  BitModel face_value_models_[2];  // a one-corner wedge has another corner's value: [base]
+  bool affine_ = true;                      // the prediction of the chunk being coded
+  BitModel seam_models_[kSeamContexts][3];  // [context][dihedral class]
+  BitModel keep_models_[2];                 // a coarse vertex's wedge keeps its value: [the coarse face holds it]
+  BitModel face_value_models_[2];           // a one-corner wedge has another corner's value: [base]
   Models models_[kMaxComponents][kValueClasses];
   // Per level, reused: coarse seams per coarse corner, fine seams per fine corner, each fine corner's
   // wedge's value (kUnset until its wedge is coded).
