@@ -372,189 +372,221 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
   // 2. The wedges in the order of their first corners, each with its value.
   std::vector<uint8_t> &done = seam_done_;
   done.assign(num_corners, 0);
+  // The prediction of a wedge from the coded values around it: the affine map of a coded face beyond
+  // one of its faces (across an edge that is no seam; its positions to its values) applied to the vertex's
+  // position, or the parallelogram where that face is degenerate; else the mean of two coded corners of
+  // one of its faces, else one coded corner, else the last value coded.
   int64_t prediction[kMaxComponents];
-  for (uint32_t i = 0; i < num_corners; ++i) {
-    if (done[i]) continue;
-    const CornerIndex c0(i);
-    // The wedge: from c0 counter-clockwise, then clockwise, up to a seam or the boundary.
-    wedge_corners_.clear();
-    wedge_corners_.push_back(i);
-    done[i] = 2;  // in the wedge being coded; 1 once coded
-    for (CornerIndex c = c0;;) {
-      if (seam_[Next(c).value()]) break;
-      const CornerIndex d = fine.SwingCcw(c);
-      if (d == kInvalidCornerIndex || d == c0) break;
-      wedge_corners_.push_back(d.value());
-      done[d.value()] = 2;
-      c = d;
-    }
-    for (CornerIndex c = c0;;) {
-      if (seam_[Previous(c).value()]) break;
-      const CornerIndex d = fine.SwingCw(c);
-      if (d == kInvalidCornerIndex || done[d.value()]) break;
-      wedge_corners_.push_back(d.value());
-      done[d.value()] = 2;
-      c = d;
-    }
-    const VertexIndex v = fine.Vertex(c0);
-    const uint32_t face = coarse == nullptr ? 0 : (*level.face_parent)[FaceOf(c0).value()];
-    uint32_t value = kUnset;  // the wedge's, once known
-    int value_class[kMaxComponents] = {kBaseClass, kBaseClass, kBaseClass, kBaseClass};
-    if (coarse != nullptr && v.value() < first_new) {
-      // A coarse vertex: the value it had in the coarse face this one came from.
-      CornerIndex cc = CornerAt(*coarse, face, v);
-      const int found = cc != kInvalidCornerIndex;
-      if (!found) cc = coarse->VertexCorner(v);
-      if (cc == kInvalidCornerIndex) return false;  // no value to keep (a valid level never gets here)
-      const uint32_t kept = side->coarse_value[cc.value()];
-      int keep;
-      if constexpr (Side::kDecoding) {
-        keep = side->rc.DecodeBit(&keep_models_[found]);
-      } else {
-        keep = same(fine_value(c0), kept);
-        side->rc.EncodeBit(&keep_models_[found], keep);
-      }
-      if (keep) {
-        value = kept;
-      } else {
-        const int32_t *p = components(kept);
-        for (int k = 0; k < n; ++k) {
-          prediction[k] = p[k];
-          value_class[k] = kChangedClass;
-        }
-      }
-    } else if (coarse != nullptr) {
-      // A new vertex: the affine prediction from its parents' coarse face.
-      const auto &e = (*level.parents)[v.value() - first_new];
-      const CornerIndex ca = CornerAt(*coarse, face, e[0]), cb = CornerAt(*coarse, face, e[1]);
-      const uint32_t va = side->coarse_value[(ca != kInvalidCornerIndex ? ca : coarse->VertexCorner(e[0])).value()];
-      const uint32_t vb = side->coarse_value[(cb != kInvalidCornerIndex ? cb : coarse->VertexCorner(e[1])).value()];
-      const int32_t *pa = components(va), *pb = components(vb);
+  const auto coded = [&](CornerIndex c) { return done[c.value()] == 1; };
+  const auto PredictFromNeighbours = [&]() {
+    const VertexIndex v = fine.Vertex(CornerIndex(wedge_corners_[0]));
+    for (const uint32_t i : wedge_corners_) {
+      const CornerIndex o = fine.Opposite(CornerIndex(i));
+      if (o == kInvalidCornerIndex || seam_[i] || !coded(o) || !coded(Next(o)) || !coded(Previous(o))) continue;
+      const int32_t *a = components(fine_value(Next(o))), *b = components(fine_value(Previous(o))),
+                    *x = components(fine_value(o));
       AffineWeights w;
-      bool affine = false;
-      const int32_t *px = nullptr;
-      if (affine_ && ca != kInvalidCornerIndex && cb != kInvalidCornerIndex) {
-        const CornerIndex cx(3 * face + 3 - (ca.value() - 3 * face) - (cb.value() - 3 * face));
-        px = components(side->coarse_value[cx.value()]);
-        affine = Affine(positions[e[0].value()], positions[e[1].value()], positions[coarse->Vertex(cx).value()],
-                        positions[v.value()], &w);
-      }
-      for (int k = 0; k < n; ++k) {
-        const int64_t a = pa[k], b = pb[k];
-        prediction[k] =
-            affine ? a + FloorDiv(2 * (w.s * (b - a) + w.t * (px[k] - a)) + w.det, 2 * w.det) : FloorDiv(a + b, 2);
-        value_class[k] = 1 + std::min(BitLength(Abs64(b - a)), 15);
-      }
-    } else {
-      // A base vertex: the parallelogram across the edge opposite c0 where the face beyond is coded and
-      // no seam lies between, else the mean of the face's coded corners, else the last value coded.
-      const CornerIndex o = fine.Opposite(c0);
-      const auto coded = [&](CornerIndex c) { return done[c.value()] == 1; };
-      const CornerIndex cn = Next(c0), cp = Previous(c0);
-      if (o != kInvalidCornerIndex && !seam_[i] && coded(o) && coded(Next(o)) && coded(Previous(o))) {
-        // The affine map of the face beyond (its positions to its values) applied to v's position; the
-        // parallelogram where that face is degenerate.
-        const int32_t *a = components(fine_value(Next(o))), *b = components(fine_value(Previous(o))),
-                      *x = components(fine_value(o));
-        AffineWeights w;
-        if (affine_ && Affine(positions[fine.Vertex(Next(o)).value()], positions[fine.Vertex(Previous(o)).value()],
-                              positions[fine.Vertex(o).value()], positions[v.value()], &w)) {
-          for (int k = 0; k < n; ++k) {
-            const int64_t ak = a[k];
-            prediction[k] = ak + FloorDiv(2 * (w.s * (b[k] - ak) + w.t * (x[k] - ak)) + w.det, 2 * w.det);
-          }
-        } else {
-          for (int k = 0; k < n; ++k) prediction[k] = int64_t{a[k]} + b[k] - x[k];
+      if (affine_ && Affine(positions[fine.Vertex(Next(o)).value()], positions[fine.Vertex(Previous(o)).value()],
+                            positions[fine.Vertex(o).value()], positions[v.value()], &w)) {
+        for (int k = 0; k < n; ++k) {
+          const int64_t ak = a[k];
+          prediction[k] = ak + FloorDiv(2 * (w.s * (b[k] - ak) + w.t * (x[k] - ak)) + w.det, 2 * w.det);
         }
-      } else if (coded(cn) && coded(cp)) {
+      } else {
+        for (int k = 0; k < n; ++k) prediction[k] = int64_t{a[k]} + b[k] - x[k];
+      }
+      return;
+    }
+    const int32_t *single = nullptr;
+    for (const uint32_t i : wedge_corners_) {
+      const CornerIndex cn = Next(CornerIndex(i)), cp = Previous(CornerIndex(i));
+      if (coded(cn) && coded(cp)) {
         const int32_t *a = components(fine_value(cn)), *b = components(fine_value(cp));
         for (int k = 0; k < n; ++k) prediction[k] = FloorDiv(int64_t{a[k]} + b[k], 2);
-      } else if (coded(cn) || coded(cp)) {
-        const int32_t *a = components(fine_value(coded(cn) ? cn : cp));
-        for (int k = 0; k < n; ++k) prediction[k] = a[k];
-      } else {
-        for (int k = 0; k < n; ++k) prediction[k] = last_[k];
+        return;
       }
+      if (single == nullptr && (coded(cn) || coded(cp))) single = components(fine_value(coded(cn) ? cn : cp));
     }
-    if (value == kUnset && wedge_corners_.size() == 1 &&
-        (done[Next(c0).value()] == 1 || done[Previous(c0).value()] == 1)) {
-      // A wedge of one corner (seams on both its edges, as on a flat-shaded face): often the value of
-      // another corner of its face.
-      const CornerIndex other = done[Next(c0).value()] == 1 ? Next(c0) : Previous(c0);
-      const uint32_t candidate = fine_value(other);
-      int equal;
-      if constexpr (Side::kDecoding) {
-        equal = side->rc.DecodeBit(&face_value_models_[coarse == nullptr]);
-      } else {
-        equal = same(fine_value(c0), candidate);
-        side->rc.EncodeBit(&face_value_models_[coarse == nullptr], equal);
+    for (int k = 0; k < n; ++k) prediction[k] = single != nullptr ? single[k] : last_[k];
+  };
+  // At a level the coarse vertices' wedges come first, so that a new vertex is predicted from its
+  // parents' values in its own faces (of its own side of any seam).
+  for (uint32_t pass = 0, passes = coarse == nullptr ? 1 : 2; pass < passes; ++pass) {
+    for (uint32_t i = 0; i < num_corners; ++i) {
+      if (done[i]) continue;
+      if (passes == 2 && (fine.Vertex(CornerIndex(i)).value() >= first_new) != (pass == 1)) continue;
+      const CornerIndex c0(i);
+      // The wedge: from c0 counter-clockwise, then clockwise, up to a seam or the boundary.
+      wedge_corners_.clear();
+      wedge_corners_.push_back(i);
+      done[i] = 2;  // in the wedge being coded; 1 once coded
+      for (CornerIndex c = c0;;) {
+        if (seam_[Next(c).value()]) break;
+        const CornerIndex d = fine.SwingCcw(c);
+        if (d == kInvalidCornerIndex || d == c0) break;
+        wedge_corners_.push_back(d.value());
+        done[d.value()] = 2;
+        c = d;
       }
-      if (equal) value = candidate;
-    }
-    const bool normal = value == kUnset && descriptor_.transform == AttributeTransform::kOctahedron;
-    int32_t predicted_normal[3] = {0, 0, 0};
-    if (normal) {
-      // Normals: the normal of the wedge's faces at this level (Draco predicts from the geometry too),
-      // in the frame of that prediction (NormalFrame).
-      int area_bits = 0;
-      GeometricNormal(fine, positions, wedge_corners_, octahedron_, predicted_normal, &area_bits);
-      (void)area_bits;
-      int32_t u[3], st[2];
-      NormalFrame(predicted_normal).To(predicted_normal, u);
-      octahedron_.IntegerVectorToQuantizedOctahedralCoords(u, &st[0], &st[1]);
-      prediction[0] = st[0];
-      prediction[1] = st[1];
-    }
-    if (value == kUnset) {
-      // The value as its difference from the prediction.
-      int32_t target[kMaxComponents];  // encoder: the value, in the normal's frame for normals
-      if constexpr (!Side::kDecoding) {
-        const int32_t *actual = components(fine_value(c0));
-        for (int k = 0; k < n; ++k) target[k] = actual[k];
-        if (normal) {
-          int32_t v[3], u[3];
-          if (!OctahedralToVector(octahedron_, actual[0], actual[1], v)) return false;
-          NormalFrame(predicted_normal).To(v, u);
-          octahedron_.IntegerVectorToQuantizedOctahedralCoords(u, &target[0], &target[1]);
-        }
+      for (CornerIndex c = c0;;) {
+        if (seam_[Previous(c).value()]) break;
+        const CornerIndex d = fine.SwingCw(c);
+        if (d == kInvalidCornerIndex || done[d.value()]) break;
+        wedge_corners_.push_back(d.value());
+        done[d.value()] = 2;
+        c = d;
       }
-      int32_t decoded[kMaxComponents];
-      for (int k = 0; k < n; ++k) {
-        const int64_t pk = std::min(std::max(prediction[k], bottom), top);
-        Models &m = models_[k][value_class[k]];
-        const ValueModels models = {m.tree, &m.zero_one, m.extra, m.mantissa, &m.sign_one, &m.sign_more};
+      const VertexIndex v = fine.Vertex(c0);
+      const uint32_t face = coarse == nullptr ? 0 : (*level.face_parent)[FaceOf(c0).value()];
+      uint32_t value = kUnset;  // the wedge's, once known
+      int value_class[kMaxComponents] = {kBaseClass, kBaseClass, kBaseClass, kBaseClass};
+      if (coarse != nullptr && v.value() < first_new) {
+        // A coarse vertex: the value it had in the coarse face this one came from.
+        CornerIndex cc = CornerAt(*coarse, face, v);
+        const int found = cc != kInvalidCornerIndex;
+        if (!found) cc = coarse->VertexCorner(v);
+        if (cc == kInvalidCornerIndex) return false;  // no value to keep (a valid level never gets here)
+        const uint32_t kept = side->coarse_value[cc.value()];
+        int keep;
         if constexpr (Side::kDecoding) {
-          int64_t r;
-          if (!DecodeValue(&side->rc, models, &r)) return false;
-          const int64_t x = pk + r;
-          if (x < bottom || x > top) return false;
-          decoded[k] = static_cast<int32_t>(x);
+          keep = side->rc.DecodeBit(&keep_models_[found]);
         } else {
-          EncodeValue(&side->rc, models, int64_t{target[k]} - pk);
+          keep = same(fine_value(c0), kept);
+          side->rc.EncodeBit(&keep_models_[found], keep);
         }
-      }
-      if constexpr (Side::kDecoding) {
-        if (normal) {
-          int32_t u[3], v[3];
-          if (!OctahedralToVector(octahedron_, decoded[0], decoded[1], u)) return false;
-          NormalFrame(predicted_normal).From(u, v);
-          octahedron_.IntegerVectorToQuantizedOctahedralCoords(v, &decoded[0], &decoded[1]);
+        if (keep) {
+          value = kept;
+        } else {
+          const int32_t *p = components(kept);
+          for (int k = 0; k < n; ++k) {
+            prediction[k] = p[k];
+            value_class[k] = kChangedClass;
+          }
         }
-        if (side->rc.overrun()) return false;
-        value = static_cast<uint32_t>(side->values->size() / n);
-        side->values->insert(side->values->end(), decoded, decoded + n);
+      } else if (coarse != nullptr) {
+        // A new vertex: the affine prediction from its parents' coarse face.
+        const auto &e = (*level.parents)[v.value() - first_new];
+        const CornerIndex ca = CornerAt(*coarse, face, e[0]), cb = CornerAt(*coarse, face, e[1]);
+        uint32_t va = side->coarse_value[(ca != kInvalidCornerIndex ? ca : coarse->VertexCorner(e[0])).value()];
+        uint32_t vb = side->coarse_value[(cb != kInvalidCornerIndex ? cb : coarse->VertexCorner(e[1])).value()];
+        // The parents' values in the new vertex's own faces (coded in the first pass), where it has them.
+        bool own_a = false, own_b = false;
+        for (const uint32_t c : wedge_corners_) {
+          for (const CornerIndex d : {Next(CornerIndex(c)), Previous(CornerIndex(c))}) {
+            const VertexIndex u = fine.Vertex(d);
+            if (u == e[0] && !own_a) own_a = true, va = fine_value(d);
+            if (u == e[1] && !own_b) own_b = true, vb = fine_value(d);
+          }
+        }
+        const int32_t *pa = components(va), *pb = components(vb);
+        AffineWeights w;
+        bool affine = false;
+        const int32_t *px = nullptr;
+        if (!own_a || !own_b) {
+          // A seam or a swap keeps a parent out of the vertex's own faces (its coarse value may be another
+          // chart's): the values around it predict instead.
+          PredictFromNeighbours();
+          for (int k = 0; k < n; ++k) value_class[k] = kBaseClass;
+        } else if (affine_ && ca != kInvalidCornerIndex && cb != kInvalidCornerIndex) {
+          const CornerIndex cx(3 * face + 3 - (ca.value() - 3 * face) - (cb.value() - 3 * face));
+          px = components(side->coarse_value[cx.value()]);
+          affine = Affine(positions[e[0].value()], positions[e[1].value()], positions[coarse->Vertex(cx).value()],
+                          positions[v.value()], &w);
+          // The coarse face's third value only where its parents' values are the ones used (one chart).
+          if (affine && (!same(va, side->coarse_value[ca.value()]) || !same(vb, side->coarse_value[cb.value()]))) {
+            w.t = 0;
+          }
+        }
+        for (int k = 0; own_a && own_b && k < n; ++k) {
+          const int64_t a = pa[k], b = pb[k];
+          prediction[k] =
+              affine ? a + FloorDiv(2 * (w.s * (b - a) + w.t * (px[k] - a)) + w.det, 2 * w.det) : FloorDiv(a + b, 2);
+          value_class[k] = 1 + std::min(BitLength(Abs64(b - a)), 15);
+        }
       } else {
-        value = fine_value(c0);
+        // A base vertex.
+        PredictFromNeighbours();
       }
-    }
-    const int32_t *p = components(value);
-    for (int k = 0; k < n; ++k) last_[k] = p[k];
-    for (const uint32_t c : wedge_corners_) done[c] = 1;
-    if constexpr (Side::kDecoding) {
-      for (const uint32_t c : wedge_corners_) (*side->fine_value)[c] = value;
-    } else {
-      for (const uint32_t c : wedge_corners_) {
-        if (!same(side->fine_value[c], value)) return false;  // not one value per wedge: a bad level
+      if (value == kUnset && wedge_corners_.size() == 1 &&
+          (done[Next(c0).value()] == 1 || done[Previous(c0).value()] == 1)) {
+        // A wedge of one corner (seams on both its edges, as on a flat-shaded face): often the value of
+        // another corner of its face.
+        const CornerIndex other = done[Next(c0).value()] == 1 ? Next(c0) : Previous(c0);
+        const uint32_t candidate = fine_value(other);
+        int equal;
+        if constexpr (Side::kDecoding) {
+          equal = side->rc.DecodeBit(&face_value_models_[coarse == nullptr]);
+        } else {
+          equal = same(fine_value(c0), candidate);
+          side->rc.EncodeBit(&face_value_models_[coarse == nullptr], equal);
+        }
+        if (equal) value = candidate;
+      }
+      const bool normal = value == kUnset && descriptor_.transform == AttributeTransform::kOctahedron;
+      int32_t predicted_normal[3] = {0, 0, 0};
+      if (normal) {
+        // Normals: the normal of the wedge's faces at this level (Draco predicts from the geometry too),
+        // in the frame of that prediction (NormalFrame).
+        int area_bits = 0;
+        GeometricNormal(fine, positions, wedge_corners_, octahedron_, predicted_normal, &area_bits);
+        (void)area_bits;
+        int32_t u[3], st[2];
+        NormalFrame(predicted_normal).To(predicted_normal, u);
+        octahedron_.IntegerVectorToQuantizedOctahedralCoords(u, &st[0], &st[1]);
+        prediction[0] = st[0];
+        prediction[1] = st[1];
+      }
+      if (value == kUnset) {
+        // The value as its difference from the prediction.
+        int32_t target[kMaxComponents];  // encoder: the value, in the normal's frame for normals
+        if constexpr (!Side::kDecoding) {
+          const int32_t *actual = components(fine_value(c0));
+          for (int k = 0; k < n; ++k) target[k] = actual[k];
+          if (normal) {
+            int32_t v[3], u[3];
+            if (!OctahedralToVector(octahedron_, actual[0], actual[1], v)) return false;
+            NormalFrame(predicted_normal).To(v, u);
+            octahedron_.IntegerVectorToQuantizedOctahedralCoords(u, &target[0], &target[1]);
+          }
+        }
+        int32_t decoded[kMaxComponents];
+        for (int k = 0; k < n; ++k) {
+          const int64_t pk = std::min(std::max(prediction[k], bottom), top);
+          Models &m = models_[k][value_class[k]];
+          const ValueModels models = {m.tree, &m.zero_one, m.extra, m.mantissa, &m.sign_one, &m.sign_more};
+          if constexpr (Side::kDecoding) {
+            int64_t r;
+            if (!DecodeValue(&side->rc, models, &r)) return false;
+            const int64_t x = pk + r;
+            if (x < bottom || x > top) return false;
+            decoded[k] = static_cast<int32_t>(x);
+          } else {
+            EncodeValue(&side->rc, models, int64_t{target[k]} - pk);
+          }
+        }
+        if constexpr (Side::kDecoding) {
+          if (normal) {
+            int32_t u[3], v[3];
+            if (!OctahedralToVector(octahedron_, decoded[0], decoded[1], u)) return false;
+            NormalFrame(predicted_normal).From(u, v);
+            octahedron_.IntegerVectorToQuantizedOctahedralCoords(v, &decoded[0], &decoded[1]);
+          }
+          if (side->rc.overrun()) return false;
+          value = static_cast<uint32_t>(side->values->size() / n);
+          side->values->insert(side->values->end(), decoded, decoded + n);
+        } else {
+          value = fine_value(c0);
+        }
+      }
+      const int32_t *p = components(value);
+      for (int k = 0; k < n; ++k) last_[k] = p[k];
+      for (const uint32_t c : wedge_corners_) done[c] = 1;
+      if constexpr (Side::kDecoding) {
+        for (const uint32_t c : wedge_corners_) (*side->fine_value)[c] = value;
+      } else {
+        for (const uint32_t c : wedge_corners_) {
+          if (!same(side->fine_value[c], value)) return false;  // not one value per wedge: a bad level
+        }
       }
     }
   }
