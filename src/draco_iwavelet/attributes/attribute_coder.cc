@@ -440,6 +440,7 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
       const uint32_t face = coarse == nullptr ? 0 : (*level.face_parent)[FaceOf(c0).value()];
       uint32_t value = kUnset;  // the wedge's, once known
       int value_class[kMaxComponents] = {kBaseClass, kBaseClass, kBaseClass, kBaseClass};
+      int rounding[kMaxComponents] = {0, 0, 0, 0};  // the prediction lies about halfway between integers
       if (coarse != nullptr && v.value() < first_new) {
         // A coarse vertex: the value it had in the coarse face this one came from.
         CornerIndex cc = CornerAt(*coarse, face, v);
@@ -498,10 +499,14 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
           }
         }
         for (int k = 0; own_a && own_b && k < n; ++k) {
+          // In half units first, h = round(2 x) of the exact prediction x; then round(h / 2), and h's
+          // parity tells a prediction about halfway between two integers.
           const int64_t a = pa[k], b = pb[k];
-          prediction[k] =
-              affine ? a + FloorDiv(2 * (w.s * (b - a) + w.t * (px[k] - a)) + w.det, 2 * w.det) : FloorDiv(a + b, 2);
-          value_class[k] = 1 + std::min(BitLength(Abs64(b - a)), 15);
+          const int64_t h =
+              affine ? 2 * a + FloorDiv(4 * (w.s * (b - a) + w.t * (px[k] - a)) + w.det, 2 * w.det) : a + b;
+          prediction[k] = FloorDiv(h, 2);
+          rounding[k] = static_cast<int>(h & 1);
+          value_class[k] = 1 + std::min((BitLength(Abs64(b - a)) + 1) / 2, 15);
         }
       } else {
         // A base vertex.
@@ -552,7 +557,7 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         int32_t decoded[kMaxComponents];
         for (int k = 0; k < n; ++k) {
           const int64_t pk = std::min(std::max(prediction[k], bottom), top);
-          Models &m = models_[k][value_class[k]];
+          Models &m = models_[k][value_class[k]][rounding[k]];
           const ValueModels models = {m.tree, &m.zero_one, m.extra, m.mantissa, &m.sign_one, &m.sign_more};
           if constexpr (Side::kDecoding) {
             int64_t r;

@@ -82,7 +82,7 @@ class AttributeCoder {
   BitModel seam_models_[kSeamContexts][3];  // [context][dihedral class]
   BitModel keep_models_[2];                 // a coarse vertex's wedge keeps its value: [the coarse face holds it]
   BitModel face_value_models_[2];           // a one-corner wedge has another corner's value: [base]
-  Models models_[kMaxComponents][kValueClasses];
+  Models models_[kMaxComponents][kValueClasses][2];  // [component][class][rounding]
   // Per level, reused: coarse seams per coarse corner, fine seams per fine corner, each fine corner's
   // wedge's value (kUnset until its wedge is coded).
   draco::OctahedronToolBox octahedron_;  // normals only
