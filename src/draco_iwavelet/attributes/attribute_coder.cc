@@ -411,37 +411,52 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
   };
   // At a level the coarse vertices' wedges come first, so that a new vertex is predicted from its
   // parents' values in its own faces (of its own side of any seam).
-  for (uint32_t pass = 0, passes = coarse == nullptr ? 1 : 2; pass < passes; ++pass) {
-    for (uint32_t i = 0; i < num_corners; ++i) {
-      if (done[i]) continue;
-      if (passes == 2 && (fine.Vertex(CornerIndex(i)).value() >= first_new) != (pass == 1)) continue;
-      const CornerIndex c0(i);
-      // The wedge: from c0 counter-clockwise, then clockwise, up to a seam or the boundary.
-      wedge_corners_.clear();
-      wedge_corners_.push_back(i);
-      done[i] = 2;  // in the wedge being coded; 1 once coded
-      for (CornerIndex c = c0;;) {
-        if (seam_[Next(c).value()]) break;
-        const CornerIndex d = fine.SwingCcw(c);
-        if (d == kInvalidCornerIndex || d == c0) break;
-        wedge_corners_.push_back(d.value());
-        done[d.value()] = 2;
-        c = d;
+  // A coarse vertex's wedge that does not keep its value (a seam new at this level) is coded after the
+  // new vertices, from the values around it (a third pass).
+  deferred_.clear();
+  deferred_ends_.clear();
+  for (uint32_t pass = 0, passes = coarse == nullptr ? 1 : 3; pass < passes; ++pass) {
+    const size_t items = pass == 2 ? deferred_ends_.size() : num_corners;
+    for (size_t item = 0; item < items; ++item) {
+      if (pass == 2) {
+        const size_t begin = item == 0 ? 0 : deferred_ends_[item - 1];
+        wedge_corners_.assign(deferred_.begin() + begin, deferred_.begin() + deferred_ends_[item]);
+      } else {
+        const uint32_t i = static_cast<uint32_t>(item);
+        if (done[i]) continue;
+        if (passes == 3 && (fine.Vertex(CornerIndex(i)).value() >= first_new) != (pass == 1)) continue;
+        // The wedge: from corner i counter-clockwise, then clockwise, up to a seam or the boundary.
+        const CornerIndex first(i);
+        wedge_corners_.clear();
+        wedge_corners_.push_back(i);
+        done[i] = 2;  // in the wedge being coded; 1 once coded, 3 while deferred
+        for (CornerIndex c = first;;) {
+          if (seam_[Next(c).value()]) break;
+          const CornerIndex d = fine.SwingCcw(c);
+          if (d == kInvalidCornerIndex || d == first) break;
+          wedge_corners_.push_back(d.value());
+          done[d.value()] = 2;
+          c = d;
+        }
+        for (CornerIndex c = first;;) {
+          if (seam_[Previous(c).value()]) break;
+          const CornerIndex d = fine.SwingCw(c);
+          if (d == kInvalidCornerIndex || done[d.value()]) break;
+          wedge_corners_.push_back(d.value());
+          done[d.value()] = 2;
+          c = d;
+        }
       }
-      for (CornerIndex c = c0;;) {
-        if (seam_[Previous(c).value()]) break;
-        const CornerIndex d = fine.SwingCw(c);
-        if (d == kInvalidCornerIndex || done[d.value()]) break;
-        wedge_corners_.push_back(d.value());
-        done[d.value()] = 2;
-        c = d;
-      }
+      const CornerIndex c0(wedge_corners_[0]);
       const VertexIndex v = fine.Vertex(c0);
       const uint32_t face = coarse == nullptr ? 0 : (*level.face_parent)[FaceOf(c0).value()];
       uint32_t value = kUnset;  // the wedge's, once known
       int value_class[kMaxComponents] = {kBaseClass, kBaseClass, kBaseClass, kBaseClass};
       int rounding[kMaxComponents] = {0, 0, 0, 0};  // the prediction lies about halfway between integers
-      if (coarse != nullptr && v.value() < first_new) {
+      if (pass == 2) {
+        PredictFromNeighbours();
+        for (int k = 0; k < n; ++k) value_class[k] = kChangedClass;
+      } else if (coarse != nullptr && v.value() < first_new) {
         // A coarse vertex: the value it had in the coarse face this one came from.
         CornerIndex cc = CornerAt(*coarse, face, v);
         const int found = cc != kInvalidCornerIndex;
@@ -455,15 +470,13 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
           keep = same(fine_value(c0), kept);
           side->rc.EncodeBit(&keep_models_[found], keep);
         }
-        if (keep) {
-          value = kept;
-        } else {
-          const int32_t *p = components(kept);
-          for (int k = 0; k < n; ++k) {
-            prediction[k] = p[k];
-            value_class[k] = kChangedClass;
-          }
+        if (!keep) {
+          for (const uint32_t c : wedge_corners_) done[c] = 3;
+          deferred_.insert(deferred_.end(), wedge_corners_.begin(), wedge_corners_.end());
+          deferred_ends_.push_back(deferred_.size());
+          continue;
         }
+        value = kept;
       } else if (coarse != nullptr) {
         // A new vertex: the affine prediction from its parents' coarse face.
         const auto &e = (*level.parents)[v.value() - first_new];
@@ -474,6 +487,7 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         bool own_a = false, own_b = false;
         for (const uint32_t c : wedge_corners_) {
           for (const CornerIndex d : {Next(CornerIndex(c)), Previous(CornerIndex(c))}) {
+            if (!coded(d)) continue;  // a deferred wedge's corner
             const VertexIndex u = fine.Vertex(d);
             if (u == e[0] && !own_a) own_a = true, va = fine_value(d);
             if (u == e[1] && !own_b) own_b = true, vb = fine_value(d);

@@ -88,7 +88,8 @@ class AttributeCoder {
   draco::OctahedronToolBox octahedron_;  // normals only
   std::vector<uint8_t> coarse_seam_, seam_, seam_done_;
   int64_t last_[kMaxComponents] = {0, 0, 0, 0};  // the last value coded (the base's first prediction)
-  std::vector<uint32_t> wedge_corners_, coarse_copy_;
+  std::vector<uint32_t> wedge_corners_, coarse_copy_, deferred_;
+  std::vector<size_t> deferred_ends_;
 };
 
 }  // namespace draco_iwavelet
