@@ -65,9 +65,21 @@ int PrintInfo(const std::string &input, const std::vector<uint8_t> &bytes) {
                       {"begin", l.begin},
                       {"end", l.end},
                       {"connectivity_bytes", l.connectivity_bytes},
-                      {"geometry_bytes", l.geometry_bytes}});
+                      {"geometry_bytes", l.geometry_bytes},
+                      {"attribute_bytes", l.attribute_bytes}});
   }
   out["whole_levels"] = levels;
+  nlohmann::json attributes = nlohmann::json::array();
+  for (const StreamAttribute &a : info.attributes) {
+    attributes.push_back({{"type", AttributeTypeName(a.type)},
+                          {"data_type", a.data_type},
+                          {"components", a.components},
+                          {"normalized", a.normalized},
+                          {"unique_id", a.unique_id},
+                          {"transform", a.transform},
+                          {"bits", a.bits}});
+  }
+  out["attributes"] = attributes;
   out["next_part_end"] = info.next_part_end;
   out["trailing_bytes"] = info.trailing_bytes;
   std::printf("%s\n", out.dump(2).c_str());

@@ -203,6 +203,16 @@ struct LevelRange {
   size_t connectivity_bytes = 0, geometry_bytes = 0;  // its connectivity and position chunks
   size_t attribute_bytes = 0;                         // its attribute chunks (0.6 on)
 };
+// An attribute a stream carries besides the positions (0.6 on), as its header declares it.
+struct StreamAttribute {
+  int type = 0;        // draco::GeometryAttribute::Type
+  int data_type = 0;   // draco::DataType of the decoded values
+  int components = 0;  // of the decoded values
+  bool normalized = false;
+  uint32_t unique_id = 0;
+  const char *transform = "";  // "none" (exact), "quantization" or "octahedron" (Draco's)
+  int bits = 0;                // of the quantization or octahedral coordinates
+};
 struct StreamInfo {
   int version_major = 0, version_minor = 0;
   int quantization_bits = 0;
@@ -211,6 +221,7 @@ struct StreamInfo {
   const char *predictor = "";  // "midpoint" or "butterfly"
   bool lifting = false, checksums = false;
   uint64_t num_vertices = 0, num_faces = 0, num_levels = 0;  // of the finest level
+  std::vector<StreamAttribute> attributes;
   size_t header_bytes = 0;
   bool base_complete = false;
   size_t base_end = 0;  // the stream's length up to the end of the base

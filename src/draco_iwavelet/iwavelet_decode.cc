@@ -158,6 +158,19 @@ draco::StatusOr<StreamInfo> Inspect(const uint8_t *data, size_t size, StreamErro
     for (size_t i = kLevelChunks; i < level.chunks.size(); ++i) attribute_bytes += level.chunks[i].size;
     info.levels.push_back({level.begin, level.end, level.chunks[0].size, level.chunks[1].size, attribute_bytes});
   }
+  for (const AttributeDescriptor &a : h.attributes) {
+    StreamAttribute out;
+    out.type = a.type;
+    out.data_type = a.data_type;
+    out.components = a.components;
+    out.normalized = a.normalized;
+    out.unique_id = a.unique_id;
+    out.transform = a.transform == AttributeTransform::kQuantization ? "quantization"
+                    : a.transform == AttributeTransform::kOctahedron ? "octahedron"
+                                                                     : "none";
+    out.bits = a.bits;
+    info.attributes.push_back(out);
+  }
   info.next_part_end = layout.next_part_end;
   info.trailing_bytes = layout.trailing_bytes;
   return info;
