@@ -22,6 +22,7 @@
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "draco_iwavelet/metrics/surface_distance.h"
 #include "draco_iwavelet/wavelet/lifting.h"
+#include "testdata/attribute_meshes.h"
 #include "testdata/corpus.h"
 #include "testdata/generators.h"
 
@@ -366,6 +367,75 @@ void BM_Crc32(benchmark::State &state) {
   state.SetBytesProcessed(state.iterations() * bytes.size());
 }
 BENCHMARK(BM_Crc32)->Unit(benchmark::kMicrosecond);
+
+// Meshes with attributes: beast (texture coordinates, 64k faces) and CesiumMilkTruck (normals and
+// texture coordinates, all in the base) from the corpus when it is there, else generated ones.
+const draco::Mesh &AttributeMesh(int which) {
+  static const std::unique_ptr<draco::Mesh> meshes[2] = {
+      [] {
+        auto read = ReadMeshFile(testdata::CorpusDir() + "/beast.obj");
+        return read.ok() ? std::move(read).value() : testdata::SphereWithUvSeam();
+      }(),
+      [] {
+        auto read = ReadMeshFile(testdata::CorpusDir() + "/CesiumMilkTruck/CesiumMilkTruck.gltf");
+        return read.ok() ? std::move(read).value() : testdata::SkinnedTorus();
+      }()};
+  return *meshes[which];
+}
+const char *kAttributeNames[] = {"beast", "CesiumMilkTruck"};
+
+// The facade's decode of a mesh at qp 12 (cl 10) with every attribute (range 1 = 1) or positions only (0):
+// the difference is what the attributes cost; Draco's decode of the same below.
+void BM_FacadeDecodeAttributes(benchmark::State &state) {
+  const draco::Mesh &mesh = AttributeMesh(static_cast<int>(state.range(0)));
+  draco_iwavelet::Encoder encoder;
+  EncodeOptions options;
+  options.position_quantization_bits = 12;
+  options.compression_level = 10;
+  if (state.range(1) == 0) {
+    for (int type = 1; type < draco::GeometryAttribute::NAMED_ATTRIBUTES_COUNT; ++type) {
+      options.attribute_quantization_bits[type] = -1;
+    }
+  }
+  encoder.SetOptions(options);
+  draco::EncoderBuffer buffer;
+  if (!encoder.EncodeMeshToBuffer(mesh, &buffer).ok()) state.SkipWithError("cannot encode");
+  for (auto _ : state) {
+    draco::DecoderBuffer in;
+    in.Init(buffer.data(), buffer.size());
+    benchmark::DoNotOptimize(draco_iwavelet::Decoder().DecodeMeshFromBuffer(&in));
+  }
+  state.SetLabel(std::string(kAttributeNames[state.range(0)]) + (state.range(1) ? " all attributes" : " positions"));
+  state.SetItemsProcessed(state.iterations() * mesh.num_faces());
+}
+BENCHMARK(BM_FacadeDecodeAttributes)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
+
+void BM_DracoDecodeAttributes(benchmark::State &state) {
+  const draco::Mesh &mesh = AttributeMesh(static_cast<int>(state.range(0)));
+  draco::Encoder encoder;
+  encoder.SetSpeedOptions(0, 0);
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, 12);
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::TEX_COORD, 10);
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, 8);
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::GENERIC, 8);
+  draco::Mesh copy;
+  copy.Copy(mesh);
+  if (state.range(1) == 0) {
+    for (int i = copy.num_attributes() - 1; i >= 0; --i) {
+      if (copy.attribute(i)->attribute_type() != draco::GeometryAttribute::POSITION) copy.DeleteAttribute(i);
+    }
+  }
+  draco::EncoderBuffer buffer;
+  if (!encoder.EncodeMeshToBuffer(copy, &buffer).ok()) state.SkipWithError("cannot encode");
+  for (auto _ : state) {
+    draco::DecoderBuffer in;
+    in.Init(buffer.data(), buffer.size());
+    benchmark::DoNotOptimize(draco::Decoder().DecodeMeshFromBuffer(&in));
+  }
+  state.SetLabel(std::string(kAttributeNames[state.range(0)]) + (state.range(1) ? " all attributes" : " positions"));
+  state.SetItemsProcessed(state.iterations() * mesh.num_faces());
+}
+BENCHMARK(BM_DracoDecodeAttributes)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 void BM_DracoEdgebreakerDecode(benchmark::State &state) {
   const IndexedMesh &m = Mesh(static_cast<int>(state.range(0)));

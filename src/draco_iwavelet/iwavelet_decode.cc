@@ -24,23 +24,34 @@ draco::StatusOr<std::unique_ptr<draco::Mesh>> ToDracoMesh(const DecodedMesh &d) 
   for (const AttributeState &a : d.attributes) {
     if (a.corner_value.size() != num_corners) return draco::Status(draco::Status::DRACO_ERROR, "attributes lost");
   }
-  // Per corner its key (vertex, then each attribute's value); points are the distinct keys.
+  // Per corner its key (vertex, then each attribute's value); points are the distinct keys, found vertex
+  // by vertex (corners bucketed by vertex, each compared with the few points of its vertex so far).
   std::vector<uint32_t> keys(size_t{num_corners} * width);
+  const uint32_t num_vertices = static_cast<uint32_t>(d.mesh.positions.size());
+  std::vector<uint32_t> start(num_vertices + 1, 0);
   for (uint32_t c = 0; c < num_corners; ++c) {
-    keys[c * width] = d.mesh.faces[c / 3][c % 3].value();
+    const uint32_t v = d.mesh.faces[c / 3][c % 3].value();
+    if (v >= num_vertices) return draco::Status(draco::Status::DRACO_ERROR, "a corner without a vertex");
+    keys[c * width] = v;
     for (size_t i = 0; i < num_attributes; ++i) keys[c * width + 1 + i] = d.attributes[i].corner_value[c];
+    ++start[v + 1];
   }
-  std::vector<uint32_t> order(num_corners);
-  for (uint32_t c = 0; c < num_corners; ++c) order[c] = c;
-  const auto less = [&](uint32_t a, uint32_t b) {
-    return std::lexicographical_compare(&keys[a * width], &keys[a * width] + width, &keys[b * width],
-                                        &keys[b * width] + width);
-  };
-  std::sort(order.begin(), order.end(), less);
+  for (uint32_t v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
+  std::vector<uint32_t> by_vertex(num_corners), fill(start.begin(), start.end() - 1);
+  for (uint32_t c = 0; c < num_corners; ++c) by_vertex[fill[keys[c * width]]++] = c;
   std::vector<uint32_t> point(num_corners), first_corner;
-  for (uint32_t k = 0; k < num_corners; ++k) {
-    if (k == 0 || less(order[k - 1], order[k])) first_corner.push_back(order[k]);
-    point[order[k]] = static_cast<uint32_t>(first_corner.size() - 1);
+  for (uint32_t v = 0; v < num_vertices; ++v) {
+    const uint32_t first_point = static_cast<uint32_t>(first_corner.size());
+    for (uint32_t k = start[v]; k < start[v + 1]; ++k) {
+      const uint32_t c = by_vertex[k];
+      uint32_t p = first_point;
+      while (p < first_corner.size() &&
+             !std::equal(&keys[c * width], &keys[c * width] + width, &keys[first_corner[p] * width])) {
+        ++p;
+      }
+      if (p == first_corner.size()) first_corner.push_back(c);
+      point[c] = p;
+    }
   }
   const uint32_t num_points = static_cast<uint32_t>(first_corner.size());
   auto mesh = std::make_unique<draco::Mesh>();

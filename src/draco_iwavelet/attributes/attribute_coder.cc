@@ -179,15 +179,13 @@ void SmallFaceNormal(const CornerTable &t, const std::vector<IntPosition> &posit
   }
 }
 
-// How the two faces of the edge opposite corner c meet: 0 nearly flat (within about 7 degrees: cos^2 at
+// How two faces with these normals (SmallFaceNormal) meet: 0 nearly flat (within about 7 degrees: cos^2 at
 // least 63/64), 1 at a sharper angle, 2 folded back (90 degrees or more, or a degenerate face). Seams
 // of normals lie on creases; integers only (products below 2^61).
-int DihedralClass(const CornerTable &t, const std::vector<IntPosition> &positions, CornerIndex c, CornerIndex o) {
-  int64_t n1[3], n2[3];
-  SmallFaceNormal(t, positions, FaceOf(c), n1);
-  SmallFaceNormal(t, positions, FaceOf(o), n2);
-  const int64_t dot = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
-  const int64_t l1 = n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2], l2 = n2[0] * n2[0] + n2[1] * n2[1] + n2[2] * n2[2];
+int DihedralClass(const std::array<int32_t, 3> &n1, const std::array<int32_t, 3> &n2) {
+  const int64_t dot = int64_t{n1[0]} * n2[0] + int64_t{n1[1]} * n2[1] + int64_t{n1[2]} * n2[2];
+  const int64_t l1 = int64_t{n1[0]} * n1[0] + int64_t{n1[1]} * n1[1] + int64_t{n1[2]} * n1[2];
+  const int64_t l2 = int64_t{n2[0]} * n2[0] + int64_t{n2[1]} * n2[1] + int64_t{n2[2]} * n2[2];
   if (dot <= 0 || l1 == 0 || l2 == 0) return 2;
   // 64 dot^2 >= 63 l1 l2, with dot^2 and l1 l2 below 2^55 (each |n_k| < 2^13).
   return 64 * dot * dot >= 63 * l1 * l2 ? 0 : 1;
@@ -321,7 +319,13 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
     }
   }
 
-  // 1. The seam flags of the level's interior edges.
+  // 1. The seam flags of the level's interior edges, in the context of the angle at the edge.
+  face_normals_.resize(fine.num_faces());
+  for (uint32_t f = 0; f < fine.num_faces(); ++f) {
+    int64_t normal[3];
+    SmallFaceNormal(fine, positions, FaceIndex(f), normal);
+    for (int k = 0; k < 3; ++k) face_normals_[f][k] = static_cast<int32_t>(normal[k]);
+  }
   seam_.assign(num_corners, 0);
   for (uint32_t i = 0; i < num_corners; ++i) {
     const CornerIndex c(i), o = fine.Opposite(c);
@@ -354,7 +358,8 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         }
       }
     }
-    BitModel *model = &seam_models_[context][DihedralClass(fine, positions, c, o)];
+    BitModel *model =
+        &seam_models_[context][DihedralClass(face_normals_[FaceOf(c).value()], face_normals_[FaceOf(o).value()])];
     int bit;
     if constexpr (Side::kDecoding) {
       bit = side->rc.DecodeBit(model);
