@@ -327,6 +327,25 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
     for (int k = 0; k < 3; ++k) face_normals_[f][k] = static_cast<int32_t>(normal[k]);
   }
   seam_.assign(num_corners, 0);
+  // Which of the level's vertices lie on a seam of the coarse level: a coarse vertex with a seam edge, a
+  // new vertex on a seam edge (a seam that crosses a coarse face joins two such vertices).
+  on_seam_.assign(fine.num_vertices(), 0);
+  if (coarse != nullptr) {
+    for (uint32_t i = 0; i < coarse->num_corners(); ++i) {
+      const CornerIndex c(i);
+      if (coarse_seam_[Next(c).value()] || coarse_seam_[Previous(c).value()]) on_seam_[coarse->Vertex(c).value()] = 1;
+    }
+    for (uint32_t i = 0; i < num_corners; ++i) {
+      const VertexIndex m = fine.Vertex(CornerIndex(i));
+      if (m.value() < first_new) continue;
+      const auto &e = (*level.parents)[m.value() - first_new];
+      const uint32_t face = (*level.face_parent)[i / 3];
+      const CornerIndex ca = CornerAt(*coarse, face, e[0]), cb = CornerAt(*coarse, face, e[1]);
+      if (ca == kInvalidCornerIndex || cb == kInvalidCornerIndex) continue;
+      const uint32_t third = 3 * face + 3 - (ca.value() - 3 * face) - (cb.value() - 3 * face);
+      if (coarse_seam_[third]) on_seam_[m.value()] = 1;
+    }
+  }
   for (uint32_t i = 0; i < num_corners; ++i) {
     const CornerIndex c(i), o = fine.Opposite(c);
     if (o == kInvalidCornerIndex || o < c) continue;
@@ -358,8 +377,9 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         }
       }
     }
+    const int ends = on_seam_[fine.Vertex(Next(c)).value()] + on_seam_[fine.Vertex(Previous(c)).value()];
     BitModel *model =
-        &seam_models_[context][DihedralClass(face_normals_[FaceOf(c).value()], face_normals_[FaceOf(o).value()])];
+        &seam_models_[context][DihedralClass(face_normals_[FaceOf(c).value()], face_normals_[FaceOf(o).value()])][ends];
     int bit;
     if constexpr (Side::kDecoding) {
       bit = side->rc.DecodeBit(model);

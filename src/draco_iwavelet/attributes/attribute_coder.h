@@ -78,15 +78,15 @@ class AttributeCoder {
 
   AttributeDescriptor descriptor_;
   int components_;
-  bool affine_ = true;                      // the prediction of the chunk being coded
-  BitModel seam_models_[kSeamContexts][3];  // [context][dihedral class]
-  BitModel keep_models_[2];                 // a coarse vertex's wedge keeps its value: [the coarse face holds it]
-  BitModel face_value_models_[2];           // a one-corner wedge has another corner's value: [base]
+  bool affine_ = true;                         // the prediction of the chunk being coded
+  BitModel seam_models_[kSeamContexts][3][3];  // [context][dihedral class][ends on a coarse seam]
+  BitModel keep_models_[2];                    // a coarse vertex's wedge keeps its value: [the coarse face holds it]
+  BitModel face_value_models_[2];              // a one-corner wedge has another corner's value: [base]
   Models models_[kMaxComponents][kValueClasses][2];  // [component][class][rounding]
   // Per level, reused: coarse seams per coarse corner, fine seams per fine corner, each fine corner's
   // wedge's value (kUnset until its wedge is coded).
   draco::OctahedronToolBox octahedron_;  // normals only
-  std::vector<uint8_t> coarse_seam_, seam_, seam_done_;
+  std::vector<uint8_t> coarse_seam_, seam_, seam_done_, on_seam_;
   std::vector<std::array<int32_t, 3>> face_normals_;  // of the level's faces, each component below 2^13
   int64_t last_[kMaxComponents] = {0, 0, 0, 0};       // the last value coded (the base's first prediction)
   std::vector<uint32_t> wedge_corners_, coarse_copy_, deferred_;
