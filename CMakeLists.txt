@@ -112,9 +112,10 @@ if(IWAVELET_BUILD_TOOLS)
     target_compile_options(${tool} PRIVATE ${IWAVELET_WARNINGS})
   endforeach()
   add_executable(iwavelet_compare tools/iwavelet_compare.cc tools/compare/comparison.cc tools/compare/report.cc
-                                  tools/compare/svg_plot.cc)
+                                  tools/compare/svg_plot.cc tools/compare/attribute_error.cc)
   target_include_directories(iwavelet_compare PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(iwavelet_compare PRIVATE iwavelet iwavelet_metrics nlohmann_json::nlohmann_json)
+  target_link_libraries(iwavelet_compare PRIVATE iwavelet iwavelet_metrics iwavelet_testdata
+                        nlohmann_json::nlohmann_json)
   target_compile_options(iwavelet_compare PRIVATE ${IWAVELET_WARNINGS})
 endif()
 
@@ -138,6 +139,10 @@ if(IWAVELET_BUILD_TESTS)
     src/draco_iwavelet/entropy/range_coder_test.cc
     src/draco_iwavelet/metrics/surface_distance_test.cc
     testdata/generators_test.cc
+    # iwavelet_compare's attribute measurements
+    tools/compare/comparison_test.cc
+    tools/compare/comparison.cc
+    tools/compare/attribute_error.cc
   )
   target_link_libraries(iwavelet_tests PRIVATE iwavelet iwavelet_testdata iwavelet_metrics GTest::gtest_main)
   target_compile_options(iwavelet_tests PRIVATE ${IWAVELET_WARNINGS})
@@ -169,8 +174,10 @@ if(IWAVELET_BUILD_TESTS)
               -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bad_input.cmake)
     # The comparison report on the bundled mesh, plus corpus meshes with normals, texture coordinates and
     # a generic attribute when the corpus is there: draco_encoder's sizes with --skip of those attributes
-    # must equal the report's positions-only Draco sizes. (draco_encoder cannot skip the JOINTS, WEIGHTS and
-    # MATERIAL attributes of fox.glb and CesiumMilkTruck.gltf, so those two are not comparable this way.)
+    # must equal the report's positions-only Draco sizes, and without --skip its Draco sizes with the
+    # attributes; both codecs must report bytes for every attribute. (draco_encoder cannot skip the JOINTS,
+    # WEIGHTS and MATERIAL attributes of fox.glb and CesiumMilkTruck.gltf, so those two are not comparable
+    # this way.)
     set(compare_meshes ${CMAKE_CURRENT_SOURCE_DIR}/testdata/blob.ply)
     foreach(m spot.obj spider.obj test_nm.obj featuretype.stl)
       if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../shared/corpus/${m})

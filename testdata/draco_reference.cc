@@ -107,6 +107,11 @@ draco::StatusOr<std::unique_ptr<draco::Mesh>> DracoRoundTripMesh(const draco::Me
   return WithInputTypes(copy, *decoded);
 }
 
+draco::StatusOr<std::unique_ptr<draco::Mesh>> WithInputAttributeTypes(const draco::Mesh &input,
+                                                                      const draco::Mesh &decoded) {
+  return WithInputTypes(input, decoded);
+}
+
 void ApplyAttributeBits(Encoder *encoder, const AttributeBits &bits) {
   for (const draco::GeometryAttribute::Type type : AttributeBitsTypes()) {
     encoder->SetAttributeQuantization(type, BitsForType(bits, type));

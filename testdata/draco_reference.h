@@ -38,6 +38,12 @@ int BitsForType(const AttributeBits &bits, draco::GeometryAttribute::Type type);
 // the input's types back (matched by unique id, which the bitstream keeps), as Draco's glTF transcoder
 // gets them back from the glTF file.
 draco::StatusOr<std::unique_ptr<draco::Mesh>> DracoRoundTripMesh(const draco::Mesh &mesh, const AttributeBits &bits);
+// `decoded`, Draco's decode of `input` (or of a copy of it with attributes removed), with each attribute's
+// type taken from the attribute of `input` with the same unique id, as DracoRoundTripMesh gives its result
+// (Draco's bitstream writes TANGENT, MATERIAL, JOINTS and WEIGHTS as GENERIC), in a new mesh. Fails on a
+// decoded attribute that matches none of the input's.
+draco::StatusOr<std::unique_ptr<draco::Mesh>> WithInputAttributeTypes(const draco::Mesh &input,
+                                                                      const draco::Mesh &decoded);
 // The same settings on draco_iwavelet's encoder: SetAttributeQuantization for every type of
 // AttributeBitsTypes() (0 and negative values too: its defaults are not 0).
 void ApplyAttributeBits(Encoder *encoder, const AttributeBits &bits);

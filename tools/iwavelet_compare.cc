@@ -1,8 +1,11 @@
 // iwavelet_compare: this codec against Draco edgebreaker (cl 7 and cl 10) on the same meshes, in one
 // process: sizes, bits per vertex by part, times, the lossless check, the error against the original, and
-// the rate-distortion curves. Writes a report directory (tables, CSV, JSON, SVG plots, index.html).
+// the rate-distortion curves (positions only); for meshes with attributes also the streams with them, the
+// bytes per attribute and each attribute's error. Writes a report directory (tables, CSV, JSON, SVG plots,
+// index.html).
 //
-//   iwavelet_compare IN... [--corpus DIR] [--qp 12] [--out DIR] [--runs N] [--no-rd] [--face-samples N]
+//   iwavelet_compare IN... [--corpus DIR] [--qp 12] [-qt N] [-qn N] [-qc N] [-qg N] [-qtg N] [-qw N]
+//                    [--skip T] [-cl N|auto] [--out DIR] [--runs N] [--no-rd] [--face-samples N]
 //                    [--threads N]
 #include <dirent.h>
 
@@ -24,22 +27,42 @@ using namespace draco_iwavelet;
 
 void Usage(FILE *out) {
   std::fprintf(out,
-               "Usage: iwavelet_compare IN... [--corpus DIR] [--qp N] [--out DIR] [--runs N] [--no-rd]\n"
-               "                        [--face-samples N] [--threads N]\n"
+               "Usage: iwavelet_compare IN... [--corpus DIR] [--qp N] [-qt N] [-qn N] [-qc N] [-qg N]\n"
+               "                        [-qtg N] [-qw N] [--skip T] [-cl N|auto] [--out DIR] [--runs N]\n"
+               "                        [--no-rd] [--face-samples N] [--threads N]\n"
                "\n"
                "Compares this codec with Draco edgebreaker at cl 7 and cl 10 (positions only, the same\n"
                "quantization, all in this process): bytes and bits per vertex by part, encode and decode\n"
                "times (median of N runs after a warm-up), the lossless check against Draco's decode, the\n"
                "error against the original (max and RMS point-to-surface distance, symmetric Hausdorff),\n"
                "and the rate-distortion curves (this codec at every level of its stream, Draco cl 10 at\n"
-               "qp 4 to 16). Prints the summary table; writes the report to the output directory.\n"
+               "qp 4 to 16). For a mesh with attributes besides its positions, then the mesh with them,\n"
+               "at the same settings on both codecs: the streams' bytes, the bytes of each attribute\n"
+               "(this codec: its chunks; Draco: its stream minus its stream without that attribute), the\n"
+               "check against Draco's decode and the error of each attribute against the input (normals\n"
+               "in degrees, texture coordinates in texels of a 1024 x 1024 texture, the rest per\n"
+               "component). Prints the summary tables; writes the report to the output directory.\n"
                "\n"
                "  IN...             meshes (what Draco reads: PLY, OBJ, STL, glTF, GLB)\n"
                "  --corpus DIR      also every mesh of DIR/manifest.tsv (its 'file' column), or, without a\n"
                "                    manifest, every .ply .obj .stl .glb .gltf file directly in DIR\n"
-               "  --qp N            position quantization bits, 1 to 30 (default 12)\n"
+               "  --qp N, -qp N     position quantization bits, 1 to 30 (default 12)\n"
+               "  -qt N             texture coordinate quantization bits (default 10)\n"
+               "  -qn N             normal quantization bits, octahedral as Draco's, 2 to 30 (default 8)\n"
+               "  -qc N             colour quantization bits (default 8)\n"
+               "  -qg N             generic attribute quantization bits (default 8)\n"
+               "  -qtg N            tangent quantization bits (default 8)\n"
+               "  -qw N             joint weight quantization bits (default 8)\n"
+               "                    for all of these (as draco_encoder's and draco_transcoder's, on both\n"
+               "                    codecs): 0 keeps the floats exactly, a negative value drops the\n"
+               "                    attributes of the type; integer attributes are always kept exactly\n"
+               "  --skip T          drop the attributes of type T (NORMAL, TEX_COORD, COLOR, GENERIC,\n"
+               "                    TANGENT, WEIGHTS, JOINTS, MATERIAL); may be repeated\n"
+               "  -cl N|auto        this codec's Draco compression level 0 to 10 for its base mesh; auto\n"
+               "                    (default, the encoder's): the smaller of Draco's streams at 7 and 10.\n"
+               "                    Draco is measured at cl 7 and cl 10 whatever this says\n"
                "  --out DIR         report directory (default compare_report): index.html, summary.md,\n"
-               "                    results.csv, rd.csv, results.json, rd_<mesh>.svg\n"
+               "                    results.csv, attributes.csv, rd.csv, results.json, rd_<mesh>.svg\n"
                "  --runs N          timed runs per measurement, after one warm-up (default 5)\n"
                "  --no-rd           skip the rate-distortion curves\n"
                "  --face-samples N  error samples: at least N * N per face, at least 30k over the mesh spread\n"
@@ -110,8 +133,43 @@ int main(int argc, char **argv) {
     if (arg == "-h" || arg == "--help") {
       Usage(stdout);
       return 0;
-    } else if (arg == "--qp" && has_value) {
-      if (!tools::ParseInt(argv[++i], 1, 30, &options.quantization_bits)) return Fail("--qp must be 1 to 30");
+    } else if ((arg == "--qp" || arg == "-qp") && has_value) {
+      if (!tools::ParseInt(argv[++i], 1, 30, &options.quantization_bits)) return Fail(arg + " must be 1 to 30");
+    } else if ((arg == "-qt" || arg == "-qn" || arg == "-qc" || arg == "-qg" || arg == "-qtg" || arg == "-qw") &&
+               has_value) {
+      using T = draco::GeometryAttribute;
+      const T::Type type = arg == "-qt"    ? T::TEX_COORD
+                           : arg == "-qn"  ? T::NORMAL
+                           : arg == "-qc"  ? T::COLOR
+                           : arg == "-qg"  ? T::GENERIC
+                           : arg == "-qtg" ? T::TANGENT
+                                           : T::WEIGHTS;
+      if (!tools::ParseInt(argv[++i], -1, 30, &options.attribute_bits[type])) {
+        return Fail(arg + " must be -1 to 30 (0: exact, negative: dropped)");
+      }
+    } else if (arg == "-cl" && has_value) {
+      const std::string v = argv[++i];
+      if (v == "auto") {
+        options.compression_level = EncodeOptions::kAutoCompressionLevel;
+      } else if (!tools::ParseInt(v.c_str(), 0, 10, &options.compression_level)) {
+        return Fail("-cl must be 0 to 10 or auto");
+      }
+    } else if (arg == "--skip" && has_value) {
+      using T = draco::GeometryAttribute;
+      T::Type type;
+      if (!tools::ParseChoice(argv[++i],
+                              {{"NORMAL", T::NORMAL},
+                               {"TEX_COORD", T::TEX_COORD},
+                               {"COLOR", T::COLOR},
+                               {"GENERIC", T::GENERIC},
+                               {"TANGENT", T::TANGENT},
+                               {"WEIGHTS", T::WEIGHTS},
+                               {"JOINTS", T::JOINTS},
+                               {"MATERIAL", T::MATERIAL}},
+                              &type)) {
+        return Fail("--skip takes NORMAL, TEX_COORD, COLOR, GENERIC, TANGENT, WEIGHTS, JOINTS or MATERIAL");
+      }
+      options.attribute_bits[type] = -1;
     } else if (arg == "--runs" && has_value) {
       if (!tools::ParseInt(argv[++i], 1, 1000, &options.runs)) return Fail("--runs must be 1 to 1000");
     } else if (arg == "--face-samples" && has_value) {
@@ -151,8 +209,18 @@ int main(int argc, char **argv) {
       ++failures;
       continue;
     }
-    std::fprintf(stderr, "iwavelet_compare: %s: %zu bytes against Draco cl10's %zu (%.1f s)\n", r.value().name.c_str(),
-                 r.value().codecs[0].bytes, r.value().codecs[2].bytes, tools::Seconds(t0));
+    const MeshComparison &m = r.value();
+    if (m.attributes.empty()) {
+      std::fprintf(stderr, "iwavelet_compare: %s: %zu bytes against Draco cl10's %zu (%.1f s)\n", m.name.c_str(),
+                   m.codecs[0].bytes, m.codecs[2].bytes, tools::Seconds(t0));
+    } else {
+      std::fprintf(stderr,
+                   "iwavelet_compare: %s: %zu bytes against Draco cl10's %zu; with its %zu attribute%s %zu against %zu "
+                   "(%.1f s)\n",
+                   m.name.c_str(), m.codecs[0].bytes, m.codecs[2].bytes, m.attributes.size(),
+                   m.attributes.size() == 1 ? "" : "s", m.codecs[0].bytes_with_attributes,
+                   m.codecs[2].bytes_with_attributes, tools::Seconds(t0));
+    }
     results.push_back(std::move(r).value());
   }
   if (!results.empty()) {

@@ -13,6 +13,7 @@
 #include "draco/io/mesh_io.h"
 #include "draco_iwavelet/iwavelet.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
+#include "testdata/draco_reference.h"
 
 namespace draco_iwavelet {
 namespace {
@@ -80,6 +81,164 @@ draco::StatusOr<ErrorStats> MeasureError(const IndexedMesh &original, const Inde
   return e;
 }
 
+using GA = draco::GeometryAttribute;
+
+// This codec's Draco level for its base mesh, when the options set one (else the encoder's default).
+void SetBaseLevel(const CompareOptions &options, Encoder *encoder) {
+  if (options.compression_level != EncodeOptions::kAutoCompressionLevel) {
+    encoder->SetSpeedOptions(10 - options.compression_level, 10 - options.compression_level);
+  }
+}
+
+// Draco's stream of a mesh with its attributes: positions at the qp, every float attribute type with bits
+// above 0 quantized at those bits (TANGENT, JOINTS, WEIGHTS by their in-memory types, which Draco's
+// encoder honours), those at 0 left unquantized (Draco then codes the floats exactly).
+draco::StatusOr<std::vector<char>> DracoEncodeWithAttributes(const draco::Mesh &mesh, const CompareOptions &options,
+                                                             int cl) {
+  draco::Encoder encoder;
+  encoder.SetAttributeQuantization(GA::POSITION, options.quantization_bits);
+  for (int type = GA::POSITION + 1; type < GA::NAMED_ATTRIBUTES_COUNT; ++type) {
+    if (options.attribute_bits[type] > 0) {
+      encoder.SetAttributeQuantization(static_cast<GA::Type>(type), options.attribute_bits[type]);
+    }
+  }
+  encoder.SetSpeedOptions(10 - cl, 10 - cl);
+  draco::EncoderBuffer buffer;
+  DRACO_RETURN_IF_ERROR(encoder.EncodeMeshToBuffer(mesh, &buffer));
+  return std::vector<char>(buffer.data(), buffer.data() + buffer.size());
+}
+
+std::string DataTypeName(draco::DataType type) {
+  static const char *const kNames[] = {"invalid", "int8",  "uint8",  "int16",   "uint16",  "int32",
+                                       "uint32",  "int64", "uint64", "float32", "float64", "bool"};
+  return type >= 0 && type < static_cast<int>(sizeof(kNames) / sizeof(kNames[0])) ? kNames[type] : "?";
+}
+
+int BitsOf(const CompareOptions &options, GA::Type type) {
+  return type > GA::POSITION && type < GA::NAMED_ATTRIBUTES_COUNT ? options.attribute_bits[type] : 0;
+}
+
+// The mesh with its attributes besides the positions, on both codecs: bytes with every attribute, per
+// attribute, the check against Draco's decode and the errors. Nothing to do (bytes_with_attributes =
+// bytes) for a mesh of positions only.
+draco::Status MeasureAttributes(const draco::Mesh &input, const CompareOptions &options, MeshComparison *out) {
+  std::array<int, GA::NAMED_ATTRIBUTES_COUNT + 1> of_type{};
+  std::vector<int> measured;  // the ids of the attributes the settings keep
+  for (int id = 0; id < input.num_attributes(); ++id) {
+    const draco::PointAttribute &a = *input.attribute(id);
+    if (a.attribute_type() == GA::POSITION) continue;
+    AttributeResult r;
+    r.id = id;
+    r.type = a.attribute_type();
+    const int k = of_type[std::clamp<int>(r.type, 0, GA::NAMED_ATTRIBUTES_COUNT)]++;
+    r.name = AttributeTypeName(r.type) + (k > 0 ? "_" + std::to_string(k) : "");
+    r.values = DataTypeName(a.data_type()) + " x" + std::to_string(a.num_components());
+    r.is_float = a.data_type() == draco::DT_FLOAT32 || a.data_type() == draco::DT_FLOAT64;
+    r.bits = BitsOf(options, r.type);
+    r.dropped = r.bits < 0;
+    r.bytes.assign(out->codecs.size(), 0);
+    if (!r.dropped) measured.push_back(id);
+    out->attributes.push_back(std::move(r));
+  }
+  if (out->attributes.empty()) {
+    for (CodecResult &c : out->codecs) {
+      c.bytes_with_attributes = c.bytes;
+      c.attributes_lossless = c.lossless;
+    }
+    return draco::OkStatus();
+  }
+
+  // Draco: the copy it codes (the dropped types removed, the mesh's own compression options off, so that
+  // the settings decide), then that copy without each attribute in turn.
+  draco::Mesh coded;
+  coded.Copy(input);
+  coded.SetCompressionEnabled(false);
+  bool removed = false;
+  for (int id = coded.num_attributes() - 1; id >= 0; --id) {
+    const GA::Type type = coded.attribute(id)->attribute_type();
+    if (type != GA::POSITION && BitsOf(options, type) < 0) {
+      coded.DeleteAttribute(id);
+      removed = true;
+    }
+  }
+  if (removed) coded.DeduplicatePointIds();
+  std::vector<std::vector<double>> reference;  // Draco cl 10's corner tuples
+  for (const int cl : {10, 7}) {
+    const size_t c = cl == 7 ? 1 : 2;
+    CodecResult &r = out->codecs[c];
+    DRACO_ASSIGN_OR_RETURN(const std::vector<char> all, DracoEncodeWithAttributes(coded, options, cl));
+    r.bytes_with_attributes = all.size();
+    for (AttributeResult &a : out->attributes) {
+      if (a.dropped) continue;
+      draco::Mesh without;
+      without.Copy(coded);
+      const int id = without.GetAttributeIdByUniqueId(input.attribute(a.id)->unique_id());
+      if (id < 0) return Error(a.name + ": not in the copy for Draco");
+      without.DeleteAttribute(id);
+      without.DeduplicatePointIds();
+      DRACO_ASSIGN_OR_RETURN(const std::vector<char> fewer, DracoEncodeWithAttributes(without, options, cl));
+      a.bytes[c] = static_cast<int64_t>(all.size()) - static_cast<int64_t>(fewer.size());
+      r.attribute_bytes += a.bytes[c];
+    }
+    DRACO_ASSIGN_OR_RETURN(const std::unique_ptr<draco::Mesh> decoded, DecodeWithDraco(all));
+    DRACO_ASSIGN_OR_RETURN(const std::unique_ptr<draco::Mesh> typed,
+                           testdata::WithInputAttributeTypes(coded, *decoded));
+    std::vector<std::vector<double>> tuples = testdata::CornerTuples(*typed);
+    if (cl == 10) {
+      reference = std::move(tuples);
+      r.attributes_lossless = true;
+    } else {
+      r.attributes_lossless = tuples == reference;
+    }
+  }
+
+  // This codec, given the whole input (it drops the types the settings drop).
+  CodecResult &r = out->codecs[0];
+  Encoder encoder;
+  encoder.SetAttributeQuantization(GA::POSITION, options.quantization_bits);
+  for (int type = GA::POSITION + 1; type < GA::NAMED_ATTRIBUTES_COUNT; ++type) {
+    encoder.SetAttributeQuantization(static_cast<GA::Type>(type), options.attribute_bits[type]);
+  }
+  SetBaseLevel(options, &encoder);
+  draco::EncoderBuffer encoded;
+  const draco::Status status = encoder.EncodeMeshToBuffer(input, &encoded);
+  if (!status.ok()) return Error("iwavelet encoder, with the attributes: " + status.error_msg_string());
+  const EncodeStats &stats = encoder.last_stats();
+  if (stats.attribute_bytes.size() != stats.attribute_types.size()) return Error("inconsistent encoder statistics");
+  r.bytes_with_attributes = encoded.size();
+  // The k-th coded attribute of a type is the k-th the settings keep of that type in the mesh's order.
+  std::array<int, GA::NAMED_ATTRIBUTES_COUNT + 1> taken{};
+  for (AttributeResult &a : out->attributes) {
+    if (a.dropped) continue;
+    const int want = taken[std::clamp<int>(a.type, 0, GA::NAMED_ATTRIBUTES_COUNT)]++;
+    int seen = 0;
+    size_t k = 0;
+    while (k < stats.attribute_types.size() && (stats.attribute_types[k] != a.type || seen++ != want)) ++k;
+    if (k == stats.attribute_types.size()) return Error(a.name + ": not coded by the iwavelet encoder");
+    a.bytes[0] = static_cast<int64_t>(stats.attribute_bytes[k]);
+    r.attribute_bytes += a.bytes[0];
+  }
+  const auto *data = reinterpret_cast<const uint8_t *>(encoded.data());
+  auto decoded = Decoder().Decode(data, encoded.size());
+  if (!decoded.ok()) return Error("iwavelet decoder, with the attributes: " + decoded.status().error_msg_string());
+  r.attributes_lossless = testdata::CornerTuples(*decoded.value()) == reference;
+
+  // The errors, of this codec's decode, on the grid of its positions.
+  DRACO_ASSIGN_OR_RETURN(const StreamInfo info, Inspect(data, encoded.size()));
+  QuantizationParams grid;
+  grid.bits = info.quantization_bits;
+  for (int i = 0; i < 3; ++i) grid.origin[i] = info.origin[i];
+  grid.range = info.range;
+  DRACO_ASSIGN_OR_RETURN(const AttributeErrors errors,
+                         MeasureAttributeErrors(input, *decoded.value(), grid, measured, options.attribute_error));
+  out->attribute_faces = errors.faces;
+  size_t next = 0;
+  for (AttributeResult &a : out->attributes) {
+    if (!a.dropped) a.error = errors.errors.at(next++);
+  }
+  return draco::OkStatus();
+}
+
 std::string BaseName(const std::string &path) {
   std::string name = path.substr(path.find_last_of('/') + 1);
   const size_t dot = name.find_last_of('.');
@@ -88,10 +247,11 @@ std::string BaseName(const std::string &path) {
 
 }  // namespace
 
-draco::StatusOr<MeshComparison> CompareMesh(const std::string &path, const CompareOptions &options) {
-  auto read = ReadMeshFile(path);
-  if (!read.ok()) return Error(read.status().error_msg_string());
-  const std::unique_ptr<draco::Mesh> mesh = PositionsOnly(*read.value());
+namespace {
+
+draco::StatusOr<MeshComparison> Compare(const draco::Mesh &input, const std::string &name, const std::string &path,
+                                        const CompareOptions &options) {
+  const std::unique_ptr<draco::Mesh> mesh = PositionsOnly(input);
   auto original_or = FromDracoMesh(*mesh);
   if (!original_or.ok()) return Error("'" + path + "': " + original_or.status().error_msg_string());
   const IndexedMesh original = std::move(original_or).value();
@@ -99,7 +259,7 @@ draco::StatusOr<MeshComparison> CompareMesh(const std::string &path, const Compa
 
   MeshComparison out;
   out.path = path;
-  out.name = BaseName(path);
+  out.name = name;
   std::array<float, 3> lo = original.positions.empty() ? Position{} : original.positions[0], hi = lo;
   for (const Position &p : original.positions) {
     for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
@@ -145,6 +305,7 @@ draco::StatusOr<MeshComparison> CompareMesh(const std::string &path, const Compa
   r.codec = "iwavelet";
   Encoder encoder;
   encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, qp);
+  SetBaseLevel(options, &encoder);
   draco::EncoderBuffer encoded;
   const draco::Status encode_status = encoder.EncodeMeshToBuffer(*mesh, &encoded);
   if (!encode_status.ok()) return Error("'" + path + "': iwavelet encoder: " + encode_status.error_msg_string());
@@ -177,6 +338,10 @@ draco::StatusOr<MeshComparison> CompareMesh(const std::string &path, const Compa
       return draco::OkStatus();
     });
   }
+
+  // The attributes (their encodes are not timed).
+  const draco::Status attributes = MeasureAttributes(input, options, &out);
+  if (!attributes.ok()) return Error("'" + path + "': " + attributes.error_msg_string());
 
   // The rate-distortion points: this codec at every level of its stream (the prefix a decoder reads, and
   // the error of what it gives), Draco cl 10 at every qp of the range. Each job decodes for itself, so
@@ -231,6 +396,19 @@ draco::StatusOr<MeshComparison> CompareMesh(const std::string &path, const Compa
     if (!status.ok()) return Error("'" + path + "': " + status.error_msg_string());
   }
   return out;
+}
+
+}  // namespace
+
+draco::StatusOr<MeshComparison> CompareMesh(const std::string &path, const CompareOptions &options) {
+  auto read = ReadMeshFile(path);
+  if (!read.ok()) return Error(read.status().error_msg_string());
+  return Compare(*read.value(), BaseName(path), path, options);
+}
+
+draco::StatusOr<MeshComparison> CompareMesh(const draco::Mesh &mesh, const std::string &name,
+                                            const CompareOptions &options) {
+  return Compare(mesh, name, name, options);
 }
 
 }  // namespace draco_iwavelet

@@ -2,8 +2,10 @@
 
 #include <sys/stat.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
+#include <map>
 
 #include "nlohmann/json.hpp"
 #include "tools/compare/svg_plot.h"
@@ -96,6 +98,203 @@ Totals Sum(const std::vector<MeshComparison> &meshes) {
   return t;
 }
 
+// ---------------------------------------------------------------------------------------------------------
+// The attribute tables (only when a mesh has attributes besides its positions).
+
+using GA = draco::GeometryAttribute;
+
+bool HasAttributes(const std::vector<MeshComparison> &meshes) {
+  for (const MeshComparison &m : meshes) {
+    if (!m.attributes.empty()) return true;
+  }
+  return false;
+}
+
+// "-qn 8 -qc 8 -qt 10 -qg 8 -qtg 8 -qw 8": the settings, as the flags spell them.
+std::string AttributeFlags(const CompareOptions &options) {
+  const std::pair<const char *, GA::Type> flags[] = {{"-qn", GA::NORMAL},    {"-qc", GA::COLOR},
+                                                     {"-qt", GA::TEX_COORD}, {"-qg", GA::GENERIC},
+                                                     {"-qtg", GA::TANGENT},  {"-qw", GA::WEIGHTS}};
+  std::string s;
+  for (const auto &f : flags) {
+    s += (s.empty() ? "" : " ") + std::string(f.first) + " " + std::to_string(options.attribute_bits[f.second]);
+  }
+  return s;
+}
+
+std::string Ratio(int64_t a, int64_t b) { return b > 0 ? Fixed(static_cast<double>(a) / b, 3) : "-"; }
+
+size_t CodecIndex(const MeshComparison &m, const std::string &codec) {
+  for (size_t i = 0; i < m.codecs.size(); ++i) {
+    if (m.codecs[i].codec == codec) return i;
+  }
+  return 0;
+}
+
+// A table as cells: the header, the rows, and per column 'l' or 'r' (markdown alignment).
+struct Table {
+  std::vector<std::string> header;
+  std::string align;
+  std::vector<std::vector<std::string>> rows;
+};
+
+std::string Markdown(const Table &t) {
+  std::string md;
+  for (const std::string &h : t.header) md += "| " + h + " ";
+  md += "|\n|";
+  for (const char a : t.align) md += a == 'r' ? "--:|" : "---|";
+  md += "\n";
+  for (const auto &row : t.rows) {
+    for (const std::string &cell : row) md += "| " + cell + " ";
+    md += "|\n";
+  }
+  return md;
+}
+
+std::string Html(const Table &t) {
+  std::string html = "<table>\n<tr>";
+  for (const std::string &h : t.header) html += "<th>" + XmlEscape(h) + "</th>";
+  html += "</tr>\n";
+  for (const auto &row : t.rows) {
+    html += "<tr>";
+    for (const std::string &cell : row) {
+      const bool bold = cell.size() > 4 && cell.compare(0, 2, "**") == 0 && tools::EndsWith(cell, "**");
+      html += bold ? "<th>" + XmlEscape(cell.substr(2, cell.size() - 4)) + "</th>" : "<td>" + XmlEscape(cell) + "</td>";
+    }
+    html += "</tr>\n";
+  }
+  return html + "</table>\n";
+}
+
+// One row per attribute of every mesh.
+Table AttributeTable(const std::vector<MeshComparison> &meshes) {
+  Table t{{"mesh", "attribute", "values", "bits (0: exact)", "iwavelet bytes", "Draco cl7 bytes", "Draco cl10 bytes",
+           "ratio to cl10", "error unit", "error mean", "error max"},
+          "lllrrrrrlrr",
+          {}};
+  for (const MeshComparison &m : meshes) {
+    const size_t iw = CodecIndex(m, "iwavelet"), cl7 = CodecIndex(m, "draco_cl7"), cl10 = CodecIndex(m, "draco_cl10");
+    for (const AttributeResult &a : m.attributes) {
+      if (a.dropped) {
+        t.rows.push_back({m.name, a.name, a.values, "dropped", "-", "-", "-", "-", "-", "-", "-"});
+        continue;
+      }
+      t.rows.push_back({m.name, a.name, a.values, a.is_float ? std::to_string(a.bits) : "exact",
+                        std::to_string(a.bytes[iw]), std::to_string(a.bytes[cl7]), std::to_string(a.bytes[cl10]),
+                        Ratio(a.bytes[iw], a.bytes[cl10]), AttributeErrorUnitName(a.error.unit), Sci(a.error.mean),
+                        Sci(a.error.max)});
+    }
+  }
+  return t;
+}
+
+// One row per mesh with attributes: the streams with every attribute and of the positions only, the check
+// against Draco's decode, the faces matched for the errors; a total.
+Table AttributeMeshTable(const std::vector<MeshComparison> &meshes) {
+  Table t{{"mesh", "attributes", "iwavelet bytes (all / positions)", "Draco cl7 bytes (all / positions)",
+           "Draco cl10 bytes (all / positions)", "ratio to cl10 (all)", "attributes = Draco",
+           "faces matched (unmatched input / decoded)"},
+          "lrrrrrll",
+          {}};
+  size_t total[3][2] = {};
+  int lossless = 0, count = 0;
+  for (const MeshComparison &m : meshes) {
+    if (m.attributes.empty()) continue;
+    const CodecResult *c[3] = {Find(m, "iwavelet"), Find(m, "draco_cl7"), Find(m, "draco_cl10")};
+    std::vector<std::string> row = {m.name, std::to_string(m.attributes.size())};
+    for (int i = 0; i < 3; ++i) {
+      row.push_back(std::to_string(c[i]->bytes_with_attributes) + " / " + std::to_string(c[i]->bytes));
+      total[i][0] += c[i]->bytes_with_attributes;
+      total[i][1] += c[i]->bytes;
+    }
+    const bool same = c[0]->attributes_lossless && c[1]->attributes_lossless;
+    lossless += same;
+    ++count;
+    const FaceMatching &f = m.attribute_faces;
+    row.push_back(
+        Ratio(static_cast<int64_t>(c[0]->bytes_with_attributes), static_cast<int64_t>(c[2]->bytes_with_attributes)));
+    row.push_back(same ? "yes" : "NO");
+    row.push_back(std::to_string(f.matched_faces) + " (" + std::to_string(f.unmatched_input_faces) + " / " +
+                  std::to_string(f.unmatched_decoded_faces) + ")");
+    t.rows.push_back(std::move(row));
+  }
+  std::vector<std::string> row = {"**total**", ""};
+  for (int i = 0; i < 3; ++i) row.push_back(std::to_string(total[i][0]) + " / " + std::to_string(total[i][1]));
+  row.push_back(Ratio(static_cast<int64_t>(total[0][0]), static_cast<int64_t>(total[2][0])));
+  row.push_back(std::to_string(lossless) + " of " + std::to_string(count));
+  row.push_back("");
+  t.rows.push_back(std::move(row));
+  return t;
+}
+
+struct TypeTotal {
+  int attributes = 0, meshes = 0;
+  int64_t bytes[3] = {0, 0, 0};  // iwavelet, draco_cl7, draco_cl10
+};
+
+// The attributes coded (not dropped), summed by type over the meshes, in the order of the types.
+std::map<int, TypeTotal> TypeTotals(const std::vector<MeshComparison> &meshes) {
+  std::map<int, TypeTotal> totals;
+  for (const MeshComparison &m : meshes) {
+    const size_t index[3] = {CodecIndex(m, "iwavelet"), CodecIndex(m, "draco_cl7"), CodecIndex(m, "draco_cl10")};
+    std::map<int, bool> seen;
+    for (const AttributeResult &a : m.attributes) {
+      if (a.dropped) continue;
+      TypeTotal &t = totals[a.type];
+      ++t.attributes;
+      if (!seen[a.type]) ++t.meshes, seen[a.type] = true;
+      for (int i = 0; i < 3; ++i) t.bytes[i] += a.bytes[index[i]];
+    }
+  }
+  return totals;
+}
+
+Table TypeTable(const std::vector<MeshComparison> &meshes) {
+  Table t{{"attribute type", "meshes", "attributes", "iwavelet bytes", "Draco cl7 bytes", "Draco cl10 bytes",
+           "ratio to cl10"},
+          "lrrrrrr",
+          {}};
+  TypeTotal all;
+  for (const auto &[type, total] : TypeTotals(meshes)) {
+    t.rows.push_back({AttributeTypeName(type), std::to_string(total.meshes), std::to_string(total.attributes),
+                      std::to_string(total.bytes[0]), std::to_string(total.bytes[1]), std::to_string(total.bytes[2]),
+                      Ratio(total.bytes[0], total.bytes[2])});
+    all.attributes += total.attributes;
+    for (int i = 0; i < 3; ++i) all.bytes[i] += total.bytes[i];
+  }
+  t.rows.push_back({"**all**", "", std::to_string(all.attributes), std::to_string(all.bytes[0]),
+                    std::to_string(all.bytes[1]), std::to_string(all.bytes[2]), Ratio(all.bytes[0], all.bytes[2])});
+  return t;
+}
+
+std::string AttributeNote(const CompareOptions &options) {
+  return "Attributes at " + AttributeFlags(options) + " for both codecs (qp " +
+         std::to_string(options.quantization_bits) +
+         "). This codec's bytes per attribute: its chunks in the base and in every level; Draco's: its stream "
+         "with every attribute minus its stream with that attribute removed, at the same cl. \"all\": the "
+         "stream with every attribute, \"positions\": the positions-only stream of the first table. Errors of "
+         "this codec's decode against the input (equal to Draco's where \"attributes = Draco\" says yes), "
+         "corner by corner: normals as the angle in degrees, texture coordinates as the distance in texels of a " +
+         std::to_string(options.attribute_error.texture_size) + " x " +
+         std::to_string(options.attribute_error.texture_size) +
+         " texture, the rest as the absolute difference per component, as stored.\n";
+}
+
+// Per codec, the bytes of the mesh's attributes of `type` (the settings keep).
+int64_t TypeBytes(const MeshComparison &m, size_t codec, int type) {
+  int64_t bytes = 0;
+  for (const AttributeResult &a : m.attributes) {
+    if (!a.dropped && a.type == type) bytes += a.bytes[codec];
+  }
+  return bytes;
+}
+
+std::string LowerName(int type) {
+  std::string s = AttributeTypeName(type);
+  for (char &ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return s;
+}
+
 draco::Status WriteFile(const std::string &path, const std::string &text) {
   if (tools::WriteFileAtomically(path, text)) return draco::OkStatus();
   return draco::Status(draco::Status::IO_ERROR, "cannot write '" + path + "'");
@@ -139,9 +338,17 @@ std::string SummaryMarkdown(const std::vector<MeshComparison> &meshes, const Com
   md += "| **total** | | | | | " + std::to_string(t.iwavelet) + " | | " + std::to_string(t.cl7) + " | " +
         std::to_string(t.cl10) + " | " + Fixed(t.cl10 ? static_cast<double>(t.iwavelet) / t.cl10 : 0, 3) +
         " | | | | | | " + std::to_string(t.lossless) + " of " + std::to_string(t.meshes) + " | |\n";
-  md += "\nqp " + std::to_string(options.quantization_bits) + ", positions only; times are the median of " +
+  const std::string base_cl = options.compression_level == EncodeOptions::kAutoCompressionLevel
+                                  ? ""
+                                  : " (this codec's base at cl " + std::to_string(options.compression_level) + ")";
+  md += "\nqp " + std::to_string(options.quantization_bits) + base_cl + ", positions only; times are the median of " +
         std::to_string(options.runs) + " runs after a warm-up, in this process. " + std::to_string(t.above_1_5) +
         " meshes above 1.5 x Draco cl 10.\n";
+  if (HasAttributes(meshes)) {
+    md += "\n" + AttributeNote(options) + "\n" + Markdown(AttributeTable(meshes)) + "\n" +
+          Markdown(AttributeMeshTable(meshes)) + "\nBy attribute type, over the meshes:\n\n" +
+          Markdown(TypeTable(meshes));
+  }
   return md;
 }
 
@@ -155,20 +362,47 @@ draco::Status WriteReport(const std::string &dir, const std::vector<MeshComparis
 
   std::string csv =
       "mesh,codec,vertices,faces,bytes,base_bytes,connectivity_bytes,geometry_bytes,attribute_bytes,"
-      "encode_ms,decode_ms,lossless,max_error,rms_error,hausdorff,diagonal\n";
+      "encode_ms,decode_ms,lossless,max_error,rms_error,hausdorff,diagonal,bytes_with_attributes,attributes_lossless";
+  for (int type = GA::POSITION + 1; type < GA::NAMED_ATTRIBUTES_COUNT; ++type) csv += "," + LowerName(type) + "_bytes";
+  csv += "\n";
+  std::string attributes_csv =
+      "mesh,attribute,type,values,bits,dropped,iwavelet_bytes,draco_cl7_bytes,draco_cl10_bytes,error_unit,error_mean,"
+      "error_max,error_max_per_component,corners,skipped_corners,matched_faces,unmatched_input_faces,"
+      "unmatched_decoded_faces,attributes_lossless\n";
   std::string rd = "mesh,codec,setting,bytes,vertices,faces,max_error,rms_error,hausdorff,rms_percent_of_diagonal\n";
   nlohmann::json json = {
       {"quantization_bits", options.quantization_bits}, {"runs", options.runs}, {"meshes", nlohmann::json::array()}};
+  for (int type = GA::POSITION + 1; type < GA::NAMED_ATTRIBUTES_COUNT; ++type) {
+    json["attribute_quantization_bits"][AttributeTypeName(type)] = options.attribute_bits[type];
+  }
+  json["texture_size"] = options.attribute_error.texture_size;
+  json["iwavelet_base_cl"] = options.compression_level == EncodeOptions::kAutoCompressionLevel
+                                 ? nlohmann::json("auto")
+                                 : nlohmann::json(options.compression_level);
+  json["attribute_totals"] = nlohmann::json::array();
+  for (const auto &[type, total] : TypeTotals(meshes)) {
+    json["attribute_totals"].push_back(
+        {{"type", AttributeTypeName(type)},
+         {"meshes", total.meshes},
+         {"attributes", total.attributes},
+         {"bytes", {{"iwavelet", total.bytes[0]}, {"draco_cl7", total.bytes[1]}, {"draco_cl10", total.bytes[2]}}}});
+  }
   for (const MeshComparison &m : meshes) {
     nlohmann::json jm = {
         {"name", m.name},         {"path", m.path},     {"vertices", m.vertices},    {"faces", m.faces},
         {"diagonal", m.diagonal}, {"levels", m.levels}, {"base_faces", m.base_faces}};
-    for (const CodecResult &c : m.codecs) {
+    for (size_t ci = 0; ci < m.codecs.size(); ++ci) {
+      const CodecResult &c = m.codecs[ci];
       csv += m.name + "," + c.codec + "," + std::to_string(m.vertices) + "," + std::to_string(m.faces) + "," +
              std::to_string(c.bytes) + "," + std::to_string(c.base_bytes) + "," + std::to_string(c.connectivity_bytes) +
              "," + std::to_string(c.geometry_bytes) + "," + std::to_string(c.attribute_bytes) + "," +
              Fixed(c.encode_ms, 3) + "," + Fixed(c.decode_ms, 3) + "," + (c.lossless ? "1" : "0") + "," +
-             Sci(c.error.max) + "," + Sci(c.error.rms) + "," + Sci(c.error.hausdorff) + "," + Sci(m.diagonal) + "\n";
+             Sci(c.error.max) + "," + Sci(c.error.rms) + "," + Sci(c.error.hausdorff) + "," + Sci(m.diagonal) + "," +
+             std::to_string(c.bytes_with_attributes) + "," + (c.attributes_lossless ? "1" : "0");
+      for (int type = GA::POSITION + 1; type < GA::NAMED_ATTRIBUTES_COUNT; ++type) {
+        csv += "," + std::to_string(TypeBytes(m, ci, type));
+      }
+      csv += "\n";
       jm["codecs"].push_back({{"codec", c.codec},
                               {"bytes", c.bytes},
                               {"base_bytes", c.base_bytes},
@@ -178,7 +412,49 @@ draco::Status WriteReport(const std::string &dir, const std::vector<MeshComparis
                               {"encode_ms", c.encode_ms},
                               {"decode_ms", c.decode_ms},
                               {"lossless", c.lossless},
-                              {"error", ErrorJson(c.error)}});
+                              {"error", ErrorJson(c.error)},
+                              {"bytes_with_attributes", c.bytes_with_attributes},
+                              {"attributes_lossless", c.attributes_lossless}});
+    }
+    const FaceMatching &f = m.attribute_faces;
+    jm["attributes"] = nlohmann::json::array();
+    const bool same = Find(m, "iwavelet")->attributes_lossless && Find(m, "draco_cl7")->attributes_lossless;
+    for (const AttributeResult &a : m.attributes) {
+      nlohmann::json ja = {{"id", a.id},          {"name", a.name},      {"type", AttributeTypeName(a.type)},
+                           {"values", a.values},  {"float", a.is_float}, {"bits", a.bits},
+                           {"dropped", a.dropped}};
+      std::string per_component;
+      if (!a.dropped) {
+        for (size_t ci = 0; ci < m.codecs.size(); ++ci) ja["bytes"][m.codecs[ci].codec] = a.bytes[ci];
+        ja["error"] = {{"unit", AttributeErrorUnitName(a.error.unit)},
+                       {"mean", a.error.mean},
+                       {"max", a.error.max},
+                       {"max_per_component", a.error.max_per_component},
+                       {"corners", a.error.corners},
+                       {"skipped_corners", a.error.skipped_corners}};
+        for (const double d : a.error.max_per_component) per_component += (per_component.empty() ? "" : " ") + Sci(d);
+      }
+      jm["attributes"].push_back(ja);
+      const auto bytes = [&](const char *codec) {
+        return a.dropped ? std::string() : std::to_string(a.bytes[CodecIndex(m, codec)]);
+      };
+      attributes_csv +=
+          m.name + "," + a.name + "," + AttributeTypeName(a.type) + "," + a.values + "," + std::to_string(a.bits) +
+          "," + (a.dropped ? "1" : "0") + "," + bytes("iwavelet") + "," + bytes("draco_cl7") + "," +
+          bytes("draco_cl10") + "," + (a.dropped ? "" : AttributeErrorUnitName(a.error.unit)) + "," +
+          (a.dropped ? "" : Sci(a.error.mean)) + "," + (a.dropped ? "" : Sci(a.error.max)) + "," + per_component + "," +
+          std::to_string(a.error.corners) + "," + std::to_string(a.error.skipped_corners) + "," +
+          std::to_string(f.matched_faces) + "," + std::to_string(f.unmatched_input_faces) + "," +
+          std::to_string(f.unmatched_decoded_faces) + "," + (same ? "1" : "0") + "\n";
+    }
+    if (!m.attributes.empty()) {
+      jm["attribute_faces"] = {{"input_faces", f.input_faces},
+                               {"decoded_faces", f.decoded_faces},
+                               {"matched_faces", f.matched_faces},
+                               {"flipped_faces", f.flipped_faces},
+                               {"ambiguous_faces", f.ambiguous_faces},
+                               {"unmatched_input_faces", f.unmatched_input_faces},
+                               {"unmatched_decoded_faces", f.unmatched_decoded_faces}};
     }
     for (const RdPoint &p : m.rate_distortion) {
       rd += m.name + "," + p.codec + "," + std::to_string(p.setting) + "," + std::to_string(p.bytes) + "," +
@@ -196,6 +472,7 @@ draco::Status WriteReport(const std::string &dir, const std::vector<MeshComparis
     if (!m.rate_distortion.empty()) DRACO_RETURN_IF_ERROR(WriteFile(dir + "/rd_" + m.name + ".svg", RdSvg(m)));
   }
   DRACO_RETURN_IF_ERROR(WriteFile(dir + "/results.csv", csv));
+  DRACO_RETURN_IF_ERROR(WriteFile(dir + "/attributes.csv", attributes_csv));
   DRACO_RETURN_IF_ERROR(WriteFile(dir + "/rd.csv", rd));
   DRACO_RETURN_IF_ERROR(WriteFile(dir + "/results.json", json.dump(1) + "\n"));
 
@@ -205,8 +482,8 @@ draco::Status WriteReport(const std::string &dir, const std::vector<MeshComparis
       "td,th{border:1px solid #ccc;padding:3px 6px;text-align:right}td:first-child{text-align:left}"
       "figure{display:inline-block;margin:1em}</style>\n</head>\n<body>\n<h1>iwavelet against Draco</h1>\n<p>qp " +
       std::to_string(options.quantization_bits) + ", positions only. Data: <a href=\"results.csv\">results.csv</a>, " +
-      "<a href=\"rd.csv\">rd.csv</a>, <a href=\"results.json\">results.json</a>, <a "
-      "href=\"summary.md\">summary.md</a>.</p>\n"
+      "<a href=\"rd.csv\">rd.csv</a>, <a href=\"attributes.csv\">attributes.csv</a>, <a "
+      "href=\"results.json\">results.json</a>, <a href=\"summary.md\">summary.md</a>.</p>\n"
       "<table>\n<tr>";
   for (const std::string &h : SummaryHeader()) html += "<th>" + XmlEscape(h) + "</th>";
   html += "</tr>\n";
@@ -220,6 +497,11 @@ draco::Status WriteReport(const std::string &dir, const std::vector<MeshComparis
           "</td><td></td><td>" + std::to_string(t.cl7) + "</td><td>" + std::to_string(t.cl10) + "</td><td>" +
           Fixed(t.cl10 ? static_cast<double>(t.iwavelet) / t.cl10 : 0, 3) +
           "</td><td colspan=\"7\"></td></tr>\n</table>\n";
+  if (HasAttributes(meshes)) {
+    html += "<h2>Attributes</h2>\n<p>" + XmlEscape(AttributeNote(options)) + "</p>\n" + Html(AttributeTable(meshes)) +
+            "<p></p>\n" + Html(AttributeMeshTable(meshes)) + "<p>By attribute type, over the meshes:</p>\n" +
+            Html(TypeTable(meshes));
+  }
   html += "<h2>Rate-distortion</h2>\n";
   for (const MeshComparison &m : meshes) {
     if (m.rate_distortion.empty()) continue;
