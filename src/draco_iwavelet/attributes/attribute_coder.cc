@@ -29,6 +29,16 @@ inline int64_t ShiftTowardZero(int64_t x, int s) {
   return x < 0 ? -static_cast<int64_t>(Abs64(x) >> s) : static_cast<int64_t>(static_cast<uint64_t>(x) >> s);
 }
 
+// The lowest-numbered corner at v (a choice that depends on the table's corners only, not on how it was
+// built), or kInvalidCornerIndex for a vertex without faces.
+inline CornerIndex LowestCorner(const CornerTable &t, VertexIndex v) {
+  CornerIndex lowest = kInvalidCornerIndex;
+  t.ForEachCorner(v, [&](CornerIndex c) {
+    if (lowest == kInvalidCornerIndex || c < lowest) lowest = c;
+  });
+  return lowest;
+}
+
 // The corner of coarse face `face` at vertex v, or kInvalidCornerIndex.
 inline CornerIndex CornerAt(const CornerTable &t, uint32_t face, VertexIndex v) {
   const CornerIndex c = FirstCorner(FaceIndex(face));
@@ -42,7 +52,7 @@ inline CornerIndex CornerAt(const CornerTable &t, uint32_t face, VertexIndex v) 
 // as s (b - a) + t (x - a) in the least-squares sense, the same s and t applied to the values. All in
 // integers. False when the triangle is degenerate or m lies far outside it (the caller falls back).
 struct AffineWeights {
-  int64_t s, t, det;  // s / det and t / det, det in [2^23, 2^24) or smaller when exact
+  int64_t s = 0, t = 0, det = 1;  // s / det and t / det, det in [2^23, 2^24) or smaller when exact
 };
 inline bool Affine(const IntPosition &pa, const IntPosition &pb, const IntPosition &px, const IntPosition &pm,
                    AffineWeights *w) {
@@ -88,12 +98,11 @@ inline bool Affine(const IntPosition &pa, const IntPosition &pb, const IntPositi
 // of its faces' area-weighted normals (the corners' cross products), normalized with Draco's integer
 // canonicalization, all in integers.
 void GeometricNormal(const CornerTable &fine, const std::vector<IntPosition> &positions,
-                     const std::vector<uint32_t> &corners, const draco::OctahedronToolBox &octahedron, int32_t *vector,
-                     int *area_bits) {
+                     const std::vector<uint32_t> &corners, const draco::OctahedronToolBox &octahedron,
+                     int32_t *vector) {
   // Each cross product below 2^(2 bits + 1), their sum below 2^62.
   const int bits = std::max(1, (60 - BitLength(corners.size())) / 2);
   int64_t n[3] = {0, 0, 0};
-  int shifted = 0;  // the most any cross product's inputs were shifted
   for (const uint32_t i : corners) {
     const CornerIndex c(i);
     const IntPosition &p = positions[fine.Vertex(c).value()], &q = positions[fine.Vertex(Next(c)).value()],
@@ -106,7 +115,6 @@ void GeometricNormal(const CornerTable &fine, const std::vector<IntPosition> &po
       big |= Abs64(a[k]) | Abs64(b[k]);
     }
     const int excess = BitLength(big) - bits;
-    shifted = std::max(shifted, excess);
     if (excess > 0) {
       for (int k = 0; k < 3; ++k) {
         a[k] = ShiftTowardZero(a[k], excess);
@@ -119,7 +127,6 @@ void GeometricNormal(const CornerTable &fine, const std::vector<IntPosition> &po
   }
   // Below 2^31 before the canonicalization multiplies by its center value (below 2^30).
   const int length = BitLength(Abs64(n[0]) | Abs64(n[1]) | Abs64(n[2]));
-  *area_bits = length + 2 * std::max(shifted, 0);  // of twice the area, about
   const int excess = length - 31;
   int64_t v[3];
   for (int k = 0; k < 3; ++k) v[k] = excess > 0 ? ShiftTowardZero(n[k], excess) : n[k];
@@ -273,7 +280,12 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
   const std::vector<IntPosition> &positions = *level.positions;
   // The range of a value, where the transform bounds it.
   const bool bounded = descriptor_.transform != AttributeTransform::kNone;
-  const int64_t top = bounded ? (int64_t{1} << descriptor_.bits) - 1 : INT32_MAX;
+  // Normals are predicted from the geometry alone (below), the other attributes from their values.
+  const bool geometric = descriptor_.transform == AttributeTransform::kOctahedron;
+  const int64_t top = !bounded ? INT32_MAX
+                      : descriptor_.transform == AttributeTransform::kOctahedron
+                          ? octahedron_.max_value()  // 2^bits - 2: Draco's coordinates never reach 2^bits - 1
+                          : (int64_t{1} << descriptor_.bits) - 1;
   const int64_t bottom = bounded ? 0 : INT32_MIN;
 
   // The chunk's first bit: whether new values are predicted through affine maps of the positions (1) or
@@ -479,13 +491,13 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
       int value_class[kMaxComponents] = {kBaseClass, kBaseClass, kBaseClass, kBaseClass};
       int rounding[kMaxComponents] = {0, 0, 0, 0};  // the prediction lies about halfway between integers
       if (pass == 2) {
-        PredictFromNeighbours();
+        if (!geometric) PredictFromNeighbours();
         for (int k = 0; k < n; ++k) value_class[k] = kChangedClass;
       } else if (coarse != nullptr && v.value() < first_new) {
         // A coarse vertex: the value it had in the coarse face this one came from.
         CornerIndex cc = CornerAt(*coarse, face, v);
         const int found = cc != kInvalidCornerIndex;
-        if (!found) cc = coarse->VertexCorner(v);
+        if (!found) cc = LowestCorner(*coarse, v);
         if (cc == kInvalidCornerIndex) return false;  // no value to keep (a valid level never gets here)
         const uint32_t kept = side->coarse_value[cc.value()];
         int keep;
@@ -506,12 +518,12 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         // A new vertex: the affine prediction from its parents' coarse face.
         const auto &e = (*level.parents)[v.value() - first_new];
         const CornerIndex ca = CornerAt(*coarse, face, e[0]), cb = CornerAt(*coarse, face, e[1]);
-        uint32_t va = side->coarse_value[(ca != kInvalidCornerIndex ? ca : coarse->VertexCorner(e[0])).value()];
-        uint32_t vb = side->coarse_value[(cb != kInvalidCornerIndex ? cb : coarse->VertexCorner(e[1])).value()];
+        uint32_t va = side->coarse_value[(ca != kInvalidCornerIndex ? ca : LowestCorner(*coarse, e[0])).value()];
+        uint32_t vb = side->coarse_value[(cb != kInvalidCornerIndex ? cb : LowestCorner(*coarse, e[1])).value()];
         // The parents' values in the new vertex's own faces (coded in the first pass), where it has them.
         bool own_a = false, own_b = false;
         for (const uint32_t c : wedge_corners_) {
-          for (const CornerIndex d : {Next(CornerIndex(c)), Previous(CornerIndex(c))}) {
+          for (const CornerIndex &d : {Next(CornerIndex(c)), Previous(CornerIndex(c))}) {
             if (!coded(d)) continue;  // a deferred wedge's corner
             const VertexIndex u = fine.Vertex(d);
             if (u == e[0] && !own_a) own_a = true, va = fine_value(d);
@@ -525,7 +537,7 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         if (!own_a || !own_b) {
           // A seam or a swap keeps a parent out of the vertex's own faces (its coarse value may be another
           // chart's): the values around it predict instead.
-          PredictFromNeighbours();
+          if (!geometric) PredictFromNeighbours();
           for (int k = 0; k < n; ++k) value_class[k] = kBaseClass;
         } else if (affine_ && ca != kInvalidCornerIndex && cb != kInvalidCornerIndex) {
           const CornerIndex cx(3 * face + 3 - (ca.value() - 3 * face) - (cb.value() - 3 * face));
@@ -549,7 +561,7 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         }
       } else {
         // A base vertex.
-        PredictFromNeighbours();
+        if (!geometric) PredictFromNeighbours();
       }
       if (value == kUnset && wedge_corners_.size() == 1 &&
           (done[Next(c0).value()] == 1 || done[Previous(c0).value()] == 1)) {
@@ -571,9 +583,8 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
       if (normal) {
         // Normals: the normal of the wedge's faces at this level (Draco predicts from the geometry too),
         // in the frame of that prediction (NormalFrame).
-        int area_bits = 0;
-        GeometricNormal(fine, positions, wedge_corners_, octahedron_, predicted_normal, &area_bits);
-        (void)area_bits;
+        GeometricNormal(fine, positions, wedge_corners_, octahedron_, predicted_normal);
+        rounding[0] = rounding[1] = 0;
         int32_t u[3], st[2];
         NormalFrame(predicted_normal).To(predicted_normal, u);
         octahedron_.IntegerVectorToQuantizedOctahedralCoords(u, &st[0], &st[1]);
@@ -587,9 +598,9 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
           const int32_t *actual = components(fine_value(c0));
           for (int k = 0; k < n; ++k) target[k] = actual[k];
           if (normal) {
-            int32_t v[3], u[3];
-            if (!OctahedralToVector(octahedron_, actual[0], actual[1], v)) return false;
-            NormalFrame(predicted_normal).To(v, u);
+            int32_t vec[3], u[3];
+            if (!OctahedralToVector(octahedron_, actual[0], actual[1], vec)) return false;
+            NormalFrame(predicted_normal).To(vec, u);
             octahedron_.IntegerVectorToQuantizedOctahedralCoords(u, &target[0], &target[1]);
           }
         }
@@ -610,10 +621,10 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         }
         if constexpr (Side::kDecoding) {
           if (normal) {
-            int32_t u[3], v[3];
+            int32_t u[3], vec[3];
             if (!OctahedralToVector(octahedron_, decoded[0], decoded[1], u)) return false;
-            NormalFrame(predicted_normal).From(u, v);
-            octahedron_.IntegerVectorToQuantizedOctahedralCoords(v, &decoded[0], &decoded[1]);
+            NormalFrame(predicted_normal).From(u, vec);
+            octahedron_.IntegerVectorToQuantizedOctahedralCoords(vec, &decoded[0], &decoded[1]);
           }
           if (side->rc.overrun()) return false;
           value = static_cast<uint32_t>(side->values->size() / n);
@@ -653,7 +664,9 @@ draco::Status AttributeCoder::Encode(const AttributeLevel &level, const uint32_t
     std::vector<uint8_t> *bytes = coder == this ? out : &other;
     bytes->clear();
     EncodeSide side(bytes, coarse_value, fine_value, values);
-    if (!coder->Code(level, &side)) return Error("attribute: a wedge with more than one value");
+    if (!coder->Code(level, &side)) {
+      return Error("attribute: a wedge with more than one value, or a normal off Draco's octahedral grid");
+    }
     side.rc.Finish();
   }
   if (other.size() < out->size()) {
