@@ -546,3 +546,44 @@ INSTANTIATE_TEST_SUITE_P(Corpus, AttributeCorpusTest, ::testing::ValuesIn(kAttri
 
 }  // namespace
 }  // namespace draco_iwavelet
+
+namespace draco_iwavelet {
+namespace {
+
+// testdata/golden/cube_uv_islands_qp12_v0.6.iwv: format 0.6's stream of the cube with six UV islands and
+// flat normals (testdata::CubeWithUvIslands) at qp 12, the default attribute bits and every level (so
+// that its levels carry attribute chunks), written when 0.6
+// was frozen. It must keep decoding to Draco's round trip, every corner; and while the encoder's choices
+// stay as they were, the encoder writes it byte for byte (rewrite it with IWAVELET_WRITE_GOLDEN set, and
+// say why in the commit; a format change needs a new version and leaves this file as it is).
+TEST(AttributeGoldenTest, FrozenStreamWithAttributesKeepsDecoding) {
+  const std::string path = std::string(IWAVELET_SOURCE_DIR) + "/testdata/golden/cube_uv_islands_qp12_v0.6.iwv";
+  const std::unique_ptr<draco::Mesh> mesh = testdata::CubeWithUvIslands();
+  AttributeBits bits;
+  bits.position = 12;
+  Encoded encoded;
+  ASSERT_TRUE(EncodeWith(*mesh, bits, Progression::kAllLevels, &encoded));
+  if (std::getenv("IWAVELET_WRITE_GOLDEN") != nullptr) {
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char *>(encoded.bytes.data()),
+               static_cast<std::streamsize>(encoded.bytes.size()));
+  }
+  std::ifstream in(path, std::ios::binary);
+  ASSERT_TRUE(in.good()) << path;
+  const std::vector<uint8_t> golden((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(golden.size(), 6u);
+  EXPECT_EQ(golden[5], 6) << "format 0.6";
+  auto info = Inspect(golden.data(), golden.size());
+  ASSERT_TRUE(info.ok());
+  EXPECT_GE(info.value().levels.size(), 3u);
+  EXPECT_EQ(info.value().attributes.size(), 2u);
+  const std::unique_ptr<draco::Mesh> decoded = DecodeOrNull(golden);
+  ASSERT_NE(decoded, nullptr);
+  const std::unique_ptr<draco::Mesh> reference = DracoReference(*mesh, bits);
+  ASSERT_NE(reference, nullptr);
+  EXPECT_TRUE(SameTuples(testdata::CornerTuples(*decoded), testdata::CornerTuples(*reference)));
+  EXPECT_EQ(encoded.bytes, golden);
+}
+
+}  // namespace
+}  // namespace draco_iwavelet
