@@ -1,7 +1,8 @@
 // iwavelet_encoder: encodes a mesh into the progressive iwavelet stream, where draco_encoder is used.
 //
 //   iwavelet_encoder -i IN -o OUT [-qp N] [-qt N] [-qn N] [-qc N] [-qg N] [-qtg N] [-qw N]
-//                    [--skip NORMAL|TEX_COORD|COLOR|GENERIC|TANGENT|WEIGHTS] [-cl N|auto] [--lifting]
+//                    [--skip NORMAL|TEX_COORD|COLOR|GENERIC|TANGENT|WEIGHTS|JOINTS|MATERIAL]
+//                    [-cl N|auto] [--lifting]
 //                    [--coarse-levels all|auto|fewest] [--predictor auto|butterfly|midpoint]
 //                    [--near-midpoints auto|never|always] [--threads N] [--part-faces N] [--no-checksums]
 //                    [--format 0.4|0.5|0.6] [--json]
@@ -23,7 +24,8 @@ using namespace draco_iwavelet;
 void Usage(FILE *out) {
   std::fprintf(out,
                "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-qt N] [-qn N] [-qc N] [-qg N] [-qtg N] [-qw N]\n"
-               "                        [--skip NORMAL|TEX_COORD|COLOR|GENERIC|TANGENT|WEIGHTS] [-cl N|auto]\n"
+               "                        [--skip NORMAL|TEX_COORD|COLOR|GENERIC|TANGENT|WEIGHTS|JOINTS|MATERIAL]\n"
+               "                        [-cl N|auto]\n"
                "                        [--lifting] [--coarse-levels all|auto|fewest]\n"
                "                        [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]\n"
                "                        [--threads N] [--part-faces N] [--no-checksums] [--format 0.4|0.5|0.6]\n"

@@ -65,9 +65,10 @@ struct EncodeOptions {
   // -qn -qc -qt -qg and draco_transcoder's -qtg -qw; the decoded values are Draco's at the same bits. 0
   // carries the floats exactly; a negative value drops the type's attributes. Integer attributes (joints,
   // integer colours, ...) are carried exactly. Defaults: draco_transcoder's (normal 8, colour 8, texture
-  // coordinates 10, generic 8, tangent 8, weights 8).
+  // coordinates 10, generic 8, tangent 8, weights 8; materials and joints, which it does not quantize, 0).
+  // Indexed POSITION, NORMAL, COLOR, TEX_COORD, GENERIC, TANGENT, MATERIAL, JOINTS, WEIGHTS.
   std::array<int, draco::GeometryAttribute::NAMED_ATTRIBUTES_COUNT> attribute_quantization_bits = {11, 8, 8, 10, 8,
-                                                                                                   8,  8, 8, 8};
+                                                                                                   8,  0, 0, 8};
   // Draco's compression level 0..10 for the embedded base mesh; kAutoCompressionLevel: the smaller of
   // Draco's streams at 7 and at 10.
   static constexpr int kAutoCompressionLevel = -1;
@@ -178,8 +179,9 @@ class Decoder {
   const DecodeOptions &options() const { return options_; }
 
   // As draco::Decoder: decodes the stream that fills the buffer's remaining bytes (up to options'
-  // max_level) into a mesh with one float POSITION attribute, positions as Draco's decoder returns them,
-  // ready for Draco's PLY, OBJ or glTF writers. A stream cut short is an error (kTruncated): see
+  // max_level) into a mesh with a float POSITION attribute and every attribute the stream carries (one
+  // point per distinct corner), the values as Draco's decoder returns them, ready for Draco's PLY, OBJ or
+  // glTF writers. A stream cut short is an error (kTruncated): see
   // DecodePrefix for progressive loading.
   draco::StatusOr<std::unique_ptr<draco::Mesh>> DecodeMeshFromBuffer(draco::DecoderBuffer *in_buffer);
   // The same on a byte range.

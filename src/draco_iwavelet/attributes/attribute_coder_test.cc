@@ -8,7 +8,8 @@
 namespace {
 
 // Normals are coded in the frame of their prediction, through the inverse of Draco's octahedral map: it
-// must give back every vector of L1 norm center_value, at every bit count a stream may declare.
+// must give back every vector of L1 norm center_value, at 2 to 10 bits (each
+// bit count's map is built the same way up to Draco's 30).
 TEST(OctahedralInverseTest, InvertsDracosMapOnEveryVector) {
   for (int bits = 2; bits <= 10; ++bits) {
     SCOPED_TRACE(bits);

@@ -25,7 +25,7 @@ namespace draco_iwavelet {
 // behaviour without a quantization). POSITION's entry is not used here.
 using AttributeBits = std::array<int, draco::GeometryAttribute::NAMED_ATTRIBUTES_COUNT>;
 // Draco's command-line defaults: normals 8, texture coordinates 10, colours 8, generic 8, tangents 8,
-// weights 8 (joints and materials are integers).
+// weights 8; materials and joints 0 (draco_transcoder quantizes neither; they are integers in glTF).
 AttributeBits DefaultAttributeBits();
 
 // One attribute of a mesh as integers: every distinct coded value once.
