@@ -391,16 +391,16 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     std::vector<std::unique_ptr<LevelStageEncoder>> stages = MakeLevelStageEncoders(features, attributes.descriptors);
     if (stages.size() != kLevelChunks + num_attributes) return Error("the level stages do not match the attributes");
     std::vector<AttributeLevelValues> level_values(num_attributes);
-    LevelState base;
-    base.features = &features;
-    base.fine = &level_mesh(0);
-    base.fine_positions = &level_positions(0);
-    base.attribute_values = &level_values;
+    LevelState base_level;
+    base_level.features = &features;
+    base_level.fine = &level_mesh(0);
+    base_level.fine_positions = &level_positions(0);
+    base_level.attribute_values = &level_values;
     ByteWriter base_chunks;
     std::vector<uint8_t> chunk;
     for (size_t a = 0; a < num_attributes; ++a) {
       level_values[a] = {&attributes.values[a], nullptr, corner_values[a][0].data()};
-      DRACO_RETURN_IF_ERROR(stages[kLevelChunks + a]->EncodeBase(&base, &chunk));
+      DRACO_RETURN_IF_ERROR(stages[kLevelChunks + a]->EncodeBase(&base_level, &chunk));
       base_chunks.PutChunk(chunk);
       attribute_bytes[a] += chunk.size();
     }
