@@ -56,6 +56,7 @@ add_library(iwavelet
   src/draco_iwavelet/hierarchy/inverse_subdivision.cc
   src/draco_iwavelet/hierarchy/hierarchy.cc
   src/draco_iwavelet/codec/connectivity_encoder.cc
+  src/draco_iwavelet/codec/attribute_encoder.cc
   src/draco_iwavelet/codec/base_encoder.cc
   src/draco_iwavelet/codec/coarse_level_search.cc
   src/draco_iwavelet/codec/level_stages_encoder.cc

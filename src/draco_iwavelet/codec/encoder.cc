@@ -10,13 +10,13 @@
 #include "draco_iwavelet/bitstream/byte_io.h"
 #include "draco_iwavelet/bitstream/checksum.h"
 #include "draco_iwavelet/bitstream/header.h"
+#include "draco_iwavelet/codec/attribute_encoder.h"
 #include "draco_iwavelet/codec/base_encoder.h"
 #include "draco_iwavelet/codec/coarse_level_search.h"
 #include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/codec/level_stages.h"
 #include "draco_iwavelet/codec/rebuild_progress.h"
 #include "draco_iwavelet/codec/run_alongside.h"
-#include "draco_iwavelet/mesh/corner_matching.h"
 #include "draco_iwavelet/mesh/draco_cleanup.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "draco_iwavelet/wavelet/lifting.h"
@@ -73,39 +73,6 @@ struct CodedLevels {
     return n;
   }
 };
-
-// The attributes as the encoder codes them: per attribute its descriptor, its distinct values, and the
-// value of every corner of the clean-up's mesh (mesh/draco_cleanup.h).
-struct EncoderAttributes {
-  std::vector<AttributeDescriptor> descriptors;
-  std::vector<std::vector<int32_t>> values;
-  std::vector<std::vector<uint32_t>> corner_values;
-};
-
-// Level j's value per corner from level j + 1's: coarse corner (F, v) takes the value of v's corner in
-// the first fine face that came from F and holds v (each fine face comes from one coarse face, so a
-// wedge that does not change keeps its value); where swaps left no such face, the value of v's first
-// fine corner.
-void CoarseCornerValues(const CornerTable &coarse, const CornerTable &fine, const std::vector<uint32_t> &face_parent,
-                        const std::vector<uint32_t> &fine_value, std::vector<uint32_t> *coarse_value) {
-  coarse_value->assign(coarse.num_corners(), UINT32_MAX);
-  const uint32_t first_new = coarse.num_vertices();
-  for (uint32_t f = 0; f < fine.num_faces(); ++f) {
-    const CornerIndex first = FirstCorner(FaceIndex(face_parent[f]));
-    for (uint32_t k = 0; k < 3; ++k) {
-      const VertexIndex v = fine.Vertex(CornerIndex(3 * f + k));
-      if (v.value() >= first_new) continue;
-      for (uint32_t i = 0; i < 3; ++i) {
-        uint32_t &value = (*coarse_value)[first.value() + i];
-        if (coarse.Vertex(first + i) == v && value == UINT32_MAX) value = fine_value[3 * f + k];
-      }
-    }
-  }
-  for (uint32_t c = 0; c < coarse.num_corners(); ++c) {
-    uint32_t &value = (*coarse_value)[c];
-    if (value == UINT32_MAX) value = fine_value[fine.VertexCorner(coarse.Vertex(CornerIndex(c))).value()];
-  }
-}
 
 // The stream from its parts: header, base (and its checksum), the levels coded with `predictor`; stats,
 // when given, gets everything but the clean-up.
@@ -353,79 +320,32 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     coded = std::move(other_coded);
   }
 
-  // The attributes: every level's value per corner, from the finest level down, then the base's chunk
-  // and one chunk per attribute and level, all through the attribute stages.
-  const size_t num_attributes = attributes.descriptors.size();
-  std::vector<uint8_t> base_attribute_bytes;
-  std::vector<size_t> attribute_bytes(num_attributes, 0);
-  if (num_attributes > 0) {
-    std::vector<Face> finest_faces = finest.Faces();
-    for (Face &t : finest_faces) {
-      for (VertexIndex &v : t) v = finest_input_vertex[v.value()];
+  // The attributes' chunks (codec/attribute_encoder.h), from the levels as the decoder will have them.
+  AttributeLevels levels;
+  for (size_t j = 0; j <= num_levels; ++j) {
+    levels.meshes.push_back(j < num_levels ? &records[j].coarse : &finest);
+    // Without the update step the decoder's positions are the analysed ones; with it, the lifted ones.
+    levels.positions.push_back(j == num_levels            ? &finest_values
+                               : options.lifting && j > 0 ? &coded.lifted[j]
+                                                          : &records[j].coarse_values);
+    if (j < num_levels) {
+      levels.codes.push_back(&records[j].coarse_codes);
+      levels.parents.push_back(&records[j].parents);
     }
-    auto match = MatchCorners(finest_faces, table.Faces());
-    if (!match.ok()) return Error("the rebuilt mesh lost a face of the input: " + match.status().error_msg_string());
-    // corner_values[a][j]: attribute a's value per corner of level j (j = num_levels: the finest).
-    std::vector<std::vector<std::vector<uint32_t>>> corner_values(num_attributes);
-    std::vector<std::vector<uint32_t>> face_parents(num_levels);
-    for (size_t j = 0; j < num_levels; ++j) FaceParents(records[j].coarse_codes, &face_parents[j]);
-    const auto level_mesh = [&](size_t j) -> const CornerTable & {
-      return j < num_levels ? records[j].coarse : finest;
-    };
-    for (size_t a = 0; a < num_attributes; ++a) {
-      std::vector<std::vector<uint32_t>> &levels = corner_values[a];
-      levels.resize(num_levels + 1);
-      levels[num_levels].resize(match.value().size());
-      for (size_t c = 0; c < match.value().size(); ++c) {
-        levels[num_levels][c] = attributes.corner_values[a][match.value()[c]];
-      }
-      for (size_t j = num_levels; j-- > 0;) {
-        CoarseCornerValues(records[j].coarse, level_mesh(j + 1), face_parents[j], levels[j + 1], &levels[j]);
-      }
-    }
-    // Level j's positions as the decoder has them when it codes the level's attributes.
-    const auto level_positions = [&](size_t j) -> const std::vector<IntPosition> & {
-      if (j == num_levels) return finest_values;
-      return options.lifting && j > 0 ? coded.lifted[j] : records[j].coarse_values;
-    };
-    std::vector<std::unique_ptr<LevelStageEncoder>> stages = MakeLevelStageEncoders(features, attributes.descriptors);
-    if (stages.size() != kLevelChunks + num_attributes) return Error("the level stages do not match the attributes");
-    std::vector<AttributeLevelValues> level_values(num_attributes);
-    LevelState base_level;
-    base_level.features = &features;
-    base_level.fine = &level_mesh(0);
-    base_level.fine_positions = &level_positions(0);
-    base_level.attribute_values = &level_values;
-    ByteWriter base_chunks;
-    std::vector<uint8_t> chunk;
-    for (size_t a = 0; a < num_attributes; ++a) {
-      level_values[a] = {&attributes.values[a], nullptr, corner_values[a][0].data()};
-      DRACO_RETURN_IF_ERROR(stages[kLevelChunks + a]->EncodeBase(&base_level, &chunk));
-      base_chunks.PutChunk(chunk);
-      attribute_bytes[a] += chunk.size();
-    }
-    base_attribute_bytes = base_chunks.data();
-    for (size_t j = 0; j < num_levels; ++j) {
-      LevelState level;
-      level.features = &features;
-      level.coarse = &records[j].coarse;
-      level.fine = &level_mesh(j + 1);
-      level.parents = &records[j].parents;
-      level.face_parent = &face_parents[j];
-      level.fine_positions = &level_positions(j + 1);
-      level.attribute_values = &level_values;
-      for (size_t a = 0; a < num_attributes; ++a) {
-        level_values[a] = {&attributes.values[a], corner_values[a][j].data(), corner_values[a][j + 1].data()};
-        DRACO_RETURN_IF_ERROR(stages[kLevelChunks + a]->Encode(&level, &chunk));
-        attribute_bytes[a] += chunk.size();
-        coded.chunks[j].push_back(chunk);
-      }
-    }
+  }
+  levels.finest_input_vertex = &finest_input_vertex;
+  auto attribute_chunks = EncodeAttributes(attributes, features, levels, table);
+  if (!attribute_chunks.ok()) {
+    return Error("the attributes cannot be coded: " + attribute_chunks.status().error_msg_string());
+  }
+  AttributeChunks chunks = std::move(attribute_chunks).value();
+  for (size_t j = 0; j < num_levels; ++j) {
+    for (auto &chunk : chunks.levels[j]) coded.chunks[j].push_back(std::move(chunk));
   }
 
   return AssembleStream(h, table, params, features, options, predictor, base_bytes, base_low_bytes,
-                        attributes.descriptors, base_attribute_bytes, attribute_bytes, coded, base_compression_level,
-                        base_vertices, stats);
+                        attributes.descriptors, chunks.base, chunks.bytes, coded, base_compression_level, base_vertices,
+                        stats);
 }
 
 }  // namespace
