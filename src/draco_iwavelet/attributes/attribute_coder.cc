@@ -29,6 +29,20 @@ inline int64_t ShiftTowardZero(int64_t x, int s) {
   return x < 0 ? -static_cast<int64_t>(Abs64(x) >> s) : static_cast<int64_t>(static_cast<uint64_t>(x) >> s);
 }
 
+// floor(sqrt(x)) for 0 <= x < 2^62, exactly (Newton's iteration on integers).
+inline int64_t IntSqrt(int64_t x) {
+  if (x <= 0) return 0;
+  int64_t r = static_cast<int64_t>(uint64_t{1} << ((BitLength(static_cast<uint64_t>(x)) + 1) / 2));
+  while (true) {
+    const int64_t next = (r + x / r) / 2;
+    if (next >= r) break;
+    r = next;
+  }
+  while (r * r > x) --r;
+  while ((r + 1) * (r + 1) <= x) ++r;
+  return r;
+}
+
 // The lowest-numbered corner at v (a choice that depends on the table's corners only, not on how it was
 // built), or kInvalidCornerIndex for a vertex without faces.
 inline CornerIndex LowestCorner(const CornerTable &t, VertexIndex v) {
@@ -288,13 +302,18 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
                           : (int64_t{1} << descriptor_.bits) - 1;
   const int64_t bottom = bounded ? 0 : INT32_MIN;
 
-  // The chunk's first bit: whether new values are predicted through affine maps of the positions (1) or
-  // by the parallelogram and the midpoint (0), whichever the encoder found smaller.
+  // The chunk's first two bits (direct): how new values are predicted, whichever the encoder found
+  // smallest: 0 by the parallelogram and the midpoint, 1 through affine maps of the positions, 2 (texture
+  // coordinates: two bounded components) as 1, but a value from the values around it by the shape of its
+  // triangle over a coded edge (TriangleShapePrediction). 3 is refused.
   if constexpr (Side::kDecoding) {
-    affine_ = side->rc.DecodeDirectBit() == 1;
+    mode_ = static_cast<int>(side->rc.DecodeDirectBits(2));
+    if (mode_ == 3) return false;
   } else {
-    side->rc.EncodeDirectBit(affine_ ? 1 : 0);
+    side->rc.EncodeDirectBits(static_cast<uint32_t>(mode_), 2);
   }
+  const bool affine_ = mode_ != 0;
+  const bool shape = mode_ == 2 && n == 2 && descriptor_.transform == AttributeTransform::kQuantization;
   const auto components = [&](uint32_t value) -> const int32_t * {
     if constexpr (Side::kDecoding) {
       return side->values->data() + size_t{value} * n;
@@ -417,6 +436,66 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
   const auto coded = [&](CornerIndex c) { return done[c.value()] == 1; };
   const auto PredictFromNeighbours = [&]() {
     const VertexIndex v = fine.Vertex(CornerIndex(wedge_corners_[0]));
+    if (shape) {
+      // Texture coordinates (Draco's idea): the corner placed so that its triangle over a coded edge of
+      // one of its faces has the shape of the 3D triangle, on the side away from the coded face beyond
+      // that edge (else counter-clockwise, as the 3D face); all in integers, the positions' differences
+      // reduced to 14 bits, the distance from the edge by an exact integer square root.
+      for (const uint32_t i : wedge_corners_) {
+        const CornerIndex cn = Next(CornerIndex(i)), cp = Previous(CornerIndex(i));
+        if (!coded(cn) || !coded(cp)) continue;
+        const IntPosition &pa = positions[fine.Vertex(cn).value()], &pb = positions[fine.Vertex(cp).value()],
+                          &pv = positions[v.value()];
+        int64_t e[3], d[3];
+        uint64_t big = 0;
+        for (int k = 0; k < 3; ++k) {
+          e[k] = int64_t{pb[k]} - pa[k];
+          d[k] = int64_t{pv[k]} - pa[k];
+          big |= Abs64(e[k]) | Abs64(d[k]);
+        }
+        const int excess = BitLength(big) - 14;
+        if (excess > 0) {
+          for (int k = 0; k < 3; ++k) {
+            e[k] = ShiftTowardZero(e[k], excess);
+            d[k] = ShiftTowardZero(d[k], excess);
+          }
+        }
+        const int64_t ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2], de = d[0] * e[0] + d[1] * e[1] + d[2] * e[2];
+        const int64_t dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        if (ee == 0) continue;
+        const int64_t h = IntSqrt(dd * ee - de * de);  // |e| times the distance of v from the edge, times |e|
+        const int32_t *ua = components(fine_value(cn)), *ub = components(fine_value(cp));
+        const int64_t fu = int64_t{ub[0]} - ua[0], fv = int64_t{ub[1]} - ua[1];
+        // The side: opposite the coded face beyond the edge, else counter-clockwise (as the 3D face).
+        int64_t orientation = 1;
+        const CornerIndex o = fine.Opposite(CornerIndex(i));
+        const int guessed = o != kInvalidCornerIndex && !seam_[i] && coded(o);
+        if (guessed) {
+          const int32_t *uo = components(fine_value(o));
+          const int64_t cross = fu * (int64_t{uo[1]} - ua[1]) - fv * (int64_t{uo[0]} - ua[0]);
+          orientation = cross > 0 ? -1 : 1;
+        }
+        // One bit (Draco codes one too): whether the other side is nearer than the guess.
+        int64_t candidate[2][2];
+        for (int k = 0; k < 2; ++k) {
+          const int64_t o_k = k == 0 ? orientation : -orientation;
+          candidate[k][0] = ua[0] + FloorDiv(2 * (de * fu - o_k * h * fv) + ee, 2 * ee);
+          candidate[k][1] = ua[1] + FloorDiv(2 * (de * fv + o_k * h * fu) + ee, 2 * ee);
+        }
+        int flip;
+        if constexpr (Side::kDecoding) {
+          flip = side->rc.DecodeBit(&orientation_models_[guessed]);
+        } else {
+          const int32_t *actual = components(fine_value(CornerIndex(wedge_corners_[0])));
+          const auto distance = [&](const int64_t *q) { return Abs64(q[0] - actual[0]) + Abs64(q[1] - actual[1]); };
+          flip = distance(candidate[1]) < distance(candidate[0]) ? 1 : 0;
+          side->rc.EncodeBit(&orientation_models_[guessed], flip);
+        }
+        prediction[0] = candidate[flip][0];
+        prediction[1] = candidate[flip][1];
+        return;
+      }
+    }
     for (const uint32_t i : wedge_corners_) {
       const CornerIndex o = fine.Opposite(CornerIndex(i));
       if (o == kInvalidCornerIndex || seam_[i] || !coded(o) || !coded(Next(o)) || !coded(Previous(o))) continue;
@@ -656,23 +735,29 @@ draco::Status AttributeCoder::Encode(const AttributeLevel &level, const uint32_t
                                    level.parents == nullptr || level.face_parent->size() != level.fine->num_faces()))) {
     return Error("attribute: the level's tables do not match");
   }
-  // Both predictions, from the same models; the smaller chunk is kept, with its models.
-  AttributeCoder linear = *this;
-  std::vector<uint8_t> other;
-  for (AttributeCoder *coder : {this, &linear}) {
-    coder->affine_ = coder == this;
-    std::vector<uint8_t> *bytes = coder == this ? out : &other;
-    bytes->clear();
-    EncodeSide side(bytes, coarse_value, fine_value, values);
-    if (!coder->Code(level, &side)) {
+  // Every prediction mode (the third only for texture coordinates), each from the same models; the
+  // smallest chunk is kept, with its models.
+  const int modes = components_ == 2 && descriptor_.transform == AttributeTransform::kQuantization ? 3 : 2;
+  const AttributeCoder start = *this;
+  AttributeCoder best = *this;
+  std::vector<uint8_t> bytes;
+  out->clear();
+  const int order[3] = {1, 0, 2};  // on a tie the first is kept
+  for (int m = 0; m < modes; ++m) {
+    AttributeCoder coder = start;
+    coder.mode_ = order[m];
+    bytes.clear();
+    EncodeSide side(&bytes, coarse_value, fine_value, values);
+    if (!coder.Code(level, &side)) {
       return Error("attribute: a wedge with more than one value, or a normal off Draco's octahedral grid");
     }
     side.rc.Finish();
+    if (out->empty() || bytes.size() < out->size()) {
+      out->swap(bytes);
+      best = std::move(coder);
+    }
   }
-  if (other.size() < out->size()) {
-    *this = std::move(linear);
-    out->swap(other);
-  }
+  *this = std::move(best);
   return draco::OkStatus();
 }
 

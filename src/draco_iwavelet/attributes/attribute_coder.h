@@ -78,10 +78,12 @@ class AttributeCoder {
 
   AttributeDescriptor descriptor_;
   int components_;
-  bool affine_ = true;                         // the prediction of the chunk being coded
+  int mode_ = 1;                               // the prediction mode of the chunk being coded (its first two bits)
   BitModel seam_models_[kSeamContexts][3][3];  // [context][dihedral class][ends on a coarse seam]
   BitModel keep_models_[2];                    // a coarse vertex's wedge keeps its value: [the coarse face holds it]
-  BitModel face_value_models_[2];              // a one-corner wedge has another corner's value: [base]
+  BitModel face_value_models_[2];
+  BitModel orientation_models_[2];  // texture coordinates by shape: the other side [the guess had a face] // a
+                                    // one-corner wedge has another corner's value: [base]
   Models models_[kMaxComponents][kValueClasses][2];  // [component][class][rounding]
   // Per level, reused: coarse seams per coarse corner, fine seams per fine corner, each fine corner's
   // wedge's value (kUnset until its wedge is coded).
