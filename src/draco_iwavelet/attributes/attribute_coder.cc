@@ -684,9 +684,10 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
           }
         }
         int32_t decoded[kMaxComponents];
+        int previous = 0;  // the previous component's residual: 0, +-1, or larger
         for (int k = 0; k < n; ++k) {
           const int64_t pk = std::min(std::max(prediction[k], bottom), top);
-          Models &m = models_[k][value_class[k]][rounding[k]];
+          Models &m = models_[k][value_class[k]][rounding[k]][previous];
           const ValueModels models = {m.tree, &m.zero_one, m.extra, m.mantissa, &m.sign_one, &m.sign_more};
           if constexpr (Side::kDecoding) {
             int64_t r;
@@ -694,8 +695,11 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
             const int64_t x = pk + r;
             if (x < bottom || x > top) return false;
             decoded[k] = static_cast<int32_t>(x);
+            previous = std::min(BitLength(Abs64(r)), 2);
           } else {
-            EncodeValue(&side->rc, models, int64_t{target[k]} - pk);
+            const int64_t r = int64_t{target[k]} - pk;
+            EncodeValue(&side->rc, models, r);
+            previous = std::min(BitLength(Abs64(r)), 2);
           }
         }
         if constexpr (Side::kDecoding) {

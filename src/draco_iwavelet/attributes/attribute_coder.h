@@ -84,7 +84,8 @@ class AttributeCoder {
   BitModel face_value_models_[2];
   BitModel orientation_models_[2];  // texture coordinates by shape: the other side [the guess had a face] // a
                                     // one-corner wedge has another corner's value: [base]
-  Models models_[kMaxComponents][kValueClasses][2];  // [component][class][rounding]
+  // [component][class][rounding][previous component's residual: 0, +-1, larger]
+  Models models_[kMaxComponents][kValueClasses][2][3];
   // Per level, reused: coarse seams per coarse corner, fine seams per fine corner, each fine corner's
   // wedge's value (kUnset until its wedge is coded).
   draco::OctahedronToolBox octahedron_;  // normals only
