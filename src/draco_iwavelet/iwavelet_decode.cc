@@ -39,18 +39,37 @@ draco::StatusOr<std::unique_ptr<draco::Mesh>> ToDracoMesh(const DecodedMesh &d) 
   for (uint32_t v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
   std::vector<uint32_t> by_vertex(num_corners), fill(start.begin(), start.end() - 1);
   for (uint32_t c = 0; c < num_corners; ++c) by_vertex[fill[keys[c * width]]++] = c;
-  std::vector<uint32_t> point(num_corners), first_corner;
+  // Within a vertex its corners sorted by key (ties by corner), so that a vertex of many distinct keys
+  // costs k log k; points numbered vertex by vertex, each vertex's in the order of their first corners.
+  std::vector<uint32_t> point(num_corners), first_corner, groups;
+  const auto key_less = [&](uint32_t a, uint32_t b) {
+    const uint32_t *ka = &keys[a * width], *kb = &keys[b * width];
+    for (size_t i = 0; i < width; ++i) {
+      if (ka[i] != kb[i]) return ka[i] < kb[i];
+    }
+    return a < b;
+  };
+  const auto same_key = [&](uint32_t a, uint32_t b) {
+    return std::equal(&keys[a * width], &keys[a * width] + width, &keys[b * width]);
+  };
   for (uint32_t v = 0; v < num_vertices; ++v) {
+    uint32_t *begin = by_vertex.data() + start[v], *end = by_vertex.data() + start[v + 1];
+    std::sort(begin, end, key_less);
+    groups.clear();  // the first (lowest) corner of each distinct key
+    for (uint32_t *c = begin; c != end; ++c) {
+      if (c == begin || !same_key(c[-1], *c)) groups.push_back(*c);
+    }
+    std::sort(groups.begin(), groups.end());
     const uint32_t first_point = static_cast<uint32_t>(first_corner.size());
-    for (uint32_t k = start[v]; k < start[v + 1]; ++k) {
-      const uint32_t c = by_vertex[k];
-      uint32_t p = first_point;
-      while (p < first_corner.size() &&
-             !std::equal(&keys[c * width], &keys[c * width] + width, &keys[first_corner[p] * width])) {
-        ++p;
+    first_corner.insert(first_corner.end(), groups.begin(), groups.end());
+    uint32_t group_point = 0;
+    for (uint32_t *c = begin; c != end; ++c) {
+      // The point of c's key: its group's first corner's place among the sorted first corners.
+      if (c == begin || !same_key(c[-1], *c)) {
+        group_point =
+            first_point + static_cast<uint32_t>(std::lower_bound(groups.begin(), groups.end(), *c) - groups.begin());
       }
-      if (p == first_corner.size()) first_corner.push_back(c);
-      point[c] = p;
+      point[*c] = group_point;
     }
   }
   const uint32_t num_points = static_cast<uint32_t>(first_corner.size());
@@ -81,6 +100,14 @@ draco::StatusOr<std::unique_ptr<draco::Mesh>> ToDracoMesh(const DecodedMesh &d) 
     const int id = mesh->AddAttribute(std::move(attribute));
     mesh->attribute(id)->set_unique_id(desc.unique_id);
   }
+  // The positions take the smallest unique id no attribute of the stream has (the stream keeps the
+  // others' ids, as Draco's does; a glTF reader's NORMAL or JOINTS may have 0).
+  std::vector<uint32_t> ids;
+  for (const AttributeDescriptor &desc : d.attribute_descriptors) ids.push_back(desc.unique_id);
+  std::sort(ids.begin(), ids.end());
+  uint32_t free_id = 0;
+  for (const uint32_t id : ids) free_id += id == free_id ? 1 : 0;
+  pos->set_unique_id(free_id);
   mesh->SetNumFaces(d.mesh.faces.size());
   for (uint32_t f = 0; f < d.mesh.faces.size(); ++f) {
     mesh->SetFace(draco::FaceIndex(f), {draco::PointIndex(point[3 * f]), draco::PointIndex(point[3 * f + 1]),

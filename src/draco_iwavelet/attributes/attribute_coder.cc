@@ -43,16 +43,6 @@ inline int64_t IntSqrt(int64_t x) {
   return r;
 }
 
-// The lowest-numbered corner at v (a choice that depends on the table's corners only, not on how it was
-// built), or kInvalidCornerIndex for a vertex without faces.
-inline CornerIndex LowestCorner(const CornerTable &t, VertexIndex v) {
-  CornerIndex lowest = kInvalidCornerIndex;
-  t.ForEachCorner(v, [&](CornerIndex c) {
-    if (lowest == kInvalidCornerIndex || c < lowest) lowest = c;
-  });
-  return lowest;
-}
-
 // The corner of coarse face `face` at vertex v, or kInvalidCornerIndex.
 inline CornerIndex CornerAt(const CornerTable &t, uint32_t face, VertexIndex v) {
   const CornerIndex c = FirstCorner(FaceIndex(face));
@@ -241,7 +231,7 @@ bool OctahedralToVector(const draco::OctahedronToolBox &octahedron, int32_t s, i
   const int32_t c = octahedron.center_value(), m = octahedron.max_value();
   if (s < 0 || s > m || t < 0 || t > m) return false;
   // The coordinates before Draco's canonicalization of the square's edges, then both hemispheres.
-  int32_t raw[5][2] = {{s, t}, {0, 0}, {0, 0}, {0, 0}, {0, 0}};
+  int32_t raw[6][2] = {{s, t}, {0, 0}, {0, 0}, {0, 0}, {0, 0}, {0, 0}};  // (m, m) has all six
   int candidates = 1;
   if (s == m && t == m) {
     raw[candidates][0] = 0, raw[candidates++][1] = 0;
@@ -301,6 +291,9 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
                           ? octahedron_.max_value()  // 2^bits - 2: Draco's coordinates never reach 2^bits - 1
                           : (int64_t{1} << descriptor_.bits) - 1;
   const int64_t bottom = bounded ? 0 : INT32_MIN;
+  // The values a stream may hold: Draco's float quantizer gives 2^bits for the largest value from 24 bits
+  // on (its float rounding), one above the range predictions are clamped to.
+  const int64_t highest = descriptor_.transform == AttributeTransform::kQuantization ? top + 1 : top;
 
   // The chunk's first two bits (direct): how new values are predicted, whichever the encoder found
   // smallest: 0 by the parallelogram and the midpoint, 1 through affine maps of the positions, 2 (texture
@@ -358,6 +351,14 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
     for (int k = 0; k < 3; ++k) face_normals_[f][k] = static_cast<int32_t>(normal[k]);
   }
   seam_.assign(num_corners, 0);
+  // Each coarse vertex's lowest-numbered corner: where a coarse vertex's wedge lies in no face of the
+  // coarse face it came from (after swaps), its kept value is that corner's (a choice that depends on the
+  // table's corners only, not on how it was built).
+  if (coarse != nullptr) {
+    lowest_corner_.assign(coarse->num_vertices(), kInvalidCornerIndex);
+    for (uint32_t i = coarse->num_corners(); i-- > 0;)
+      lowest_corner_[coarse->Vertex(CornerIndex(i)).value()] = CornerIndex(i);
+  }
   // Which of the level's vertices lie on a seam of the coarse level: a coarse vertex with a seam edge, a
   // new vertex on a seam edge (a seam that crosses a coarse face joins two such vertices).
   on_seam_.assign(fine.num_vertices(), 0);
@@ -576,7 +577,7 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         // A coarse vertex: the value it had in the coarse face this one came from.
         CornerIndex cc = CornerAt(*coarse, face, v);
         const int found = cc != kInvalidCornerIndex;
-        if (!found) cc = LowestCorner(*coarse, v);
+        if (!found) cc = lowest_corner_[v.value()];
         if (cc == kInvalidCornerIndex) return false;  // no value to keep (a valid level never gets here)
         const uint32_t kept = side->coarse_value[cc.value()];
         int keep;
@@ -597,8 +598,7 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         // A new vertex: the affine prediction from its parents' coarse face.
         const auto &e = (*level.parents)[v.value() - first_new];
         const CornerIndex ca = CornerAt(*coarse, face, e[0]), cb = CornerAt(*coarse, face, e[1]);
-        uint32_t va = side->coarse_value[(ca != kInvalidCornerIndex ? ca : LowestCorner(*coarse, e[0])).value()];
-        uint32_t vb = side->coarse_value[(cb != kInvalidCornerIndex ? cb : LowestCorner(*coarse, e[1])).value()];
+        uint32_t va = kUnset, vb = kUnset;
         // The parents' values in the new vertex's own faces (coded in the first pass), where it has them.
         bool own_a = false, own_b = false;
         for (const uint32_t c : wedge_corners_) {
@@ -609,11 +609,12 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
             if (u == e[1] && !own_b) own_b = true, vb = fine_value(d);
           }
         }
-        const int32_t *pa = components(va), *pb = components(vb);
+        const bool own = own_a && own_b;
+        const int32_t *pa = own ? components(va) : nullptr, *pb = own ? components(vb) : nullptr;
         AffineWeights w;
         bool affine = false;
         const int32_t *px = nullptr;
-        if (!own_a || !own_b) {
+        if (!own) {
           // A seam or a swap keeps a parent out of the vertex's own faces (its coarse value may be another
           // chart's): the values around it predict instead.
           if (!geometric) PredictFromNeighbours();
@@ -628,7 +629,7 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
             w.t = 0;
           }
         }
-        for (int k = 0; own_a && own_b && k < n; ++k) {
+        for (int k = 0; own && k < n; ++k) {
           // In half units first, h = round(2 x) of the exact prediction x; then round(h / 2), and h's
           // parity tells a prediction about halfway between two integers.
           const int64_t a = pa[k], b = pb[k];
@@ -693,10 +694,11 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
             int64_t r;
             if (!DecodeValue(&side->rc, models, &r)) return false;
             const int64_t x = pk + r;
-            if (x < bottom || x > top) return false;
+            if (x < bottom || x > highest) return false;
             decoded[k] = static_cast<int32_t>(x);
             previous = std::min(BitLength(Abs64(r)), 2);
           } else {
+            if (target[k] < bottom || target[k] > highest) return false;  // no decoder would take it
             const int64_t r = int64_t{target[k]} - pk;
             EncodeValue(&side->rc, models, r);
             previous = std::min(BitLength(Abs64(r)), 2);

@@ -90,8 +90,9 @@ class AttributeCoder {
   // wedge's value (kUnset until its wedge is coded).
   draco::OctahedronToolBox octahedron_;  // normals only
   std::vector<uint8_t> coarse_seam_, seam_, seam_done_, on_seam_;
-  std::vector<std::array<int32_t, 3>> face_normals_;  // of the level's faces, each component below 2^13
-  int64_t last_[kMaxComponents] = {0, 0, 0, 0};       // the last value coded (the base's first prediction)
+  std::vector<std::array<int32_t, 3>> face_normals_;
+  std::vector<CornerIndex> lowest_corner_;  // per coarse vertex  // of the level's faces, each component below 2^13
+  int64_t last_[kMaxComponents] = {0, 0, 0, 0};  // the last value coded (the base's first prediction)
   std::vector<uint32_t> wedge_corners_, coarse_copy_, deferred_;
   std::vector<size_t> deferred_ends_;
 };

@@ -97,6 +97,10 @@ static draco::Status ReadAttributes(ByteReader *in, StreamHeader *h, StreamError
     if (normalized > 1 || transform > 2 || unique_id > UINT32_MAX) return corrupt(i, "a field out of range");
     a.normalized = normalized == 1;
     a.unique_id = static_cast<uint32_t>(unique_id);
+    for (size_t j = 0; j < i; ++j) {
+      if (h->attributes[j].unique_id == a.unique_id)
+        return corrupt(i, "the unique id of attribute " + std::to_string(j));
+    }
     a.transform = static_cast<AttributeTransform>(transform);
     const bool is_float = a.data_type == draco::DT_FLOAT32;
     switch (a.transform) {
