@@ -587,3 +587,42 @@ TEST(AttributeGoldenTest, FrozenStreamWithAttributesKeepsDecoding) {
 
 }  // namespace
 }  // namespace draco_iwavelet
+
+namespace draco_iwavelet {
+namespace {
+
+// From 24 bits on Draco's float quantizer gives 2^bits for the largest value; such streams decode, equal
+// to Draco's round trip.
+TEST(AttributeHighBitsTest, QuantizationUpTo30BitsMatchesDraco) {
+  const std::unique_ptr<draco::Mesh> mesh = testdata::SphereWithUvSeam();
+  for (const int bits : {24, 30}) {  // (Draco's own coder is slow on 30-bit values: about 1 s each)
+    SCOPED_TRACE(bits);
+    AttributeBits b;
+    b.tex_coord = bits;
+    ExpectMatchesDraco(*mesh, b);
+  }
+}
+
+// The decoded mesh's attributes have distinct unique ids, the stream's own, even where the input gives an
+// attribute besides the positions the id 0 (as Draco's glTF reader does).
+TEST(AttributeUniqueIdTest, PositionsTakeAnIdNoAttributeHas) {
+  const std::unique_ptr<draco::Mesh> mesh = testdata::SphereWithUvSeam();
+  for (int32_t i = 0; i < mesh->num_attributes(); ++i) {
+    // The positions last, the texture coordinates first in id order.
+    mesh->attribute(i)->set_unique_id(mesh->attribute(i)->attribute_type() == GA::POSITION ? 7 : 0);
+  }
+  Encoded encoded;
+  ASSERT_TRUE(EncodeWith(*mesh, AttributeBits(), Progression::kAuto, &encoded));
+  const std::unique_ptr<draco::Mesh> decoded = DecodeOrNull(encoded.bytes);
+  ASSERT_NE(decoded, nullptr);
+  std::vector<uint32_t> ids;
+  for (int32_t i = 0; i < decoded->num_attributes(); ++i) ids.push_back(decoded->attribute(i)->unique_id());
+  std::sort(ids.begin(), ids.end());
+  EXPECT_TRUE(std::adjacent_find(ids.begin(), ids.end()) == ids.end());
+  const draco::PointAttribute *uv = decoded->GetNamedAttribute(GA::TEX_COORD);
+  ASSERT_NE(uv, nullptr);
+  EXPECT_EQ(uv->unique_id(), 0u);
+}
+
+}  // namespace
+}  // namespace draco_iwavelet
