@@ -155,7 +155,8 @@ draco::StatusOr<std::unique_ptr<draco::Mesh>> ReadMeshFile(const std::string &pa
 struct DecodeOptions {
   int max_level = -1;  // stop after this level (0 = the base mesh); -1: every level
   // Streams that declare more faces are refused (kOverLimit); memory while decoding stays within about
-  // 50 bytes a face of this.
+  // 50 bytes a face of this. A stream with A > 2 attributes may have max_faces / (A - 1) faces (each
+  // attribute holds about as much a face again).
   uint64_t max_faces = uint64_t{1} << 24;
   bool verify_checksums = true;  // where the stream has them
 };

@@ -1,6 +1,7 @@
 #include "draco_iwavelet/attributes/attribute_quantization.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <numeric>
 
@@ -65,6 +66,8 @@ AttributeBits DefaultAttributeBits() {
   bits.fill(8);
   bits[draco::GeometryAttribute::POSITION] = 11;
   bits[draco::GeometryAttribute::TEX_COORD] = 10;
+  bits[draco::GeometryAttribute::MATERIAL] = 0;  // draco_transcoder quantizes neither
+  bits[draco::GeometryAttribute::JOINTS] = 0;
   return bits;
 }
 
@@ -121,6 +124,8 @@ draco::StatusOr<std::vector<QuantizedAttribute>> QuantizeAttributes(
       d.bits = static_cast<uint8_t>(b);
       for (int c = 0; c < d.components; ++c) d.min[c] = transform.min_value(c);
       d.range = transform.range();
+      if (!std::isfinite(d.range))
+        return Error(name + ": its values span more than a float holds (quantize at 0 bits)");
     }
     // Every value of the attribute as integers, then the distinct ones.
     const int n = d.coded_components();
@@ -132,6 +137,10 @@ draco::StatusOr<std::vector<QuantizedAttribute>> QuantizeAttributes(
       for (uint32_t v = 0; v < size; ++v) {
         float value[3];
         a.GetValue(draco::AttributeValueIndex(v), value);
+        // Draco's conversion turns an infinite component into NaN and casts it to int32 (undefined).
+        if (!std::isfinite(value[0]) || !std::isfinite(value[1]) || !std::isfinite(value[2])) {
+          return Error(name + ": value " + std::to_string(v) + " is not finite");
+        }
         octahedron.FloatVectorToQuantizedOctahedralCoords(value, &all[2 * v], &all[2 * v + 1]);
       }
     } else if (d.transform == AttributeTransform::kQuantization) {
@@ -144,7 +153,14 @@ draco::StatusOr<std::vector<QuantizedAttribute>> QuantizeAttributes(
       }
     } else {
       for (uint32_t v = 0; v < size; ++v) {
-        for (int c = 0; c < n; ++c) all[size_t{v} * n + c] = RawComponent(a, draco::AttributeValueIndex(v), c);
+        for (int c = 0; c < n; ++c) {
+          const int32_t x = RawComponent(a, draco::AttributeValueIndex(v), c);
+          if (!FitsDataType(d.data_type, x)) {
+            return Error(name + ": value " + std::to_string(v) + " is not a " +
+                         (d.data_type == draco::DT_BOOL ? std::string("bool (0 or 1)") : std::string("valid value")));
+          }
+          all[size_t{v} * n + c] = x;
+        }
       }
     }
     std::vector<uint32_t> order(size);
@@ -182,7 +198,7 @@ draco::StatusOr<std::unique_ptr<draco::PointAttribute>> MakeDracoAttribute(const
   if (d.transform == AttributeTransform::kOctahedron) {
     draco::OctahedronToolBox octahedron;
     if (!octahedron.SetQuantizationBits(d.bits)) return Error("octahedral bits out of range");
-    const int32_t top = (1 << d.bits) - 1;
+    const int32_t top = octahedron.max_value();  // 2^bits - 2: Draco's coordinates never reach 2^bits - 1
     for (size_t v = 0; v < count; ++v) {
       const int32_t s = values[2 * v], t = values[2 * v + 1];
       if (s < 0 || s > top || t < 0 || t > top) return Error("an octahedral coordinate out of range");
@@ -193,9 +209,15 @@ draco::StatusOr<std::unique_ptr<draco::PointAttribute>> MakeDracoAttribute(const
   } else if (d.transform == AttributeTransform::kQuantization) {
     draco::Dequantizer dequantizer;
     if (!dequantizer.Init(d.range, static_cast<int32_t>((1u << d.bits) - 1))) return Error("a bad quantization range");
+    // From 24 bits on Draco's quantizer (float arithmetic) gives the top of the range as 2^bits, one above
+    // its largest value; nothing else above or below.
+    const int32_t top = static_cast<int32_t>(1u << d.bits);
     for (size_t v = 0; v < count; ++v) {
       float value[4];
-      for (int c = 0; c < n; ++c) value[c] = dequantizer.DequantizeFloat(values[v * n + c]) + d.min[c];
+      for (int c = 0; c < n; ++c) {
+        if (values[v * n + c] < 0 || values[v * n + c] > top) return Error("a quantized value out of range");
+        value[c] = dequantizer.DequantizeFloat(values[v * n + c]) + d.min[c];
+      }
       attribute->SetAttributeValue(draco::AttributeValueIndex(static_cast<uint32_t>(v)), value);
     }
   } else {

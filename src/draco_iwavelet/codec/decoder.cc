@@ -190,6 +190,15 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
     return fail(StreamError::kOverLimit, Error("declares " + std::to_string(header.num_faces) +
                                                " faces, more than the limit of " + std::to_string(max_faces)));
   }
+  // Each attribute holds about as much per face as the positions and connectivity together, so the face
+  // limit counts the faces once per attribute beyond the first two (a few bytes of stream must not make
+  // 32 attributes of 2^24 faces: tens of gigabytes).
+  const uint64_t attributes = header.attributes.size();
+  if (attributes > 2 && header.num_faces > max_faces / (attributes - 1)) {
+    return fail(StreamError::kOverLimit, Error("declares " + std::to_string(header.num_faces) + " faces with " +
+                                               std::to_string(attributes) + " attributes, more than the limit of " +
+                                               std::to_string(max_faces / (attributes - 1)) + " faces for that many"));
+  }
   if (header.num_vertices > 3 * header.num_faces + 3) {
     return fail(StreamError::kCorrupt, Error("declares more vertices than its faces use"));
   }
@@ -239,6 +248,17 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
   if (last == out.num_levels &&
       (state.mesh.num_faces() != header.num_faces || state.mesh.num_vertices() != header.num_vertices)) {
     return fail(StreamError::kCorrupt, Error("the decoded mesh does not have the declared size"));
+  }
+  // Every attribute has a value per corner of the level, each an index of its values: the facade maps
+  // Draco's points by them (iwavelet_decode.cc, ToDracoMesh) without checking again.
+  for (size_t i = 0; i < state.attributes.size(); ++i) {
+    const AttributeState &a = state.attributes[i];
+    const size_t n = static_cast<size_t>(header.attributes[i].coded_components());
+    const size_t count = a.values.size() / n;
+    bool consistent = a.corner_value.size() == state.mesh.num_corners() && a.values.size() % n == 0;
+    for (size_t c = 0; consistent && c < a.corner_value.size(); ++c) consistent = a.corner_value[c] < count;
+    if (!consistent)
+      return fail(StreamError::kCorrupt, Error("attribute " + std::to_string(i) + ": inconsistent values"));
   }
   out.level = last;
   out.bytes_used = last == 0 ? layout.base.end : layout.levels[last - 1].end;
