@@ -6,9 +6,10 @@
 //  - a failure has a StreamError other than kNone, a success kNone;
 //  - Inspect fails exactly when the header or the framing is bad, and then both decodes fail with the
 //    same kind;
-//  - a decoded mesh has one float POSITION per point and its faces index existing points;
+//  - a decoded mesh has one float POSITION (one value per point when it has no other attribute), every
+//    point maps to existing values of every attribute (0.6 on), and its faces index existing points;
 //  - Decode succeeds exactly when DecodePrefix decodes every level, and then both give the same mesh, the
-//    header's counts, all the bytes used;
+//    header's counts (its vertices as position values), all the bytes used;
 //  - DecodePrefix decodes the levels Inspect finds whole, and reports their end as bytes_used; when it stops
 //    before the last level, Decode fails as truncated and next_level_end is Inspect's next part end;
 //  - after a successful Decode, Decode with max_level k equals DecodePrefix of the first end-of-level-k
@@ -122,7 +123,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     FUZZ_CHECK(info.base_complete && static_cast<int>(info.levels.size()) == num_levels);
     FUZZ_CHECK(info.trailing_bytes == 0);
     FUZZ_CHECK(full_mesh.faces.size() == info.num_faces);
-    FUZZ_CHECK(full_mesh.num_points == info.num_vertices);
+    // One position value per vertex of the header; one point per vertex too unless attributes (0.6) split
+    // points at their seams.
+    FUZZ_CHECK(full_mesh.num_positions == info.num_vertices);
+    if (full_mesh.attributes.empty()) FUZZ_CHECK(full_mesh.num_points == info.num_vertices);
     FUZZ_CHECK(info.num_faces <= kMaxFaces);
   } else {
     CheckFailure(decoded, full_info);
