@@ -25,10 +25,6 @@ inline int64_t FloorDiv(int64_t a, int64_t b) {
   return q - (r < 0 ? 1 : 0);
 }
 
-inline int64_t ShiftTowardZero(int64_t x, int s) {
-  return x < 0 ? -static_cast<int64_t>(Abs64(x) >> s) : static_cast<int64_t>(static_cast<uint64_t>(x) >> s);
-}
-
 // floor(sqrt(x)) for 0 <= x < 2^62, exactly (Newton's iteration on integers).
 inline int64_t IntSqrt(int64_t x) {
   if (x <= 0) return 0;
@@ -427,7 +423,7 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
   }
 
   // 2. The wedges in the order of their first corners, each with its value.
-  std::vector<uint8_t> &done = seam_done_;
+  std::vector<uint8_t> &done = corner_state_;
   done.assign(num_corners, 0);
   // The prediction of a wedge from the coded values around it: the affine map of a coded face beyond
   // one of its faces (across an edge that is no seam; its positions to its values) applied to the vertex's

@@ -1,18 +1,19 @@
 // One attribute through the hierarchy (format 0.6; docs/bitstream.md, "Attribute chunk"). At every level
 // the attribute's values live on the corners: a vertex has one value per wedge, the fan of its corners
 // between two seam edges (edges whose faces disagree on the value at either end) or boundary edges. A
-// level's chunk holds, range coded (entropy/range_coder.h):
+// level's chunk holds, range coded (entropy/range_coder.h), after two bits of prediction mode:
 //  1. a seam flag per interior edge of the level, in the context of what the edge was one level down (a
 //     half or the whole of a coarse seam edge, of a coarse edge that was no seam, an edge inside a coarse
-//     face), so that seams that persist from level to level cost little;
-//  2. per wedge, in the order of its first corner: for a vertex of the coarser level, whether the wedge
-//     keeps the value that vertex had in the coarse face around it (else the difference from it); for a
-//     new vertex, its value's difference from the prediction of its parents in that coarse face, through
-//     the affine map that takes the coarse triangle's positions to its values, applied to the new
-//     vertex's position (a texture atlas, a colour gradient or a normal field is locally affine in the
-//     surface; all in integers).
-// The base is coded the same way, every vertex new and predicted from the wedges decoded before it.
-// Encoder and decoder run the same template, so they cannot disagree.
+//     face), of the angle between its faces and of whether its ends lie on coarse seams;
+//  2. per wedge, in three passes: the coarse vertices' wedges, each with whether it keeps the value the
+//     vertex had in the coarse face around it; the new vertices', each as its difference from the
+//     prediction of its parents' values in its own faces through the affine map that takes the coarse
+//     triangle's positions to its values, applied to the new vertex's position (a texture atlas, a colour
+//     gradient is locally affine in the surface; all in integers); then the coarse wedges that did not
+//     keep their value (a seam new at the level), from the values coded around them.
+// Normals are predicted from the geometry of their wedge instead, in the frame of that prediction. The
+// base is coded as one pass, every vertex predicted from the wedges decoded before it. Encoder and decoder
+// run the same template, so they cannot disagree.
 #ifndef DRACO_IWAVELET_ATTRIBUTES_ATTRIBUTE_CODER_H_
 #define DRACO_IWAVELET_ATTRIBUTES_ATTRIBUTE_CODER_H_
 
@@ -81,17 +82,18 @@ class AttributeCoder {
   int mode_ = 1;                               // the prediction mode of the chunk being coded (its first two bits)
   BitModel seam_models_[kSeamContexts][3][3];  // [context][dihedral class][ends on a coarse seam]
   BitModel keep_models_[2];                    // a coarse vertex's wedge keeps its value: [the coarse face holds it]
-  BitModel face_value_models_[2];
-  BitModel orientation_models_[2];  // texture coordinates by shape: the other side [the guess had a face] // a
-                                    // one-corner wedge has another corner's value: [base]
+  BitModel face_value_models_[2];              // a one-corner wedge has another corner's value: [base]
+  BitModel orientation_models_[2];             // texture coordinates by shape: the other side [the guess had a face]
   // [component][class][rounding][previous component's residual: 0, +-1, larger]
   Models models_[kMaxComponents][kValueClasses][2][3];
-  // Per level, reused: coarse seams per coarse corner, fine seams per fine corner, each fine corner's
-  // wedge's value (kUnset until its wedge is coded).
   draco::OctahedronToolBox octahedron_;  // normals only
-  std::vector<uint8_t> coarse_seam_, seam_, seam_done_, on_seam_;
+  // Per level, reused: coarse seams per coarse corner, fine seams per fine corner, each fine corner's
+  // state (0 in no wedge yet, 2 in the wedge being coded, 3 deferred, 1 coded), which fine vertices lie
+  // on a coarse seam, the level's face normals (each component below 2^13), each coarse vertex's lowest
+  // corner.
+  std::vector<uint8_t> coarse_seam_, seam_, corner_state_, on_seam_;
   std::vector<std::array<int32_t, 3>> face_normals_;
-  std::vector<CornerIndex> lowest_corner_;  // per coarse vertex  // of the level's faces, each component below 2^13
+  std::vector<CornerIndex> lowest_corner_;
   int64_t last_[kMaxComponents] = {0, 0, 0, 0};  // the last value coded (the base's first prediction)
   std::vector<uint32_t> wedge_corners_, coarse_copy_, deferred_;
   std::vector<size_t> deferred_ends_;

@@ -10,11 +10,6 @@ namespace {
 
 draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
 
-// x / 2^s rounded toward zero (sign and magnitude), the same on every platform.
-inline int64_t ShiftTowardZero(int64_t x, int s) {
-  return x < 0 ? -static_cast<int64_t>(Abs64(x) >> s) : static_cast<int64_t>(static_cast<uint64_t>(x) >> s);
-}
-
 // Per new vertex: the axis order and the tangent-plane prediction of the last coded component.
 struct Frame {
   int axis[3];       // axis[0], axis[1]: coded as they are; axis[2]: the axis of the largest |n|

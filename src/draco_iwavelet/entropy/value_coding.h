@@ -32,6 +32,12 @@ inline uint64_t Abs64(int64_t x) {
   return (u ^ mask) - mask;
 }
 
+// x / 2^s rounded toward zero (sign and magnitude), the same on every platform: how the coders reduce
+// differences before they multiply them.
+inline int64_t ShiftTowardZero(int64_t x, int s) {
+  return x < 0 ? -static_cast<int64_t>(Abs64(x) >> s) : static_cast<int64_t>(static_cast<uint64_t>(x) >> s);
+}
+
 // The models one value is coded with.
 struct ValueModels {
   BitModel *tree;       // the bit-length tree's nodes 1..7
