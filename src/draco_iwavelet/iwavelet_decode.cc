@@ -87,15 +87,29 @@ draco::StatusOr<std::unique_ptr<draco::Mesh>> ToDracoMesh(const DecodedMesh &d) 
     pos->SetPointMapEntry(draco::PointIndex(p), draco::AttributeValueIndex(keys[first_corner[p] * width]));
   }
   for (size_t i = 0; i < num_attributes; ++i) {
+    // Only the values the level's points use (the list also holds coarser levels' values), in the order
+    // of first use; two wedges with equal values keep a value each, as Draco's decoder keeps them (a
+    // DeduplicateValues here cost beast's decode 10 %).
     const AttributeDescriptor &desc = d.attribute_descriptors[i];
     const AttributeState &a = d.attributes[i];
-    const size_t count = a.values.size() / desc.coded_components();
+    const size_t n = static_cast<size_t>(desc.coded_components());
+    const size_t count = a.values.size() / n;
+    std::vector<uint32_t> remap(count, UINT32_MAX);
+    std::vector<int32_t> used;
+    std::vector<uint32_t> point_value(num_points);
+    for (uint32_t p = 0; p < num_points; ++p) {
+      const uint32_t value = keys[first_corner[p] * width + 1 + i];
+      if (remap[value] == UINT32_MAX) {
+        remap[value] = static_cast<uint32_t>(used.size() / n);
+        used.insert(used.end(), a.values.begin() + value * n, a.values.begin() + (value + 1) * n);
+      }
+      point_value[p] = remap[value];
+    }
     DRACO_ASSIGN_OR_RETURN(std::unique_ptr<draco::PointAttribute> attribute,
-                           MakeDracoAttribute(desc, a.values.data(), count));
+                           MakeDracoAttribute(desc, used.data(), used.size() / n));
     attribute->SetExplicitMapping(num_points);
     for (uint32_t p = 0; p < num_points; ++p) {
-      attribute->SetPointMapEntry(draco::PointIndex(p),
-                                  draco::AttributeValueIndex(keys[first_corner[p] * width + 1 + i]));
+      attribute->SetPointMapEntry(draco::PointIndex(p), draco::AttributeValueIndex(point_value[p]));
     }
     const int id = mesh->AddAttribute(std::move(attribute));
     mesh->attribute(id)->set_unique_id(desc.unique_id);
