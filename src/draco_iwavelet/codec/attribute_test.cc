@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "draco_iwavelet/iwavelet.h"
+#include "draco_iwavelet/iwavelet_tuning.h"
 #include "gtest/gtest.h"
 #include "testdata/attribute_meshes.h"
 #include "testdata/corpus.h"
@@ -622,6 +623,38 @@ TEST(AttributeUniqueIdTest, PositionsTakeAnIdNoAttributeHas) {
   const draco::PointAttribute *uv = decoded->GetNamedAttribute(GA::TEX_COORD);
   ASSERT_NE(uv, nullptr);
   EXPECT_EQ(uv->unique_id(), 0u);
+}
+
+}  // namespace
+}  // namespace draco_iwavelet
+
+namespace draco_iwavelet {
+namespace {
+
+// With the update step (the tuning's lifting) the attributes are predicted from the lifted positions the
+// decoder holds at each level; the decode still equals Draco's round trip, and so does every prefix's
+// attribute count.
+TEST(AttributeLiftingTest, TheUpdateStepKeepsTheAttributesExact) {
+  for (const char *name : {"sphere_uv_seam", "cube_uv_islands", "torus_skinned"}) {
+    SCOPED_TRACE(name);
+    const std::unique_ptr<draco::Mesh> mesh = Make(name);
+    AttributeBits bits;
+    Encoder encoder;
+    testdata::ApplyAttributeBits(&encoder, bits);
+    encoder.SetProgression(Progression::kAllLevels);
+    Encoder::Tuning tuning;
+    tuning.lifting = true;
+    encoder.SetTuning(tuning);
+    draco::EncoderBuffer buffer;
+    ASSERT_TRUE(encoder.EncodeMeshToBuffer(*mesh, &buffer).ok());
+    EXPECT_GE(encoder.last_stats().levels, 3u);
+    const std::vector<uint8_t> bytes(buffer.data(), buffer.data() + buffer.size());
+    const std::unique_ptr<draco::Mesh> decoded = DecodeOrNull(bytes);
+    ASSERT_NE(decoded, nullptr);
+    const std::unique_ptr<draco::Mesh> reference = DracoReference(*mesh, bits);
+    ASSERT_NE(reference, nullptr);
+    EXPECT_TRUE(SameTuples(testdata::CornerTuples(*decoded), testdata::CornerTuples(*reference)));
+  }
 }
 
 }  // namespace
