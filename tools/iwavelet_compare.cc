@@ -135,18 +135,8 @@ int main(int argc, char **argv) {
       return 0;
     } else if ((arg == "--qp" || arg == "-qp") && has_value) {
       if (!tools::ParseInt(argv[++i], 1, 30, &options.quantization_bits)) return Fail(arg + " must be 1 to 30");
-    } else if ((arg == "-qt" || arg == "-qn" || arg == "-qc" || arg == "-qg" || arg == "-qtg" || arg == "-qw") &&
-               has_value) {
-      using T = draco::GeometryAttribute;
-      const T::Type type = arg == "-qt"    ? T::TEX_COORD
-                           : arg == "-qn"  ? T::NORMAL
-                           : arg == "-qc"  ? T::COLOR
-                           : arg == "-qg"  ? T::GENERIC
-                           : arg == "-qtg" ? T::TANGENT
-                                           : T::WEIGHTS;
-      if (!tools::ParseInt(argv[++i], -1, 30, &options.attribute_bits[type])) {
-        return Fail(arg + " must be -1 to 30 (0: exact, negative: dropped)");
-      }
+    } else if (std::string error; tools::ParseAttributeFlag(argc, argv, &i, &options.attribute_bits, &error)) {
+      if (!error.empty()) return Fail(error);
     } else if (arg == "-cl" && has_value) {
       const std::string v = argv[++i];
       if (v == "auto") {
@@ -154,22 +144,6 @@ int main(int argc, char **argv) {
       } else if (!tools::ParseInt(v.c_str(), 0, 10, &options.compression_level)) {
         return Fail("-cl must be 0 to 10 or auto");
       }
-    } else if (arg == "--skip" && has_value) {
-      using T = draco::GeometryAttribute;
-      T::Type type;
-      if (!tools::ParseChoice(argv[++i],
-                              {{"NORMAL", T::NORMAL},
-                               {"TEX_COORD", T::TEX_COORD},
-                               {"COLOR", T::COLOR},
-                               {"GENERIC", T::GENERIC},
-                               {"TANGENT", T::TANGENT},
-                               {"WEIGHTS", T::WEIGHTS},
-                               {"JOINTS", T::JOINTS},
-                               {"MATERIAL", T::MATERIAL}},
-                              &type)) {
-        return Fail("--skip takes NORMAL, TEX_COORD, COLOR, GENERIC, TANGENT, WEIGHTS, JOINTS or MATERIAL");
-      }
-      options.attribute_bits[type] = -1;
     } else if (arg == "--runs" && has_value) {
       if (!tools::ParseInt(argv[++i], 1, 1000, &options.runs)) return Fail("--runs must be 1 to 1000");
     } else if (arg == "--face-samples" && has_value) {

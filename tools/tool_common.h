@@ -13,6 +13,7 @@
 #endif
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -189,6 +190,49 @@ bool ParseChoice(const std::string &text, std::initializer_list<std::pair<const 
     }
   }
   return false;
+}
+
+// draco_encoder's and draco_transcoder's attribute flags, for the tools that take them: -qt -qn -qc -qg
+// -qtg -qw N (-1 to 30: 0 exact, negative dropped) and --skip TYPE (dropped). When argv[*i] is one with
+// its value after it, sets (*bits)[type], steps *i past the value and returns true, with *error set when
+// the value is bad; false (and no change) for any other argument.
+inline bool ParseAttributeFlag(int argc, char **argv, int *i,
+                               std::array<int, draco::GeometryAttribute::NAMED_ATTRIBUTES_COUNT> *bits,
+                               std::string *error) {
+  using T = draco::GeometryAttribute;
+  if (*i + 1 >= argc) return false;
+  const std::string arg = argv[*i];
+  if (arg == "--skip") {
+    T::Type type;
+    if (!ParseChoice(argv[++*i],
+                     {{"NORMAL", T::NORMAL},
+                      {"TEX_COORD", T::TEX_COORD},
+                      {"COLOR", T::COLOR},
+                      {"GENERIC", T::GENERIC},
+                      {"TANGENT", T::TANGENT},
+                      {"WEIGHTS", T::WEIGHTS},
+                      {"JOINTS", T::JOINTS},
+                      {"MATERIAL", T::MATERIAL}},
+                     &type)) {
+      *error = "--skip takes NORMAL, TEX_COORD, COLOR, GENERIC, TANGENT, WEIGHTS, JOINTS or MATERIAL";
+      return true;
+    }
+    (*bits)[type] = -1;
+    return true;
+  }
+  T::Type type;
+  if (!ParseChoice(arg,
+                   {{"-qt", T::TEX_COORD},
+                    {"-qn", T::NORMAL},
+                    {"-qc", T::COLOR},
+                    {"-qg", T::GENERIC},
+                    {"-qtg", T::TANGENT},
+                    {"-qw", T::WEIGHTS}},
+                   &type)) {
+    return false;
+  }
+  if (!ParseInt(argv[++*i], -1, 30, &(*bits)[type])) *error = arg + " must be -1 to 30 (0: exact, negative: dropped)";
+  return true;
 }
 
 // Reads a whole file (mesh/input_check.h's ReadRegularFile: a directory, a FIFO or a missing file is
