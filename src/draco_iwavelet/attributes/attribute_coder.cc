@@ -94,6 +94,28 @@ inline bool Affine(const IntPosition &pa, const IntPosition &pb, const IntPositi
   return true;
 }
 
+// (q - p) x (r - p) with both differences shifted toward zero until each fits in `bits` bits (products
+// below 2^(2 bits + 1)).
+inline void ReducedCross(const IntPosition &p, const IntPosition &q, const IntPosition &r, int bits, int64_t *n) {
+  int64_t a[3], b[3];
+  uint64_t big = 0;
+  for (int k = 0; k < 3; ++k) {
+    a[k] = int64_t{q[k]} - p[k];
+    b[k] = int64_t{r[k]} - p[k];
+    big |= Abs64(a[k]) | Abs64(b[k]);
+  }
+  const int excess = BitLength(big) - bits;
+  if (excess > 0) {
+    for (int k = 0; k < 3; ++k) {
+      a[k] = ShiftTowardZero(a[k], excess);
+      b[k] = ShiftTowardZero(b[k], excess);
+    }
+  }
+  n[0] = a[1] * b[2] - a[2] * b[1];
+  n[1] = a[2] * b[0] - a[0] * b[2];
+  n[2] = a[0] * b[1] - a[1] * b[0];
+}
+
 // The normal of a wedge from the level's positions as an integer vector of L1 norm center_value: the sum
 // of its faces' area-weighted normals (the corners' cross products), normalized with Draco's integer
 // canonicalization, all in integers.
@@ -105,25 +127,10 @@ void GeometricNormal(const CornerTable &fine, const std::vector<IntPosition> &po
   int64_t n[3] = {0, 0, 0};
   for (const uint32_t i : corners) {
     const CornerIndex c(i);
-    const IntPosition &p = positions[fine.Vertex(c).value()], &q = positions[fine.Vertex(Next(c)).value()],
-                      &r = positions[fine.Vertex(Previous(c)).value()];
-    int64_t a[3], b[3];
-    uint64_t big = 0;
-    for (int k = 0; k < 3; ++k) {
-      a[k] = int64_t{q[k]} - p[k];
-      b[k] = int64_t{r[k]} - p[k];
-      big |= Abs64(a[k]) | Abs64(b[k]);
-    }
-    const int excess = BitLength(big) - bits;
-    if (excess > 0) {
-      for (int k = 0; k < 3; ++k) {
-        a[k] = ShiftTowardZero(a[k], excess);
-        b[k] = ShiftTowardZero(b[k], excess);
-      }
-    }
-    n[0] += a[1] * b[2] - a[2] * b[1];
-    n[1] += a[2] * b[0] - a[0] * b[2];
-    n[2] += a[0] * b[1] - a[1] * b[0];
+    int64_t face[3];
+    ReducedCross(positions[fine.Vertex(c).value()], positions[fine.Vertex(Next(c)).value()],
+                 positions[fine.Vertex(Previous(c)).value()], bits, face);
+    for (int k = 0; k < 3; ++k) n[k] += face[k];
   }
   // Below 2^31 before the canonicalization multiplies by its center value (below 2^30).
   const int length = BitLength(Abs64(n[0]) | Abs64(n[1]) | Abs64(n[2]));
@@ -162,24 +169,7 @@ struct NormalFrame {
 // A face's normal (its corners' cross product) with every component below 2^13 in magnitude.
 void SmallFaceNormal(const CornerTable &t, const std::vector<IntPosition> &positions, FaceIndex f, int64_t *n) {
   const Face v = t.FaceVertices(f);
-  const IntPosition &p = positions[v[0].value()], &q = positions[v[1].value()], &r = positions[v[2].value()];
-  int64_t a[3], b[3];
-  uint64_t big = 0;
-  for (int k = 0; k < 3; ++k) {
-    a[k] = int64_t{q[k]} - p[k];
-    b[k] = int64_t{r[k]} - p[k];
-    big |= Abs64(a[k]) | Abs64(b[k]);
-  }
-  const int excess = BitLength(big) - 28;  // products below 2^57
-  if (excess > 0) {
-    for (int k = 0; k < 3; ++k) {
-      a[k] = ShiftTowardZero(a[k], excess);
-      b[k] = ShiftTowardZero(b[k], excess);
-    }
-  }
-  n[0] = a[1] * b[2] - a[2] * b[1];
-  n[1] = a[2] * b[0] - a[0] * b[2];
-  n[2] = a[0] * b[1] - a[1] * b[0];
+  ReducedCross(positions[v[0].value()], positions[v[1].value()], positions[v[2].value()], 28, n);
   const int over = BitLength(Abs64(n[0]) | Abs64(n[1]) | Abs64(n[2])) - 13;
   if (over > 0) {
     for (int k = 0; k < 3; ++k) n[k] = ShiftTowardZero(n[k], over);
