@@ -57,7 +57,7 @@ class AttributeCoder {
 
   // Codes level.fine's values: fine_value[c] for every corner c of level.fine, coarse_value[c] every
   // corner of level.coarse (null for the base), both indices into `values` (coded_components() integers
-  // each, no value twice). Appends the chunk to *out.
+  // each, no value twice). *out gets the chunk (its old bytes are replaced).
   draco::Status Encode(const AttributeLevel &level, const uint32_t *coarse_value, const uint32_t *fine_value,
                        const std::vector<int32_t> &values, std::vector<uint8_t> *out);
   // Reads exactly `size` bytes: *corner_value holds the coarse level's value per corner (empty for the
