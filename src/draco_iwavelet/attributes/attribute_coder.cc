@@ -284,14 +284,14 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
   // The chunk's first two bits (direct): how new values are predicted, whichever the encoder found
   // smallest: 0 by the parallelogram and the midpoint, 1 through affine maps of the positions, 2 (texture
   // coordinates: two bounded components) as 1, but a value from the values around it by the shape of its
-  // triangle over a coded edge (TriangleShapePrediction). 3 is refused.
+  // triangle over a coded edge (the shape prediction in PredictFromNeighbours). 3 is refused.
   if constexpr (Side::kDecoding) {
     mode_ = static_cast<int>(side->rc.DecodeDirectBits(2));
     if (mode_ == 3) return false;
   } else {
     side->rc.EncodeDirectBits(static_cast<uint32_t>(mode_), 2);
   }
-  const bool affine_ = mode_ != 0;
+  const bool affine_mode = mode_ != 0;
   const bool shape = mode_ == 2 && n == 2 && descriptor_.transform == AttributeTransform::kQuantization;
   const auto components = [&](uint32_t value) -> const int32_t * {
     if constexpr (Side::kDecoding) {
@@ -489,8 +489,8 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
       const int32_t *a = components(fine_value(Next(o))), *b = components(fine_value(Previous(o))),
                     *x = components(fine_value(o));
       AffineWeights w;
-      if (affine_ && Affine(positions[fine.Vertex(Next(o)).value()], positions[fine.Vertex(Previous(o)).value()],
-                            positions[fine.Vertex(o).value()], positions[v.value()], &w)) {
+      if (affine_mode && Affine(positions[fine.Vertex(Next(o)).value()], positions[fine.Vertex(Previous(o)).value()],
+                                positions[fine.Vertex(o).value()], positions[v.value()], &w)) {
         for (int k = 0; k < n; ++k) {
           const int64_t ak = a[k];
           prediction[k] = ak + FloorDiv(2 * (w.s * (b[k] - ak) + w.t * (x[k] - ak)) + w.det, 2 * w.det);
@@ -605,7 +605,7 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
           // chart's): the values around it predict instead.
           if (!geometric) PredictFromNeighbours();
           for (int k = 0; k < n; ++k) value_class[k] = kBaseClass;
-        } else if (affine_ && ca != kInvalidCornerIndex && cb != kInvalidCornerIndex) {
+        } else if (affine_mode && ca != kInvalidCornerIndex && cb != kInvalidCornerIndex) {
           const CornerIndex cx(3 * face + 3 - (ca.value() - 3 * face) - (cb.value() - 3 * face));
           px = components(side->coarse_value[cx.value()]);
           affine = Affine(positions[e[0].value()], positions[e[1].value()], positions[coarse->Vertex(cx).value()],
