@@ -46,18 +46,10 @@ void Usage(FILE *out) {
                "  IN...             meshes (what Draco reads: PLY, OBJ, STL, glTF, GLB)\n"
                "  --corpus DIR      also every mesh of DIR/manifest.tsv (its 'file' column), or, without a\n"
                "                    manifest, every .ply .obj .stl .glb .gltf file directly in DIR\n"
-               "  --qp N, -qp N     position quantization bits, 1 to 30 (default 12)\n"
-               "  -qt N             texture coordinate quantization bits (default 10)\n"
-               "  -qn N             normal quantization bits, octahedral as Draco's, 2 to 30 (default 8)\n"
-               "  -qc N             colour quantization bits (default 8)\n"
-               "  -qg N             generic attribute quantization bits (default 8)\n"
-               "  -qtg N            tangent quantization bits (default 8)\n"
-               "  -qw N             joint weight quantization bits (default 8)\n"
-               "                    for all of these (as draco_encoder's and draco_transcoder's, on both\n"
-               "                    codecs): 0 keeps the floats exactly, a negative value drops the\n"
-               "                    attributes of the type; integer attributes are always kept exactly\n"
-               "  --skip T          drop the attributes of type T (NORMAL, TEX_COORD, COLOR, GENERIC,\n"
-               "                    TANGENT, WEIGHTS, JOINTS, MATERIAL); may be repeated\n"
+               "  --qp N, -qp N     position quantization bits, 1 to 30 (default 12)\n");
+  std::fputs(tools::AttributeFlagsHelp(20).c_str(), out);
+  std::fputs("                    (both codecs take the same bits, as draco_encoder and draco_transcoder do)\\n", out);
+  std::fprintf(out,
                "  -cl N|auto        this codec's Draco compression level 0 to 10 for its base mesh; auto\n"
                "                    (default, the encoder's): the smaller of Draco's streams at 7 and 10.\n"
                "                    Draco is measured at cl 7 and cl 10 whatever this says\n"

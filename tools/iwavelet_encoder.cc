@@ -38,17 +38,9 @@ void Usage(FILE *out) {
                "\n"
                "  -i IN      input mesh\n"
                "  -o OUT     output stream (written only when complete)\n"
-               "  -qp N      position quantization bits, 1 to 30 (default 11, as draco_encoder)\n"
-               "  -qt N      texture coordinate quantization bits (default 10)\n"
-               "  -qn N      normal quantization bits, octahedral as Draco's, 2 to 30 (default 8)\n"
-               "  -qc N      colour quantization bits (default 8)\n"
-               "  -qg N      generic attribute quantization bits (default 8)\n"
-               "  -qtg N     tangent quantization bits (default 8)\n"
-               "  -qw N      joint weight quantization bits (default 8)\n"
-               "             for all of these: 0 keeps the float values exactly, a negative value drops\n"
-               "             the attributes of the type; integer attributes are always kept exactly\n"
-               "  --skip T   drop the attributes of type T (NORMAL, TEX_COORD, COLOR, GENERIC, TANGENT,\n"
-               "             WEIGHTS, JOINTS, MATERIAL); may be repeated\n"
+               "  -qp N      position quantization bits, 1 to 30 (default 11, as draco_encoder)\n");
+  std::fputs(tools::AttributeFlagsHelp(13).c_str(), out);
+  std::fprintf(out,
                "  -cl N|auto Draco's compression level 0 to 10 for the base mesh; auto (default): the\n"
                "             smaller of Draco's streams at 7 and at 10\n"
                "  --lifting  add the wavelet update step (eq. 19-20): smoother coarse levels; for\n"

@@ -192,6 +192,26 @@ bool ParseChoice(const std::string &text, std::initializer_list<std::pair<const 
   return false;
 }
 
+// The help lines of the attribute flags (ParseAttributeFlag), their descriptions starting at column
+// `indent`.
+inline std::string AttributeFlagsHelp(int indent) {
+  const std::string pad(static_cast<size_t>(indent), ' ');
+  const auto line = [&](const std::string &flag, const std::string &text) {
+    return "  " + flag +
+           std::string(static_cast<size_t>(std::max(1, indent - 2 - static_cast<int>(flag.size()))), ' ') + text + "\n";
+  };
+  return line("-qt N", "texture coordinate quantization bits (default 10)") +
+         line("-qn N", "normal quantization bits, octahedral as Draco's, 2 to 30 (default 8)") +
+         line("-qc N", "colour quantization bits (default 8)") +
+         line("-qg N", "generic attribute quantization bits (default 8)") +
+         line("-qtg N", "tangent quantization bits (default 8)") +
+         line("-qw N", "joint weight quantization bits (default 8)") + pad +
+         "for all of these: 0 keeps the floats exactly, a negative value drops the\n" + pad +
+         "attributes of the type; integer attributes are always kept exactly\n" +
+         line("--skip T", "drop the attributes of type T (NORMAL, TEX_COORD, COLOR, GENERIC,") + pad +
+         "TANGENT, WEIGHTS, JOINTS, MATERIAL); may be repeated\n";
+}
+
 // draco_encoder's and draco_transcoder's attribute flags, for the tools that take them: -qt -qn -qc -qg
 // -qtg -qw N (-1 to 30: 0 exact, negative dropped) and --skip TYPE (dropped). When argv[*i] is one with
 // its value after it, sets (*bits)[type], steps *i past the value and returns true, with *error set when

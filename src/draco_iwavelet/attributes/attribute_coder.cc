@@ -39,6 +39,11 @@ inline int64_t IntSqrt(int64_t x) {
   return r;
 }
 
+// The third corner of face `face`, whose other two are a and b (distinct).
+inline CornerIndex ThirdCorner(uint32_t face, CornerIndex a, CornerIndex b) {
+  return CornerIndex(3 * face + 3 - (a.value() - 3 * face) - (b.value() - 3 * face));
+}
+
 // The corner of coarse face `face` at vertex v, or kInvalidCornerIndex.
 inline CornerIndex CornerAt(const CornerTable &t, uint32_t face, VertexIndex v) {
   const CornerIndex c = FirstCorner(FaceIndex(face));
@@ -360,7 +365,7 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
       const uint32_t face = (*level.face_parent)[i / 3];
       const CornerIndex ca = CornerAt(*coarse, face, e[0]), cb = CornerAt(*coarse, face, e[1]);
       if (ca == kInvalidCornerIndex || cb == kInvalidCornerIndex) continue;
-      const uint32_t third = 3 * face + 3 - (ca.value() - 3 * face) - (cb.value() - 3 * face);
+      const uint32_t third = ThirdCorner(face, ca, cb).value();
       if (coarse_seam_[third]) on_seam_[m.value()] = 1;
     }
   }
@@ -390,7 +395,7 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
           context = kUnmatched;
         } else {
           // The third corner of the coarse face is opposite the edge p-q.
-          const uint32_t third = 3 * face + 3 - (cp.value() - 3 * face) - (cq.value() - 3 * face);
+          const uint32_t third = ThirdCorner(face, cp, cq).value();
           context = coarse_seam_[third] ? kOnSeamEdge : kOnPlainEdge;
         }
       }
@@ -606,7 +611,7 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
           if (!geometric) PredictFromNeighbours();
           for (int k = 0; k < n; ++k) value_class[k] = kBaseClass;
         } else if (affine_mode && ca != kInvalidCornerIndex && cb != kInvalidCornerIndex) {
-          const CornerIndex cx(3 * face + 3 - (ca.value() - 3 * face) - (cb.value() - 3 * face));
+          const CornerIndex cx = ThirdCorner(face, ca, cb);
           px = components(side->coarse_value[cx.value()]);
           affine = Affine(positions[e[0].value()], positions[e[1].value()], positions[coarse->Vertex(cx).value()],
                           positions[v.value()], &w);
