@@ -101,6 +101,26 @@ target_link_libraries(iwavelet_testdata PUBLIC iwavelet)
 target_compile_options(iwavelet_testdata PRIVATE ${IWAVELET_WARNINGS})
 endif()
 
+# glTF assets (src/draco_iwavelet/gltf): the IWAVELET_mesh_compression extension, the transcoder, with the
+# project's private tinygltf (third_party/tinygltf: Debian's header compiled here under another namespace,
+# since libdraco exports a clashing copy of its own).
+if(IWAVELET_BUILD_TOOLS OR IWAVELET_BUILD_TESTS)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_library(iwavelet_gltf STATIC
+    third_party/tinygltf/tinygltf_private.cc
+    src/draco_iwavelet/gltf/gltf_asset.cc
+    src/draco_iwavelet/gltf/primitive_mesh.cc
+    src/draco_iwavelet/gltf/wavelet_extension.cc
+    src/draco_iwavelet/gltf/transcoder.cc
+  )
+  target_include_directories(iwavelet_gltf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(iwavelet_gltf PUBLIC iwavelet nlohmann_json::nlohmann_json)
+  target_compile_options(iwavelet_gltf PRIVATE ${IWAVELET_WARNINGS})
+  # tinygltf's own code is not held to the project's warnings.
+  set_source_files_properties(third_party/tinygltf/tinygltf_private.cc PROPERTIES COMPILE_OPTIONS "-w")
+  set_target_properties(iwavelet_gltf PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_EXTENSIONS OFF)
+endif()
+
 if(IWAVELET_BUILD_TOOLS)
   add_executable(iwavelet_hierarchy tools/iwavelet_hierarchy.cc)
   target_link_libraries(iwavelet_hierarchy PRIVATE iwavelet iwavelet_testdata nlohmann_json::nlohmann_json)
@@ -112,6 +132,10 @@ if(IWAVELET_BUILD_TOOLS)
     target_link_libraries(${tool} PRIVATE iwavelet nlohmann_json::nlohmann_json)
     target_compile_options(${tool} PRIVATE ${IWAVELET_WARNINGS})
   endforeach()
+  add_executable(iwavelet_transcoder tools/iwavelet_transcoder.cc)
+  target_include_directories(iwavelet_transcoder PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(iwavelet_transcoder PRIVATE iwavelet_gltf nlohmann_json::nlohmann_json)
+  target_compile_options(iwavelet_transcoder PRIVATE ${IWAVELET_WARNINGS})
   add_executable(iwavelet_compare tools/iwavelet_compare.cc tools/compare/comparison.cc tools/compare/report.cc
                                   tools/compare/svg_plot.cc tools/compare/attribute_error.cc)
   target_include_directories(iwavelet_compare PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
