@@ -84,6 +84,7 @@ nlohmann::json ReportJson(const gltf::TranscodeReport &report) {
                                  {"primitive", p.primitive},
                                  {"name", p.mesh_name},
                                  {"compressed", p.compressed},
+                                 {"transcoded", p.transcoded},
                                  {"shared", p.shared},
                                  {"message", p.message},
                                  {"vertices", p.vertices},
@@ -101,7 +102,7 @@ nlohmann::json ReportJson(const gltf::TranscodeReport &report) {
 // The passed-through primitives and the notes, on stderr: nothing is left out silently.
 void PrintMessages(const gltf::TranscodeReport &report) {
   for (const auto &p : report.primitives) {
-    if (!p.compressed && !p.message.empty() && p.message != "not compressed") {
+    if (!p.transcoded && !p.message.empty() && p.message != "not compressed") {
       std::fprintf(stderr, "iwavelet_transcoder: %s kept uncompressed: %s\n", Where(p).c_str(), p.message.c_str());
     }
   }
@@ -191,7 +192,7 @@ int main(int argc, char **argv) {
       std::printf("%s\n", ReportJson(report).dump().c_str());
     } else {
       size_t compressed = 0;
-      for (const auto &p : report.primitives) compressed += p.compressed ? 1 : 0;
+      for (const auto &p : report.primitives) compressed += p.transcoded ? 1 : 0;
       std::printf("%s: %zu of %zu primitives %s, streams %zu bytes\n", output.c_str(), compressed,
                   report.primitives.size(), decode ? "decoded" : "compressed", report.stream_bytes);
     }

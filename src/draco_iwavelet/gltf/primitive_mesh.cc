@@ -264,6 +264,7 @@ draco::StatusOr<PrimitiveMesh> PrimitiveToMesh(const gltf_model::Model &model, c
     const int id = mesh.AddAttribute(attribute, /*identity_mapping=*/true, num_points);
     draco::PointAttribute *added = mesh.attribute(id);
     added->set_unique_id(static_cast<uint32_t>(a));
+    out.unique_ids.push_back(static_cast<uint32_t>(a));
     zeros.assign(view.element, 0);
     for (uint32_t i = 0; i < num_points; ++i) {
       added->SetAttributeValue(draco::AttributeValueIndex(i), view.base == nullptr ? zeros.data() : view.At(i));
@@ -275,12 +276,13 @@ draco::StatusOr<PrimitiveMesh> PrimitiveToMesh(const gltf_model::Model &model, c
 }
 
 draco::StatusOr<MeshAccessors> MeshAccessorData(const draco::Mesh &mesh, const std::vector<std::string> &semantics,
-                                                const std::vector<uint32_t> &unique_ids) {
+                                                const std::vector<uint32_t> &unique_ids, uint32_t index_points) {
   MeshAccessors out;
   const uint32_t num_points = mesh.num_points();
   AccessorData &indices = out.indices;
   indices.type = TINYGLTF_TYPE_SCALAR;
-  const bool short_indices = num_points <= 0xffff;  // 0xffff itself is the primitive restart value
+  const bool short_indices =
+      std::max(num_points, index_points) <= 0xffff;  // 0xffff itself is the primitive restart value
   indices.component_type =
       short_indices ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
   indices.count = 3 * mesh.num_faces();

@@ -30,9 +30,11 @@ draco::GeometryAttribute::Type SemanticType(const std::string &semantic);
 // accessors or views out of range.
 std::string WhyNotCompressible(const gltf_model::Model &model, const gltf_model::Primitive &primitive);
 
+// A primitive's mesh with the glTF semantic and the unique id of each attribute (POSITION first).
 struct PrimitiveMesh {
   std::unique_ptr<draco::Mesh> mesh;
-  std::vector<std::string> semantics;  // of mesh->attribute(i), i = its unique id
+  std::vector<std::string> semantics;
+  std::vector<uint32_t> unique_ids;  // of the mesh's attribute for semantics[i]
 };
 // For a primitive WhyNotCompressible accepts (TRIANGLES, TRIANGLE_STRIP or TRIANGLE_FAN; strips and fans
 // become triangle lists). Fails, naming the accessor, on data outside its bufferView or buffer, an index
@@ -48,16 +50,16 @@ struct AccessorData {
   std::vector<uint8_t> bytes;
   std::vector<double> min, max;  // per component
 };
-// A decoded mesh's triangles (the indices accessor: unsigned short when the points allow, else unsigned
-// int) and attributes, one AccessorData per attribute of the mesh, in the order of the semantics given
-// (each found by its unique id, as `semantics` of PrimitiveMesh). Fails when an attribute is missing or its
-// data type has no glTF component type.
+// A decoded mesh's triangles (the indices accessor: unsigned short when max(index_points, the mesh's
+// points) allows, else unsigned int) and attributes, one AccessorData per attribute of the mesh, in the order of the
+// semantics given (each found by its unique id, as `semantics` of PrimitiveMesh). Fails when an attribute is missing or
+// its data type has no glTF component type.
 struct MeshAccessors {
   AccessorData indices;
   std::vector<AccessorData> attributes;
 };
 draco::StatusOr<MeshAccessors> MeshAccessorData(const draco::Mesh &mesh, const std::vector<std::string> &semantics,
-                                                const std::vector<uint32_t> &unique_ids);
+                                                const std::vector<uint32_t> &unique_ids, uint32_t index_points = 0);
 
 }  // namespace gltf
 }  // namespace draco_iwavelet

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -24,12 +25,7 @@ using gltf_model::Value;
 
 draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
 
-// A primitive's mesh with the glTF semantic and stream unique id of each of its attributes.
-struct SourceMesh {
-  std::unique_ptr<draco::Mesh> mesh;
-  std::vector<std::string> semantics;
-  std::vector<uint32_t> unique_ids;
-};
+bool StartsWith(const std::string &s, const char *prefix) { return s.rfind(prefix, 0) == 0; }
 
 // The bytes of a bufferView, checked against its buffer.
 draco::StatusOr<std::pair<const uint8_t *, size_t>> ViewBytes(const Model &model, int index, const std::string &where) {
@@ -47,7 +43,7 @@ draco::StatusOr<std::pair<const uint8_t *, size_t>> ViewBytes(const Model &model
   return std::make_pair(data.data() + view.byteOffset, view.byteLength);
 }
 
-draco::Status MapAttributes(const std::map<std::string, int> &map, SourceMesh *source, const std::string &where) {
+draco::Status MapAttributes(const std::map<std::string, int> &map, PrimitiveMesh *source, const std::string &where) {
   for (const auto &a : map) {
     if (source->mesh->GetAttributeByUniqueId(static_cast<uint32_t>(a.second)) == nullptr) {
       return Error(where + ": the stream has no attribute " + std::to_string(a.second) + " for " + a.first);
@@ -64,10 +60,11 @@ draco::Status MapAttributes(const std::map<std::string, int> &map, SourceMesh *s
   return draco::OkStatus();
 }
 
-// The mesh of a primitive compressed with either extension; *found false when it has neither.
-draco::StatusOr<SourceMesh> DecodeCompressed(const Model &model, const Primitive &primitive, const std::string &where,
-                                             bool *found) {
-  SourceMesh source;
+}  // namespace
+
+draco::StatusOr<PrimitiveMesh> DecodeCompressedPrimitive(const Model &model, const Primitive &primitive,
+                                                         const std::string &where, bool *found, int max_level) {
+  PrimitiveMesh source;
   *found = true;
   const auto wavelet = primitive.extensions.find(kWaveletExtension);
   if (wavelet != primitive.extensions.end()) {
@@ -80,7 +77,12 @@ draco::StatusOr<SourceMesh> DecodeCompressed(const Model &model, const Primitive
     DRACO_ASSIGN_OR_RETURN(const auto bytes, ViewBytes(model, view, at));
     DRACO_ASSIGN_OR_RETURN(const WaveletExtension extension, ParseWaveletExtension(wavelet->second, bytes.second, at));
     Decoder decoder;
-    auto decoded = decoder.Decode(bytes.first, bytes.second);
+    decoder.SetMaxLevel(max_level);
+    auto decoded =
+        decoder.Decode(bytes.first, max_level < 0 || static_cast<size_t>(max_level) >= extension.levels.size()
+                                        ? bytes.second
+                                        : extension.levels[static_cast<size_t>(max_level)].byte_offset +
+                                              extension.levels[static_cast<size_t>(max_level)].byte_length);
     if (!decoded.ok()) return Error(at + ": the stream does not decode: " + decoded.status().error_msg_string());
     source.mesh = std::move(decoded).value();
     DRACO_RETURN_IF_ERROR(MapAttributes(extension.attributes, &source, at));
@@ -105,6 +107,8 @@ draco::StatusOr<SourceMesh> DecodeCompressed(const Model &model, const Primitive
   *found = false;
   return source;
 }
+
+namespace {
 
 draco::StatusOr<std::vector<uint8_t>> DracoEncode(const draco::Mesh &mesh, const TranscodeOptions &options) {
   draco::Encoder encoder;
@@ -220,7 +224,7 @@ std::string PrimitiveKey(const Primitive &primitive) {
 }
 
 // Drops the attributes of types the options drop (negative bits), noting each.
-void DropAttributes(const TranscodeOptions &options, const std::string &where, SourceMesh *source,
+void DropAttributes(const TranscodeOptions &options, const std::string &where, PrimitiveMesh *source,
                     TranscodeReport *report) {
   for (size_t a = source->semantics.size(); a-- > 1;) {
     const draco::PointAttribute *attribute = source->mesh->GetAttributeByUniqueId(source->unique_ids[a]);
@@ -235,8 +239,89 @@ void DropAttributes(const TranscodeOptions &options, const std::string &where, S
   }
 }
 
+// A joint index with a weight of 0 has no influence; glTF asks that it be 0 (the validator warns). In
+// data a plain loader reads, such joints are set to 0, JOINTS_n against WEIGHTS_n of the same n.
+void ZeroUnweightedJoints(const std::vector<std::string> &semantics, MeshAccessors *accessors, bool *changed) {
+  for (size_t j = 0; j < semantics.size(); ++j) {
+    if (!StartsWith(semantics[j], "JOINTS_")) continue;
+    const auto w = std::find(semantics.begin(), semantics.end(), "WEIGHTS_" + semantics[j].substr(7));
+    if (w == semantics.end()) continue;
+    AccessorData &joints = accessors->attributes[j];
+    const AccessorData &weights = accessors->attributes[static_cast<size_t>(w - semantics.begin())];
+    const int joint_size = gltf_model::GetComponentSizeInBytes(static_cast<uint32_t>(joints.component_type));
+    const int weight_size = gltf_model::GetComponentSizeInBytes(static_cast<uint32_t>(weights.component_type));
+    if (joints.count == 0 || joints.count != weights.count || joint_size <= 0 || weight_size <= 0 ||
+        joints.bytes.size() / static_cast<size_t>(joint_size) !=
+            weights.bytes.size() / static_cast<size_t>(weight_size)) {
+      continue;
+    }
+    const size_t values = joints.bytes.size() / static_cast<size_t>(joint_size);
+    for (size_t v = 0; v < values; ++v) {
+      const uint8_t *weight = &weights.bytes[v * static_cast<size_t>(weight_size)];
+      bool zero = true;
+      for (int b = 0; b < weight_size; ++b) zero = zero && weight[b] == 0;  // +0.0f and integer 0
+      uint8_t *joint = &joints.bytes[v * static_cast<size_t>(joint_size)];
+      bool joint_zero = true;
+      for (int b = 0; b < joint_size; ++b) joint_zero = joint_zero && joint[b] == 0;
+      if (zero && !joint_zero) {
+        std::memset(joint, 0, static_cast<size_t>(joint_size));
+        *changed = true;
+      }
+    }
+  }
+}
+
+// Joint weights quantized component by component no longer sum to 1 (the validator's error); in data a
+// plain loader reads (the raw fallback, --decode), float weights are scaled back to a sum of 1, over all
+// WEIGHTS_n sets of the vertex together. The extension's own decode keeps Draco's values.
+void NormalizeWeights(const std::vector<std::string> &semantics, MeshAccessors *accessors, bool *changed) {
+  std::vector<AccessorData *> sets;
+  for (size_t a = 0; a < semantics.size(); ++a) {
+    AccessorData &data = accessors->attributes[a];
+    if (StartsWith(semantics[a], "WEIGHTS_") && data.component_type == TINYGLTF_COMPONENT_TYPE_FLOAT)
+      sets.push_back(&data);
+  }
+  if (sets.empty()) return;
+  const uint32_t count = sets[0]->count;
+  for (uint32_t i = 0; i < count; ++i) {
+    double sum = 0;
+    for (AccessorData *set : sets) {
+      const size_t components = set->bytes.size() / 4 / set->count;
+      for (size_t c = 0; c < components; ++c) {
+        float w;
+        std::memcpy(&w, &set->bytes[4 * (components * i + c)], 4);
+        sum += w;
+      }
+    }
+    if (!(sum > 0) || sum == 1.0) continue;
+    *changed = true;
+    for (AccessorData *set : sets) {
+      const size_t components = set->bytes.size() / 4 / set->count;
+      for (size_t c = 0; c < components; ++c) {
+        float w;
+        std::memcpy(&w, &set->bytes[4 * (components * i + c)], 4);
+        w = static_cast<float>(w / sum);
+        std::memcpy(&set->bytes[4 * (components * i + c)], &w, 4);
+      }
+    }
+  }
+  for (AccessorData *set : sets) {
+    const size_t components = set->bytes.size() / 4 / set->count;
+    for (size_t c = 0; c < components; ++c) {
+      set->min[c] = std::numeric_limits<double>::infinity();
+      set->max[c] = -std::numeric_limits<double>::infinity();
+      for (uint32_t i = 0; i < count; ++i) {
+        float w;
+        std::memcpy(&w, &set->bytes[4 * (components * i + c)], 4);
+        set->min[c] = std::min<double>(set->min[c], w);
+        set->max[c] = std::max<double>(set->max[c], w);
+      }
+    }
+  }
+}
+
 // Codes one primitive's source mesh as the options ask and adds what the primitive needs to the model.
-draco::StatusOr<Result> CodePrimitive(Model *model, SourceMesh source, const TranscodeOptions &options,
+draco::StatusOr<Result> CodePrimitive(Model *model, PrimitiveMesh source, const TranscodeOptions &options,
                                       const std::string &where, TranscodeReport *report) {
   Result result;
   DropAttributes(options, where, &source, report);
@@ -257,6 +342,7 @@ draco::StatusOr<Result> CodePrimitive(Model *model, SourceMesh source, const Tra
     result.extensions[kWaveletExtension] = ToValue(extension);
     result.report.stream_bytes = stream.size();
     result.report.levels = static_cast<int>(extension.levels.size());
+    result.report.vertices = described->num_points();
   }
   if (options.output == Output::kDraco ||
       (options.output == Output::kWavelet && options.fallback == Fallback::kDraco)) {
@@ -268,22 +354,31 @@ draco::StatusOr<Result> CodePrimitive(Model *model, SourceMesh source, const Tra
     if (options.output == Output::kDraco) result.report.stream_bytes = stream.size();
   }
   if (options.output == Output::kPlain) described = std::move(source.mesh);
-  DRACO_ASSIGN_OR_RETURN(const MeshAccessors accessors,
-                         MeshAccessorData(*described, source.semantics, source.unique_ids));
+  // Indices that fit both decodes' vertex counts (a loader with the extension may reuse the accessor's
+  // component type).
+  const uint32_t max_points = std::max(described->num_points(), static_cast<uint32_t>(result.report.vertices));
+  DRACO_ASSIGN_OR_RETURN(MeshAccessors accessors,
+                         MeshAccessorData(*described, source.semantics, source.unique_ids, max_points));
   const bool with_data =
       options.output == Output::kPlain || (options.output == Output::kWavelet && options.fallback == Fallback::kRaw);
+  bool renormalized = false, zeroed = false;
+  if (with_data) {
+    NormalizeWeights(source.semantics, &accessors, &renormalized);
+    ZeroUnweightedJoints(source.semantics, &accessors, &zeroed);
+  }
+  if (renormalized) report->notes.push_back(where + ": joint weights scaled back to a sum of 1 in the plain data");
+  if (zeroed) report->notes.push_back(where + ": joints of weight 0 set to 0 in the plain data");
   result.indices = AddAccessor(model, accessors.indices, with_data, /*vertex_data=*/false, /*with_bounds=*/false);
   for (size_t a = 0; a < source.semantics.size(); ++a) {
     result.attributes[source.semantics[a]] =
         AddAccessor(model, accessors.attributes[a], with_data, /*vertex_data=*/true, /*with_bounds=*/a == 0);
   }
   result.report.compressed = options.output != Output::kPlain;
-  result.report.vertices = described->num_points();
+  result.report.transcoded = true;
+  if (options.output != Output::kWavelet) result.report.vertices = described->num_points();
   result.report.faces = described->num_faces();
   return result;
 }
-
-bool StartsWith(const std::string &s, const char *prefix) { return s.rfind(prefix, 0) == 0; }
 
 // Whether every extension the asset uses is one whose references to accessors and bufferViews are known
 // here (so that unreferenced ones can be left out and the rest renumbered).
@@ -558,7 +653,7 @@ draco::Status Transcode(Asset *asset, const TranscodeOptions &options, Transcode
       auto found = done.find(key);
       if (found == done.end()) {
         bool compressed = false;
-        DRACO_ASSIGN_OR_RETURN(SourceMesh source, DecodeCompressed(model, primitive, where, &compressed));
+        DRACO_ASSIGN_OR_RETURN(PrimitiveMesh source, DecodeCompressedPrimitive(model, primitive, where, &compressed));
         if (!compressed) {
           const std::string why = WhyNotCompressible(model, primitive);
           if (!why.empty() || options.output == Output::kPlain) {
@@ -572,10 +667,7 @@ draco::Status Transcode(Asset *asset, const TranscodeOptions &options, Transcode
             report->primitives.push_back(entry);
             continue;
           }
-          PrimitiveMesh mesh = std::move(read).value();
-          source.mesh = std::move(mesh.mesh);
-          source.semantics = std::move(mesh.semantics);
-          for (size_t a = 0; a < source.semantics.size(); ++a) source.unique_ids.push_back(static_cast<uint32_t>(a));
+          source = std::move(read).value();
           auto coded = CodePrimitive(&model, std::move(source), options, where, report);
           if (!coded.ok()) {
             // The encoder refused the data (a coordinate that is not finite, say): kept as it was.
@@ -606,6 +698,7 @@ draco::Status Transcode(Asset *asset, const TranscodeOptions &options, Transcode
       for (const auto &ext : result.extensions) primitive.extensions[ext.first] = ext.second;
       const PrimitiveReport &coded = result.report;
       entry.compressed = coded.compressed;
+      entry.transcoded = coded.transcoded;
       entry.vertices = coded.vertices;
       entry.faces = coded.faces;
       entry.levels = coded.levels;

@@ -21,6 +21,7 @@
 
 #include "draco/core/status.h"
 #include "draco_iwavelet/gltf/gltf_asset.h"
+#include "draco_iwavelet/gltf/primitive_mesh.h"
 #include "draco_iwavelet/iwavelet.h"
 
 namespace draco_iwavelet {
@@ -50,7 +51,8 @@ struct TranscodeOptions {
 struct PrimitiveReport {
   int mesh = 0, primitive = 0;
   std::string mesh_name;
-  bool compressed = false;  // false: passed through untouched (message says why)
+  bool compressed = false;  // written compressed
+  bool transcoded = false;  // compressed or (--decode) decoded; false: passed through untouched (message says why)
   bool shared = false;      // the same accessors as an earlier primitive: its result reused
   std::string message;
   uint64_t vertices = 0, faces = 0;  // decoded, finest level
@@ -69,6 +71,14 @@ struct TranscodeReport {
 // range, an asset that uses EXT_meshopt_compression (decompress it first), a compressed primitive whose
 // stream does not decode, or data outside its buffer.
 draco::Status Transcode(Asset *asset, const TranscodeOptions &options, TranscodeReport *report);
+
+// The mesh of a primitive compressed with IWAVELET_mesh_compression (up to max_level, -1: all; the
+// prefix the extension's levels say) or else KHR_draco_mesh_compression, with the semantics its
+// extension maps; *found is false (and the result empty) when it has neither. Fails, with `where` in the
+// message, on an extension object or stream that is not valid.
+draco::StatusOr<PrimitiveMesh> DecodeCompressedPrimitive(const gltf_model::Model &model,
+                                                         const gltf_model::Primitive &primitive,
+                                                         const std::string &where, bool *found, int max_level = -1);
 
 }  // namespace gltf
 }  // namespace draco_iwavelet
