@@ -3,7 +3,8 @@
 // extension with KHR_draco_mesh_compression on the same asset.
 //
 //   iwavelet_transcoder -i IN.gltf|IN.glb -o OUT.gltf|OUT.glb [-qp N] [-qt N] [-qn N] [-qc N] [-qtg N]
-//                       [-qw N] [-qg N] [--skip TYPE] [-cl N] [--fallback none|raw|draco] [--threads N] [--json]
+//                       [-qw N] [-qg N] [--skip TYPE] [-cl N] [--fallback none|raw|draco]
+//                       [--coarse-levels all|auto|fewest] [--threads N] [--json]
 //   iwavelet_transcoder --decode -i IN -o OUT
 //   iwavelet_transcoder --compare -i IN [-o OUT] [flags as above]
 #include <cstdio>
@@ -22,7 +23,8 @@ void Usage(FILE *out) {
   std::fprintf(out,
                "Usage: iwavelet_transcoder -i IN.gltf|IN.glb -o OUT.gltf|OUT.glb [-qp N] [-qt N] [-qn N] [-qc N]\n"
                "                           [-qtg N] [-qw N] [-qg N] [--skip TYPE] [-cl N]\n"
-               "                           [--fallback none|raw|draco] [--threads N] [--json]\n"
+               "                           [--fallback none|raw|draco] [--coarse-levels all|auto|fewest]\n"
+               "                           [--threads N] [--json]\n"
                "       iwavelet_transcoder --decode -i IN -o OUT\n"
                "       iwavelet_transcoder --compare -i IN [-o OUT] [the flags above]\n"
                "\n"
@@ -52,6 +54,10 @@ void Usage(FILE *out) {
                "              and with the extension, and print both sizes per primitive and in total;\n"
                "              OUT (default: IN's name with .iwavelet.glb in the current folder) is the\n"
                "              extension's, Draco's goes beside it with .draco before the extension\n"
+               "  --coarse-levels all|auto|fewest\n"
+               "              how progressive each stream is (as iwavelet_encoder's): all, every level the\n"
+               "              hierarchy finds; auto (default), every level worth its bytes; fewest, only\n"
+               "              the levels that make the stream smaller (smallest, fewest prefixes)\n"
                "  --threads N 1 to 64 (default 2)\n"
                "  --json      print the report as one JSON object\n"
                "  -h          this help\n");
@@ -109,10 +115,16 @@ void PrintMessages(const gltf::TranscodeReport &report) {
   for (const auto &note : report.notes) std::fprintf(stderr, "iwavelet_transcoder: %s\n", note.c_str());
 }
 
-draco::StatusOr<size_t> FileSize(const std::string &path) {
+// The bytes of a written asset: the .glb, or the .gltf with its .bin.
+draco::StatusOr<size_t> AssetSize(const std::string &path) {
   std::vector<uint8_t> bytes;
   DRACO_RETURN_IF_ERROR(ReadRegularFile(path, &bytes));
-  return bytes.size();
+  size_t size = bytes.size();
+  if (!gltf::IsGlbPath(path)) {
+    const std::string bin = path.substr(0, path.size() - Extension(path).size()) + ".bin";
+    if (ReadRegularFile(bin, &bytes).ok()) size += bytes.size();
+  }
+  return size;
 }
 
 }  // namespace
@@ -148,6 +160,13 @@ int main(int argc, char **argv) {
                               &options.fallback)) {
         return Fail("--fallback must be none, raw or draco");
       }
+    } else if (arg == "--coarse-levels" && has_value) {
+      if (!tools::ParseChoice(
+              argv[++i],
+              {{"all", Progression::kAllLevels}, {"auto", Progression::kAuto}, {"fewest", Progression::kSmallest}},
+              &options.encode.progression)) {
+        return Fail("--coarse-levels must be all, auto or fewest");
+      }
     } else if (arg == "--threads" && has_value) {
       if (!tools::ParseInt(argv[++i], 1, 64, &options.encode.threads)) return Fail("--threads must be 1 to 64");
     } else if (arg == "--decode") {
@@ -166,7 +185,8 @@ int main(int argc, char **argv) {
     Usage(stderr);
     return Fail("-i is required");
   }
-  if (compare && output.empty()) output = Stem(input) + ".iwavelet.glb";
+  const bool default_output = compare && output.empty();
+  if (default_output) output = Stem(input) + ".iwavelet.glb";
   if (output.empty()) {
     Usage(stderr);
     return Fail("-o is required");
@@ -207,7 +227,7 @@ int main(int argc, char **argv) {
   gltf::TranscodeReport draco_report;
   const draco::Status draco_status = run(draco_options, draco_output, &draco_report);
   if (!draco_status.ok()) return Fail(draco_status.error_msg_string());
-  const auto wavelet_file = FileSize(output), draco_file = FileSize(draco_output);
+  const auto wavelet_file = AssetSize(output), draco_file = AssetSize(draco_output);
   if (!wavelet_file.ok() || !draco_file.ok()) return Fail("cannot read back the outputs");
   if (json) {
     nlohmann::json out = {{"wavelet", ReportJson(report)},
@@ -238,7 +258,7 @@ int main(int argc, char **argv) {
               draco_report.stream_bytes == 0
                   ? 0.0
                   : static_cast<double>(report.stream_bytes) / static_cast<double>(draco_report.stream_bytes));
-  std::printf("%-40s %8s %8s %12zu %12zu %7.3f\n", "files", "", "", draco_file.value(), wavelet_file.value(),
+  std::printf("%-40s %8s %8s %12zu %12zu %7.3f\n", "whole assets", "", "", draco_file.value(), wavelet_file.value(),
               static_cast<double>(wavelet_file.value()) / static_cast<double>(draco_file.value()));
   std::printf("wrote %s and %s\n", draco_output.c_str(), output.c_str());
   return 0;
