@@ -320,6 +320,15 @@ void NormalizeWeights(const std::vector<std::string> &semantics, MeshAccessors *
   }
 }
 
+// The unique ids of a decoded mesh's attributes in the order of source's semantics: the source's, but
+// the positions' as the decode numbers them.
+std::vector<uint32_t> DecodedIds(const draco::Mesh &decoded, const PrimitiveMesh &source) {
+  std::vector<uint32_t> ids = source.unique_ids;
+  const draco::PointAttribute *position = decoded.GetNamedAttribute(draco::GeometryAttribute::POSITION);
+  if (position != nullptr && !ids.empty()) ids[0] = position->unique_id();
+  return ids;
+}
+
 // Codes one primitive's source mesh as the options ask and adds what the primitive needs to the model.
 draco::StatusOr<Result> CodePrimitive(Model *model, PrimitiveMesh source, const TranscodeOptions &options,
                                       const std::string &where, TranscodeReport *report) {
@@ -339,6 +348,11 @@ draco::StatusOr<Result> CodePrimitive(Model *model, PrimitiveMesh source, const 
     DRACO_ASSIGN_OR_RETURN(extension.levels, StreamLevels(stream, &described));
     extension.buffer_view = AppendView(model, stream.data(), stream.size(), 0, 0);
     extension.attributes = ids;
+    // The stream numbers every attribute but the positions, whose id is the smallest the others leave
+    // free (the decoder's rule), whatever the source gave them.
+    const draco::PointAttribute *decoded_position = described->GetNamedAttribute(draco::GeometryAttribute::POSITION);
+    if (decoded_position == nullptr) return Error("the decoded stream has no positions (internal error)");
+    extension.attributes["POSITION"] = static_cast<int>(decoded_position->unique_id());
     result.extensions[kWaveletExtension] = ToValue(extension);
     result.report.stream_bytes = stream.size();
     result.report.levels = static_cast<int>(extension.levels.size());
@@ -358,7 +372,7 @@ draco::StatusOr<Result> CodePrimitive(Model *model, PrimitiveMesh source, const 
   // component type).
   const uint32_t max_points = std::max(described->num_points(), static_cast<uint32_t>(result.report.vertices));
   DRACO_ASSIGN_OR_RETURN(MeshAccessors accessors,
-                         MeshAccessorData(*described, source.semantics, source.unique_ids, max_points));
+                         MeshAccessorData(*described, source.semantics, DecodedIds(*described, source), max_points));
   const bool with_data =
       options.output == Output::kPlain || (options.output == Output::kWavelet && options.fallback == Fallback::kRaw);
   bool renormalized = false, zeroed = false;

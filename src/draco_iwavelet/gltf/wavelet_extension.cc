@@ -98,9 +98,6 @@ draco::StatusOr<WaveletExtension> ParseWaveletExtension(const Value &value, uint
       return draco::Status(draco::Status::DRACO_ERROR,
                            at + ": the levels' byte ranges must follow each other from 0, none empty");
     }
-    if (!out.levels.empty() && (level.face_count < out.levels.back().face_count)) {
-      return draco::Status(draco::Status::DRACO_ERROR, at + ": a finer level with fewer faces");
-    }
     end = level.byte_offset + level.byte_length;
     out.levels.push_back(level);
   }

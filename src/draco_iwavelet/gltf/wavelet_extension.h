@@ -33,7 +33,7 @@ struct WaveletExtension {
 gltf_model::Value ToValue(const WaveletExtension &extension);
 
 // Checks what the specification requires of the object alone (types, ranges, levels contiguous from 0 and
-// ending at buffer_view_length, the counts not decreasing); `where` names it in messages.
+// ending at buffer_view_length); `where` names it in messages.
 draco::StatusOr<WaveletExtension> ParseWaveletExtension(const gltf_model::Value &value, uint64_t buffer_view_length,
                                                         const std::string &where);
 
