@@ -82,7 +82,8 @@ bool KeepImageBytes(gltf_model::Image *image, const int, std::string *, std::str
 
 // Takes out of the JSON the indices of primitives whose indices accessor has no bufferView (tinygltf 2.7.0
 // refuses them), into *taken as (mesh, primitive, accessor); checks the external files' URIs.
-draco::Status PrepareJson(const std::string &path, Json *json, std::vector<std::array<int, 3>> *taken) {
+draco::Status PrepareJson(const std::string &path, bool external_files, Json *json,
+                          std::vector<std::array<int, 3>> *taken) {
   if (!json->is_object()) return Error(path, "the glTF JSON is not an object");
   for (const char *list : {"buffers", "images"}) {
     const auto it = json->find(list);
@@ -92,6 +93,10 @@ draco::Status PrepareJson(const std::string &path, Json *json, std::vector<std::
       if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) continue;
       const std::string uri = item["uri"].get<std::string>();
       if (uri.rfind("data:", 0) == 0) continue;
+      if (!external_files) {
+        return Error(path, std::string(list) + "[" + std::to_string(i) + "] names the file '" + uri +
+                               "' (external files are not read here)");
+      }
       if (LocalFile(uri).empty()) {
         return Error(path, std::string(list) + "[" + std::to_string(i) + "] names '" + uri +
                                "', outside the asset's folder (only relative paths without '..' are read)");
@@ -147,6 +152,11 @@ bool IsGlbPath(const std::string &path) {
 draco::StatusOr<std::unique_ptr<Asset>> ReadAsset(const std::string &path) {
   std::vector<uint8_t> file;
   DRACO_RETURN_IF_ERROR(ReadRegularFile(path, &file));
+  return ReadAssetFromBytes(std::move(file), path, FolderOf(path), /*external_files=*/true);
+}
+
+draco::StatusOr<std::unique_ptr<Asset>> ReadAssetFromBytes(std::vector<uint8_t> file, const std::string &path,
+                                                           const std::string &folder, bool external_files) {
   if (file.size() > 0xffffffffu) return Error(path, "larger than 4 GiB");
   const bool binary = file.size() >= 4 && ReadU32(file.data()) == kGlbMagic;
   // The JSON, and for a .glb everything after its JSON chunk.
@@ -175,7 +185,7 @@ draco::StatusOr<std::unique_ptr<Asset>> ReadAsset(const std::string &path) {
   Json json = Json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (json.is_discarded()) return Error(path, "the glTF JSON does not parse");
   std::vector<std::array<int, 3>> taken;
-  DRACO_RETURN_IF_ERROR(PrepareJson(path, &json, &taken));
+  DRACO_RETURN_IF_ERROR(PrepareJson(path, external_files, &json, &taken));
   if (!taken.empty()) {
     text = json.dump();
     while (binary && text.size() % 4 != 0) text.push_back(' ');
@@ -186,7 +196,6 @@ draco::StatusOr<std::unique_ptr<Asset>> ReadAsset(const std::string &path) {
   loader.SetImageLoader(&KeepImageBytes, nullptr);
   std::string error, warning;
   bool loaded = false;
-  const std::string folder = FolderOf(path);
   try {
     if (binary) {
       std::string glb;

@@ -13,6 +13,7 @@
 #ifndef DRACO_IWAVELET_GLTF_GLTF_ASSET_H_
 #define DRACO_IWAVELET_GLTF_GLTF_ASSET_H_
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,6 +35,10 @@ struct Asset {
 // Reads a .gltf (its buffers and images from beside it) or a .glb. External files must lie in the asset's
 // folder or below it (no absolute path, no ".."), and exist. Every error names the file.
 draco::StatusOr<std::unique_ptr<Asset>> ReadAsset(const std::string &path);
+// The same on the bytes of a .gltf or .glb, `path` naming them in messages; external files are read from
+// `folder` (a path ending in '/', or "" for the current folder) when external_files, else refused.
+draco::StatusOr<std::unique_ptr<Asset>> ReadAssetFromBytes(std::vector<uint8_t> bytes, const std::string &path,
+                                                           const std::string &folder, bool external_files);
 
 // Writes the model as .glb (by the extension, case-insensitive) or as .gltf with its one buffer in
 // <name>.bin beside it. The model must have at most one buffer, with its bytes in data (none for an

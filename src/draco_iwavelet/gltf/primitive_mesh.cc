@@ -53,8 +53,8 @@ int ComponentTypeOf(draco::DataType type) {
   }
 }
 
-// Where an accessor's elements are: checked against its bufferView and buffer. An accessor without a
-// bufferView (all zeros in glTF) has base == nullptr.
+// Where an accessor's elements are: checked against its bufferView and buffer (an accessor without one,
+// all zeros in glTF, is refused: WhyNotCompressible passes such primitives through).
 struct ElementView {
   const uint8_t *base = nullptr;
   size_t stride = 0, element = 0;
@@ -79,8 +79,9 @@ draco::StatusOr<ElementView> ViewOf(const gltf_model::Model &model, int index, c
   view.normalized = accessor.normalized;
   if (accessor.count > std::numeric_limits<uint32_t>::max() / 4) return Error(name + " has too many elements");
   view.count = static_cast<uint32_t>(accessor.count);
-  if (accessor.bufferView < 0) return view;
-  if (static_cast<size_t>(accessor.bufferView) >= model.bufferViews.size()) return Error(name + ": no such bufferView");
+  if (accessor.bufferView < 0 || static_cast<size_t>(accessor.bufferView) >= model.bufferViews.size()) {
+    return Error(name + ": no bufferView");
+  }
   const gltf_model::BufferView &buffer_view = model.bufferViews[static_cast<size_t>(accessor.bufferView)];
   if (buffer_view.buffer < 0 || static_cast<size_t>(buffer_view.buffer) >= model.buffers.size()) {
     return Error(name + ": its bufferView names no buffer");
@@ -186,6 +187,11 @@ std::string WhyNotCompressible(const gltf_model::Model &model, const gltf_model:
       *why = "a matrix attribute (accessor " + std::to_string(index) + ")";
       return false;
     }
+    if (a.bufferView < 0) {
+      // All zeros in glTF: nothing to compress, and a count that no data bounds.
+      *why = "accessor " + std::to_string(index) + " has no data (no bufferView)";
+      return false;
+    }
     return true;
   };
   std::string why;
@@ -225,10 +231,7 @@ draco::StatusOr<PrimitiveMesh> PrimitiveToMesh(const gltf_model::Model &model, c
     }
     num_indices = index_view.count;
   }
-  const auto index_at = [&](uint32_t i) -> uint32_t {
-    if (primitive.indices < 0) return i;
-    return index_view.base == nullptr ? 0 : ReadIndex(index_view, i);
-  };
+  const auto index_at = [&](uint32_t i) -> uint32_t { return primitive.indices < 0 ? i : ReadIndex(index_view, i); };
   const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
   const uint32_t num_faces =
       mode == TINYGLTF_MODE_TRIANGLES ? num_indices / 3 : (num_indices >= 3 ? num_indices - 2 : 0);
@@ -255,7 +258,6 @@ draco::StatusOr<PrimitiveMesh> PrimitiveToMesh(const gltf_model::Model &model, c
     }
     mesh.SetFace(draco::FaceIndex(f), {draco::PointIndex(v[0]), draco::PointIndex(v[1]), draco::PointIndex(v[2])});
   }
-  std::vector<uint8_t> zeros;
   for (size_t a = 0; a < views.size(); ++a) {
     const ElementView &view = views[a];
     draco::GeometryAttribute attribute;
@@ -265,9 +267,8 @@ draco::StatusOr<PrimitiveMesh> PrimitiveToMesh(const gltf_model::Model &model, c
     draco::PointAttribute *added = mesh.attribute(id);
     added->set_unique_id(static_cast<uint32_t>(a));
     out.unique_ids.push_back(static_cast<uint32_t>(a));
-    zeros.assign(view.element, 0);
     for (uint32_t i = 0; i < num_points; ++i) {
-      added->SetAttributeValue(draco::AttributeValueIndex(i), view.base == nullptr ? zeros.data() : view.At(i));
+      added->SetAttributeValue(draco::AttributeValueIndex(i), view.At(i));
     }
   }
   mesh.DeduplicateAttributeValues();

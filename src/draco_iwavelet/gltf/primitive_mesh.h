@@ -26,8 +26,8 @@ namespace gltf {
 draco::GeometryAttribute::Type SemanticType(const std::string &semantic);
 
 // "" when the transcoder can compress the primitive; else why not, for the message that it passes through
-// untouched: not triangles (POINTS, LINES*), morph targets, no POSITION, a sparse or matrix attribute,
-// accessors or views out of range.
+// untouched: not triangles (POINTS, LINES*), morph targets, no POSITION, a sparse or matrix attribute, an
+// accessor without data (no bufferView), accessors out of range.
 std::string WhyNotCompressible(const gltf_model::Model &model, const gltf_model::Primitive &primitive);
 
 // A primitive's mesh with the glTF semantic and the unique id of each attribute (POSITION first).
