@@ -43,12 +43,14 @@ void Usage(FILE *out) {
                "in degrees, texture coordinates in texels of a 1024 x 1024 texture, the rest per\n"
                "component). Prints the summary tables; writes the report to the output directory.\n"
                "\n"
-               "  IN...             meshes (what Draco reads: PLY, OBJ, STL, glTF, GLB)\n"
+               "  IN...             meshes (what Draco reads: PLY, OBJ, STL, glTF, GLB; a glTF asset's\n"
+               "                    primitives as one mesh, as Draco's reader merges them; iwavelet_transcoder\n"
+               "                    --compare compares an asset primitive by primitive)\n"
                "  --corpus DIR      also every mesh of DIR/manifest.tsv (its 'file' column), or, without a\n"
                "                    manifest, every .ply .obj .stl .glb .gltf file directly in DIR\n"
                "  --qp N, -qp N     position quantization bits, 1 to 30 (default 12)\n");
   std::fputs(tools::AttributeFlagsHelp(20).c_str(), out);
-  std::fputs("                    (both codecs take the same bits, as draco_encoder and draco_transcoder do)\\n", out);
+  std::fputs("                    (both codecs take the same bits, as draco_encoder and draco_transcoder do)\n", out);
   std::fprintf(out,
                "  -cl N|auto        this codec's Draco compression level 0 to 10 for its base mesh; auto\n"
                "                    (default, the encoder's): the smaller of Draco's streams at 7 and 10.\n"
