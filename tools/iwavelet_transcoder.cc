@@ -5,7 +5,7 @@
 //   iwavelet_transcoder -i IN.gltf|IN.glb -o OUT.gltf|OUT.glb [-qp N] [-qt N] [-qn N] [-qc N] [-qtg N]
 //                       [-qw N] [-qg N] [--skip TYPE] [-cl N] [--fallback none|raw|draco]
 //                       [--coarse-levels all|auto|fewest] [--threads N] [--json]
-//   iwavelet_transcoder --decode -i IN -o OUT
+//   iwavelet_transcoder --decode -i IN -o OUT [--level K]
 //   iwavelet_transcoder --compare -i IN [-o OUT] [flags as above]
 #include <cstdio>
 #include <string>
@@ -25,7 +25,7 @@ void Usage(FILE *out) {
                "                           [-qtg N] [-qw N] [-qg N] [--skip TYPE] [-cl N]\n"
                "                           [--fallback none|raw|draco] [--coarse-levels all|auto|fewest]\n"
                "                           [--threads N] [--json]\n"
-               "       iwavelet_transcoder --decode -i IN -o OUT\n"
+               "       iwavelet_transcoder --decode -i IN -o OUT [--level K]\n"
                "       iwavelet_transcoder --compare -i IN [-o OUT] [the flags above]\n"
                "\n"
                "Compresses every triangle primitive of every mesh of a glTF asset into a progressive\n"
@@ -50,6 +50,8 @@ void Usage(FILE *out) {
                "              so that standard loaders take Draco and loaders with the extension the wavelets\n"
                "  --decode    turn an asset with IWAVELET_mesh_compression or KHR_draco_mesh_compression\n"
                "              into plain glTF (every primitive decoded into accessors with data)\n"
+               "  --level K   with --decode: each wavelet stream decoded up to level K only (0: the\n"
+               "              base mesh), a coarse level of detail of the whole asset\n"
                "  --compare   write the asset with KHR_draco_mesh_compression (Draco at the same settings)\n"
                "              and with the extension, and print both sizes per primitive and in total;\n"
                "              OUT (default: IN's name with .iwavelet.glb in the current folder) is the\n"
@@ -169,6 +171,8 @@ int main(int argc, char **argv) {
       }
     } else if (arg == "--threads" && has_value) {
       if (!tools::ParseInt(argv[++i], 1, 64, &options.encode.threads)) return Fail("--threads must be 1 to 64");
+    } else if (arg == "--level" && has_value) {
+      if (!tools::ParseInt(argv[++i], 0, 1 << 20, &options.decode_level)) return Fail("--level must be 0 or more");
     } else if (arg == "--decode") {
       decode = true;
     } else if (arg == "--compare") {
@@ -181,6 +185,7 @@ int main(int argc, char **argv) {
     }
   }
   if (decode && compare) return Fail("--decode and --compare exclude each other");
+  if (options.decode_level >= 0 && !decode) return Fail("--level goes with --decode");
   if (input.empty()) {
     Usage(stderr);
     return Fail("-i is required");

@@ -667,7 +667,9 @@ draco::Status Transcode(Asset *asset, const TranscodeOptions &options, Transcode
       auto found = done.find(key);
       if (found == done.end()) {
         bool compressed = false;
-        DRACO_ASSIGN_OR_RETURN(PrimitiveMesh source, DecodeCompressedPrimitive(model, primitive, where, &compressed));
+        DRACO_ASSIGN_OR_RETURN(PrimitiveMesh source,
+                               DecodeCompressedPrimitive(model, primitive, where, &compressed,
+                                                         options.output == Output::kPlain ? options.decode_level : -1));
         if (!compressed) {
           const std::string why = WhyNotCompressible(model, primitive);
           if (!why.empty() || options.output == Output::kPlain) {

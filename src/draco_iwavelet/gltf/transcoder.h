@@ -46,6 +46,9 @@ struct TranscodeOptions {
   int draco_compression_level = 7;  // KHR_draco_mesh_compression's streams (draco_transcoder's default)
   Fallback fallback = Fallback::kNone;
   Output output = Output::kWavelet;
+  // Output::kPlain: decode IWAVELET_mesh_compression streams up to this level (0 the base; a stream with
+  // fewer levels is decoded whole); -1: every level.
+  int decode_level = -1;
 };
 
 struct PrimitiveReport {
