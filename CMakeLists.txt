@@ -181,6 +181,16 @@ if(IWAVELET_BUILD_TESTS)
   target_link_libraries(iwavelet_large_tests PRIVATE iwavelet iwavelet_testdata GTest::gtest_main)
   target_compile_options(iwavelet_large_tests PRIVATE ${IWAVELET_WARNINGS})
   gtest_discover_tests(iwavelet_large_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS large TIMEOUT 600)
+  # The glTF transcoder (src/draco_iwavelet/gltf) in process, on generated assets (testdata/gltf_assets.h)
+  # and the corpus' glTF assets (skipped when the corpus is missing); Draco's glTF reader on the outputs.
+  add_executable(iwavelet_gltf_tests src/draco_iwavelet/gltf/transcoder_test.cc testdata/gltf_assets.cc)
+  target_include_directories(iwavelet_gltf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(iwavelet_gltf_tests PRIVATE iwavelet_gltf iwavelet_testdata GTest::gtest_main)
+  target_compile_options(iwavelet_gltf_tests PRIVATE ${IWAVELET_WARNINGS})
+  target_compile_definitions(iwavelet_gltf_tests PRIVATE
+    IWAVELET_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/corpus"
+    IWAVELET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  gtest_discover_tests(iwavelet_gltf_tests DISCOVERY_TIMEOUT 60)
   if(IWAVELET_BUILD_TOOLS)
     add_test(NAME tool_iwavelet_hierarchy_json
       COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:iwavelet_hierarchy>
@@ -218,6 +228,26 @@ if(IWAVELET_BUILD_TESTS)
       COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:iwavelet_compare> "-DMESHES=${compare_meshes_arg}"
               -DDRACO_ENCODER=${IWAVELET_DRACO_ENCODER} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/compare_test
               -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_iwavelet_compare.cmake)
+    # iwavelet_transcoder in every mode on the bundled generated asset and the corpus' glTF assets (those
+    # there when the test runs), every output through tools/gltf_check (Khronos' validator and a load with
+    # Draco decoding; Node.js and the checker's npm packages are required: tools/setup.sh), and bad usage.
+    find_program(IWAVELET_NODE node)
+    if(NOT IWAVELET_NODE)
+      set(IWAVELET_NODE "")
+    endif()
+    set(transcoder_corpus_assets gltf/Box.glb gltf/Triangle/Triangle.gltf gltf/CesiumMan.glb gltf/SheenCloth.glb
+        gltf/MultiUVTest/MultiUVTest.gltf gltf/VertexColorTest/VertexColorTest.gltf
+        gltf/TwoSidedPlane/TwoSidedPlane.gltf gltf/DuplicateMeshes/duplicate_meshes.gltf
+        gltf/SpheresScaledInstances/spheres_scaled_instances.gltf gltf/AnimatedMorphCube/AnimatedMorphCube.gltf
+        gltf/SimpleSparseAccessor/SimpleSparseAccessor.gltf fox.glb CesiumMilkTruck/CesiumMilkTruck.gltf)
+    string(REPLACE ";" "|" transcoder_corpus_arg "${transcoder_corpus_assets}")
+    add_test(NAME tool_iwavelet_transcoder
+      COMMAND ${CMAKE_COMMAND} -DTRANSCODER=$<TARGET_FILE:iwavelet_transcoder> -DNODE=${IWAVELET_NODE}
+              -DCHECKER=${CMAKE_CURRENT_SOURCE_DIR}/tools/gltf_check/check_gltf.mjs
+              -DFIXTURE=${CMAKE_CURRENT_SOURCE_DIR}/testdata/gltf/mixed_primitives.glb
+              -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/../shared/corpus "-DCORPUS_ASSETS=${transcoder_corpus_arg}"
+              -DOUT=${CMAKE_CURRENT_BINARY_DIR}/transcoder_test
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_iwavelet_transcoder.cmake)
   endif()
   # The installed package from outside: a fresh build of this project (no tests, tools or benchmarks)
   # installed into a temporary prefix, tests/consumer built against it with find_package and with

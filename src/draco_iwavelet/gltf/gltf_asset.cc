@@ -179,6 +179,11 @@ draco::StatusOr<std::unique_ptr<Asset>> ReadAssetFromBytes(std::vector<uint8_t> 
     if (rest < file.size() && (file.size() - rest < 8 || ReadU32(file.data() + rest + 4) != kChunkBin)) {
       return Error(path, "the .glb's second chunk is not a BIN chunk");
     }
+    // tinygltf 2.7.0 checks the BIN chunk's length without its 8-byte header, and would read past the end.
+    if (rest < file.size() && ReadU32(file.data() + rest) > file.size() - rest - 8) {
+      return Error(path, "the .glb's BIN chunk says " + std::to_string(ReadU32(file.data() + rest)) +
+                             " bytes, the file has " + std::to_string(file.size() - rest - 8) + " after its header");
+    }
   } else {
     text.assign(reinterpret_cast<const char *>(file.data()), file.size());
   }

@@ -60,6 +60,64 @@ draco::Status MapAttributes(const std::map<std::string, int> &map, PrimitiveMesh
   return draco::OkStatus();
 }
 
+// The checks of the extension's conformance a decode can make: as many levels as the stream has, the
+// decoded counts those of the level decoded, every attribute of the stream named (and nothing else).
+draco::Status CheckAgainstStream(const WaveletExtension &extension, const uint8_t *data, size_t size, int level,
+                                 const draco::Mesh &mesh, const std::string &at) {
+  DRACO_ASSIGN_OR_RETURN(const StreamInfo info, Inspect(data, size));
+  if (extension.levels.size() != info.num_levels + 1) {
+    return Error(at + ": " + std::to_string(extension.levels.size()) + " levels listed, the stream has " +
+                 std::to_string(info.num_levels + 1) + " (the base included)");
+  }
+  if (level < 0 || static_cast<size_t>(level) >= extension.levels.size()) return Error(at + ": no such level decoded");
+  const ExtensionLevel &l = extension.levels[static_cast<size_t>(level)];
+  if (mesh.num_points() != l.vertex_count || mesh.num_faces() != l.face_count) {
+    return Error(at + ": level " + std::to_string(level) + " decodes to " + std::to_string(mesh.num_points()) +
+                 " vertices and " + std::to_string(mesh.num_faces()) + " faces, the extension says " +
+                 std::to_string(l.vertex_count) + " and " + std::to_string(l.face_count));
+  }
+  std::set<uint32_t> named, streamed;
+  for (const auto &a : extension.attributes) {
+    if (a.first != "POSITION") named.insert(static_cast<uint32_t>(a.second));
+  }
+  for (const StreamAttribute &a : info.attributes) streamed.insert(a.unique_id);
+  if (named != streamed) return Error(at + ": the attributes named are not the stream's");
+  const draco::PointAttribute *position = mesh.GetNamedAttribute(draco::GeometryAttribute::POSITION);
+  if (position == nullptr || position->unique_id() != static_cast<uint32_t>(extension.attributes.at("POSITION"))) {
+    return Error(at + ": POSITION's id is not the one the stream gives the positions");
+  }
+  return draco::OkStatus();
+}
+
+// A copy of a decoded mesh whose named attributes have the Draco types of their semantics.
+draco::StatusOr<std::unique_ptr<draco::Mesh>> WithSemanticTypes(const draco::Mesh &decoded,
+                                                                const std::map<std::string, int> &attributes,
+                                                                const std::string &at) {
+  auto out = std::make_unique<draco::Mesh>();
+  out->set_num_points(decoded.num_points());
+  out->SetNumFaces(decoded.num_faces());
+  for (draco::FaceIndex f(0); f < decoded.num_faces(); ++f) out->SetFace(f, decoded.face(f));
+  for (int i = 0; i < decoded.num_attributes(); ++i) {
+    const draco::PointAttribute &in = *decoded.attribute(i);
+    auto copy = std::make_unique<draco::PointAttribute>();
+    copy->CopyFrom(in);
+    for (const auto &a : attributes) {
+      if (static_cast<uint32_t>(a.second) == in.unique_id()) {
+        const draco::GeometryAttribute::Type type = SemanticType(a.first);
+        const bool position = in.attribute_type() == draco::GeometryAttribute::POSITION;
+        if ((type == draco::GeometryAttribute::POSITION) != position) {
+          return Error(at + ": " + a.first + " names attribute " + std::to_string(a.second) + ", which is " +
+                       (position ? "" : "not ") + "the stream's positions");
+        }
+        copy->set_attribute_type(type);
+      }
+    }
+    const int id = out->AddAttribute(std::move(copy));
+    out->attribute(id)->set_unique_id(in.unique_id());  // AddAttribute numbers it anew
+  }
+  return out;
+}
+
 }  // namespace
 
 draco::StatusOr<PrimitiveMesh> DecodeCompressedPrimitive(const Model &model, const Primitive &primitive,
@@ -86,6 +144,8 @@ draco::StatusOr<PrimitiveMesh> DecodeCompressedPrimitive(const Model &model, con
     if (!decoded.ok()) return Error(at + ": the stream does not decode: " + decoded.status().error_msg_string());
     source.mesh = std::move(decoded).value();
     DRACO_RETURN_IF_ERROR(MapAttributes(extension.attributes, &source, at));
+    DRACO_RETURN_IF_ERROR(
+        CheckAgainstStream(extension, bytes.first, bytes.second, decoder.last_info().level, *source.mesh, at));
     return source;
   }
   const auto draco_ext = primitive.extensions.find(kDracoExtension);
@@ -100,7 +160,8 @@ draco::StatusOr<PrimitiveMesh> DecodeCompressedPrimitive(const Model &model, con
     draco::Decoder decoder;
     auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
     if (!decoded.ok()) return Error(at + ": the stream does not decode: " + decoded.status().error_msg_string());
-    source.mesh = std::move(decoded).value();
+    // Draco 1.5.5 writes TANGENT, JOINTS and WEIGHTS as GENERIC: their semantics give the types back.
+    DRACO_ASSIGN_OR_RETURN(source.mesh, WithSemanticTypes(*decoded.value(), attributes, at));
     DRACO_RETURN_IF_ERROR(MapAttributes(attributes, &source, at));
     return source;
   }
