@@ -104,7 +104,7 @@ endif()
 # glTF assets (src/draco_iwavelet/gltf): the IWAVELET_mesh_compression extension, the transcoder, with the
 # project's private tinygltf (third_party/tinygltf: Debian's header compiled here under another namespace,
 # since libdraco exports a clashing copy of its own).
-if(IWAVELET_BUILD_TOOLS OR IWAVELET_BUILD_TESTS)
+if(IWAVELET_BUILD_TOOLS OR IWAVELET_BUILD_TESTS OR IWAVELET_BUILD_FUZZERS)
   find_package(nlohmann_json 3 REQUIRED)
   add_library(iwavelet_gltf STATIC
     third_party/tinygltf/tinygltf_private.cc

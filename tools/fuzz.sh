@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# Fuzzes the codec with libFuzzer (fuzz/): tools/fuzz.sh MINUTES [decode|round_trip|both] [--fast]
+# Fuzzes the codec with libFuzzer (fuzz/): tools/fuzz.sh MINUTES [decode|round_trip|gltf|both|all] [--fast]
+#
+# Targets: decode (any bytes through the decoding facade), round_trip (a mesh built from the bytes, encoded
+# and decoded), gltf (any bytes as a .glb or .gltf through the glTF reader and the transcoder); both:
+# decode and round_trip (the default); all: the three.
 #
 # Installs clang 14 and its libFuzzer runtime when missing, configures ./build-fuzz with clang++-14
-# (IWAVELET_BUILD_FUZZERS: ASan + UBSan + libFuzzer; the codec's libraries instrumented for coverage),
-# builds the fuzzers and runs each for MINUTES minutes (both: one after the other; FUZZ_PARALLEL=1 runs
-# them side by side) with -rss_limit_mb=512 -timeout=1, on a working corpus in build-fuzz/corpus/<target>
+# (IWAVELET_BUILD_FUZZERS: ASan + UBSan + libFuzzer; the codec's libraries, the glTF one and tinygltf
+# included, instrumented for coverage), builds the fuzzers and runs each for MINUTES minutes (both, all:
+# one after the other; FUZZ_PARALLEL=1 runs them side by side) with -rss_limit_mb=512 -timeout=1 (and the
+# dictionary fuzz/<target>.dict where there is one), on a working corpus in build-fuzz/corpus/<target>
 # seeded from testdata/fuzz/<target> and testdata/fuzz/findings/<target> (the repository's corpora are
 # only read). A crash, timeout or out-of-memory input is copied into testdata/fuzz/findings/<target>/ and
 # the fuzzer restarts for the rest of its minutes. At the end: executions, exec/s, coverage (cov, ft),
@@ -14,15 +19,18 @@
 # with a corpus of their own there: the round trip runs about 15 times faster, for the properties the
 # targets check themselves (lossless, deterministic, prefixes), not for memory errors.
 #
-# Environment: FUZZ_FORK=N runs N worker processes per target (libFuzzer -fork=N, which also keeps going
-# after a crash, a timeout or an out-of-memory input; its status lines count cov differently and give no
-# final statistics, so the summary has the last status line's executions and no peak RSS); FUZZ_FLAGS="-max_len=4096 ..." passes more flags
-# to libFuzzer. An interrupt (Ctrl-C, or SIGINT to a fuzzer) ends that target's run early with its
+# Environment: FUZZ_BUILD_DIR=DIR builds and keeps the corpora in DIR instead of ./build-fuzz (or
+# ./build-fuzz-fast); FUZZ_NO_FINDINGS=1 leaves testdata/fuzz/findings/<target> out of the seeds (a finding
+# not fixed yet stops every run at once, as it is the first input tried); FUZZ_FORK=N runs N worker
+# processes per target (libFuzzer -fork=N, which also keeps going after a crash, a timeout or an
+# out-of-memory input; its status lines count cov differently and give no final statistics, so the
+# summary has the last status line's executions and no peak RSS); FUZZ_FLAGS="-max_len=4096 ..." passes
+# more flags to libFuzzer. An interrupt (Ctrl-C, or SIGINT to a fuzzer) ends that target's run early with its
 # statistics. The exit status is 1 when anything was found.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-usage() { echo "usage: tools/fuzz.sh MINUTES [decode|round_trip|both] [--fast]" >&2; exit 2; }
+usage() { echo "usage: tools/fuzz.sh MINUTES [decode|round_trip|gltf|both|all] [--fast]" >&2; exit 2; }
 fast=0
 args=()
 for a in "$@"; do
@@ -33,8 +41,9 @@ minutes=${args[0]}
 which=${args[1]:-both}
 [[ "$minutes" =~ ^[0-9]+([.][0-9]+)?$ ]] || usage
 case "$which" in
-  decode | round_trip) targets=("$which") ;;
+  decode | round_trip | gltf) targets=("$which") ;;
   both) targets=(decode round_trip) ;;
+  all) targets=(decode round_trip gltf) ;;
   *) usage ;;
 esac
 seconds=$(awk -v m="$minutes" 'BEGIN { s = int(m * 60 + 0.5); print (s < 1 ? 1 : s) }')
@@ -54,9 +63,9 @@ fi
 tools/setup.sh  # the project's own build dependencies (Draco and the rest)
 
 if [ "$fast" = 1 ]; then
-  build=build-fuzz-fast sanitizers="" what="libFuzzer, no sanitizers"
+  build=${FUZZ_BUILD_DIR:-build-fuzz-fast} sanitizers="" what="libFuzzer, no sanitizers"
 else
-  build=build-fuzz sanitizers="address,undefined" what="libFuzzer, ASan, UBSan"
+  build=${FUZZ_BUILD_DIR:-build-fuzz} sanitizers="address,undefined" what="libFuzzer, ASan, UBSan"
 fi
 mkdir -p "$build"
 echo "fuzz: configuring and building $build (clang++-14, $what)"
@@ -86,8 +95,9 @@ run_target() {
   local logs=$build/logs stamp
   stamp=$(date +%Y%m%d-%H%M%S)
   mkdir -p "$corpus" "$artifacts" "$logs"
-  local seeds=("testdata/fuzz/$t")
-  [ -d "$findings" ] && seeds+=("$findings")
+  local seeds=("testdata/fuzz/$t") dict=()
+  [ -d "$findings" ] && [ "${FUZZ_NO_FINDINGS:-0}" != 1 ] && seeds+=("$findings")
+  [ -f "fuzz/$t.dict" ] && dict=(-dict="fuzz/$t.dict")
   local start=$SECONDS left=$seconds run=0 found=0 execs=0 cov="" ft="" corp="" rss=0 slowest=0
   while [ "$left" -gt 0 ]; do
     run=$((run + 1))
@@ -95,7 +105,7 @@ run_target() {
     echo "fuzz: $t: run $run, ${left}s, log $log"
     local status=0
     "$build/fuzz/${t}_fuzzer" -rss_limit_mb=512 -timeout=1 -max_total_time="$left" -print_final_stats=1 \
-      -artifact_prefix="$artifacts/" "${extra_flags[@]}" "$corpus" "${seeds[@]}" > "$log" 2>&1 || status=$?
+      -artifact_prefix="$artifacts/" "${dict[@]}" "${extra_flags[@]}" "$corpus" "${seeds[@]}" > "$log" 2>&1 || status=$?
     # Executions: the final statistics, or (fork mode, which prints none) the last status line's count.
     local n line
     n=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)

@@ -116,6 +116,14 @@ draco::StatusOr<std::vector<QuantizedAttribute>> QuantizeAttributes(
       d.bits = static_cast<uint8_t>(b);
     } else if (is_float && b > 0) {
       if (b > 30) return Error(name + ": 1 to 30 bits, not " + std::to_string(b));
+      // Draco's parameters do not catch every NaN (one between finite values passes).
+      for (uint32_t v = 0; v < a.size(); ++v) {
+        float value[4];
+        a.GetValue(draco::AttributeValueIndex(v), value);
+        for (int c = 0; c < a.num_components(); ++c) {
+          if (!std::isfinite(value[c])) return Error(name + ": value " + std::to_string(v) + " is not finite");
+        }
+      }
       draco::AttributeQuantizationTransform transform;
       if (!transform.ComputeParameters(a, b)) {
         return Error(name + ": Draco cannot quantize its values (a value is not finite)");
@@ -126,6 +134,10 @@ draco::StatusOr<std::vector<QuantizedAttribute>> QuantizeAttributes(
       d.range = transform.range();
       if (!std::isfinite(d.range))
         return Error(name + ": its values span more than a float holds (quantize at 0 bits)");
+      // The quantizer scales by (2^bits - 1) / range: a range of denormals makes that infinite.
+      if (!std::isfinite(static_cast<float>((1u << d.bits) - 1) / d.range)) {
+        return Error(name + ": its values span too small a range to quantize (quantize at 0 bits)");
+      }
     }
     // Every value of the attribute as integers, then the distinct ones.
     const int n = d.coded_components();

@@ -231,6 +231,20 @@ draco::StatusOr<std::unique_ptr<Asset>> ReadAssetFromBytes(std::vector<uint8_t> 
     return Error(path, "not a valid glTF: " + (error.empty() ? std::string("tinygltf refused it") : error));
   }
   gltf_model::Model &model = asset->model;
+  // tinygltf drops a primitive it cannot parse (one without attributes, say) and keeps the mesh: the
+  // primitives would no longer be the JSON's.
+  const auto meshes = json.find("meshes");
+  const size_t json_meshes = meshes != json.end() && meshes->is_array() ? meshes->size() : 0;
+  if (model.meshes.size() != json_meshes) return Error(path, "a mesh that does not parse");
+  for (size_t m = 0; m < json_meshes; ++m) {
+    const Json &mesh = (*meshes)[m];
+    const size_t primitives = mesh.is_object() && mesh.contains("primitives") && mesh["primitives"].is_array()
+                                  ? mesh["primitives"].size()
+                                  : 0;
+    if (model.meshes[m].primitives.size() != primitives) {
+      return Error(path, "mesh " + std::to_string(m) + " has a primitive that does not parse");
+    }
+  }
   for (const auto &t : taken)
     model.meshes[static_cast<size_t>(t[0])].primitives[static_cast<size_t>(t[1])].indices = t[2];
 

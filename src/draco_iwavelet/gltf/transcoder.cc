@@ -275,6 +275,10 @@ struct Result {
 std::string PrimitiveKey(const Primitive &primitive) {
   std::string key = std::to_string(primitive.mode) + "/" + std::to_string(primitive.indices);
   for (const auto &a : primitive.attributes) key += "/" + a.first + "=" + std::to_string(a.second);
+  for (const auto &target : primitive.targets) {  // such primitives pass through, but must not share
+    key += "/target";
+    for (const auto &a : target) key += "/" + a.first + "=" + std::to_string(a.second);
+  }
   for (const char *name : {kWaveletExtension, kDracoExtension}) {
     const auto it = primitive.extensions.find(name);
     if (it != primitive.extensions.end() && it->second.IsObject() && it->second.Has("bufferView")) {
@@ -536,14 +540,18 @@ draco::Status RebuildBuffers(Model *model, TranscodeReport *report) {
   }
   const size_t num_accessors = model->accessors.size();
   std::vector<int> accessor_map(num_accessors, collect ? -1 : 0);
+  std::string bad;  // the first reference to an object that does not exist
   const auto use_accessor = [&](int index) {
     if (index >= 0 && static_cast<size_t>(index) < num_accessors) accessor_map[static_cast<size_t>(index)] = 0;
+    if ((index < -1 || (index >= 0 && static_cast<size_t>(index) >= num_accessors)) && bad.empty()) {
+      bad = "accessor " + std::to_string(index) + " is named, of " + std::to_string(num_accessors);
+    }
   };
   const auto instancing = [](gltf_model::Node &node) -> Value * {
     const auto it = node.extensions.find("EXT_mesh_gpu_instancing");
     return it != node.extensions.end() && it->second.IsObject() && it->second.Has("attributes") ? &it->second : nullptr;
   };
-  if (collect) {
+  {  // every reference checked; with collect, the unreferenced left out
     for (const auto &mesh : model->meshes) {
       for (const auto &primitive : mesh.primitives) {
         use_accessor(primitive.indices);
@@ -567,6 +575,7 @@ draco::Status RebuildBuffers(Model *model, TranscodeReport *report) {
       }
     }
   }
+  if (!bad.empty()) return Error("the asset is not valid glTF: " + bad);
   // New accessor indices.
   std::vector<gltf_model::Accessor> accessors;
   for (size_t i = 0; i < num_accessors; ++i) {
@@ -613,6 +622,9 @@ draco::Status RebuildBuffers(Model *model, TranscodeReport *report) {
   std::vector<int> view_map(num_views, collect ? -1 : 0);
   const auto use_view = [&](int index) {
     if (index >= 0 && static_cast<size_t>(index) < num_views) view_map[static_cast<size_t>(index)] = 0;
+    if ((index < -1 || (index >= 0 && static_cast<size_t>(index) >= num_views)) && bad.empty()) {
+      bad = "bufferView " + std::to_string(index) + " is named, of " + std::to_string(num_views);
+    }
   };
   const auto extension_view = [](Primitive &primitive, const char *name) -> Value * {
     const auto it = primitive.extensions.find(name);
@@ -634,6 +646,7 @@ draco::Status RebuildBuffers(Model *model, TranscodeReport *report) {
       }
     }
   }
+  if (!bad.empty()) return Error("the asset is not valid glTF: " + bad);
   std::vector<unsigned char> packed;
   std::vector<gltf_model::BufferView> views;
   for (size_t i = 0; i < num_views; ++i) {
@@ -766,10 +779,7 @@ draco::Status Transcode(Asset *asset, const TranscodeOptions &options, Transcode
       const Result &result = found->second;
       primitive.indices = result.indices;
       primitive.attributes = result.attributes;
-      if (primitive.mode < 0 || primitive.mode == TINYGLTF_MODE_TRIANGLE_STRIP ||
-          primitive.mode == TINYGLTF_MODE_TRIANGLE_FAN) {
-        primitive.mode = TINYGLTF_MODE_TRIANGLES;
-      }
+      primitive.mode = TINYGLTF_MODE_TRIANGLES;  // strips and fans were made lists; the codec codes triangles
       primitive.extensions.erase(kWaveletExtension);
       primitive.extensions.erase(kDracoExtension);
       for (const auto &ext : result.extensions) primitive.extensions[ext.first] = ext.second;
