@@ -137,10 +137,11 @@ if(IWAVELET_BUILD_TOOLS)
   target_link_libraries(iwavelet_transcoder PRIVATE iwavelet_gltf nlohmann_json::nlohmann_json)
   target_compile_options(iwavelet_transcoder PRIVATE ${IWAVELET_WARNINGS})
   add_executable(iwavelet_compare tools/iwavelet_compare.cc tools/compare/comparison.cc tools/compare/report.cc
-                                  tools/compare/svg_plot.cc tools/compare/attribute_error.cc)
+                                  tools/compare/svg_plot.cc tools/compare/attribute_error.cc
+                                  tools/compare/lod_anchor.cc)
   target_include_directories(iwavelet_compare PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(iwavelet_compare PRIVATE iwavelet iwavelet_metrics iwavelet_testdata
-                        nlohmann_json::nlohmann_json)
+                        iwavelet_third_party::meshoptimizer nlohmann_json::nlohmann_json)
   target_compile_options(iwavelet_compare PRIVATE ${IWAVELET_WARNINGS})
 endif()
 
@@ -168,8 +169,12 @@ if(IWAVELET_BUILD_TESTS)
     tools/compare/comparison_test.cc
     tools/compare/comparison.cc
     tools/compare/attribute_error.cc
+    # iwavelet_compare's anchor: meshoptimizer's LODs coded by Draco
+    tools/compare/lod_anchor_test.cc
+    tools/compare/lod_anchor.cc
   )
-  target_link_libraries(iwavelet_tests PRIVATE iwavelet iwavelet_testdata iwavelet_metrics GTest::gtest_main)
+  target_link_libraries(iwavelet_tests PRIVATE iwavelet iwavelet_testdata iwavelet_metrics
+                        iwavelet_third_party::meshoptimizer GTest::gtest_main)
   target_compile_options(iwavelet_tests PRIVATE ${IWAVELET_WARNINGS})
   target_compile_definitions(iwavelet_tests PRIVATE
     IWAVELET_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/corpus"

@@ -1,8 +1,8 @@
 // iwavelet_compare: this codec against Draco edgebreaker (cl 7 and cl 10) on the same meshes, in one
 // process: sizes, bits per vertex by part, times, the lossless check, the error against the original, and
-// the rate-distortion curves (positions only); for meshes with attributes also the streams with them, the
-// bytes per attribute and each attribute's error. Writes a report directory (tables, CSV, JSON, SVG plots,
-// index.html).
+// the rate-distortion curves (positions only) with meshoptimizer's LODs coded by Draco as the anchor
+// (tools/compare/lod_anchor.h); for meshes with attributes also the streams with them, the bytes per
+// attribute and each attribute's error. Writes a report directory (tables, CSV, JSON, SVG plots, index.html).
 //
 //   iwavelet_compare IN... [--corpus DIR] [--qp 12] [-qt N] [-qn N] [-qc N] [-qg N] [-qtg N] [-qw N]
 //                    [--skip T] [-cl N|auto] [--out DIR] [--runs N] [--no-rd] [--face-samples N]
@@ -36,12 +36,15 @@ void Usage(FILE *out) {
                "times (median of N runs after a warm-up), the lossless check against Draco's decode, the\n"
                "error against the original (max and RMS point-to-surface distance, symmetric Hausdorff),\n"
                "and the rate-distortion curves (this codec at every level of its stream, Draco cl 10 at\n"
-               "qp 4 to 16). For a mesh with attributes besides its positions, then the mesh with them,\n"
-               "at the same settings on both codecs: the streams' bytes, the bytes of each attribute\n"
-               "(this codec: its chunks; Draco: its stream minus its stream without that attribute), the\n"
-               "check against Draco's decode and the error of each attribute against the input (normals\n"
-               "in degrees, texture coordinates in texels of a 1024 x 1024 texture, the rest per\n"
-               "component). Prints the summary tables; writes the report to the output directory.\n"
+               "qp 4 to 16, and the anchor: meshoptimizer's LODs of 1/64, 1/16 and 1/4 of the faces, from\n"
+               "the original positions, each coded by Draco cl 10 at the qp, against this codec's best\n"
+               "prefix of at most the LOD's bytes; not for meshes under 256 faces). For a mesh with\n"
+               "attributes besides its positions, then the mesh with them, at the same settings on both\n"
+               "codecs: the streams' bytes, the bytes of each attribute (this codec: its chunks; Draco:\n"
+               "its stream minus its stream without that attribute), the check against Draco's decode and\n"
+               "the error of each attribute against the input (normals in degrees, texture coordinates in\n"
+               "texels of a 1024 x 1024 texture, the rest per component). Prints the summary tables;\n"
+               "writes the report to the output directory.\n"
                "\n"
                "  IN...             meshes (what Draco reads: PLY, OBJ, STL, glTF, GLB; a glTF asset's\n"
                "                    primitives as one mesh, as Draco's reader merges them; iwavelet_transcoder\n"
@@ -58,7 +61,7 @@ void Usage(FILE *out) {
                "  --out DIR         report directory (default compare_report): index.html, summary.md,\n"
                "                    results.csv, attributes.csv, rd.csv, results.json, rd_<mesh>.svg\n"
                "  --runs N          timed runs per measurement, after one warm-up (default 5)\n"
-               "  --no-rd           skip the rate-distortion curves\n"
+               "  --no-rd           skip the rate-distortion curves (and the LOD anchor)\n"
                "  --face-samples N  error samples: at least N * N per face, at least 30k over the mesh spread\n"
                "                    by area, plus every vertex (default 1)\n"
                "  --threads N       threads for the error measurements (default 2); sizes and times are\n"

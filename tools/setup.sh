@@ -6,7 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config libdraco-dev draco libeigen3-dev
-          libtinygltf-dev nlohmann-json3-dev googletest libgtest-dev libbenchmark-dev libcgal-dev)
+          libtinygltf-dev nlohmann-json3-dev googletest libgtest-dev libbenchmark-dev libcgal-dev
+          libmeshoptimizer-dev)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,9 +1,9 @@
 # ctest driver for iwavelet_compare: the report on the given meshes (every file written, every mesh
 # lossless), Draco's sizes equal to draco_encoder's at the same settings (positions only, and with the
 # attributes), the attributes (bytes on both codecs, decoded as Draco decodes them, every face matched for
-# the errors; a mesh of positions only as before), and clean failures. MESHES is a |-separated list;
-# DRACO_ENCODER may be empty (then the size checks are skipped). Meshes generated with attributes are
-# checked by iwavelet_tests (tools/compare/comparison_test.cc).
+# the errors; a mesh of positions only as before), the LOD anchor (its points, plot and table), and clean
+# failures. MESHES is a |-separated list; DRACO_ENCODER may be empty (then the size checks are skipped).
+# Meshes generated with attributes are checked by iwavelet_tests (tools/compare/comparison_test.cc).
 string(REPLACE "|" ";" MESHES "${MESHES}")
 file(REMOVE_RECURSE "${OUT}")
 execute_process(COMMAND "${COMPARE}" ${MESHES} --qp 12 --runs 1 --out "${OUT}"
@@ -34,13 +34,25 @@ foreach(mesh IN LISTS MESHES)
   # Draco's curve has qp 4..16; this codec's has level 0 (the base) to the last.
   set(draco_points 0)
   set(levels 0)
+  set(lods "")
   foreach(row IN LISTS rd_rows)
     if(row MATCHES "^${name},draco_cl10,")
       math(EXPR draco_points "${draco_points} + 1")
     elseif(row MATCHES "^${name},iwavelet,")
       math(EXPR levels "${levels} + 1")
+    elseif(row MATCHES "^${name},lod_draco,([0-9]+),")
+      list(APPEND lods "${CMAKE_MATCH_1}")
     endif()
   endforeach()
+  # The anchor: meshoptimizer's LODs of 1/64, 1/16 and 1/4 of the faces (none under 256 faces), on the plot.
+  if(name STREQUAL "blob")
+    file(READ "${OUT}/rd_${name}.svg" svg)
+    if(NOT lods STREQUAL "64;16;4" OR NOT svg MATCHES "meshoptimizer LOD \\+ Draco")
+      message(FATAL_ERROR "${name}: LODs ${lods} (64;16;4 expected), or none on the plot")
+    endif()
+  elseif(NOT lods STREQUAL "" AND NOT lods STREQUAL "64;16;4")
+    message(FATAL_ERROR "${name}: LODs ${lods} (64;16;4 or none expected)")
+  endif()
   # Every stream has its base; small meshes may be coded as their base alone (EncoderOptions::
   # kSmallMeshFaces), the bundled blob (23k faces) has many levels.
   set(min_levels 1)
@@ -155,6 +167,10 @@ foreach(mesh IN LISTS MESHES)
     endforeach()
   endif()
 endforeach()
+# The summary compares the prefixes with the LODs.
+if(NOT out MATCHES "\\| blob \\| 1/64 \\|")
+  message(FATAL_ERROR "no LOD table in the summary:\n${out}")
+endif()
 # The summary has the attribute tables when a mesh has attributes, not otherwise.
 if(first_with_attributes AND NOT out MATCHES "By attribute type")
   message(FATAL_ERROR "no attribute tables in the summary:\n${out}")

@@ -14,6 +14,7 @@
 #include "draco_iwavelet/iwavelet.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "testdata/draco_reference.h"
+#include "tools/compare/lod_anchor.h"
 
 namespace draco_iwavelet {
 namespace {
@@ -344,11 +345,22 @@ draco::StatusOr<MeshComparison> Compare(const draco::Mesh &input, const std::str
   if (!attributes.ok()) return Error("'" + path + "': " + attributes.error_msg_string());
 
   // The rate-distortion points: this codec at every level of its stream (the prefix a decoder reads, and
-  // the error of what it gives), Draco cl 10 at every qp of the range. Each job decodes for itself, so
-  // that only the meshes being measured are in memory.
+  // the error of what it gives), Draco cl 10 at every qp of the range, and the anchor: meshoptimizer's LODs
+  // of the original positions, each coded by Draco cl 10 at the qp (lod_anchor.h; none for small meshes).
+  // Each job decodes for itself, so that only the meshes being measured are in memory (the LODs, small,
+  // are simplified, coded and decoded here).
   if (options.rate_distortion) {
     const int draco_points = std::max(0, options.draco_rd_max_qp - options.draco_rd_min_qp + 1);
-    out.rate_distortion.resize(stats.levels + 1 + draco_points);
+    const LodAnchorOptions lod_options;
+    std::vector<CodedLod> lods;
+    if (original.faces.size() >= lod_options.min_faces) {
+      for (const int divisor : lod_options.divisors) {
+        auto lod = CodeLod(original, divisor, qp, lod_options);
+        if (!lod.ok()) return Error("'" + path + "': " + lod.status().error_msg_string());
+        lods.push_back(std::move(lod).value());
+      }
+    }
+    out.rate_distortion.resize(stats.levels + 1 + draco_points + lods.size());
     for (uint32_t level = 0; level <= stats.levels; ++level) {
       RdPoint &p = out.rate_distortion[level];
       p.codec = "iwavelet";
@@ -376,6 +388,19 @@ draco::StatusOr<MeshComparison> Compare(const draco::Mesh &input, const std::str
         pp->bytes = draco_bytes.size();
         pp->vertices = static_cast<uint32_t>(decoded.positions.size());
         pp->faces = static_cast<uint32_t>(decoded.faces.size());
+        DRACO_ASSIGN_OR_RETURN(pp->error, MeasureError(original, decoded, options.distance));
+        return draco::OkStatus();
+      });
+    }
+    for (size_t k = 0; k < lods.size(); ++k) {
+      RdPoint &p = out.rate_distortion[stats.levels + 1 + draco_points + k];
+      p.codec = kLodCodec;
+      p.setting = lods[k].lod.divisor;
+      p.bytes = lods[k].draco.size();
+      p.vertices = static_cast<uint32_t>(lods[k].decoded.positions.size());
+      p.faces = static_cast<uint32_t>(lods[k].decoded.faces.size());
+      p.sloppy = lods[k].lod.sloppy;
+      jobs.push_back([&original, &options, pp = &p, decoded = std::move(lods[k].decoded)]() -> draco::Status {
         DRACO_ASSIGN_OR_RETURN(pp->error, MeasureError(original, decoded, options.distance));
         return draco::OkStatus();
       });

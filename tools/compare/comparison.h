@@ -1,7 +1,8 @@
 // One mesh, this codec against Draco edgebreaker, all in one process so the ratios hold on a noisy
 // machine: sizes split into parts, encode and decode times, the lossless check against Draco's decode, the
 // error of each decoded mesh against the original, and the rate-distortion points (this codec at every
-// level of its stream, Draco at a range of quantizations).
+// level of its stream, Draco at a range of quantizations, and meshoptimizer's LODs each coded by Draco:
+// lod_anchor.h).
 #ifndef DRACO_IWAVELET_TOOLS_COMPARE_COMPARISON_H_
 #define DRACO_IWAVELET_TOOLS_COMPARE_COMPARISON_H_
 
@@ -89,11 +90,12 @@ struct AttributeResult {
 };
 
 struct RdPoint {
-  std::string codec;  // "iwavelet" or "draco_cl10"
-  int setting = 0;    // iwavelet: the level decoded (0 = base); Draco: qp
+  std::string codec;  // "iwavelet", "draco_cl10" or "lod_draco" (lod_anchor.h)
+  int setting = 0;    // iwavelet: the level decoded (0 = base); Draco: qp; lod_draco: 1/setting of the faces
   size_t bytes = 0;   // iwavelet: the stream prefix a decoder reads for that level
   uint32_t vertices = 0, faces = 0;
   ErrorStats error;
+  bool sloppy = false;  // lod_draco: simplified by meshopt_simplifySloppy (meshopt_simplify stopped short)
 };
 
 struct MeshComparison {

@@ -4,10 +4,12 @@
 
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
 #include "nlohmann/json.hpp"
+#include "tools/compare/lod_anchor.h"
 #include "tools/compare/svg_plot.h"
 #include "tools/tool_common.h"
 
@@ -302,10 +304,14 @@ draco::Status WriteFile(const std::string &path, const std::string &text) {
 
 std::string RdSvg(const MeshComparison &m) {
   PlotSeries iw{"iwavelet, level by level", "#d62728", {}}, draco{"Draco cl 10, qp 4..16", "#1f77b4", {}};
+  PlotSeries lod{"meshoptimizer LOD + Draco", "#2ca02c", {}, PlotMarker::kDiamond};
   for (const RdPoint &p : m.rate_distortion) {
     const double error = m.diagonal > 0 ? 100 * p.error.rms / m.diagonal : p.error.rms;
     if (p.codec == "iwavelet") {
       iw.points.push_back({static_cast<double>(p.bytes), error, "L" + std::to_string(p.setting)});
+    } else if (p.codec == kLodCodec) {
+      lod.points.push_back(
+          {static_cast<double>(p.bytes), error, "1/" + std::to_string(p.setting) + (p.sloppy ? " sloppy" : "")});
     } else {
       draco.points.push_back({static_cast<double>(p.bytes), error, "qp" + std::to_string(p.setting)});
     }
@@ -316,7 +322,73 @@ std::string RdSvg(const MeshComparison &m) {
   options.y_label = "RMS distance, % of the bounding-box diagonal";
   options.log_x = true;
   options.log_y = true;
-  return RenderSvgPlot(options, {iw, draco});
+  std::vector<PlotSeries> series = {iw, draco};
+  if (!lod.points.empty()) series.push_back(lod);
+  return RenderSvgPlot(options, series);
+}
+
+std::string Percent(const MeshComparison &m, double error) {
+  return m.diagonal > 0 ? Sci(100 * error / m.diagonal) : "-";
+}
+
+std::string RatioText(double r) { return std::isfinite(r) ? Fixed(r, 2) : "-"; }
+
+// The anchor (lod_anchor.h): per mesh and LOD, the LOD's faces, bytes and errors, this codec's best prefix
+// of at most as many bytes, and the ratios of its errors to the LOD's. Empty without rate-distortion points.
+Table LodTable(const std::vector<MeshComparison> &meshes) {
+  Table t{{"mesh", "LOD", "LOD faces", "LOD bytes", "LOD RMS %", "LOD Hausdorff %", "prefix level", "prefix faces",
+           "prefix bytes", "prefix RMS %", "prefix Hausdorff %", "RMS ratio", "Hausdorff ratio"},
+          "llrrrrrrrrrrr",
+          {}};
+  for (const MeshComparison &m : meshes) {
+    if (m.rate_distortion.empty()) continue;
+    const std::vector<LodPrefixComparison> lods = CompareLodsWithPrefixes(m.rate_distortion);
+    if (lods.empty()) {
+      t.rows.push_back({m.name, "none: under " + std::to_string(LodAnchorOptions().min_faces) + " faces", "", "", "",
+                        "", "", "", "", "", "", "", ""});
+      continue;
+    }
+    size_t base_bytes = 0;
+    for (const RdPoint &p : m.rate_distortion) {
+      if (p.codec == "iwavelet" && p.setting == 0) base_bytes = p.bytes;
+    }
+    for (const LodPrefixComparison &c : lods) {
+      std::vector<std::string> row = {m.name,
+                                      "1/" + std::to_string(c.lod.setting) + (c.lod.sloppy ? " (sloppy)" : ""),
+                                      std::to_string(c.lod.faces),
+                                      std::to_string(c.lod.bytes),
+                                      Percent(m, c.lod.error.rms),
+                                      Percent(m, c.lod.error.hausdorff)};
+      if (c.prefix_fits) {
+        row.insert(row.end(),
+                   {std::to_string(c.prefix.setting), std::to_string(c.prefix.faces), std::to_string(c.prefix.bytes),
+                    Percent(m, c.prefix.error.rms), Percent(m, c.prefix.error.hausdorff), RatioText(c.rms_ratio),
+                    RatioText(c.hausdorff_ratio)});
+      } else {
+        row.insert(row.end(), {"no prefix fits (base " + std::to_string(base_bytes) + " B)", "", "", "", "", "", ""});
+      }
+      t.rows.push_back(std::move(row));
+    }
+  }
+  return t;
+}
+
+std::string LodNote(const CompareOptions &options) {
+  const LodAnchorOptions lod;
+  std::string sizes;
+  for (size_t i = 0; i < lod.divisors.size(); ++i) {
+    sizes += (i == 0 ? "1/" : i + 1 == lod.divisors.size() ? " and 1/" : ", 1/") + std::to_string(lod.divisors[i]);
+  }
+  return "The anchor: each mesh simplified by meshoptimizer (meshopt_simplify on the original positions to " + sizes +
+         " of its faces, its error cap " + Sci(lod.target_error) +
+         " relative to the mesh's extent, so that the face count decides; meshopt_simplifySloppy, marked, where "
+         "meshopt_simplify stops above " +
+         Fixed(lod.max_overshoot, 1) + " x the target), each LOD coded by Draco cl 10 at qp " +
+         std::to_string(options.quantization_bits) +
+         ", positions only, its error measured against the original as this codec's. Prefix: this codec's finest "
+         "level whose stream prefix fits in the LOD's bytes. Ratio: the prefix's error over the LOD's (below 1: "
+         "the prefix is better). Errors in % of the bounding-box diagonal; meshes under " +
+         std::to_string(lod.min_faces) + " faces get no LODs.\n";
 }
 
 nlohmann::json ErrorJson(const ErrorStats &e) { return {{"max", e.max}, {"rms", e.rms}, {"hausdorff", e.hausdorff}}; }
@@ -344,6 +416,9 @@ std::string SummaryMarkdown(const std::vector<MeshComparison> &meshes, const Com
   md += "\nqp " + std::to_string(options.quantization_bits) + base_cl + ", positions only; times are the median of " +
         std::to_string(options.runs) + " runs after a warm-up, in this process. " + std::to_string(t.above_1_5) +
         " meshes above 1.5 x Draco cl 10.\n";
+  if (const Table lods = LodTable(meshes); !lods.rows.empty()) {
+    md += "\n" + LodNote(options) + "\n" + Markdown(lods);
+  }
   if (HasAttributes(meshes)) {
     md += "\n" + AttributeNote(options) + "\n" + Markdown(AttributeTable(meshes)) + "\n" +
           Markdown(AttributeMeshTable(meshes)) + "\nBy attribute type, over the meshes:\n\n" +
@@ -467,6 +542,7 @@ draco::Status WriteReport(const std::string &dir, const std::vector<MeshComparis
                                        {"vertices", p.vertices},
                                        {"faces", p.faces},
                                        {"error", ErrorJson(p.error)}});
+      if (p.codec == kLodCodec) jm["rate_distortion"].back()["sloppy"] = p.sloppy;
     }
     json["meshes"].push_back(jm);
     if (!m.rate_distortion.empty()) DRACO_RETURN_IF_ERROR(WriteFile(dir + "/rd_" + m.name + ".svg", RdSvg(m)));
@@ -501,6 +577,9 @@ draco::Status WriteReport(const std::string &dir, const std::vector<MeshComparis
     html += "<h2>Attributes</h2>\n<p>" + XmlEscape(AttributeNote(options)) + "</p>\n" + Html(AttributeTable(meshes)) +
             "<p></p>\n" + Html(AttributeMeshTable(meshes)) + "<p>By attribute type, over the meshes:</p>\n" +
             Html(TypeTable(meshes));
+  }
+  if (const Table lods = LodTable(meshes); !lods.rows.empty()) {
+    html += "<h2>Against separately simplified LODs</h2>\n<p>" + XmlEscape(LodNote(options)) + "</p>\n" + Html(lods);
   }
   html += "<h2>Rate-distortion</h2>\n";
   for (const MeshComparison &m : meshes) {

@@ -63,6 +63,21 @@ Axis MakeAxis(bool log, double lo, double hi) {
   return axis;
 }
 
+// The marker of a series at (x, y) in pixels, with a tooltip when `title` is not empty.
+std::string Marker(PlotMarker marker, double x, double y, const std::string &color, const std::string &title) {
+  const std::string inner = title.empty() ? "" : "<title>" + XmlEscape(title) + "</title>";
+  const std::string end = inner.empty() ? "/>\n" : ">" + inner;
+  if (marker == PlotMarker::kDiamond) {
+    const double r = 5;
+    return "<polygon points=\"" + Format("%.1f", x) + "," + Format("%.1f", y - r) + " " + Format("%.1f", x + r) + "," +
+           Format("%.1f", y) + " " + Format("%.1f", x) + "," + Format("%.1f", y + r) + " " + Format("%.1f", x - r) +
+           "," + Format("%.1f", y) + "\" fill=\"" + XmlEscape(color) + "\" stroke=\"black\" stroke-width=\"0.8\"" +
+           end + (inner.empty() ? "" : "</polygon>\n");
+  }
+  return "<circle cx=\"" + Format("%.1f", x) + "\" cy=\"" + Format("%.1f", y) + "\" r=\"3.5\" fill=\"" +
+         XmlEscape(color) + "\"" + end + (inner.empty() ? "" : "</circle>\n");
+}
+
 }  // namespace
 
 std::string XmlEscape(const std::string &text) {
@@ -154,10 +169,8 @@ std::string RenderSvgPlot(const PlotOptions &options, const std::vector<PlotSeri
     }
     for (const PlotPoint &p : s.points) {
       if (!usable(p)) continue;
-      const std::string cx = Format("%.1f", px(p.x)), cy = Format("%.1f", py(p.y));
-      svg += "<circle cx=\"" + cx + "\" cy=\"" + cy + "\" r=\"3.5\" fill=\"" + XmlEscape(s.color) + "\"><title>" +
-             XmlEscape(s.name + (p.label.empty() ? "" : " " + p.label)) + ": " + TickText(p.x) + ", " + TickText(p.y) +
-             "</title></circle>\n";
+      svg += Marker(s.marker, px(p.x), py(p.y), s.color,
+                    s.name + (p.label.empty() ? "" : " " + p.label) + ": " + TickText(p.x) + ", " + TickText(p.y));
       if (!p.label.empty()) {
         svg += "<text x=\"" + Format("%.1f", px(p.x) + 5) + "\" y=\"" + Format("%.1f", py(p.y) - 5) +
                "\" font-size=\"10\" fill=\"" + XmlEscape(s.color) + "\">" + XmlEscape(p.label) + "</text>\n";
@@ -166,10 +179,11 @@ std::string RenderSvgPlot(const PlotOptions &options, const std::vector<PlotSeri
   }
   for (size_t i = 0; i < series.size(); ++i) {
     const double y = top + 16 + 18 * static_cast<double>(i);
-    const double x = left + w - 170;
+    const double x = left + w - 190;
     svg += "<line x1=\"" + Format("%.1f", x) + "\" y1=\"" + Format("%.1f", y - 4) + "\" x2=\"" +
            Format("%.1f", x + 24) + "\" y2=\"" + Format("%.1f", y - 4) + "\" stroke-width=\"2\" stroke=\"" +
            XmlEscape(series[i].color) + "\"/>\n";
+    svg += Marker(series[i].marker, x + 12, y - 4, series[i].color, "");
     svg += "<text x=\"" + Format("%.1f", x + 30) + "\" y=\"" + Format("%.1f", y) + "\">" + XmlEscape(series[i].name) +
            "</text>\n";
   }

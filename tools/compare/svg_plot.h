@@ -12,10 +12,14 @@ struct PlotPoint {
   std::string label;  // drawn beside the point when not empty (e.g. "qp 8", "L3")
 };
 
+enum class PlotMarker { kCircle, kDiamond };
+
 struct PlotSeries {
   std::string name;               // in the legend
   std::string color;              // any SVG colour, e.g. "#1f77b4"
   std::vector<PlotPoint> points;  // joined in this order
+  // At each point and in the legend.
+  PlotMarker marker = PlotMarker::kCircle;
 };
 
 struct PlotOptions {
