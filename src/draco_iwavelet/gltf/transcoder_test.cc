@@ -2012,6 +2012,9 @@ const CorpusAsset kCorpusAssets[] = {
     {"CesiumMilkTruck", "CesiumMilkTruck/CesiumMilkTruck.gltf", 4, 0, 4, true},
 };
 
+// gtest prints the parameter in test names (ctest's too): the asset's name, not its bytes.
+void PrintTo(const CorpusAsset &asset, std::ostream *out) { *out << asset.path; }
+
 class CorpusAssetTest : public ::testing::TestWithParam<CorpusAsset> {};
 
 TEST_P(CorpusAssetTest, EveryModeDecodesToDracosRoundTrip) {
