@@ -973,15 +973,27 @@ TEST(CodecTest, EncoderWritesTheGoldenStream) {
 }
 
 TEST(CodecTest, EncoderStillWritesTheFrozenFormat04And05Streams) {
-  // The encoder writes 0.4 on request (no level frames, no checksums), byte for byte as 0.4's last encoder.
+  // The encoder writes 0.4 on request (no level frames, no checksums) and 0.5 (level frames and checksums,
+  // no attributes): the streams of those formats for the hierarchy it builds now,
+  // genus3_24_qp12_v0.{4,5}_encoder.iwv (rewritten, as EncoderWritesTheGoldenStream's, only for a
+  // deliberate change of the encoder's choices: the seeds by midpoint deviation changed the hierarchy).
+  // genus3_24_qp12_v0.{4,5}.iwv, the last 0.4 and 0.5 encoders' streams, stay as decoder goldens
+  // (GoldenStreamsOfFormats02To05KeepDecoding). Both decode to Draco's round trip.
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
   EncoderOptions options;
   options.quantization_bits = 12;
-  options.format_minor = 4;
-  EXPECT_EQ(EncodeOrDie(*mesh, options), Golden("genus3_24_qp12_v0.4.iwv"));
-  // And 0.5 (level frames and checksums, no attributes), byte for byte as 0.5's last encoder.
-  options.format_minor = 5;
-  EXPECT_EQ(EncodeOrDie(*mesh, options), Golden("genus3_24_qp12_v0.5.iwv"));
+  for (const int minor : {4, 5}) {
+    SCOPED_TRACE(minor);
+    options.format_minor = minor;
+    const std::vector<uint8_t> encoded = EncodeOrDie(*mesh, options);
+    const std::vector<uint8_t> golden = Golden("genus3_24_qp12_v0." + std::to_string(minor) + "_encoder.iwv", &encoded);
+    EXPECT_EQ(encoded, golden);
+    ASSERT_GT(golden.size(), 6u);
+    EXPECT_EQ(golden[5], minor);
+    auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
+    ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+    EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));
+  }
 }
 
 // Every mesh of the corpus manifest (boundaries, many components, non-manifold edges and vertices, flipped

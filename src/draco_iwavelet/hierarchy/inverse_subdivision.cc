@@ -259,6 +259,16 @@ class LevelBuilder {
   uint64_t MidpointDeviation(VertexIndex v, VertexIndex p, VertexIndex q) const {
     return GuideMidpointOffset(pos_[v.value()], pos_[p.value()], pos_[q.value()]);
   }
+  // The sum of MidpointDeviation of the three new vertices of the 4:1 seed at t (TryQuadAt); false where
+  // t has a boundary edge.
+  __extension__ typedef unsigned __int128 U128;  // three deviations of up to 2^64 each
+  bool SeedDeviation(FaceIndex t, U128 *deviation) const;
+  struct Seed {
+    U128 deviation;
+    uint32_t face;
+  };
+  std::vector<Seed> seeds_;  // step 1's seeds around irregular vertices, with positions
+
   // Whether v may split the coarse edge p-q under options.split_offset_limit.
   bool NearEnoughMidpoint(VertexIndex v, VertexIndex p, VertexIndex q) const {
     if (pos_ == nullptr || options_.split_offset_limit == 0) return true;
@@ -480,6 +490,21 @@ bool LevelBuilder::FindOpenSide(VertexIndex v, OpenSide *side) const {
   while (edge < 3 && face.midpoint[edge] != v) ++edge;
   if (edge == 3) return false;
   return WalkOpenSide(v, face.corner[edge], face.corner[(edge + 1) % 3], side);
+}
+
+bool LevelBuilder::SeedDeviation(FaceIndex t, U128 *deviation) const {
+  // As in TryQuadAt: t = (m0, m1, m2) is the middle face of coarse face (a, b, c), whose corners lie
+  // across t's edges; m0 splits a-b, m1 b-c, m2 c-a.
+  const Face m = m_.FaceVertices(t);
+  VertexIndex corner[3];
+  for (int i = 0; i < 3; ++i) {
+    const CornerIndex o = m_.Opposite(CornerIndex(3 * t.value() + (i + 2) % 3));
+    if (o == kInvalidCornerIndex) return false;
+    corner[(i + 1) % 3] = m_.Vertex(o);
+  }
+  *deviation = 0;
+  for (int i = 0; i < 3; ++i) *deviation += MidpointDeviation(m[i], corner[i], corner[(i + 1) % 3]);
+  return true;
 }
 
 bool LevelBuilder::TryQuadAt(FaceIndex t) {
@@ -867,7 +892,31 @@ bool LevelBuilder::RemoveBySwaps(VertexIndex v) {
 draco::StatusOr<LevelCode> LevelBuilder::Run() {
   const uint32_t nv = m_.num_vertices(), nf = m_.num_faces();
   const VisitOrder vertex_order(nv, options_.order_salt), face_order(nf, options_.order_salt);
-  // 1. 4:1 seeds around irregular vertices, then anywhere.
+  // 1. 4:1 seeds around irregular vertices, then anywhere. With positions, the seeds around irregular
+  // vertices go in the order of SeedDeviation, smallest first (equal ones in visit order): the regions
+  // grown from them first make the vertices nearest their edges' midpoints the new ones, which leaves
+  // smaller details and coarse levels nearer the surface. Measured at qp 12 over the 43 corpus meshes:
+  // 2,118,993 -> 2,103,385 bytes (-0.74 %; bunny_closed -1.3 %, dragon_vrip -0.7 %, beast -0.9 %;
+  // worst mech_holes_shark +3.8 %, plane_holes +0.6 %, blade +0.5 %); by the deviation relative to the
+  // edge's length instead: -0.60 %, featuretype +33 %.
+  if (pos_ != nullptr) {
+    seeds_.clear();
+    for (uint32_t i = 0; i < nv; ++i) {
+      const VertexIndex vi(vertex_order(i));
+      if (m_.IsIsolated(vi) || valence_[vi] == 6) continue;
+      m_.ForEachCorner(vi, [&](CornerIndex c) {
+        const CornerIndex o = m_.Opposite(c);
+        if (o == kInvalidCornerIndex) return;
+        U128 deviation;
+        if (SeedDeviation(FaceOf(o), &deviation)) seeds_.push_back({deviation, FaceOf(o).value()});
+      });
+    }
+    std::stable_sort(seeds_.begin(), seeds_.end(),
+                     [](const Seed &x, const Seed &y) { return x.deviation < y.deviation; });
+    for (const Seed &seed : seeds_) {
+      if (TryQuadAt(FaceIndex(seed.face))) GrowQuads();
+    }
+  }
   for (uint32_t i = 0; i < nv; ++i) {
     const VertexIndex vi(vertex_order(i));
     if (m_.IsIsolated(vi) || valence_[vi] == 6) continue;

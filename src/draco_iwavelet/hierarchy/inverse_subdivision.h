@@ -4,9 +4,10 @@
 // the swaps gives back M^{j+1} exactly, orientation included.
 //
 // The fine faces are grouped into coarse faces greedily, in time linear in the mesh:
-//  1. 4:1 seeds, first around irregular vertices (they are the natural coarse vertices), then anywhere,
-//     each grown across its split edges as in figure 6: 4:1 where the other side allows it, else the best
-//     3:1 or 2:1 patch while the neighbourhood is still free.
+//  1. 4:1 seeds, first around irregular vertices (they are the natural coarse vertices; with positions,
+//     the seeds whose new vertices lie nearest the midpoints of the edges they split first), then
+//     anywhere, each grown across its split edges as in figure 6: 4:1 where the other side allows it,
+//     else the best 3:1 or 2:1 patch while the neighbourhood is still free.
 //  2. Closing: every new (odd) vertex splits a coarse edge and must be matched on the other side of that
 //     edge by a 4:1, 3:1 or 2:1 patch; where the other side has too many faces, edges there are swapped;
 //     a vertex that cannot be matched undoes the patch that made it odd (each fine face can be undone only
