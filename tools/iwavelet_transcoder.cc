@@ -122,10 +122,7 @@ draco::StatusOr<size_t> AssetSize(const std::string &path) {
   std::vector<uint8_t> bytes;
   DRACO_RETURN_IF_ERROR(ReadRegularFile(path, &bytes));
   size_t size = bytes.size();
-  if (!gltf::IsGlbPath(path)) {
-    const std::string bin = path.substr(0, path.size() - Extension(path).size()) + ".bin";
-    if (ReadRegularFile(bin, &bytes).ok()) size += bytes.size();
-  }
+  if (!gltf::IsGlbPath(path) && ReadRegularFile(gltf::BinPathOf(path), &bytes).ok()) size += bytes.size();
   return size;
 }
 

@@ -1,5 +1,9 @@
 #include "draco_iwavelet/gltf/gltf_asset.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
@@ -129,9 +133,15 @@ draco::Status PrepareJson(const std::string &path, bool external_files, Json *js
   return draco::OkStatus();
 }
 
-// Writes the bytes to path + ".partial"; false on any failure (the partial file removed).
-bool WriteTemporary(const std::string &path, const char *data, size_t size) {
-  const std::string temp = path + ".partial";
+// The name a file is written under before it is renamed over path: unique to this process and call, so
+// that concurrent writers of the same output do not mix their bytes.
+std::string TemporaryPath(const std::string &path) {
+  static std::atomic<uint64_t> counter{0};
+  return path + ".partial-" + std::to_string(static_cast<long long>(getpid())) + "-" + std::to_string(counter++);
+}
+
+// Writes the bytes to temp; false on any failure (the file removed).
+bool WriteTemporary(const std::string &temp, const char *data, size_t size) {
   std::ofstream out(temp, std::ios::binary | std::ios::trunc);
   if (out) out.write(data, static_cast<std::streamsize>(size));
   if (out) out.close();
@@ -142,7 +152,56 @@ bool WriteTemporary(const std::string &path, const char *data, size_t size) {
   return true;
 }
 
+// A file name as a relative URI: every byte but the unreserved characters percent-encoded.
+std::string UriEncode(const std::string &name) {
+  static const char kHex[] = "0123456789ABCDEF";
+  std::string out;
+  for (const char ch : name) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~') {
+      out.push_back(ch);
+    } else {
+      out += '%';
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    }
+  }
+  return out;
+}
+
+// Whether a path names a directory (a rename over it fails, after the .bin would have been replaced).
+bool IsDirectory(const std::string &path) {
+  struct stat st;
+  return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
 }  // namespace
+
+std::string ImageMimeType(const std::vector<unsigned char> &bytes, const std::string &name) {
+  const auto starts = [&](const char *magic, size_t offset, size_t size) {
+    return bytes.size() >= offset + size && std::memcmp(bytes.data() + offset, magic, size) == 0;
+  };
+  if (starts("\x89PNG\r\n\x1a\n", 0, 8)) return "image/png";
+  if (starts("\xff\xd8\xff", 0, 3)) return "image/jpeg";
+  if (starts("RIFF", 0, 4) && starts("WEBP", 8, 4)) return "image/webp";
+  if (starts("\xabKTX 20\xbb\r\n\x1a\n", 0, 12)) return "image/ktx2";
+  const std::string lower = Lowercase(name);
+  const auto ends = [&](const char *suffix) {
+    const size_t n = std::strlen(suffix);
+    return lower.size() >= n && lower.compare(lower.size() - n, n, suffix) == 0;
+  };
+  if (ends(".png")) return "image/png";
+  if (ends(".jpg") || ends(".jpeg")) return "image/jpeg";
+  if (ends(".webp")) return "image/webp";
+  if (ends(".ktx2")) return "image/ktx2";
+  return "";
+}
+
+std::string BinPathOf(const std::string &gltf_path) {
+  const std::string lower = Lowercase(gltf_path);
+  const bool gltf = lower.size() >= 5 && lower.compare(lower.size() - 5, 5, ".gltf") == 0;
+  return (gltf ? gltf_path.substr(0, gltf_path.size() - 5) : gltf_path) + ".bin";
+}
 
 bool IsGlbPath(const std::string &path) {
   const std::string lower = Lowercase(path);
@@ -262,16 +321,7 @@ draco::StatusOr<std::unique_ptr<Asset>> ReadAssetFromBytes(std::vector<uint8_t> 
       const draco::Status read = ReadRegularFile(file_path, &bytes);
       if (!read.ok()) return Error(path, "image " + std::to_string(i) + ": " + read.error_msg_string());
       asset->image_bytes[i].assign(bytes.begin(), bytes.end());
-      if (image.mimeType.empty()) {
-        const std::string lower = Lowercase(image.uri);
-        if (lower.size() >= 4 && lower.compare(lower.size() - 4, 4, ".png") == 0) image.mimeType = "image/png";
-        if ((lower.size() >= 4 && lower.compare(lower.size() - 4, 4, ".jpg") == 0) ||
-            (lower.size() >= 5 && lower.compare(lower.size() - 5, 5, ".jpeg") == 0)) {
-          image.mimeType = "image/jpeg";
-        }
-        if (lower.size() >= 5 && lower.compare(lower.size() - 5, 5, ".webp") == 0) image.mimeType = "image/webp";
-        if (lower.size() >= 5 && lower.compare(lower.size() - 5, 5, ".ktx2") == 0) image.mimeType = "image/ktx2";
-      }
+      if (image.mimeType.empty()) image.mimeType = ImageMimeType(asset->image_bytes[i], image.uri);
     }
   }
   return asset;
@@ -293,13 +343,13 @@ draco::Status WriteAsset(gltf_model::Model *model, const std::string &path) {
   // The binary data: GLB's BIN chunk, or <name>.bin beside the .gltf (tinygltf's stream writer would
   // embed it as base64, so it is held out while the JSON is written).
   const bool with_bin = !glb && !model->buffers.empty();
-  std::string bin_name;
-  if (!model->buffers.empty()) model->buffers[0].uri.clear();  // GLB: the BIN chunk
-  if (with_bin) {
-    const size_t slash = path.find_last_of('/');
-    bin_name = path.substr(slash == std::string::npos ? 0 : slash + 1);
-    bin_name = bin_name.substr(0, bin_name.size() - 5) + ".bin";
+  const std::string bin_path = with_bin ? BinPathOf(path) : std::string();
+  if (glb && !model->buffers.empty() && model->buffers[0].data.size() > (uint64_t{1} << 32) - (uint64_t{1} << 20)) {
+    return Error(path, "a .glb holds at most 4 GiB (its lengths are 32-bit): write .gltf");
   }
+  // A rename over a directory fails: found before the .bin is replaced.
+  if (IsDirectory(path) || (with_bin && IsDirectory(bin_path))) return Error(path, "a directory is in the way");
+  if (!model->buffers.empty()) model->buffers[0].uri.clear();  // GLB: the BIN chunk
   std::vector<unsigned char> bin;
   if (with_bin) bin.swap(model->buffers[0].data);
   std::ostringstream out;
@@ -316,27 +366,28 @@ draco::Status WriteAsset(gltf_model::Model *model, const std::string &path) {
   if (with_bin) {
     Json json = Json::parse(text, nullptr, false);
     if (json.is_discarded() || !json.contains("buffers")) return Error(path, "tinygltf wrote JSON that does not parse");
-    json["buffers"][0]["uri"] = bin_name;
+    const size_t slash = bin_path.find_last_of('/');
+    json["buffers"][0]["uri"] = UriEncode(bin_path.substr(slash == std::string::npos ? 0 : slash + 1));
     json["buffers"][0]["byteLength"] = model->buffers[0].data.size();
     text = json.dump(2) + "\n";
   }
-  const std::string bin_path = FolderOf(path) + bin_name;
-  const auto &data = with_bin ? model->buffers[0].data : bin;
-  if (with_bin && !WriteTemporary(bin_path, reinterpret_cast<const char *>(data.data()), data.size())) {
+  const std::string temp = TemporaryPath(path), bin_temp = with_bin ? TemporaryPath(bin_path) : std::string();
+  const auto &data = model->buffers.empty() ? bin : model->buffers[0].data;
+  if (with_bin && !WriteTemporary(bin_temp, reinterpret_cast<const char *>(data.data()), data.size())) {
     return Error(bin_path, "cannot write");
   }
-  if (!WriteTemporary(path, text.data(), text.size())) {
-    if (with_bin) std::remove((bin_path + ".partial").c_str());
+  if (!WriteTemporary(temp, text.data(), text.size())) {
+    if (with_bin) std::remove(bin_temp.c_str());
     return Error(path, "cannot write");
   }
-  if (with_bin && std::rename((bin_path + ".partial").c_str(), bin_path.c_str()) != 0) {
-    std::remove((bin_path + ".partial").c_str());
-    std::remove((path + ".partial").c_str());
+  if (with_bin && std::rename(bin_temp.c_str(), bin_path.c_str()) != 0) {
+    std::remove(bin_temp.c_str());
+    std::remove(temp.c_str());
     return Error(bin_path, "cannot write");
   }
-  if (std::rename((path + ".partial").c_str(), path.c_str()) != 0) {
-    std::remove((path + ".partial").c_str());
-    return Error(path, "cannot write");
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    std::remove(temp.c_str());
+    return Error(path, "cannot write (" + std::string(with_bin ? "its .bin was written" : "nothing was written") + ")");
   }
   return draco::OkStatus();
 }

@@ -48,6 +48,11 @@ draco::Status WriteAsset(gltf_model::Model *model, const std::string &path);  //
 
 // Whether the path names a .glb (else .gltf is assumed; anything else is refused by WriteAsset).
 bool IsGlbPath(const std::string &path);
+// The .bin WriteAsset writes beside a .gltf: the path with .bin in place of .gltf.
+std::string BinPathOf(const std::string &gltf_path);
+// An image's MIME type from its first bytes (PNG, JPEG, WebP, KTX2), else from its name's extension; ""
+// when neither tells.
+std::string ImageMimeType(const std::vector<unsigned char> &bytes, const std::string &name);
 
 }  // namespace gltf
 }  // namespace draco_iwavelet

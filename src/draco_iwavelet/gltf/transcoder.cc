@@ -43,7 +43,17 @@ draco::StatusOr<std::pair<const uint8_t *, size_t>> ViewBytes(const Model &model
   return std::make_pair(data.data() + view.byteOffset, view.byteLength);
 }
 
-draco::Status MapAttributes(const std::map<std::string, int> &map, PrimitiveMesh *source, const std::string &where) {
+// The extension's attributes as the mesh's semantics and ids, POSITION first. The ids must be distinct and
+// the semantics the primitive's own.
+draco::Status MapAttributes(const std::map<std::string, int> &map, const Primitive &primitive, PrimitiveMesh *source,
+                            const std::string &where) {
+  std::set<int> ids;
+  for (const auto &a : map) {
+    if (!ids.insert(a.second).second) return Error(where + ": two attributes have the id " + std::to_string(a.second));
+    if (primitive.attributes.count(a.first) == 0) {
+      return Error(where + ": " + a.first + " is not one of the primitive's attributes");
+    }
+  }
   for (const auto &a : map) {
     if (source->mesh->GetAttributeByUniqueId(static_cast<uint32_t>(a.second)) == nullptr) {
       return Error(where + ": the stream has no attribute " + std::to_string(a.second) + " for " + a.first);
@@ -89,7 +99,7 @@ draco::Status CheckAgainstStream(const WaveletExtension &extension, const uint8_
   return draco::OkStatus();
 }
 
-// A copy of a decoded mesh whose named attributes have the Draco types of their semantics.
+// A copy of a decoded mesh with the attributes the extension names, of the Draco types of their semantics.
 draco::StatusOr<std::unique_ptr<draco::Mesh>> WithSemanticTypes(const draco::Mesh &decoded,
                                                                 const std::map<std::string, int> &attributes,
                                                                 const std::string &at) {
@@ -99,6 +109,9 @@ draco::StatusOr<std::unique_ptr<draco::Mesh>> WithSemanticTypes(const draco::Mes
   for (draco::FaceIndex f(0); f < decoded.num_faces(); ++f) out->SetFace(f, decoded.face(f));
   for (int i = 0; i < decoded.num_attributes(); ++i) {
     const draco::PointAttribute &in = *decoded.attribute(i);
+    bool named = false;
+    for (const auto &a : attributes) named = named || static_cast<uint32_t>(a.second) == in.unique_id();
+    if (!named) continue;  // a stream attribute no semantic names is no attribute of the primitive
     auto copy = std::make_unique<draco::PointAttribute>();
     copy->CopyFrom(in);
     for (const auto &a : attributes) {
@@ -130,7 +143,7 @@ draco::StatusOr<PrimitiveMesh> DecodeCompressedPrimitive(const Model &model, con
     int view = -1;
     if (wavelet->second.IsObject() && wavelet->second.Has("bufferView") &&
         wavelet->second.Get("bufferView").IsNumber()) {
-      view = wavelet->second.Get("bufferView").GetNumberAsInt();
+      view = ValueIndex(wavelet->second.Get("bufferView"));
     }
     DRACO_ASSIGN_OR_RETURN(const auto bytes, ViewBytes(model, view, at));
     DRACO_ASSIGN_OR_RETURN(const WaveletExtension extension, ParseWaveletExtension(wavelet->second, bytes.second, at));
@@ -143,7 +156,10 @@ draco::StatusOr<PrimitiveMesh> DecodeCompressedPrimitive(const Model &model, con
                                               extension.levels[static_cast<size_t>(max_level)].byte_length);
     if (!decoded.ok()) return Error(at + ": the stream does not decode: " + decoded.status().error_msg_string());
     source.mesh = std::move(decoded).value();
-    DRACO_RETURN_IF_ERROR(MapAttributes(extension.attributes, &source, at));
+    if (extension.attributes.size() != primitive.attributes.size()) {
+      return Error(at + ": the primitive has attributes the extension does not name");
+    }
+    DRACO_RETURN_IF_ERROR(MapAttributes(extension.attributes, primitive, &source, at));
     DRACO_RETURN_IF_ERROR(
         CheckAgainstStream(extension, bytes.first, bytes.second, decoder.last_info().level, *source.mesh, at));
     return source;
@@ -162,7 +178,7 @@ draco::StatusOr<PrimitiveMesh> DecodeCompressedPrimitive(const Model &model, con
     if (!decoded.ok()) return Error(at + ": the stream does not decode: " + decoded.status().error_msg_string());
     // Draco 1.5.5 writes TANGENT, JOINTS and WEIGHTS as GENERIC: their semantics give the types back.
     DRACO_ASSIGN_OR_RETURN(source.mesh, WithSemanticTypes(*decoded.value(), attributes, at));
-    DRACO_RETURN_IF_ERROR(MapAttributes(attributes, &source, at));
+    DRACO_RETURN_IF_ERROR(MapAttributes(attributes, primitive, &source, at));
     return source;
   }
   *found = false;
@@ -273,19 +289,36 @@ struct Result {
 };
 
 std::string PrimitiveKey(const Primitive &primitive) {
+  // Every name length-prefixed: semantics may hold any character.
   std::string key = std::to_string(primitive.mode) + "/" + std::to_string(primitive.indices);
-  for (const auto &a : primitive.attributes) key += "/" + a.first + "=" + std::to_string(a.second);
+  const auto add = [&](const std::string &name, int index) {
+    key += "/" + std::to_string(name.size()) + ":" + name + "=" + std::to_string(index);
+  };
+  for (const auto &a : primitive.attributes) add(a.first, a.second);
   for (const auto &target : primitive.targets) {  // such primitives pass through, but must not share
     key += "/target";
-    for (const auto &a : target) key += "/" + a.first + "=" + std::to_string(a.second);
+    for (const auto &a : target) add(a.first, a.second);
   }
   for (const char *name : {kWaveletExtension, kDracoExtension}) {
     const auto it = primitive.extensions.find(name);
     if (it != primitive.extensions.end() && it->second.IsObject() && it->second.Has("bufferView")) {
-      key += std::string("/") + name + "=" + std::to_string(it->second.Get("bufferView").GetNumberAsInt());
+      add(name, ValueIndex(it->second.Get("bufferView")));
     }
   }
   return key;
+}
+
+// A primitive with KHR_draco_mesh_compression (and not this extension) with attributes its stream lacks.
+bool HasUncompressedDracoAttributes(const Primitive &primitive) {
+  if (primitive.extensions.count(kWaveletExtension) != 0) return false;
+  const auto it = primitive.extensions.find(kDracoExtension);
+  if (it == primitive.extensions.end() || !it->second.IsObject() || !it->second.Has("attributes")) return false;
+  const Value &map = it->second.Get("attributes");
+  if (!map.IsObject()) return false;
+  for (const auto &a : primitive.attributes) {
+    if (!map.Has(a.first)) return true;
+  }
+  return false;
 }
 
 // Drops the attributes of types the options drop (negative bits), noting each.
@@ -462,10 +495,12 @@ draco::StatusOr<Result> CodePrimitive(Model *model, PrimitiveMesh source, const 
 // Whether every extension the asset uses is one whose references to accessors and bufferViews are known
 // here (so that unreferenced ones can be left out and the rest renumbered).
 bool ReferencesKnown(const Model &model, std::string *unknown) {
+  // KHR_ extensions reference accessors and bufferViews only where this file handles them
+  // (KHR_draco_mesh_compression); EXT_mesh_gpu_instancing's accessors are remapped.
   for (const std::string &name : model.extensionsUsed) {
     if (StartsWith(name, "KHR_") || name == kWaveletExtension || name == "EXT_mesh_gpu_instancing" ||
-        name == "EXT_texture_webp" || name == "EXT_texture_avif" || name == "EXT_lights_image_based") {
-      if (name != "EXT_lights_image_based") continue;
+        name == "EXT_texture_webp" || name == "EXT_texture_avif") {
+      continue;
     }
     *unknown = name;
     return false;
@@ -477,6 +512,13 @@ void SetViewOf(Value *extension, int view) {
   Value::Object object = extension->Get<Value::Object>();
   object["bufferView"] = Value(view);
   *extension = Value(std::move(object));
+}
+
+// The bytes of every buffer of the model together.
+uint64_t BufferBytes(const Model &model) {
+  uint64_t bytes = 0;
+  for (const auto &buffer : model.buffers) bytes += buffer.data.size();
+  return bytes;
 }
 
 // glTF allows byteStride only on bufferViews of vertex attributes; some assets give one to the views of
@@ -492,6 +534,8 @@ draco::Status UnstrideNonVertexAccessors(Model *model, TranscodeReport *report) 
     }
   }
   size_t fixed = 0;
+  uint64_t copied = 0;
+  const uint64_t budget = 2 * BufferBytes(*model) + (uint64_t{1} << 20);
   for (const int index : indices) {
     if (index < 0 || static_cast<size_t>(index) >= model->accessors.size()) continue;
     gltf_model::Accessor &accessor = model->accessors[static_cast<size_t>(index)];
@@ -512,6 +556,8 @@ draco::Status UnstrideNonVertexAccessors(Model *model, TranscodeReport *report) 
                                bytes.second - accessor.byteOffset < element)) {
       return Error("accessor " + std::to_string(index) + ": its elements lie outside its bufferView");
     }
+    copied += element * accessor.count;
+    if (copied > budget) return Error("accessors share strided bufferViews beyond twice the buffers' bytes");
     std::vector<uint8_t> packed(element * accessor.count);
     for (size_t i = 0; i < accessor.count; ++i) {
       std::memcpy(&packed[element * i], bytes.first + accessor.byteOffset + stride * i, element);
@@ -571,7 +617,7 @@ draco::Status RebuildBuffers(Model *model, TranscodeReport *report) {
     for (auto &node : model->nodes) {
       if (Value *ext = instancing(node)) {
         const Value &attributes = ext->Get("attributes");
-        for (const std::string &key : attributes.Keys()) use_accessor(attributes.Get(key).GetNumberAsInt());
+        for (const std::string &key : attributes.Keys()) use_accessor(ValueIndex(attributes.Get(key)));
       }
     }
   }
@@ -608,7 +654,7 @@ draco::Status RebuildBuffers(Model *model, TranscodeReport *report) {
       Value::Object object = ext->Get<Value::Object>();
       Value::Object attributes = object["attributes"].Get<Value::Object>();
       for (auto &a : attributes) {
-        int index = a.second.GetNumberAsInt();
+        int index = ValueIndex(a.second);
         remap_accessor(&index);
         a.second = Value(index);
       }
@@ -642,16 +688,23 @@ draco::Status RebuildBuffers(Model *model, TranscodeReport *report) {
   for (auto &mesh : model->meshes) {
     for (auto &primitive : mesh.primitives) {
       for (const char *name : {kWaveletExtension, kDracoExtension}) {
-        if (Value *ext = extension_view(primitive, name)) use_view(ext->Get("bufferView").GetNumberAsInt());
+        if (Value *ext = extension_view(primitive, name)) use_view(ValueIndex(ext->Get("bufferView")));
       }
     }
   }
   if (!bad.empty()) return Error("the asset is not valid glTF: " + bad);
+  // Views may overlap; each is copied on its own, so many views over the same bytes would multiply them.
+  const uint64_t budget = 2 * BufferBytes(*model) + (uint64_t{1} << 20);
   std::vector<unsigned char> packed;
   std::vector<gltf_model::BufferView> views;
   for (size_t i = 0; i < num_views; ++i) {
     if (view_map[i] < 0) continue;
     DRACO_ASSIGN_OR_RETURN(const auto bytes, ViewBytes(*model, static_cast<int>(i), "the asset"));
+    if (packed.size() + bytes.second > budget) {
+      return Error(
+          "the asset's bufferViews overlap so much that copying them would take more than twice its "
+          "buffers' bytes");
+    }
     while (packed.size() % 4 != 0) packed.push_back(0);
     gltf_model::BufferView view = std::move(model->bufferViews[i]);
     view.buffer = 0;
@@ -677,7 +730,7 @@ draco::Status RebuildBuffers(Model *model, TranscodeReport *report) {
     for (auto &primitive : mesh.primitives) {
       for (const char *name : {kWaveletExtension, kDracoExtension}) {
         if (Value *ext = extension_view(primitive, name)) {
-          int index = ext->Get("bufferView").GetNumberAsInt();
+          int index = ValueIndex(ext->Get("bufferView"));
           remap_view(&index);
           SetViewOf(ext, index);
         }
@@ -703,12 +756,6 @@ void SetExtensionUse(Model *model, const std::string &name, bool used, bool requ
   };
   set(&model->extensionsUsed, used);
   set(&model->extensionsRequired, required);
-}
-
-std::string MimeTypeOf(const std::vector<unsigned char> &bytes) {
-  if (bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG", 4) == 0) return "image/png";
-  if (bytes.size() >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff) return "image/jpeg";
-  return "";
 }
 
 }  // namespace
@@ -740,6 +787,13 @@ draco::Status Transcode(Asset *asset, const TranscodeOptions &options, Transcode
       const std::string key = PrimitiveKey(primitive);
       auto found = done.find(key);
       if (found == done.end()) {
+        if (HasUncompressedDracoAttributes(primitive)) {
+          // KHR_draco_mesh_compression lets a primitive keep attributes outside its stream, in the decoded
+          // vertex order; the codec would reorder them.
+          entry.message = "KHR_draco_mesh_compression with attributes outside its stream: kept as it is";
+          report->primitives.push_back(entry);
+          continue;
+        }
         bool compressed = false;
         DRACO_ASSIGN_OR_RETURN(PrimitiveMesh source,
                                DecodeCompressedPrimitive(model, primitive, where, &compressed,
@@ -801,8 +855,12 @@ draco::Status Transcode(Asset *asset, const TranscodeOptions &options, Transcode
     const std::vector<unsigned char> &bytes = asset->image_bytes[i];
     if (image.bufferView >= 0 || bytes.empty()) continue;
     image.bufferView = AppendView(&model, bytes.data(), bytes.size(), 0, 0);
-    if (image.mimeType.empty()) image.mimeType = MimeTypeOf(bytes);
-    if (image.mimeType.empty()) return Error("image " + std::to_string(i) + ": neither PNG nor JPEG, and no mimeType");
+    // The bytes tell, whatever the name or the asset said (a .png holding a JPEG is not rare).
+    const std::string sniffed = ImageMimeType(bytes, "");
+    if (!sniffed.empty()) image.mimeType = sniffed;
+    if (image.mimeType.empty()) {
+      return Error("image " + std::to_string(i) + ": not PNG, JPEG, WebP or KTX2 by its bytes, and no mimeType");
+    }
     image.uri.clear();
   }
   asset->image_bytes.assign(model.images.size(), {});

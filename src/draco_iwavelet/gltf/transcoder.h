@@ -71,8 +71,9 @@ struct TranscodeReport {
 };
 
 // Transcodes the asset in place. Fails, with a message naming the mesh and primitive, on an option out of
-// range, an asset that uses EXT_meshopt_compression (decompress it first), a compressed primitive whose
-// stream does not decode, or data outside its buffer.
+// range, an asset that uses EXT_ or KHR_meshopt_compression (decompress it first), a compressed primitive
+// whose stream does not decode or whose extension disagrees with it, a reference to an object that does
+// not exist, bufferViews that overlap beyond twice the buffers' bytes, or data outside its buffer.
 draco::Status Transcode(Asset *asset, const TranscodeOptions &options, TranscodeReport *report);
 
 // The mesh of a primitive compressed with IWAVELET_mesh_compression (up to max_level, -1: all; the

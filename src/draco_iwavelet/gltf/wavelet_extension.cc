@@ -49,6 +49,13 @@ draco::Status ReadAttributes(const Value &object, const std::string &where, std:
 
 }  // namespace
 
+int ValueIndex(const Value &value) {
+  if (!value.IsNumber()) return -2;
+  const double d = value.GetNumberAsDouble();
+  if (!(d >= 0) || d > 2147483647.0 || std::floor(d) != d) return -2;
+  return static_cast<int>(d);
+}
+
 Value ToValue(const WaveletExtension &extension) {
   Value::Object object;
   object["bufferView"] = Value(extension.buffer_view);

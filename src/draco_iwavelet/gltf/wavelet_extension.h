@@ -32,6 +32,10 @@ struct WaveletExtension {
 
 gltf_model::Value ToValue(const WaveletExtension &extension);
 
+// An index property's value (a bufferView, an accessor): the integer, or -2 when it is not a whole number
+// from 0 to 2^31 - 1 (a string, 1e30, 2.5: hostile input reads as no index instead of undefined behaviour).
+int ValueIndex(const gltf_model::Value &value);
+
 // Checks what the specification requires of the object alone (types, ranges, levels contiguous from 0 and
 // ending at buffer_view_length); `where` names it in messages.
 draco::StatusOr<WaveletExtension> ParseWaveletExtension(const gltf_model::Value &value, uint64_t buffer_view_length,
