@@ -1938,6 +1938,64 @@ TEST(GltfBadInput, WriteAssetRefusesOtherExtensionsAndLeavesNothing) {
   EXPECT_TRUE(fs::is_empty(dir.path()));
 }
 
+TEST(GltfBadInput, OverlappingViewsDoNotMultiplyTheirBytes) {
+  // Many bufferViews over the same bytes, each kept (an unknown extension keeps every view): copying each
+  // would take their number times the buffer; the transcoder refuses past twice the buffers' bytes.
+  TempDir dir;
+  Model model = testdata::MixedAsset(testdata::FixtureOptions());
+  model.extensionsUsed.push_back("EXT_foo_bar");
+  const gltf_model::BufferView whole = [&] {
+    gltf_model::BufferView v;
+    v.buffer = 0;
+    v.byteOffset = 0;
+    v.byteLength = model.buffers[0].data.size();
+    return v;
+  }();
+  const size_t copies = 4 * ((size_t{3} << 20) / model.buffers[0].data.size() + 1);
+  for (size_t i = 0; i < copies; ++i) model.bufferViews.push_back(whole);
+  auto asset = WriteAndRead(model, dir.File("overlap.glb"));
+  ASSERT_NE(asset, nullptr);
+  TranscodeReport report;
+  const draco::Status status = Transcode(asset.get(), TranscodeOptions(), &report);
+  EXPECT_FALSE(status.ok());
+  EXPECT_TRUE(HasSubstring(status.error_msg_string(), "overlap")) << status.error_msg_string();
+}
+
+TEST(GltfBadInput, IndicesThatAreNotWholeNumbersAreRefused) {
+  // A compressed primitive's bufferView given as 1e30 (undefined behaviour as an int cast) and as a string.
+  TempDir dir;
+  const Model model = testdata::MixedAsset(testdata::FixtureOptions());
+  auto input = WriteAndRead(model, dir.File("in.glb"));
+  ASSERT_NE(input, nullptr);
+  TranscodeReport report;
+  ASSERT_TRUE(Transcode(input.get(), TranscodeOptions(), &report).ok());
+  for (const Value &bad : {Value(1e30), Value(std::string("3")), Value(2.5)}) {
+    Asset damaged = *input;
+    Primitive &primitive = damaged.model.meshes[testdata::kSphere].primitives[0];
+    Value::Object object = primitive.extensions.at(kWaveletExtension).Get<Value::Object>();
+    object["bufferView"] = bad;
+    primitive.extensions[kWaveletExtension] = Value(std::move(object));
+    TranscodeOptions decode;
+    decode.output = Output::kPlain;
+    const draco::Status status = Transcode(&damaged, decode, &report);
+    EXPECT_FALSE(status.ok());
+  }
+}
+
+TEST(GltfAssets, TheBinsUriIsPercentEncoded) {
+  // The .bin beside "a%41 b#.gltf" is "a%41 b#.bin", its URI "a%2541%20b%23.bin": the output reads back.
+  TempDir dir;
+  Model model = testdata::MixedAsset(testdata::FixtureOptions());
+  const std::string path = dir.File("a%41 b#.gltf");
+  auto read = WriteAndRead(model, path);
+  ASSERT_NE(read, nullptr);
+  EXPECT_TRUE(Exists(dir.File("a%41 b#.bin")));
+  EXPECT_EQ(read->model.buffers.size(), 1u);
+  EXPECT_EQ(read->model.buffers[0].data, model.buffers[0].data);
+  const std::vector<uint8_t> json = ReadBytes(path);
+  EXPECT_TRUE(HasSubstring(std::string(json.begin(), json.end()), "a%2541%20b%23.bin"));
+}
+
 // ---------------------------------------------------------------------------------------------------------
 // Draco's own glTF reader on the outputs.
 
