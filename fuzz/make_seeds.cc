@@ -432,24 +432,6 @@ gltf_model::Model ExtrasModel(bool glb) {
   return b.model;
 }
 
-// A Draco attribute's glTF component type.
-int ComponentType(draco::DataType type) {
-  switch (type) {
-    case draco::DT_INT8:
-      return TINYGLTF_COMPONENT_TYPE_BYTE;
-    case draco::DT_UINT8:
-      return TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-    case draco::DT_INT16:
-      return TINYGLTF_COMPONENT_TYPE_SHORT;
-    case draco::DT_UINT16:
-      return TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-    case draco::DT_UINT32:
-      return TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-    default:
-      return TINYGLTF_COMPONENT_TYPE_FLOAT;
-  }
-}
-
 // The sphere as a KHR_draco_mesh_compression primitive (draco::Encoder at cl 7, qp 11, qn 8, qt 10; with
 // NORMAL and TEXCOORD_0 when with_attributes), its accessors without data, as draco_transcoder writes them.
 gltf_model::Model DracoModel(int subdivisions, bool with_attributes) {
@@ -508,8 +490,8 @@ gltf_model::Model DracoModel(int subdivisions, bool with_attributes) {
         }
       }
     }
-    attributes[id.first] =
-        b.Accessor(-1, 0, ComponentType(a->data_type()), a->num_components(), out.num_points(), false, min, max);
+    attributes[id.first] = b.Accessor(-1, 0, draco_iwavelet::gltf::GltfComponentType(a->data_type()),
+                                      a->num_components(), out.num_points(), false, min, max);
   }
   const int indices =
       b.Accessor(-1, 0, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_SCALAR, 3 * out.num_faces());

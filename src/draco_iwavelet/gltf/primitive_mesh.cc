@@ -34,24 +34,6 @@ draco::DataType DataTypeOf(int component_type) {
       return draco::DT_INVALID;
   }
 }
-int ComponentTypeOf(draco::DataType type) {
-  switch (type) {
-    case draco::DT_INT8:
-      return TINYGLTF_COMPONENT_TYPE_BYTE;
-    case draco::DT_UINT8:
-      return TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-    case draco::DT_INT16:
-      return TINYGLTF_COMPONENT_TYPE_SHORT;
-    case draco::DT_UINT16:
-      return TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-    case draco::DT_UINT32:
-      return TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-    case draco::DT_FLOAT32:
-      return TINYGLTF_COMPONENT_TYPE_FLOAT;
-    default:
-      return 0;
-  }
-}
 
 // Where an accessor's elements are: checked against its bufferView and buffer (an accessor without one,
 // all zeros in glTF, is refused: WhyNotCompressible passes such primitives through).
@@ -148,6 +130,25 @@ double ComponentValue(const uint8_t *p, draco::DataType type) {
 }
 
 }  // namespace
+
+int GltfComponentType(draco::DataType type) {
+  switch (type) {
+    case draco::DT_INT8:
+      return TINYGLTF_COMPONENT_TYPE_BYTE;
+    case draco::DT_UINT8:
+      return TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    case draco::DT_INT16:
+      return TINYGLTF_COMPONENT_TYPE_SHORT;
+    case draco::DT_UINT16:
+      return TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    case draco::DT_UINT32:
+      return TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    case draco::DT_FLOAT32:
+      return TINYGLTF_COMPONENT_TYPE_FLOAT;
+    default:
+      return 0;
+  }
+}
 
 GeometryAttribute::Type SemanticType(const std::string &semantic) {
   const auto starts = [&](const char *prefix) { return semantic.rfind(prefix, 0) == 0; };
@@ -307,7 +308,7 @@ draco::StatusOr<MeshAccessors> MeshAccessorData(const draco::Mesh &mesh, const s
     if (attribute == nullptr)
       return Error(semantics[a] + ": the decoded mesh has no attribute " + std::to_string(unique_ids[a]));
     AccessorData data;
-    data.component_type = ComponentTypeOf(attribute->data_type());
+    data.component_type = GltfComponentType(attribute->data_type());
     const int components = attribute->num_components();
     if (data.component_type == 0 || components < 1 || components > 4) {
       return Error(semantics[a] + ": decoded as a type glTF vertex data cannot have");

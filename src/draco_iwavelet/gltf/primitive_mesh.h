@@ -24,6 +24,8 @@ namespace gltf {
 
 // The Draco attribute type of a glTF attribute semantic.
 draco::GeometryAttribute::Type SemanticType(const std::string &semantic);
+// The glTF component type (TINYGLTF_COMPONENT_TYPE_*) of a Draco data type; 0 for those glTF has not.
+int GltfComponentType(draco::DataType type);
 
 // "" when the transcoder can compress the primitive; else why not, for the message that it passes through
 // untouched: not triangles (POINTS, LINES*), morph targets, no POSITION, a sparse or matrix attribute, an
