@@ -27,6 +27,7 @@
 // input runs well under libFuzzer's -timeout of tools/fuzz.sh (1 s) under ASan.
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -108,8 +109,12 @@ void CheckAccessor(const gltf_model::Model &model, int index, uint64_t count, bo
   }
 }
 
-void CheckExtensionsLeft(const gltf_model::Primitive &primitive, bool wavelet_allowed, const std::string &where) {
-  FUZZ_CHECK_MSG(primitive.extensions.count(gltf::kDracoExtension) == 0, where + " keeps KHR_draco_mesh_compression");
+// passed_through: the report says the primitive was kept as it was (a KHR_draco primitive with attributes
+// outside its stream keeps its extension).
+void CheckExtensionsLeft(const gltf_model::Primitive &primitive, bool wavelet_allowed, bool passed_through,
+                         const std::string &where) {
+  FUZZ_CHECK_MSG(passed_through || primitive.extensions.count(gltf::kDracoExtension) == 0,
+                 where + " keeps KHR_draco_mesh_compression");
   if (!wavelet_allowed) {
     FUZZ_CHECK_MSG(primitive.extensions.count(gltf::kWaveletExtension) == 0,
                    where + " keeps IWAVELET_mesh_compression after --decode");
@@ -174,12 +179,12 @@ void CheckCompressed(const gltf_model::Model &model, const gltf_model::Primitive
 void CheckTranscoded(const gltf_model::Model &model, const gltf::TranscodeReport &report, gltf::Output output) {
   CheckBuffers(model);
   const bool wavelet = output == gltf::Output::kWavelet;
-  std::set<std::pair<int, int>> reported;
+  std::map<std::pair<int, int>, const gltf::PrimitiveReport *> reported;
   for (const gltf::PrimitiveReport &entry : report.primitives) {
     FUZZ_CHECK(entry.mesh >= 0 && static_cast<size_t>(entry.mesh) < model.meshes.size());
     const auto &primitives = model.meshes[static_cast<size_t>(entry.mesh)].primitives;
     FUZZ_CHECK(entry.primitive >= 0 && static_cast<size_t>(entry.primitive) < primitives.size());
-    FUZZ_CHECK(reported.insert({entry.mesh, entry.primitive}).second);
+    FUZZ_CHECK(reported.emplace(std::make_pair(entry.mesh, entry.primitive), &entry).second);
     const gltf_model::Primitive &primitive = primitives[static_cast<size_t>(entry.primitive)];
     const std::string where = Where(static_cast<size_t>(entry.mesh), static_cast<size_t>(entry.primitive));
     FUZZ_CHECK_MSG(entry.compressed == (primitive.extensions.count(gltf::kWaveletExtension) != 0),
@@ -200,8 +205,9 @@ void CheckTranscoded(const gltf_model::Model &model, const gltf::TranscodeReport
   for (size_t m = 0; m < model.meshes.size(); ++m) {
     for (size_t p = 0; p < model.meshes[m].primitives.size(); ++p) {
       const gltf_model::Primitive &primitive = model.meshes[m].primitives[p];
-      FUZZ_CHECK_MSG(reported.count({static_cast<int>(m), static_cast<int>(p)}) == 1, Where(m, p) + " not reported");
-      CheckExtensionsLeft(primitive, wavelet, Where(m, p));
+      const auto entry = reported.find({static_cast<int>(m), static_cast<int>(p)});
+      FUZZ_CHECK_MSG(entry != reported.end(), Where(m, p) + " not reported");
+      CheckExtensionsLeft(primitive, wavelet, !entry->second->transcoded, Where(m, p));
     }
   }
 }
