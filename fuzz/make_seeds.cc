@@ -36,6 +36,7 @@
 #include "draco_iwavelet/iwavelet_tuning.h"
 #include "testdata/attribute_meshes.h"
 #include "testdata/generators.h"
+#include "testdata/gltf_assets.h"
 #include "third_party/tinygltf/tinygltf_private.h"
 
 namespace {
@@ -158,33 +159,14 @@ struct GltfBuilder {
     model.scenes.push_back(scene);
     model.defaultScene = 0;
   }
+  // Views and accessors as the generated test assets make them.
+  testdata::GltfViews views{&model};
   int View(const void *data, size_t size, size_t stride = 0, int target = 0) {
-    std::vector<unsigned char> &bytes = model.buffers[0].data;
-    while (bytes.size() % 4 != 0) bytes.push_back(0);
-    gltf_model::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = bytes.size();
-    view.byteLength = size;
-    view.byteStride = stride;
-    view.target = target;
-    const auto *p = static_cast<const unsigned char *>(data);
-    bytes.insert(bytes.end(), p, p + size);
-    model.bufferViews.push_back(view);
-    return static_cast<int>(model.bufferViews.size() - 1);
+    return views.View(data, size, stride, target);
   }
   int Accessor(int view, size_t offset, int component_type, int type, size_t count, bool normalized = false,
                std::vector<double> min = {}, std::vector<double> max = {}) {
-    gltf_model::Accessor accessor;
-    accessor.bufferView = view;
-    accessor.byteOffset = offset;
-    accessor.componentType = component_type;
-    accessor.type = type;
-    accessor.count = count;
-    accessor.normalized = normalized;
-    accessor.minValues = std::move(min);
-    accessor.maxValues = std::move(max);
-    model.accessors.push_back(accessor);
-    return static_cast<int>(model.accessors.size() - 1);
+    return views.Accessor(view, offset, component_type, type, count, normalized, std::move(min), std::move(max));
   }
   template <typename T>
   int Data(const std::vector<T> &values, int component_type, int type, size_t count, bool normalized = false,

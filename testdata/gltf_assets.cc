@@ -18,70 +18,6 @@ using gltf_model::Value;
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Appends bufferViews and accessors to a model with one buffer.
-class Builder {
- public:
-  explicit Builder(gltf_model::Model *model) : model_(model) {
-    if (model_->buffers.empty()) model_->buffers.emplace_back();
-  }
-
-  int View(const void *data, size_t size, size_t stride, int target) {
-    std::vector<unsigned char> &bytes = model_->buffers[0].data;
-    while (bytes.size() % 4 != 0) bytes.push_back(0);
-    gltf_model::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = bytes.size();
-    view.byteLength = size;
-    view.byteStride = stride;
-    view.target = target;
-    const auto *p = static_cast<const unsigned char *>(data);
-    bytes.insert(bytes.end(), p, p + size);
-    model_->bufferViews.push_back(view);
-    return static_cast<int>(model_->bufferViews.size() - 1);
-  }
-
-  int Accessor(int view, size_t byte_offset, int component_type, int type, size_t count, bool normalized = false,
-               std::vector<double> min = {}, std::vector<double> max = {}) {
-    gltf_model::Accessor accessor;
-    accessor.bufferView = view;
-    accessor.byteOffset = byte_offset;
-    accessor.componentType = component_type;
-    accessor.type = type;
-    accessor.count = count;
-    accessor.normalized = normalized;
-    accessor.minValues = std::move(min);
-    accessor.maxValues = std::move(max);
-    model_->accessors.push_back(accessor);
-    return static_cast<int>(model_->accessors.size() - 1);
-  }
-
-  // A tightly packed accessor of its own view.
-  template <typename T>
-  int Packed(const std::vector<T> &values, int component_type, int type, int target, bool normalized = false) {
-    const int components = gltf_model::GetNumComponentsInType(static_cast<uint32_t>(type));
-    const int view = View(values.data(), values.size() * sizeof(T), 0, target);
-    return Accessor(view, 0, component_type, type, values.size() / static_cast<size_t>(components), normalized);
-  }
-
-  // A float VEC3 POSITION accessor with its exact bounds.
-  int Positions(const std::vector<float> &xyz, size_t stride_floats = 3, int view = -1, size_t offset = 0) {
-    std::vector<double> min(3, std::numeric_limits<double>::infinity());
-    std::vector<double> max(3, -std::numeric_limits<double>::infinity());
-    const size_t count = xyz.size() / stride_floats;
-    for (size_t i = 0; i < count; ++i) {
-      for (size_t c = 0; c < 3; ++c) {
-        min[c] = std::min<double>(min[c], xyz[stride_floats * i + offset / 4 + c]);
-        max[c] = std::max<double>(max[c], xyz[stride_floats * i + offset / 4 + c]);
-      }
-    }
-    if (view < 0) view = View(xyz.data(), xyz.size() * 4, 0, TINYGLTF_TARGET_ARRAY_BUFFER);
-    return Accessor(view, offset, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, count, false, min, max);
-  }
-
- private:
-  gltf_model::Model *model_;
-};
-
 Value Object(std::initializer_list<std::pair<const std::string, Value>> items) { return Value(Value::Object(items)); }
 
 gltf_model::Primitive Primitive(int mode, int indices, std::map<std::string, int> attributes, int material = -1) {
@@ -121,7 +57,7 @@ gltf_model::Model MixedAsset(const MixedAssetOptions &options) {
   model.asset.version = "2.0";
   model.asset.generator = "draco_iwavelet testdata/gltf_assets.cc";
   model.asset.extras = Object({{"purpose", Value(std::string("transcoder tests"))}});
-  Builder b(&model);
+  GltfViews b(&model);
 
   // The sphere: POSITION and NORMAL interleaved in one view (stride 24), TEXCOORD_0 float, indices u16.
   const IndexedMesh sphere = SubdivideUniformly(Icosahedron(), options.sphere_subdivisions, /*to_sphere=*/true);

@@ -61,24 +61,15 @@ draco::StatusOr<ElementView> ViewOf(const gltf_model::Model &model, int index, c
   view.normalized = accessor.normalized;
   if (accessor.count > std::numeric_limits<uint32_t>::max() / 4) return Error(name + " has too many elements");
   view.count = static_cast<uint32_t>(accessor.count);
-  if (accessor.bufferView < 0 || static_cast<size_t>(accessor.bufferView) >= model.bufferViews.size()) {
-    return Error(name + ": no bufferView");
-  }
-  const gltf_model::BufferView &buffer_view = model.bufferViews[static_cast<size_t>(accessor.bufferView)];
-  if (buffer_view.buffer < 0 || static_cast<size_t>(buffer_view.buffer) >= model.buffers.size()) {
-    return Error(name + ": its bufferView names no buffer");
-  }
-  const std::vector<unsigned char> &data = model.buffers[static_cast<size_t>(buffer_view.buffer)].data;
-  view.stride = buffer_view.byteStride != 0 ? buffer_view.byteStride : view.element;
-  if (buffer_view.byteOffset > data.size() || buffer_view.byteLength > data.size() - buffer_view.byteOffset) {
-    return Error(name + ": its bufferView lies outside its buffer");
-  }
+  if (accessor.bufferView < 0) return Error(name + ": no bufferView");
+  DRACO_ASSIGN_OR_RETURN(const auto bytes, BufferViewBytes(model, accessor.bufferView, name));
+  view.stride = model.bufferViews[static_cast<size_t>(accessor.bufferView)].byteStride;
+  if (view.stride == 0) view.stride = view.element;
   const uint64_t last =
       view.count == 0 ? 0 : uint64_t{accessor.byteOffset} + uint64_t{view.stride} * (view.count - 1) + view.element;
-  if (view.stride < view.element || last > buffer_view.byteLength) {
+  if (view.stride < view.element || last > bytes.second)
     return Error(name + ": its elements lie outside its bufferView");
-  }
-  view.base = data.data() + buffer_view.byteOffset + accessor.byteOffset;
+  view.base = bytes.first + accessor.byteOffset;
   return view;
 }
 
@@ -130,6 +121,22 @@ double ComponentValue(const uint8_t *p, draco::DataType type) {
 }
 
 }  // namespace
+
+draco::StatusOr<std::pair<const uint8_t *, size_t>> BufferViewBytes(const gltf_model::Model &model, int index,
+                                                                    const std::string &where) {
+  if (index < 0 || static_cast<size_t>(index) >= model.bufferViews.size()) {
+    return Error(where + ": bufferView " + std::to_string(index) + " does not exist");
+  }
+  const gltf_model::BufferView &view = model.bufferViews[static_cast<size_t>(index)];
+  if (view.buffer < 0 || static_cast<size_t>(view.buffer) >= model.buffers.size()) {
+    return Error(where + ": bufferView " + std::to_string(index) + " names no buffer");
+  }
+  const std::vector<unsigned char> &data = model.buffers[static_cast<size_t>(view.buffer)].data;
+  if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset) {
+    return Error(where + ": bufferView " + std::to_string(index) + " lies outside its buffer");
+  }
+  return std::make_pair(data.data() + view.byteOffset, view.byteLength);
+}
 
 int GltfComponentType(draco::DataType type) {
   switch (type) {

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "draco/attributes/geometry_attribute.h"
@@ -26,6 +27,10 @@ namespace gltf {
 draco::GeometryAttribute::Type SemanticType(const std::string &semantic);
 // The glTF component type (TINYGLTF_COMPONENT_TYPE_*) of a Draco data type; 0 for those glTF has not.
 int GltfComponentType(draco::DataType type);
+
+// The bytes of a bufferView, checked against its buffer; `where` starts the messages.
+draco::StatusOr<std::pair<const uint8_t *, size_t>> BufferViewBytes(const gltf_model::Model &model, int index,
+                                                                    const std::string &where);
 
 // "" when the transcoder can compress the primitive; else why not, for the message that it passes through
 // untouched: not triangles (POINTS, LINES*), morph targets, no POSITION, a sparse or matrix attribute, an

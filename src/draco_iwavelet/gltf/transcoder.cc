@@ -27,22 +27,6 @@ draco::Status Error(const std::string &message) { return draco::Status(draco::St
 
 bool StartsWith(const std::string &s, const char *prefix) { return s.rfind(prefix, 0) == 0; }
 
-// The bytes of a bufferView, checked against its buffer.
-draco::StatusOr<std::pair<const uint8_t *, size_t>> ViewBytes(const Model &model, int index, const std::string &where) {
-  if (index < 0 || static_cast<size_t>(index) >= model.bufferViews.size()) {
-    return Error(where + ": bufferView " + std::to_string(index) + " does not exist");
-  }
-  const gltf_model::BufferView &view = model.bufferViews[static_cast<size_t>(index)];
-  if (view.buffer < 0 || static_cast<size_t>(view.buffer) >= model.buffers.size()) {
-    return Error(where + ": bufferView " + std::to_string(index) + " names no buffer");
-  }
-  const std::vector<unsigned char> &data = model.buffers[static_cast<size_t>(view.buffer)].data;
-  if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset) {
-    return Error(where + ": bufferView " + std::to_string(index) + " lies outside its buffer");
-  }
-  return std::make_pair(data.data() + view.byteOffset, view.byteLength);
-}
-
 // The extension's attributes as the mesh's semantics and ids, POSITION first. The ids must be distinct and
 // the semantics the primitive's own.
 draco::Status MapAttributes(const std::map<std::string, int> &map, const Primitive &primitive, PrimitiveMesh *source,
@@ -145,7 +129,7 @@ draco::StatusOr<PrimitiveMesh> DecodeCompressedPrimitive(const Model &model, con
         wavelet->second.Get("bufferView").IsNumber()) {
       view = ValueIndex(wavelet->second.Get("bufferView"));
     }
-    DRACO_ASSIGN_OR_RETURN(const auto bytes, ViewBytes(model, view, at));
+    DRACO_ASSIGN_OR_RETURN(const auto bytes, BufferViewBytes(model, view, at));
     DRACO_ASSIGN_OR_RETURN(const WaveletExtension extension, ParseWaveletExtension(wavelet->second, bytes.second, at));
     Decoder decoder;
     decoder.SetMaxLevel(max_level);
@@ -170,7 +154,7 @@ draco::StatusOr<PrimitiveMesh> DecodeCompressedPrimitive(const Model &model, con
     int view = -1;
     std::map<std::string, int> attributes;
     DRACO_RETURN_IF_ERROR(ParseDracoExtension(draco_ext->second, at, &view, &attributes));
-    DRACO_ASSIGN_OR_RETURN(const auto bytes, ViewBytes(model, view, at));
+    DRACO_ASSIGN_OR_RETURN(const auto bytes, BufferViewBytes(model, view, at));
     draco::DecoderBuffer buffer;
     buffer.Init(reinterpret_cast<const char *>(bytes.first), bytes.second);
     draco::Decoder decoder;
@@ -371,7 +355,8 @@ void ZeroUnweightedJoints(const std::vector<std::string> &semantics, MeshAccesso
 
 // Joint weights quantized component by component no longer sum to 1 (the validator's error); in data a
 // plain loader reads (the raw fallback, --decode), float weights are scaled back to a sum of 1, over all
-// WEIGHTS_n sets of the vertex together. The extension's own decode keeps Draco's values.
+// WEIGHTS_n sets of the vertex together. The extension's own decode keeps Draco's values. (Their
+// accessors carry no min/max: only POSITION's are written.)
 void NormalizeWeights(const std::vector<std::string> &semantics, MeshAccessors *accessors, bool *changed) {
   std::vector<AccessorData *> sets;
   for (size_t a = 0; a < semantics.size(); ++a) {
@@ -400,19 +385,6 @@ void NormalizeWeights(const std::vector<std::string> &semantics, MeshAccessors *
         std::memcpy(&w, &set->bytes[4 * (components * i + c)], 4);
         w = static_cast<float>(w / sum);
         std::memcpy(&set->bytes[4 * (components * i + c)], &w, 4);
-      }
-    }
-  }
-  for (AccessorData *set : sets) {
-    const size_t components = set->bytes.size() / 4 / set->count;
-    for (size_t c = 0; c < components; ++c) {
-      set->min[c] = std::numeric_limits<double>::infinity();
-      set->max[c] = -std::numeric_limits<double>::infinity();
-      for (uint32_t i = 0; i < count; ++i) {
-        float w;
-        std::memcpy(&w, &set->bytes[4 * (components * i + c)], 4);
-        set->min[c] = std::min<double>(set->min[c], w);
-        set->max[c] = std::max<double>(set->max[c], w);
       }
     }
   }
@@ -550,7 +522,7 @@ draco::Status UnstrideNonVertexAccessors(Model *model, TranscodeReport *report) 
     if (component <= 0 || components <= 0) continue;
     const size_t element = static_cast<size_t>(component) * static_cast<size_t>(components);
     DRACO_ASSIGN_OR_RETURN(const auto bytes,
-                           ViewBytes(*model, accessor.bufferView, "accessor " + std::to_string(index)));
+                           BufferViewBytes(*model, accessor.bufferView, "accessor " + std::to_string(index)));
     if (accessor.count > 0 && (accessor.byteOffset > bytes.second ||
                                (bytes.second - accessor.byteOffset - element) / stride < accessor.count - 1 ||
                                bytes.second - accessor.byteOffset < element)) {
@@ -699,7 +671,7 @@ draco::Status RebuildBuffers(Model *model, TranscodeReport *report) {
   std::vector<gltf_model::BufferView> views;
   for (size_t i = 0; i < num_views; ++i) {
     if (view_map[i] < 0) continue;
-    DRACO_ASSIGN_OR_RETURN(const auto bytes, ViewBytes(*model, static_cast<int>(i), "the asset"));
+    DRACO_ASSIGN_OR_RETURN(const auto bytes, BufferViewBytes(*model, static_cast<int>(i), "the asset"));
     if (packed.size() + bytes.second > budget) {
       return Error(
           "the asset's bufferViews overlap so much that copying them would take more than twice its "
