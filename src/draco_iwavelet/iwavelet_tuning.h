@@ -22,7 +22,7 @@ struct Encoder::Tuning {
   bool lifting = false;  // the update step of eq. 19-20
   // Levels of more than this many faces are coarsened in parts (0: whole); -1: the encoder's default.
   int64_t part_faces = -1;
-  int format_minor = kFormatVersionMinor;  // 4, 5 or 6 (attributes from 6 on)
+  int format_minor = kFormatVersionMinor;  // 4 to 7 (attributes from 6 on, tangents from texture coordinates 7)
 };
 
 }  // namespace draco_iwavelet

@@ -1,8 +1,10 @@
 #include "draco_iwavelet/attributes/attribute_coder.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
+#include "draco/attributes/geometry_attribute.h"
 #include "draco/compression/attributes/normal_compression_utils.h"
 
 namespace draco_iwavelet {
@@ -11,6 +13,8 @@ namespace {
 draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
 
 constexpr uint32_t kUnset = UINT32_MAX;
+
+__extension__ typedef __int128 Int128;  // the tangent's fixed-point products (GCC and Clang)
 
 // Seam flag contexts: the fine edge lies on a coarse edge that was no seam / was a seam; lies inside a
 // coarse face; lies on a coarse edge its face's parent does not hold (a swap moved it); the base.
@@ -193,6 +197,111 @@ int DihedralClass(const std::array<int32_t, 3> &n1, const std::array<int32_t, 3>
   return 64 * dot * dot >= 63 * l1 * l2 ? 0 : 1;
 }
 
+// floor(a / b) for b > 0, in 128 bits.
+inline Int128 FloorDiv128(Int128 a, Int128 b) {
+  const Int128 q = a / b, r = a % b;
+  return q - (r < 0 ? 1 : 0);
+}
+
+// A finite float as m 2^e with m an integer of at most 24 bits (exact: frexp and ldexp do not round).
+inline void FloatParts(float x, int64_t *m, int *e) {
+  int exponent = 0;
+  const float mantissa = std::frexp(x, &exponent);
+  *m = static_cast<int64_t>(std::ldexp(mantissa, 24));
+  *e = exponent - 24;
+}
+
+// round(num 2^shift / den) for den > 0, or false when it is 2^62 or more in magnitude.
+inline bool RoundScaled(Int128 num, int shift, Int128 den, int64_t *out) {
+  if (num == 0) {
+    *out = 0;
+    return true;
+  }
+  if (shift > 64 || shift < -64) {
+    if (shift < 0) {
+      *out = 0;
+      return true;
+    }
+    return false;
+  }
+  if (shift >= 0) {
+    num *= static_cast<Int128>(1) << shift;  // |num| below 2^56 before: below 2^120
+  } else {
+    den *= static_cast<Int128>(1) << -shift;
+  }
+  const Int128 q = FloorDiv128(2 * num + den, 2 * den);
+  if (q >= (static_cast<Int128>(1) << 62) || q <= -(static_cast<Int128>(1) << 62)) return false;
+  *out = static_cast<int64_t>(q);
+  return true;
+}
+
+// The direction in which a wedge's texture coordinate u grows over the surface (the tangent of glTF and
+// MikkTSpace): per face of the wedge, with e1, e2 its edges from the vertex and (du, dv) the texture
+// coordinates' differences along them, (e1 dv2 - e2 dv1) det / |det| (the exact tangent times the face's
+// area in the texture, det = du1 dv2 - du2 dv1), summed; then made orthogonal to `normal` when given
+// (an integer vector). Differences reduced to 15 bits over the whole wedge (products below 2^32, sums
+// below 2^62 for any wedge of a stream). *area_bits gets the bit length of the wedge's area in the texture
+// (the sum of |det|, in the coded units): small triangles in the texture make a noisier direction, so it
+// is the residuals' context. False when the sum is the null vector.
+bool TextureTangent(const CornerTable &fine, const std::vector<IntPosition> &positions,
+                    const std::vector<uint32_t> &corners, const AttributeSource &uv, const int32_t *normal, int64_t *g,
+                    int *area_bits) {
+  uint64_t area = 0;
+  uint64_t big_p = 0, big_u = 0;
+  for (const uint32_t i : corners) {
+    const CornerIndex c(i);
+    const IntPosition &p = positions[fine.Vertex(c).value()];
+    const int32_t *u = uv.values + size_t{uv.corner_value[i]} * 2;
+    for (const CornerIndex &d : {Next(c), Previous(c)}) {
+      const IntPosition &q = positions[fine.Vertex(d).value()];
+      const int32_t *w = uv.values + size_t{uv.corner_value[d.value()]} * 2;
+      for (int k = 0; k < 3; ++k) big_p |= Abs64(int64_t{q[k]} - p[k]);
+      big_u |= Abs64(int64_t{w[0]} - u[0]) | Abs64(int64_t{w[1]} - u[1]);
+    }
+  }
+  const int shift_p = std::max(0, BitLength(big_p) - 15), shift_u = std::max(0, BitLength(big_u) - 15);
+  g[0] = g[1] = g[2] = 0;
+  for (const uint32_t i : corners) {
+    const CornerIndex c(i), n = Next(c), r = Previous(c);
+    const IntPosition &p = positions[fine.Vertex(c).value()], &pn = positions[fine.Vertex(n).value()],
+                      &pr = positions[fine.Vertex(r).value()];
+    const int32_t *u = uv.values + size_t{uv.corner_value[i]} * 2;
+    const int32_t *un = uv.values + size_t{uv.corner_value[n.value()]} * 2;
+    const int32_t *ur = uv.values + size_t{uv.corner_value[r.value()]} * 2;
+    const int64_t du1 = ShiftTowardZero(int64_t{un[0]} - u[0], shift_u),
+                  dv1 = ShiftTowardZero(int64_t{un[1]} - u[1], shift_u);
+    const int64_t du2 = ShiftTowardZero(int64_t{ur[0]} - u[0], shift_u),
+                  dv2 = ShiftTowardZero(int64_t{ur[1]} - u[1], shift_u);
+    const int64_t det = du1 * dv2 - du2 * dv1;
+    if (det == 0) continue;
+    area += Abs64(det);
+    for (int k = 0; k < 3; ++k) {
+      const int64_t e1 = ShiftTowardZero(int64_t{pn[k]} - p[k], shift_p),
+                    e2 = ShiftTowardZero(int64_t{pr[k]} - p[k], shift_p);
+      const int64_t t = e1 * dv2 - e2 * dv1;
+      g[k] += det > 0 ? t : -t;
+    }
+  }
+  if (normal != nullptr) {
+    // g (n.n) - n (g.n), with g below 2^24 and n below 2^15 in magnitude (products below 2^57).
+    int64_t n[3] = {normal[0], normal[1], normal[2]};
+    const int over_n = BitLength(Abs64(n[0]) | Abs64(n[1]) | Abs64(n[2])) - 15;
+    if (over_n > 0) {
+      for (int k = 0; k < 3; ++k) n[k] = ShiftTowardZero(n[k], over_n);
+    }
+    const int over_g = BitLength(Abs64(g[0]) | Abs64(g[1]) | Abs64(g[2])) - 24;
+    if (over_g > 0) {
+      for (int k = 0; k < 3; ++k) g[k] = ShiftTowardZero(g[k], over_g);
+    }
+    const int64_t nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2], gn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
+    if (nn != 0) {
+      for (int k = 0; k < 3; ++k) g[k] = g[k] * nn - n[k] * gn;
+    }
+  }
+  *area_bits = BitLength(area) + 2 * shift_u;
+  return g[0] != 0 || g[1] != 0 || g[2] != 0;
+}
+
 struct EncodeSide {
   static constexpr bool kDecoding = false;
   EncodeSide(std::vector<uint8_t> *out, const uint32_t *coarse, const uint32_t *fine, const std::vector<int32_t> &v)
@@ -263,6 +372,25 @@ bool OctahedralToVector(const draco::OctahedronToolBox &octahedron, int32_t s, i
 AttributeCoder::AttributeCoder(const AttributeDescriptor &descriptor)
     : descriptor_(descriptor), components_(descriptor.coded_components()) {
   if (descriptor.transform == AttributeTransform::kOctahedron) octahedron_.SetQuantizationBits(descriptor.bits);
+  // A tangent's direction d maps to q_k = (d_k - min_k) (2^bits - 1) / range: in fixed point,
+  // scale = (2^bits - 1) 2^20 / range and offset_k = -min_k (2^bits - 1) 2^20 / range, exactly from the
+  // header's floats (all in integers, so that every decoder agrees).
+  if (descriptor.type == draco::GeometryAttribute::TANGENT && descriptor.uv_reference != 0 &&
+      descriptor.transform == AttributeTransform::kQuantization && descriptor.components >= 3 && descriptor.range > 0) {
+    const int64_t top = (int64_t{1} << descriptor.bits) - 1;
+    int64_t range_m = 0, min_m = 0;
+    int range_e = 0, min_e = 0;
+    FloatParts(descriptor.range, &range_m, &range_e);
+    bool usable = RoundScaled(top, kTangentFixedBits - range_e, range_m, &tangent_scale_) && tangent_scale_ > 0 &&
+                  tangent_scale_ < (int64_t{1} << 52);
+    for (int k = 0; usable && k < 3; ++k) {
+      FloatParts(descriptor.min[k], &min_m, &min_e);
+      usable = RoundScaled(-static_cast<Int128>(min_m) * top, kTangentFixedBits + min_e - range_e, range_m,
+                           &tangent_offset_[k]) &&
+               Abs64(tangent_offset_[k]) < (uint64_t{1} << 60);
+    }
+    if (!usable) tangent_scale_ = 0;
+  }
 }
 
 template <class Side>
@@ -289,12 +417,20 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
   // The chunk's first two bits (direct): how new values are predicted, whichever the encoder found
   // smallest: 0 by the parallelogram and the midpoint, 1 through affine maps of the positions, 2 (texture
   // coordinates: two bounded components) as 1, but a value from the values around it by the shape of its
-  // triangle over a coded edge (the shape prediction in PredictFromNeighbours). 3 is refused.
+  // triangle over a coded edge (the shape prediction in PredictFromNeighbours); 3 (tangents with texture
+  // coordinates, 0.7 on) as 1, but the direction from the texture coordinates and the positions of the
+  // wedge's faces (TextureTangent), orthogonal to the wedge's normal when the tangent names normals.
+  const bool tangent_open = tangent_scale_ != 0 && level.uv.corner_value != nullptr;
   if constexpr (Side::kDecoding) {
     mode_ = static_cast<int>(side->rc.DecodeDirectBits(2));
-    if (mode_ == 3) return false;
+    if (mode_ == 3 && !tangent_open) return false;
   } else {
     side->rc.EncodeDirectBits(static_cast<uint32_t>(mode_), 2);
+  }
+  if (mode_ == 3 && level.normal.corner_value != nullptr &&
+      normal_octahedron_.quantization_bits() != level.normal.bits &&
+      !normal_octahedron_.SetQuantizationBits(level.normal.bits)) {
+    return false;
   }
   const bool affine_mode = mode_ != 0;
   const bool shape = mode_ == 2 && n == 2 && descriptor_.transform == AttributeTransform::kQuantization;
@@ -649,6 +785,35 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         }
         if (equal) value = candidate;
       }
+      if (value == kUnset && mode_ == 3) {
+        int32_t wedge_normal[3];
+        const int32_t *normal_vector = nullptr;
+        if (level.normal.corner_value != nullptr) {
+          const int32_t *st = level.normal.values + size_t{level.normal.corner_value[c0.value()]} * 2;
+          if (!OctahedralToVector(normal_octahedron_, st[0], st[1], wedge_normal)) return false;
+          normal_vector = wedge_normal;
+        }
+        int64_t g[3];
+        int area_bits = 0;
+        if (TextureTangent(fine, positions, wedge_corners_, level.uv, normal_vector, g, &area_bits)) {
+          const int over = BitLength(Abs64(g[0]) | Abs64(g[1]) | Abs64(g[2])) - 28;
+          if (over > 0) {
+            for (int k = 0; k < 3; ++k) g[k] = ShiftTowardZero(g[k], over);
+          }
+          const int64_t length = IntSqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+          if (length > 0) {
+            const Int128 unit = static_cast<Int128>(length) << kTangentFixedBits;
+            for (int k = 0; k < 3; ++k) {
+              prediction[k] = static_cast<int64_t>(FloorDiv128(
+                  2 * (static_cast<Int128>(g[k]) * tangent_scale_ + static_cast<Int128>(tangent_offset_[k]) * length) +
+                      unit,
+                  2 * unit));
+              rounding[k] = 0;
+              value_class[k] = 1 + std::min(area_bits / 2, 15);
+            }
+          }
+        }
+      }
       const bool normal = value == kUnset && descriptor_.transform == AttributeTransform::kOctahedron;
       int32_t predicted_normal[3] = {0, 0, 0};
       if (normal) {
@@ -734,12 +899,14 @@ draco::Status AttributeCoder::Encode(const AttributeLevel &level, const uint32_t
   }
   // Every prediction mode (the third only for texture coordinates), each from the same models; the
   // smallest chunk is kept, with its models.
-  const int modes = components_ == 2 && descriptor_.transform == AttributeTransform::kQuantization ? 3 : 2;
+  int order[3] = {1, 0, 0};  // on a tie the first is kept
+  int modes = 2;
+  if (components_ == 2 && descriptor_.transform == AttributeTransform::kQuantization) order[modes++] = 2;
+  if (tangent_scale_ != 0 && level.uv.corner_value != nullptr) order[modes++] = 3;
   const AttributeCoder start = *this;
   AttributeCoder best = *this;
   std::vector<uint8_t> bytes;
   out->clear();
-  const int order[3] = {1, 0, 2};  // on a tie the first is kept
   for (int m = 0; m < modes; ++m) {
     AttributeCoder coder = start;
     coder.mode_ = order[m];

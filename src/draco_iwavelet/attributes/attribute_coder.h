@@ -1,4 +1,4 @@
-// One attribute through the hierarchy (format 0.6; docs/bitstream.md, "Attribute chunk"). At every level
+// One attribute through the hierarchy (format 0.6 on; docs/bitstream.md, "Attribute chunk"). At every level
 // the attribute's values live on the corners: a vertex has one value per wedge, the fan of its corners
 // between two seam edges (edges whose faces disagree on the value at either end) or boundary edges. A
 // level's chunk holds, range coded (entropy/range_coder.h), after two bits of prediction mode:
@@ -11,7 +11,9 @@
 //     triangle's positions to its values, applied to the new vertex's position (a texture atlas, a colour
 //     gradient is locally affine in the surface; all in integers); then the coarse wedges that did not
 //     keep their value (a seam new at the level), from the values coded around them.
-// Normals are predicted from the geometry of their wedge instead, in the frame of that prediction. The
+// Normals are predicted from the geometry of their wedge instead, in the frame of that prediction;
+// tangents (0.7 on, prediction mode 3) from the direction in which their texture coordinates grow over
+// the wedge's faces, orthogonal to the wedge's normal (both attributes coded before them). The
 // base is coded as one pass, every vertex predicted from the wedges decoded before it. Encoder and decoder
 // run the same template, so they cannot disagree.
 #ifndef DRACO_IWAVELET_ATTRIBUTES_ATTRIBUTE_CODER_H_
@@ -37,6 +39,14 @@ namespace draco_iwavelet {
 // prediction, which needs the vector back.)
 bool OctahedralToVector(const draco::OctahedronToolBox &octahedron, int32_t s, int32_t t, int32_t *v);
 
+// Another attribute's values at the fine level, decoded before this one's (a tangent's texture coordinates
+// and normals): per fine corner the index of its value, and the values.
+struct AttributeSource {
+  const uint32_t *corner_value = nullptr;
+  const int32_t *values = nullptr;
+  int bits = 0;  // normals: their octahedral quantization bits
+};
+
 // What both sides know of a level before its attribute chunks.
 struct AttributeLevel {
   const CornerTable *coarse = nullptr;  // level j - 1; null for the base
@@ -47,6 +57,8 @@ struct AttributeLevel {
   const std::vector<std::array<VertexIndex, 2>> *parents = nullptr;
   // Level j's positions as the decoder has them once the level's positions are decoded.
   const std::vector<IntPosition> *positions = nullptr;
+  // 0.7 on, a tangent's references (AttributeDescriptor::uv_reference, normal_reference): null when none.
+  AttributeSource uv, normal;
 };
 
 // The coder of one attribute, its models carried from the base through every level: one per attribute
@@ -79,11 +91,18 @@ class AttributeCoder {
 
   AttributeDescriptor descriptor_;
   int components_;
-  int mode_ = 1;                               // the prediction mode of the chunk being coded (its first two bits)
-  BitModel seam_models_[kSeamContexts][3][3];  // [context][dihedral class][ends on a coarse seam]
-  BitModel keep_models_[2];                    // a coarse vertex's wedge keeps its value: [the coarse face holds it]
-  BitModel face_value_models_[2];              // a one-corner wedge has another corner's value: [base]
-  BitModel orientation_models_[2];             // texture coordinates by shape: the other side [the guess had a face]
+  int mode_ = 1;  // the prediction mode of the chunk being coded (its first two bits)
+  // Tangents with texture coordinates (mode 3): the map of a unit direction's components to coded
+  // integers, q = round((scale d + offset[k]) / 2^kTangentFixedBits), from the header's quantization;
+  // tangent_scale_ 0 when the mode is not open to the attribute.
+  static constexpr int kTangentFixedBits = 20;
+  int64_t tangent_scale_ = 0;
+  int64_t tangent_offset_[3] = {0, 0, 0};
+  draco::OctahedronToolBox normal_octahedron_;  // the referenced normals' (tangents only)
+  BitModel seam_models_[kSeamContexts][3][3];   // [context][dihedral class][ends on a coarse seam]
+  BitModel keep_models_[2];                     // a coarse vertex's wedge keeps its value: [the coarse face holds it]
+  BitModel face_value_models_[2];               // a one-corner wedge has another corner's value: [base]
+  BitModel orientation_models_[2];              // texture coordinates by shape: the other side [the guess had a face]
   // [component][class][rounding][previous component's residual: 0, +-1, larger]
   Models models_[kMaxComponents][kValueClasses][2][3];
   draco::OctahedronToolBox octahedron_;  // normals only

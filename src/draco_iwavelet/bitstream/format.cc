@@ -17,6 +17,7 @@ draco::StatusOr<FormatFeatures> FeaturesOfVersion(uint8_t major, uint8_t minor) 
   features.rounding_contexts = minor >= 4;
   features.level_frames = minor >= 5;
   features.attributes = minor >= 6;
+  features.attribute_references = minor >= 7;
   return features;
 }
 

@@ -14,8 +14,8 @@ namespace draco_iwavelet {
 
 constexpr char kMagic[4] = {'I', 'W', 'V', 'L'};
 constexpr uint8_t kVersionMajor = 0;
-// The version the encoder writes by default. A decoder reads 0.1 to 0.6.
-constexpr uint8_t kVersionMinor = 6;
+// The version the encoder writes by default. A decoder reads 0.1 to 0.7.
+constexpr uint8_t kVersionMinor = 7;
 constexpr uint8_t kOldestVersionMinor = 1;
 constexpr uint32_t kMaxLevels = 64;
 // No stream has more faces, whatever a decoder's limit: Draco and the corner tables count corners in
@@ -57,6 +57,10 @@ struct FormatFeatures {
   // more chunk with their base values, and each level frame one more chunk per attribute
   // (attributes/attribute_coder.h).
   bool attributes = true;
+  // 0.7 on: a TANGENT attribute's header entry names the texture coordinates and the normals it is
+  // predicted with (attributes earlier in the list), and its chunks may predict the tangent's direction
+  // from them and the level's positions (prediction mode 3, attributes/attribute_coder.h).
+  bool attribute_references = true;
 };
 
 // The features of version major.minor; an error naming the version for one this decoder does not read.

@@ -46,6 +46,10 @@ void WriteHeader(const StreamHeader &header, ByteWriter *out) {
       for (int i = 0; i < a.components; ++i) out->PutF32(a.min[i]);
       out->PutF32(a.range);
     }
+    if (header.version_minor >= 7 && a.type == draco::GeometryAttribute::TANGENT) {
+      out->PutU8(a.uv_reference);
+      out->PutU8(a.normal_reference);
+    }
   }
 }
 
@@ -123,6 +127,23 @@ static draco::Status ReadAttributes(ByteReader *in, StreamHeader *h, StreamError
           return corrupt(i, "an octahedral transform that Draco does not make");
         }
         break;
+    }
+    if (h->features.attribute_references && a.type == draco::GeometryAttribute::TANGENT) {
+      if (!in->GetU8(&a.uv_reference) || !in->GetU8(&a.normal_reference)) return truncated();
+      if (a.uv_reference > i || a.normal_reference > i) return corrupt(i, "a reference to a later attribute");
+      if (a.uv_reference != 0) {
+        const AttributeDescriptor &uv = h->attributes[a.uv_reference - 1];
+        if (uv.type != draco::GeometryAttribute::TEX_COORD || uv.transform != AttributeTransform::kQuantization ||
+            uv.components != 2) {
+          return corrupt(i, "its texture coordinates are not two quantized components");
+        }
+      }
+      if (a.normal_reference != 0) {
+        const AttributeDescriptor &normal = h->attributes[a.normal_reference - 1];
+        if (normal.type != draco::GeometryAttribute::NORMAL || normal.transform != AttributeTransform::kOctahedron) {
+          return corrupt(i, "its normals are not octahedral");
+        }
+      }
     }
   }
   return draco::OkStatus();

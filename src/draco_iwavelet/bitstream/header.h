@@ -37,6 +37,9 @@ struct AttributeDescriptor {
   uint8_t bits = 0;  // kQuantization: 1..30; kOctahedron: 2..30; kNone: 0
   std::array<float, 4> min = {0, 0, 0, 0};
   float range = 0;
+  // 0.7 on, TANGENT only: 1 + the index in the header's list of the texture coordinates (two quantized
+  // components) and of the normals (octahedral) its direction is predicted with, each before it; 0 none.
+  uint8_t uv_reference = 0, normal_reference = 0;
 
   int coded_components() const { return transform == AttributeTransform::kOctahedron ? 2 : components; }
 };

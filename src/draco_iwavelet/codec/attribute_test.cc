@@ -15,6 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "draco_iwavelet/bitstream/byte_io.h"
+#include "draco_iwavelet/bitstream/header.h"
+#include "draco_iwavelet/bitstream/layout.h"
 #include "draco_iwavelet/iwavelet.h"
 #include "draco_iwavelet/iwavelet_tuning.h"
 #include "gtest/gtest.h"
@@ -154,10 +157,15 @@ struct Encoded {
 };
 
 ::testing::AssertionResult EncodeWith(const draco::Mesh &mesh, const AttributeBits &bits, Progression progression,
-                                      Encoded *out) {
+                                      Encoded *out, int format_minor = kFormatVersionMinor) {
   Encoder encoder;
   testdata::ApplyAttributeBits(&encoder, bits);
   encoder.SetProgression(progression);
+  if (format_minor != kFormatVersionMinor) {
+    Encoder::Tuning tuning;
+    tuning.format_minor = format_minor;
+    encoder.SetTuning(tuning);
+  }
   draco::EncoderBuffer buffer;
   const draco::Status status = encoder.EncodeMeshToBuffer(mesh, &buffer);
   if (!status.ok()) return ::testing::AssertionFailure() << "encoding: " << status.error_msg_string();
@@ -557,13 +565,15 @@ namespace {
 // was frozen. It must keep decoding to Draco's round trip, every corner; and while the encoder's choices
 // stay as they were, the encoder writes it byte for byte (rewrite it with IWAVELET_WRITE_GOLDEN set, and
 // say why in the commit; a format change needs a new version and leaves this file as it is).
-TEST(AttributeGoldenTest, FrozenStreamWithAttributesKeepsDecoding) {
-  const std::string path = std::string(IWAVELET_SOURCE_DIR) + "/testdata/golden/cube_uv_islands_qp12_v0.6.iwv";
-  const std::unique_ptr<draco::Mesh> mesh = testdata::CubeWithUvIslands();
+// A golden stream with attributes: the encoder of `format_minor` writes it byte for byte (rewritten with
+// IWAVELET_WRITE_GOLDEN set only for a deliberate change of the encoder's choices), and it decodes to
+// Draco's round trip, every attribute per corner.
+void ExpectGoldenWithAttributes(const std::string &name, const draco::Mesh &mesh, int format_minor, size_t attributes) {
+  const std::string path = std::string(IWAVELET_SOURCE_DIR) + "/testdata/golden/" + name;
   AttributeBits bits;
   bits.position = 12;
   Encoded encoded;
-  ASSERT_TRUE(EncodeWith(*mesh, bits, Progression::kAllLevels, &encoded));
+  ASSERT_TRUE(EncodeWith(mesh, bits, Progression::kAllLevels, &encoded, format_minor));
   if (std::getenv("IWAVELET_WRITE_GOLDEN") != nullptr) {
     std::ofstream(path, std::ios::binary)
         .write(reinterpret_cast<const char *>(encoded.bytes.data()),
@@ -573,17 +583,27 @@ TEST(AttributeGoldenTest, FrozenStreamWithAttributesKeepsDecoding) {
   ASSERT_TRUE(in.good()) << path;
   const std::vector<uint8_t> golden((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_GT(golden.size(), 6u);
-  EXPECT_EQ(golden[5], 6) << "format 0.6";
+  EXPECT_EQ(golden[5], format_minor) << "format 0." << format_minor;
   auto info = Inspect(golden.data(), golden.size());
   ASSERT_TRUE(info.ok());
   EXPECT_GE(info.value().levels.size(), 3u);
-  EXPECT_EQ(info.value().attributes.size(), 2u);
+  EXPECT_EQ(info.value().attributes.size(), attributes);
   const std::unique_ptr<draco::Mesh> decoded = DecodeOrNull(golden);
   ASSERT_NE(decoded, nullptr);
-  const std::unique_ptr<draco::Mesh> reference = DracoReference(*mesh, bits);
+  const std::unique_ptr<draco::Mesh> reference = DracoReference(mesh, bits);
   ASSERT_NE(reference, nullptr);
   EXPECT_TRUE(SameTuples(testdata::CornerTuples(*decoded), testdata::CornerTuples(*reference)));
   EXPECT_EQ(encoded.bytes, golden);
+}
+
+TEST(AttributeGoldenTest, FrozenStreamWithAttributesKeepsDecoding) {
+  // Format 0.6 (UV islands and flat normals), as its last encoder wrote it.
+  ExpectGoldenWithAttributes("cube_uv_islands_qp12_v0.6.iwv", *testdata::CubeWithUvIslands(), 6, 2);
+}
+
+TEST(AttributeGoldenTest, TangentsFromTextureCoordinatesStream) {
+  // Format 0.7: the skinned torus's tangents name its texture coordinates and normals (mode 3).
+  ExpectGoldenWithAttributes("skinned_torus_qp12_v0.7.iwv", *testdata::SkinnedTorus(), 7, 5);
 }
 
 }  // namespace
@@ -655,6 +675,101 @@ TEST(AttributeLiftingTest, TheUpdateStepKeepsTheAttributesExact) {
     ASSERT_NE(reference, nullptr);
     EXPECT_TRUE(SameTuples(testdata::CornerTuples(*decoded), testdata::CornerTuples(*reference)));
   }
+}
+
+}  // namespace
+}  // namespace draco_iwavelet
+
+namespace draco_iwavelet {
+namespace {
+
+size_t BytesOfType(const EncodeStats &stats, GA::Type type) {
+  size_t bytes = 0;
+  for (size_t i = 0; i < stats.attribute_types.size(); ++i) {
+    if (stats.attribute_types[i] == type) bytes += stats.attribute_bytes[i];
+  }
+  return bytes;
+}
+
+// 0.7's tangents from the texture coordinates and normals (mode 3) against 0.6's from their parents'
+// values alone: the torus's tangents follow its u direction, so the direction of the texture is the
+// better prediction, and both streams decode to Draco's round trip.
+TEST(AttributeTangentTest, TangentsFromTextureCoordinatesAreSmallerAndExact) {
+  const std::unique_ptr<draco::Mesh> mesh = testdata::SkinnedTorus();
+  for (const int tangent_bits : {8, 12}) {
+    SCOPED_TRACE(tangent_bits);
+    AttributeBits bits;
+    bits.position = 12;
+    bits.tangent = tangent_bits;
+    Encoded v06, v07;
+    ASSERT_TRUE(EncodeWith(*mesh, bits, Progression::kAllLevels, &v06, 6));
+    ASSERT_TRUE(EncodeWith(*mesh, bits, Progression::kAllLevels, &v07, 7));
+    const size_t old_bytes = BytesOfType(v06.stats, GA::TANGENT), new_bytes = BytesOfType(v07.stats, GA::TANGENT);
+    EXPECT_LT(new_bytes, old_bytes);
+    const std::unique_ptr<draco::Mesh> reference = DracoReference(*mesh, bits);
+    ASSERT_NE(reference, nullptr);
+    for (const Encoded *e : {&v06, &v07}) {
+      const std::unique_ptr<draco::Mesh> decoded = DecodeOrNull(e->bytes);
+      ASSERT_NE(decoded, nullptr);
+      EXPECT_TRUE(SameTuples(testdata::CornerTuples(*decoded), testdata::CornerTuples(*reference)));
+    }
+    std::printf("tangent bits %d: 0.6 %zu bytes, 0.7 %zu bytes\n", tangent_bits, old_bytes, new_bytes);
+  }
+}
+
+// A tangent's references are checked by the header's reader (a reference to itself or to a later
+// attribute, to an attribute of the wrong kind: corrupt), and a chunk in mode 3 without them is refused.
+TEST(AttributeTangentTest, BadReferencesAndModeThreeWithoutThemFail) {
+  const std::unique_ptr<draco::Mesh> mesh = testdata::SkinnedTorus();
+  Encoder encoder;
+  encoder.SetChecksums(false);  // so that the chunk itself, not a checksum, refuses the changed header
+  draco::EncoderBuffer buffer;
+  ASSERT_TRUE(encoder.EncodeMeshToBuffer(*mesh, &buffer).ok());
+  const std::vector<uint8_t> bytes(buffer.data(), buffer.data() + buffer.size());
+  StreamLayout layout;
+  StreamError error;
+  ASSERT_TRUE(ReadLayout(bytes.data(), bytes.size(), &layout, &error).ok());
+  const std::vector<AttributeDescriptor> &list = layout.header.attributes;
+  size_t tangent = list.size(), normal = list.size();
+  for (size_t i = 0; i < list.size(); ++i) {
+    if (list[i].type == GA::TANGENT) tangent = i;
+    if (list[i].type == GA::NORMAL) normal = i;
+  }
+  ASSERT_LT(tangent, list.size());
+  ASSERT_LT(normal, list.size());
+  ASSERT_NE(list[tangent].uv_reference, 0);
+  EXPECT_LT(list[tangent].uv_reference - 1u, tangent) << "the texture coordinates come first";
+  EXPECT_EQ(list[tangent].normal_reference, normal + 1);
+  const auto with = [&](uint8_t uv, uint8_t n) {
+    StreamHeader header = layout.header;
+    header.attributes[tangent].uv_reference = uv;
+    header.attributes[tangent].normal_reference = n;
+    ByteWriter w;
+    WriteHeader(header, &w);
+    w.PutBytes(bytes.data() + layout.header_bytes, bytes.size() - layout.header_bytes);
+    return w.data();
+  };
+  const auto header_error = [&](const std::vector<uint8_t> &b) {
+    ByteReader in(b.data(), b.size());
+    StreamHeader h;
+    StreamError kind = StreamError::kNone;
+    const draco::Status status = ReadHeader(&in, &h, &kind);
+    return status.ok() ? std::string() : status.error_msg_string();
+  };
+  const uint8_t self = static_cast<uint8_t>(tangent + 1), to_normal = static_cast<uint8_t>(normal + 1);
+  EXPECT_NE(header_error(with(self, to_normal)).find("later attribute"), std::string::npos);
+  EXPECT_NE(header_error(with(200, to_normal)).find("later attribute"), std::string::npos);
+  EXPECT_NE(header_error(with(to_normal, to_normal)).find("texture coordinates"), std::string::npos);
+  EXPECT_NE(header_error(with(list[tangent].uv_reference, list[tangent].uv_reference)).find("normals"),
+            std::string::npos);
+  // The stream as written decodes; without its references its mode-3 chunks are refused as corrupt.
+  Decoder decoder;
+  EXPECT_TRUE(decoder.Decode(bytes.data(), bytes.size()).ok());
+  const std::vector<uint8_t> without = with(0, 0);
+  EXPECT_TRUE(header_error(without).empty());
+  auto decoded = decoder.Decode(without.data(), without.size());
+  ASSERT_FALSE(decoded.ok());
+  EXPECT_EQ(decoder.last_info().error, StreamError::kCorrupt) << decoded.status().error_msg_string();
 }
 
 }  // namespace

@@ -934,18 +934,17 @@ TEST(CodecTest, NearMidpointHierarchyIsTriedWhereManySplitsLieFar) {
   }
 }
 
-TEST(CodecTest, GoldenStreamsOfFormats02To05KeepDecoding) {
+TEST(CodecTest, GoldenStreamsOfFormats02To06KeepDecoding) {
   // Written from the genus-3 surface below at qp 12 by earlier encoders: genus3_24_qp12_v0.2.iwv by format
   // 0.2's first (butterfly, 12 levels), genus3_24_qp12_v0.2_midpoint.iwv by its last (the position-guided
   // hierarchy and the midpoint predictor), genus3_24_qp12_v0.3.iwv by the last of format 0.3,
-  // genus3_24_qp12_v0.4.iwv by the last of format 0.4, genus3_24_qp12_v0.5.iwv by the last of 0.5.
+  // genus3_24_qp12_v0.4.iwv by the last of format 0.4, genus3_24_qp12_v0.5.iwv by the last of 0.5,
+  // genus3_24_qp12_v0.6.iwv by the last of 0.6 (no attributes: 0.7 differs from it in its version byte).
   // Frozen: they must keep decoding to Draco's round trip.
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
-  const std::pair<const char *, uint8_t> goldens[] = {{"genus3_24_qp12_v0.2.iwv", 2},
-                                                      {"genus3_24_qp12_v0.2_midpoint.iwv", 2},
-                                                      {"genus3_24_qp12_v0.3.iwv", 3},
-                                                      {"genus3_24_qp12_v0.4.iwv", 4},
-                                                      {"genus3_24_qp12_v0.5.iwv", 5}};
+  const std::pair<const char *, uint8_t> goldens[] = {
+      {"genus3_24_qp12_v0.2.iwv", 2}, {"genus3_24_qp12_v0.2_midpoint.iwv", 2}, {"genus3_24_qp12_v0.3.iwv", 3},
+      {"genus3_24_qp12_v0.4.iwv", 4}, {"genus3_24_qp12_v0.5.iwv", 5},          {"genus3_24_qp12_v0.6.iwv", 6}};
   for (const auto &[name, minor] : goldens) {
     SCOPED_TRACE(name);
     const std::vector<uint8_t> golden = Golden(name);
@@ -972,17 +971,18 @@ TEST(CodecTest, EncoderWritesTheGoldenStream) {
   EXPECT_EQ(encoded, golden);
 }
 
-TEST(CodecTest, EncoderStillWritesTheFrozenFormat04And05Streams) {
-  // The encoder writes 0.4 on request (no level frames, no checksums) and 0.5 (level frames and checksums,
-  // no attributes): the streams of those formats for the hierarchy it builds now,
-  // genus3_24_qp12_v0.{4,5}_encoder.iwv (rewritten, as EncoderWritesTheGoldenStream's, only for a
-  // deliberate change of the encoder's choices: the seeds by midpoint deviation changed the hierarchy).
-  // genus3_24_qp12_v0.{4,5}.iwv, the last 0.4 and 0.5 encoders' streams, stay as decoder goldens
-  // (GoldenStreamsOfFormats02To05KeepDecoding). Both decode to Draco's round trip.
+TEST(CodecTest, EncoderStillWritesTheFrozenFormat04To06Streams) {
+  // The encoder writes 0.4 on request (no level frames, no checksums), 0.5 (level frames and checksums,
+  // no attributes) and 0.6 (attributes, tangents without references): the streams of those formats for
+  // the hierarchy it builds now, genus3_24_qp12_v0.{4,5,6}_encoder.iwv (rewritten, as
+  // EncoderWritesTheGoldenStream's, only for a deliberate change of the encoder's choices: the seeds by
+  // midpoint deviation changed the hierarchy).
+  // genus3_24_qp12_v0.{4,5,6}.iwv, the last 0.4, 0.5 and 0.6 encoders' streams, stay as decoder goldens
+  // (GoldenStreamsOfFormats02To06KeepDecoding). All decode to Draco's round trip.
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
   EncoderOptions options;
   options.quantization_bits = 12;
-  for (const int minor : {4, 5}) {
+  for (const int minor : {4, 5, 6}) {
     SCOPED_TRACE(minor);
     options.format_minor = minor;
     const std::vector<uint8_t> encoded = EncodeOrDie(*mesh, options);

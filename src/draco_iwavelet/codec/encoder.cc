@@ -348,6 +348,29 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
                         stats);
 }
 
+// 0.7 on: tangents after every other attribute, each predicted with the mesh's first texture coordinates
+// (two quantized components; glTF's normal textures use TEXCOORD_0 unless told otherwise) and its first
+// normals, when it has them (AttributeDescriptor::uv_reference, normal_reference).
+void ReferenceTangentSources(std::vector<QuantizedAttribute> *attributes) {
+  using GA = draco::GeometryAttribute;
+  std::stable_partition(attributes->begin(), attributes->end(),
+                        [](const QuantizedAttribute &a) { return a.descriptor.type != GA::TANGENT; });
+  uint8_t uv = 0, normal = 0;
+  for (size_t i = 0; i < attributes->size(); ++i) {
+    AttributeDescriptor &d = (*attributes)[i].descriptor;
+    if (uv == 0 && d.type == GA::TEX_COORD && d.transform == AttributeTransform::kQuantization && d.components == 2) {
+      uv = static_cast<uint8_t>(i + 1);
+    }
+    if (normal == 0 && d.type == GA::NORMAL && d.transform == AttributeTransform::kOctahedron) {
+      normal = static_cast<uint8_t>(i + 1);
+    }
+    if (d.type == GA::TANGENT && d.transform == AttributeTransform::kQuantization && d.components >= 3) {
+      d.uv_reference = uv;
+      d.normal_reference = uv != 0 ? normal : 0;
+    }
+  }
+}
+
 }  // namespace
 
 HierarchyOptions CodecHierarchyOptions() {
@@ -382,6 +405,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
       return Error("the mesh has " + std::to_string(quantized.size()) +
                    " attributes besides its positions, more than " + std::to_string(kMaxAttributes));
     }
+    if (features.attribute_references) ReferenceTangentSources(&quantized);
   } else {
     for (int32_t i = 0; i < input.num_attributes(); ++i) {
       const draco::GeometryAttribute::Type type = input.attribute(i)->attribute_type();

@@ -114,16 +114,21 @@ class PositionStageDecoder final : public LevelStageDecoder {
 // One attribute's seams and values at the level, and at the base.
 class AttributeStageDecoder final : public LevelStageDecoder {
  public:
-  AttributeStageDecoder(size_t index, const AttributeDescriptor &descriptor) : index_(index), coder_(descriptor) {}
+  AttributeStageDecoder(size_t index, const std::vector<AttributeDescriptor> &descriptors)
+      : index_(index), descriptor_(descriptors[index]), coder_(descriptor_) {
+    if (descriptor_.normal_reference != 0) normal_bits_ = descriptors[descriptor_.normal_reference - 1].bits;
+  }
 
   draco::Status Decode(LevelState *level, const uint8_t *chunk, size_t size) override {
-    const AttributeLevel at = {level->coarse, level->fine, level->face_parent, level->parents, level->fine_positions};
+    AttributeLevel at = {level->coarse, level->fine, level->face_parent, level->parents, level->fine_positions, {}, {}};
+    DRACO_RETURN_IF_ERROR(AddSources(*level, &at));
     AttributeState &state = (*level->attributes)[index_];
     return coder_.Decode(at, chunk, size, &state.corner_value, &state.values);
   }
   bool CodesBase() const override { return true; }
   draco::Status DecodeBase(LevelState *base, const uint8_t *chunk, size_t size) override {
-    const AttributeLevel at = {nullptr, base->fine, nullptr, nullptr, base->fine_positions};
+    AttributeLevel at = {nullptr, base->fine, nullptr, nullptr, base->fine_positions, {}, {}};
+    DRACO_RETURN_IF_ERROR(AddSources(*base, &at));
     AttributeState &state = (*base->attributes)[index_];
     state.corner_value.clear();
     state.values.clear();
@@ -131,7 +136,25 @@ class AttributeStageDecoder final : public LevelStageDecoder {
   }
 
  private:
+  // The fine level's values of the attributes this one is predicted with (the header puts them before
+  // it, so their chunks of the level are decoded).
+  draco::Status AddSources(const LevelState &level, AttributeLevel *at) const {
+    const auto source = [&](uint8_t reference, int bits, AttributeSource *out) {
+      const AttributeState &state = (*level.attributes)[reference - 1];
+      if (state.corner_value.size() != level.fine->num_corners()) return Error("a referenced attribute is missing");
+      *out = {state.corner_value.data(), state.values.data(), bits};
+      return draco::OkStatus();
+    };
+    if (descriptor_.uv_reference != 0) DRACO_RETURN_IF_ERROR(source(descriptor_.uv_reference, 0, &at->uv));
+    if (descriptor_.normal_reference != 0) {
+      DRACO_RETURN_IF_ERROR(source(descriptor_.normal_reference, normal_bits_, &at->normal));
+    }
+    return draco::OkStatus();
+  }
+
   const size_t index_;
+  const AttributeDescriptor descriptor_;
+  int normal_bits_ = 0;
   AttributeCoder coder_;  // its models carry over from the base through every level
 };
 
@@ -143,7 +166,7 @@ std::vector<std::unique_ptr<LevelStageDecoder>> MakeLevelStageDecoders(
   stages.push_back(std::make_unique<ConnectivityStageDecoder>());
   stages.push_back(std::make_unique<PositionStageDecoder>(features));
   for (size_t i = 0; i < attributes.size(); ++i) {
-    stages.push_back(std::make_unique<AttributeStageDecoder>(i, attributes[i]));
+    stages.push_back(std::make_unique<AttributeStageDecoder>(i, attributes));
   }
   return stages;
 }

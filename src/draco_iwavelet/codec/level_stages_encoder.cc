@@ -62,21 +62,38 @@ class PositionStageEncoder final : public LevelStageEncoder {
 // One attribute's seams and values at the level, and at the base.
 class AttributeStageEncoder final : public LevelStageEncoder {
  public:
-  AttributeStageEncoder(size_t index, const AttributeDescriptor &descriptor) : index_(index), coder_(descriptor) {}
+  AttributeStageEncoder(size_t index, const std::vector<AttributeDescriptor> &descriptors)
+      : index_(index), descriptor_(descriptors[index]), coder_(descriptor_) {
+    if (descriptor_.normal_reference != 0) normal_bits_ = descriptors[descriptor_.normal_reference - 1].bits;
+  }
 
   draco::Status Encode(LevelState *level, std::vector<uint8_t> *chunk) override {
-    const AttributeLevel at = {level->coarse, level->fine, level->face_parent, level->parents, level->fine_positions};
+    AttributeLevel at = {level->coarse, level->fine, level->face_parent, level->parents, level->fine_positions, {}, {}};
+    AddSources(*level, &at);
     const AttributeLevelValues &v = (*level->attribute_values)[index_];
     return coder_.Encode(at, v.coarse_value, v.fine_value, *v.values, chunk);
   }
   draco::Status EncodeBase(LevelState *base, std::vector<uint8_t> *chunk) override {
-    const AttributeLevel at = {nullptr, base->fine, nullptr, nullptr, base->fine_positions};
+    AttributeLevel at = {nullptr, base->fine, nullptr, nullptr, base->fine_positions, {}, {}};
+    AddSources(*base, &at);
     const AttributeLevelValues &v = (*base->attribute_values)[index_];
     return coder_.Encode(at, nullptr, v.fine_value, *v.values, chunk);
   }
 
  private:
+  // The fine level's values of the attributes this one is predicted with (coded before it).
+  void AddSources(const LevelState &level, AttributeLevel *at) const {
+    const auto source = [&](uint8_t reference, int bits) {
+      const AttributeLevelValues &v = (*level.attribute_values)[reference - 1];
+      return AttributeSource{v.fine_value, v.values->data(), bits};
+    };
+    if (descriptor_.uv_reference != 0) at->uv = source(descriptor_.uv_reference, 0);
+    if (descriptor_.normal_reference != 0) at->normal = source(descriptor_.normal_reference, normal_bits_);
+  }
+
   const size_t index_;
+  const AttributeDescriptor descriptor_;
+  int normal_bits_ = 0;
   AttributeCoder coder_;  // its models carry over from the base through every level
 };
 
@@ -88,7 +105,7 @@ std::vector<std::unique_ptr<LevelStageEncoder>> MakeLevelStageEncoders(
   stages.push_back(std::make_unique<ConnectivityStageEncoder>());
   stages.push_back(std::make_unique<PositionStageEncoder>(features));
   for (size_t i = 0; i < attributes.size(); ++i) {
-    stages.push_back(std::make_unique<AttributeStageEncoder>(i, attributes[i]));
+    stages.push_back(std::make_unique<AttributeStageEncoder>(i, attributes));
   }
   return stages;
 }

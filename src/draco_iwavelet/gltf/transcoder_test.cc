@@ -636,12 +636,12 @@ bool CheckExtensionObject(const Model &model, const Primitive &primitive, Extens
   const auto parsed = ParseWaveletExtension(ext, view.byteLength, "test");
   EXPECT_TRUE(parsed.ok()) << parsed.status().error_msg_string();
 
-  // The stream: magic, version 0.6, the header against the object.
+  // The stream: magic, the format the encoder writes, the header against the object.
   EXPECT_GE(out->stream.size(), 8u);
   if (out->stream.size() < 8) return false;
   EXPECT_EQ(std::string(out->stream.begin(), out->stream.begin() + 4), "IWVL");
   EXPECT_EQ(out->stream[4], 0);
-  EXPECT_EQ(out->stream[5], 6);
+  EXPECT_EQ(out->stream[5], kFormatVersionMinor);
   const auto info = Inspect(out->stream.data(), out->stream.size());
   EXPECT_TRUE(info.ok()) << info.status().error_msg_string();
   if (!info.ok()) return false;
