@@ -13,7 +13,10 @@
 //  - DecodePrefix decodes the levels Inspect finds whole, and reports their end as bytes_used; when it stops
 //    before the last level, Decode fails as truncated and next_level_end is Inspect's next part end;
 //  - after a successful Decode, Decode with max_level k equals DecodePrefix of the first end-of-level-k
-//    bytes (k = 0 and the level before the last), and DecodeMeshFromBuffer consumes the whole buffer.
+//    bytes (k = 0 and the level before the last), and DecodeMeshFromBuffer consumes the whole buffer;
+//  - DecodePrefix with partial_level (on the bytes and on their first three quarters) succeeds or fails
+//    cleanly; it decodes DecodePrefix's levels and at most the one they cut short, with at most its new
+//    vertices' details exact, and none when every level is whole.
 // A stream with checksums that fails as corrupt is also decoded without verifying them, so that the
 // fuzzer reaches the level decoders behind a CRC it cannot forge.
 #include <cstddef>
@@ -206,6 +209,30 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
       FUZZ_CHECK(unverified.last_info().level == static_cast<int>(info.levels.size()));
     } else {
       CheckFailure(unverified_decoded, unverified.last_info());
+    }
+  }
+
+  // A level cut short (DecodeOptions::partial_level), on the bytes and on their first three quarters: it
+  // decodes the levels DecodePrefix does and at most one more, whose exact details are at most its new
+  // vertices; where the bytes hold every level it is DecodePrefix.
+  for (const size_t cut : {size, size - size / 4}) {
+    Decoder partial;
+    DecodeOptions options = Options();
+    options.partial_level = true;
+    partial.SetOptions(options);
+    auto partial_decoded = partial.DecodePrefix(data, cut);
+    const DecodeInfo &p = partial.last_info();
+    if (!partial_decoded.ok()) {
+      CheckFailure(partial_decoded, p);
+      continue;
+    }
+    FUZZ_CHECK(p.error == StreamError::kNone);
+    CheckedPlainMesh(*partial_decoded.value());
+    FUZZ_CHECK(p.partial_exact <= p.partial_vertices);
+    FUZZ_CHECK(p.partial || p.partial_vertices == 0);
+    if (cut == size && prefix_decoded.ok()) {
+      FUZZ_CHECK(p.level == prefix_info.level + (p.partial ? 1 : 0));
+      if (prefix_info.level == num_levels) FUZZ_CHECK(!p.partial);
     }
   }
   return 0;

@@ -5,7 +5,8 @@
 // attribute and each attribute's error. Writes a report directory (tables, CSV, JSON, SVG plots, index.html).
 //
 //   iwavelet_compare IN... [--corpus DIR] [--qp 12] [-qt N] [-qn N] [-qc N] [-qg N] [-qtg N] [-qw N]
-//                    [--skip T] [-cl N|auto] [--out DIR] [--runs N] [--no-rd] [--face-samples N]
+//                    [--skip T] [-cl N|auto] [--lifting] [--update-weights uniform|faces] [--out DIR]
+//                    [--runs N] [--no-rd] [--face-samples N]
 //                    [--threads N]
 #include <dirent.h>
 
@@ -29,7 +30,8 @@ void Usage(FILE *out) {
   std::fprintf(out,
                "Usage: iwavelet_compare IN... [--corpus DIR] [--qp N] [-qt N] [-qn N] [-qc N] [-qg N]\n"
                "                        [-qtg N] [-qw N] [--skip T] [-cl N|auto] [--out DIR] [--runs N]\n"
-               "                        [--no-rd] [--face-samples N] [--threads N]\n"
+               "                        [--lifting] [--update-weights uniform|faces] [--no-rd]\n"
+               "                        [--face-samples N] [--threads N]\n"
                "\n"
                "Compares this codec with Draco edgebreaker at cl 7 and cl 10 (positions only, the same\n"
                "quantization, all in this process): bytes and bits per vertex by part, encode and decode\n"
@@ -58,6 +60,10 @@ void Usage(FILE *out) {
                "  -cl N|auto        this codec's Draco compression level 0 to 10 for its base mesh; auto\n"
                "                    (default, the encoder's): the smaller of Draco's streams at 7 and 10.\n"
                "                    Draco is measured at cl 7 and cl 10 whatever this says\n"
+               "  --lifting         this codec with the wavelet update step (eq. 19-20: smoother coarse\n"
+               "                    levels, so more accurate prefixes; iwavelet_encoder's --lifting)\n"
+               "  --update-weights uniform|faces\n"
+               "                    with --lifting: the update's weights (iwavelet_encoder's; default faces)\n"
                "  --out DIR         report directory (default compare_report): index.html, summary.md,\n"
                "                    results.csv, attributes.csv, rd.csv, results.json, rd_<mesh>.svg\n"
                "  --runs N          timed runs per measurement, after one warm-up (default 5)\n"
@@ -141,6 +147,14 @@ int main(int argc, char **argv) {
       } else if (!tools::ParseInt(v.c_str(), 0, 10, &options.compression_level)) {
         return Fail("-cl must be 0 to 10 or auto");
       }
+    } else if (arg == "--lifting") {
+      options.lifting = true;
+    } else if (arg == "--update-weights" && has_value) {
+      int faces = 0;
+      if (!tools::ParseChoice(argv[++i], {{"uniform", 0}, {"faces", 1}}, &faces)) {
+        return Fail("--update-weights must be uniform or faces");
+      }
+      options.weighted_update = faces == 1;
     } else if (arg == "--runs" && has_value) {
       if (!tools::ParseInt(argv[++i], 1, 1000, &options.runs)) return Fail("--runs must be 1 to 1000");
     } else if (arg == "--face-samples" && has_value) {

@@ -1,6 +1,6 @@
 // iwavelet_decoder: decodes an iwavelet stream into a PLY or OBJ file, where draco_decoder is used.
 //
-//   iwavelet_decoder -i IN -o OUT.ply|OUT.obj [--level K] [--bytes N] [--json]
+//   iwavelet_decoder -i IN -o OUT.ply|OUT.obj [--level K] [--bytes N [--whole-levels]] [--json]
 //   iwavelet_decoder -i IN --info
 #include <chrono>
 #include <cstdio>
@@ -16,7 +16,8 @@ using namespace draco_iwavelet;
 
 void Usage(FILE *out) {
   std::fprintf(out,
-               "Usage: iwavelet_decoder -i IN -o OUT.ply|OUT.obj [--level K] [--bytes N] [--json]\n"
+               "Usage: iwavelet_decoder -i IN -o OUT.ply|OUT.obj [--level K] [--bytes N [--whole-levels]]\n"
+               "                        [--json]\n"
                "       iwavelet_decoder -i IN --info\n"
                "\n"
                "Decodes an iwavelet stream. Positions come out as Draco's decoder returns them for the\n"
@@ -26,7 +27,11 @@ void Usage(FILE *out) {
                "  -o OUT      output mesh, .ply or .obj (written only when complete)\n"
                "  --level K   stop after level K (0 = the base mesh); default: all levels\n"
                "  --bytes N   decode only the first N bytes of the stream, as a progressive loader that\n"
-               "              has fetched them: the finest level they hold whole (they must hold the base)\n"
+               "              has fetched them (they must hold the base): the finest level they hold whole,\n"
+               "              and, for streams of positions alone, the level they cut short where\n"
+               "              they hold its connectivity (the new vertices whose details are there exact,\n"
+               "              the others at the wavelet's prediction)\n"
+               "  --whole-levels  with --bytes: only the levels the bytes hold whole\n"
                "  --info      print the stream's header and the byte range of each level as JSON, without\n"
                "              decoding it\n"
                "  --json      print the statistics as one JSON object\n"
@@ -94,6 +99,7 @@ int main(int argc, char **argv) {
   bool json = false, info = false;
   int max_level = -1;
   int64_t prefix_bytes = -1;
+  bool whole_levels = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
@@ -106,6 +112,8 @@ int main(int argc, char **argv) {
       output = argv[++i];
     } else if (arg == "--level" && has_value) {
       if (!tools::ParseInt(argv[++i], 0, 1000, &max_level)) return Fail("--level must be 0 to 1000");
+    } else if (arg == "--whole-levels") {
+      whole_levels = true;
     } else if (arg == "--bytes" && has_value) {
       int bytes = 0;
       if (!tools::ParseInt(argv[++i], 0, INT32_MAX, &bytes)) return Fail("--bytes must be 0 to 2^31 - 1");
@@ -132,7 +140,10 @@ int main(int argc, char **argv) {
   if (info) return PrintInfo(input, bytes);
   const auto t0 = std::chrono::steady_clock::now();
   Decoder decoder;
-  decoder.SetMaxLevel(max_level);
+  DecodeOptions decode_options;
+  decode_options.max_level = max_level;
+  decode_options.partial_level = !whole_levels;
+  decoder.SetOptions(decode_options);
   const size_t size = prefix_bytes < 0 ? bytes.size() : std::min(bytes.size(), static_cast<size_t>(prefix_bytes));
   auto decoded = prefix_bytes < 0 ? decoder.Decode(bytes.data(), size) : decoder.DecodePrefix(bytes.data(), size);
   if (!decoded.ok()) {
@@ -152,6 +163,11 @@ int main(int argc, char **argv) {
     out["bytes_used"] = result.bytes_used;
     out["next_level_end"] = result.next_level_end;
     out["level"] = result.level;
+    out["partial"] = result.partial;
+    if (result.partial) {
+      out["partial_vertices"] = result.partial_vertices;
+      out["partial_exact"] = result.partial_exact;
+    }
     out["levels"] = result.num_levels;
     out["vertices"] = mesh.num_points();
     out["faces"] = mesh.num_faces();
@@ -161,7 +177,13 @@ int main(int argc, char **argv) {
   } else {
     std::printf("Decoded geometry saved to %s (%.0f ms to decode; level %d of %d, %u vertices, %u faces).\n",
                 output.c_str(), 1000 * seconds, result.level, result.num_levels, mesh.num_points(), mesh.num_faces());
-    if (prefix_bytes >= 0 && result.level < result.num_levels && result.next_level_end > 0) {
+    if (result.partial) {
+      std::printf(
+          "Level %d is cut short: %zu of its %zu new vertices have their details, the others sit at the "
+          "wavelet's prediction.\n",
+          result.level, result.partial_exact, result.partial_vertices);
+    }
+    if (prefix_bytes >= 0 && (result.level < result.num_levels || result.partial) && result.next_level_end > 0) {
       std::printf("The next level needs the first %zu bytes of the stream.\n", result.next_level_end);
     }
   }

@@ -2,7 +2,7 @@
 //
 //   iwavelet_encoder -i IN -o OUT [-qp N] [-qt N] [-qn N] [-qc N] [-qg N] [-qtg N] [-qw N]
 //                    [--skip NORMAL|TEX_COORD|COLOR|GENERIC|TANGENT|WEIGHTS|JOINTS|MATERIAL]
-//                    [-cl N|auto] [--lifting]
+//                    [-cl N|auto] [--lifting] [--update-weights uniform|faces]
 //                    [--coarse-levels all|auto|fewest] [--predictor auto|butterfly|midpoint]
 //                    [--near-midpoints auto|never|always] [--threads N] [--part-faces N] [--no-checksums]
 //                    [--format 0.4|0.5|0.6|0.7] [--json]
@@ -22,29 +22,34 @@ namespace {
 using namespace draco_iwavelet;
 
 void Usage(FILE *out) {
-  std::fprintf(out,
-               "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-qt N] [-qn N] [-qc N] [-qg N] [-qtg N] [-qw N]\n"
-               "                        [--skip NORMAL|TEX_COORD|COLOR|GENERIC|TANGENT|WEIGHTS|JOINTS|MATERIAL]\n"
-               "                        [-cl N|auto]\n"
-               "                        [--lifting] [--coarse-levels all|auto|fewest]\n"
-               "                        [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]\n"
-               "                        [--threads N] [--part-faces N] [--no-checksums] [--format 0.4|0.5|0.6|0.7]\n"
-               "                        [--json]\n"
-               "\n"
-               "Encodes a mesh (PLY, OBJ, STL, glTF, GLB: what Draco reads) as an irregular wavelet\n"
-               "hierarchy: a Draco edgebreaker base mesh, then per level one chunk of connectivity, one\n"
-               "of wavelet details and one per attribute, lossless at the quantization: every level\n"
-               "decodes with all its attributes, equal to Draco's decode at the same settings.\n"
-               "\n"
-               "  -i IN      input mesh\n"
-               "  -o OUT     output stream (written only when complete)\n"
-               "  -qp N      position quantization bits, 1 to 30 (default 11, as draco_encoder)\n");
+  std::fprintf(
+      out,
+      "Usage: iwavelet_encoder -i IN -o OUT [-qp N] [-qt N] [-qn N] [-qc N] [-qg N] [-qtg N] [-qw N]\n"
+      "                        [--skip NORMAL|TEX_COORD|COLOR|GENERIC|TANGENT|WEIGHTS|JOINTS|MATERIAL]\n"
+      "                        [-cl N|auto]\n"
+      "                        [--lifting] [--update-weights uniform|faces] [--coarse-levels all|auto|fewest]\n"
+      "                        [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]\n"
+      "                        [--threads N] [--part-faces N] [--no-checksums] [--format 0.4|0.5|0.6|0.7]\n"
+      "                        [--json]\n"
+      "\n"
+      "Encodes a mesh (PLY, OBJ, STL, glTF, GLB: what Draco reads) as an irregular wavelet\n"
+      "hierarchy: a Draco edgebreaker base mesh, then per level one chunk of connectivity, one\n"
+      "of wavelet details and one per attribute, lossless at the quantization: every level\n"
+      "decodes with all its attributes, equal to Draco's decode at the same settings.\n"
+      "\n"
+      "  -i IN      input mesh\n"
+      "  -o OUT     output stream (written only when complete)\n"
+      "  -qp N      position quantization bits, 1 to 30 (default 11, as draco_encoder)\n");
   std::fputs(tools::AttributeFlagsHelp(13).c_str(), out);
   std::fprintf(out,
                "  -cl N|auto Draco's compression level 0 to 10 for the base mesh; auto (default): the\n"
                "             smaller of Draco's streams at 7 and at 10\n"
                "  --lifting  add the wavelet update step (eq. 19-20): smoother coarse levels; for\n"
                "             lossless size it does not pay (measured +0.01 percent), so it is off by default\n"
+               "  --update-weights uniform|faces\n"
+               "             with --lifting: weighted by the faces about each child and its parents\n"
+               "             (faces, eq. 9's K(tau): default; formats before 0.7 have uniform only), or\n"
+               "             each child's detail shared alike (uniform)\n"
                "  --coarse-levels all|auto|fewest\n"
                "             all: every level the merge finds, down to the smallest base (small stalled\n"
                "             levels retried); otherwise the hierarchy stops at the first level that removes\n"
@@ -113,6 +118,12 @@ int main(int argc, char **argv) {
       if (!error.empty()) return Fail(error);
     } else if (arg == "--lifting") {
       tuning.lifting = true;
+    } else if (arg == "--update-weights" && has_value) {
+      int faces = 0;
+      if (!tools::ParseChoice(argv[++i], {{"uniform", 0}, {"faces", 1}}, &faces)) {
+        return Fail("--update-weights must be uniform or faces");
+      }
+      tuning.weighted_update = faces == 1;
     } else if (arg == "--coarse-levels" && has_value) {
       if (!tools::ParseChoice(
               argv[++i],

@@ -159,10 +159,19 @@ struct DecodeOptions {
   // attribute holds about as much a face again).
   uint64_t max_faces = uint64_t{1} << 24;
   bool verify_checksums = true;  // where the stream has them
+  // DecodePrefix also decodes the level the bytes cut short, when they hold its connectivity (streams with
+  // positions alone): its new vertices whose details the bytes hold exactly,
+  // the others at the wavelet's prediction (a smooth guess); last_info() tells how many. A level cut
+  // short has no checksum to check. Off: the finest level the bytes hold whole.
+  bool partial_level = false;
 };
 
 struct DecodeInfo {
-  int level = 0;          // the level decoded (0 = base)
+  int level = 0;  // the level decoded (0 = base); with a partial level (DecodeOptions), that level
+  // A partial level: its new vertices, and how many of them have their details (the others sit at the
+  // wavelet's prediction).
+  bool partial = false;
+  size_t partial_vertices = 0, partial_exact = 0;
   int num_levels = 0;     // in the stream
   size_t bytes_used = 0;  // the stream's bytes up to the end of that level
   // For a prefix: the stream length that holds the next level whole (after a kTruncated failure: the

@@ -139,6 +139,7 @@ draco::StatusOr<std::unique_ptr<draco::Mesh>> Decoder::Run(const uint8_t *data, 
   options.max_faces = options_.max_faces;
   options.verify_checksums = options_.verify_checksums;
   options.allow_prefix = prefix;
+  options.partial_level = prefix && options_.partial_level;
   auto decoded = draco_iwavelet::Decode(data, size, options, &info_.error);
   if (!decoded.ok()) {
     if (info_.error == StreamError::kTruncated) {
@@ -151,6 +152,9 @@ draco::StatusOr<std::unique_ptr<draco::Mesh>> Decoder::Run(const uint8_t *data, 
   }
   const DecodedMesh &d = decoded.value();
   info_.level = d.level;
+  info_.partial = d.partial;
+  info_.partial_vertices = d.partial_vertices;
+  info_.partial_exact = d.partial_exact;
   info_.num_levels = d.num_levels;
   info_.bytes_used = d.bytes_used;
   info_.next_level_end = d.next_level_end;

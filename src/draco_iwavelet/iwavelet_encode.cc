@@ -76,6 +76,7 @@ draco::StatusOr<EncoderOptions> CodecOptions(const EncodeOptions &options, const
                      : tuning.near_midpoints == TN::kNever ? Near::kNever
                                                            : Near::kAlways;
   o.lifting = tuning.lifting;
+  o.weighted_update = tuning.weighted_update;
   if (tuning.part_faces >= 0) {
     if (tuning.part_faces > INT32_MAX) return InvalidArgument("part faces must be 0 to 2^31 - 1");
     o.hierarchy.level.part_faces = static_cast<uint32_t>(tuning.part_faces);

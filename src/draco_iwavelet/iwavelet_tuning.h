@@ -20,6 +20,9 @@ struct Encoder::Tuning {
   enum class NearMidpoints : uint8_t { kAuto, kNever, kAlways };
   NearMidpoints near_midpoints = NearMidpoints::kAuto;
   bool lifting = false;  // the update step of eq. 19-20
+  // With lifting: its weights from the faces, eq. 9's K(tau) (wavelet/lifting.h's UpdateSupports), where
+  // the format has them (0.7 on); false: the same share of each detail for every child.
+  bool weighted_update = true;
   // Levels of more than this many faces are coarsened in parts (0: whole); -1: the encoder's default.
   int64_t part_faces = -1;
   int format_minor = kFormatVersionMinor;  // 4 to 7 (attributes from 6 on, tangents from texture coordinates 7)

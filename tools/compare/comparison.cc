@@ -12,6 +12,7 @@
 #include "draco/compression/encode.h"
 #include "draco/io/mesh_io.h"
 #include "draco_iwavelet/iwavelet.h"
+#include "draco_iwavelet/iwavelet_tuning.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "testdata/draco_reference.h"
 #include "tools/compare/lod_anchor.h"
@@ -84,10 +85,17 @@ draco::StatusOr<ErrorStats> MeasureError(const IndexedMesh &original, const Inde
 
 using GA = draco::GeometryAttribute;
 
-// This codec's Draco level for its base mesh, when the options set one (else the encoder's default).
+// This codec's Draco level for its base mesh, when the options set one (else the encoder's default), and
+// its update step.
 void SetBaseLevel(const CompareOptions &options, Encoder *encoder) {
   if (options.compression_level != EncodeOptions::kAutoCompressionLevel) {
     encoder->SetSpeedOptions(10 - options.compression_level, 10 - options.compression_level);
+  }
+  if (options.lifting) {
+    Encoder::Tuning tuning;
+    tuning.lifting = true;
+    tuning.weighted_update = options.weighted_update;
+    encoder->SetTuning(tuning);
   }
 }
 
@@ -360,7 +368,11 @@ draco::StatusOr<MeshComparison> Compare(const draco::Mesh &input, const std::str
         lods.push_back(std::move(lod).value());
       }
     }
-    out.rate_distortion.resize(stats.levels + 1 + draco_points + lods.size());
+    // The stream cut at each LOD's bytes, where they hold the base.
+    size_t cuts = 0;
+    for (const CodedLod &lod : lods) cuts += lod.draco.size() >= stats.level_end_bytes.at(0) ? 1 : 0;
+    out.rate_distortion.resize(stats.levels + 1 + draco_points + lods.size() + cuts);
+    size_t next_cut = stats.levels + 1 + draco_points + lods.size();
     for (uint32_t level = 0; level <= stats.levels; ++level) {
       RdPoint &p = out.rate_distortion[level];
       p.codec = "iwavelet";
@@ -402,6 +414,28 @@ draco::StatusOr<MeshComparison> Compare(const draco::Mesh &input, const std::str
       p.sloppy = lods[k].lod.sloppy;
       jobs.push_back([&original, &options, pp = &p, decoded = std::move(lods[k].decoded)]() -> draco::Status {
         DRACO_ASSIGN_OR_RETURN(pp->error, MeasureError(original, decoded, options.distance));
+        return draco::OkStatus();
+      });
+      // This codec's stream cut at the LOD's bytes, as a loader that fetched that many decodes it: every
+      // level they hold whole, and the one they cut short where they hold its connectivity (its details
+      // as far as they go, DecodeOptions::partial_level).
+      if (p.bytes < stats.level_end_bytes.at(0)) continue;
+      RdPoint &cut = out.rate_distortion[next_cut++];
+      cut.codec = kCutCodec;
+      cut.bytes = std::min(bytes.size(), p.bytes);
+      jobs.push_back([&original, &options, &bytes, pp = &cut]() -> draco::Status {
+        Decoder decoder;
+        DecodeOptions decode_options;
+        decode_options.partial_level = true;
+        decoder.SetOptions(decode_options);
+        DRACO_ASSIGN_OR_RETURN(const std::unique_ptr<draco::Mesh> decoded,
+                               decoder.DecodePrefix(bytes.data(), pp->bytes));
+        DRACO_ASSIGN_OR_RETURN(const IndexedMesh cut_mesh, FromDracoMesh(*decoded));
+        pp->setting = decoder.last_info().level;
+        pp->partial = decoder.last_info().partial;
+        pp->vertices = static_cast<uint32_t>(cut_mesh.positions.size());
+        pp->faces = static_cast<uint32_t>(cut_mesh.faces.size());
+        DRACO_ASSIGN_OR_RETURN(pp->error, MeasureError(original, cut_mesh, options.distance));
         return draco::OkStatus();
       });
     }

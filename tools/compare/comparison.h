@@ -27,6 +27,9 @@ struct CompareOptions {
   // This codec's Draco compression level 0..10 for its base mesh, or EncodeOptions::kAutoCompressionLevel
   // (the encoder's default: the smaller of Draco's streams at 7 and 10). Draco is measured at 7 and 10.
   int compression_level = EncodeOptions::kAutoCompressionLevel;
+  // This codec's update step (eq. 19-20), and its weights from the faces (Encoder::Tuning's lifting and
+  // weighted_update): for the prefixes' error, whose coarse levels it smooths.
+  bool lifting = false, weighted_update = true;
   // The attributes besides the positions, by draco::GeometryAttribute::Type (POSITION's entry unused), for
   // both codecs: Draco's quantization bits of float attributes (normals octahedral), as draco_encoder's
   // -qn -qc -qt -qg and draco_transcoder's -qtg -qw; 0 codes the floats exactly, a negative value drops
@@ -90,12 +93,15 @@ struct AttributeResult {
 };
 
 struct RdPoint {
-  std::string codec;  // "iwavelet", "draco_cl10" or "lod_draco" (lod_anchor.h)
-  int setting = 0;    // iwavelet: the level decoded (0 = base); Draco: qp; lod_draco: 1/setting of the faces
-  size_t bytes = 0;   // iwavelet: the stream prefix a decoder reads for that level
+  std::string codec;  // "iwavelet", "draco_cl10", "lod_draco" or "iwavelet_cut" (lod_anchor.h)
+  // iwavelet: the level decoded (0 = base); Draco: qp; lod_draco: 1/setting of the faces; iwavelet_cut:
+  // the finest level decoded from the stream cut at a LOD's bytes (partial: cut short)
+  int setting = 0;
+  size_t bytes = 0;  // iwavelet: the stream prefix a decoder reads for that level
   uint32_t vertices = 0, faces = 0;
   ErrorStats error;
-  bool sloppy = false;  // lod_draco: simplified by meshopt_simplifySloppy (meshopt_simplify stopped short)
+  bool sloppy = false;   // lod_draco: simplified by meshopt_simplifySloppy (meshopt_simplify stopped short)
+  bool partial = false;  // iwavelet_cut: its finest level is cut short
 };
 
 struct MeshComparison {

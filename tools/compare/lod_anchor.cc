@@ -117,8 +117,8 @@ std::vector<LodPrefixComparison> CompareLodsWithPrefixes(const std::vector<RdPoi
     LodPrefixComparison c;
     c.lod = lod;
     for (const RdPoint &p : points) {
-      if (p.codec != "iwavelet" || p.bytes > lod.bytes) continue;
-      if (!c.prefix_fits || p.setting > c.prefix.setting) c.prefix = p;
+      if ((p.codec != "iwavelet" && p.codec != kCutCodec) || p.bytes > lod.bytes) continue;
+      if (!c.prefix_fits || p.error.rms < c.prefix.error.rms) c.prefix = p;
       c.prefix_fits = true;
     }
     c.rms_ratio = c.prefix_fits && lod.error.rms > 0 ? c.prefix.error.rms / lod.error.rms : nan;

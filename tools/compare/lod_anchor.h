@@ -39,6 +39,9 @@ struct LodAnchorOptions {
 };
 
 inline constexpr const char *kLodCodec = "lod_draco";  // RdPoint::codec of the LODs; setting: the divisor
+// RdPoint::codec of this codec's stream cut at a LOD's bytes (a level cut short decoded as far as they
+// go, DecodeOptions::partial_level); setting: the finest level decoded.
+inline constexpr const char *kCutCodec = "iwavelet_cut";
 
 struct Lod {
   int divisor = 0;
@@ -62,7 +65,9 @@ draco::StatusOr<CodedLod> CodeLod(const IndexedMesh &mesh, int divisor, int quan
 struct LodPrefixComparison {
   RdPoint lod;
   bool prefix_fits = false;  // false: even this codec's base needs more bytes than the LOD
-  RdPoint prefix;            // this codec's finest level whose prefix fits in lod.bytes
+  // This codec's best mesh within lod.bytes: of its whole levels whose prefix fits and its stream cut at
+  // lod.bytes (kCutCodec), the one of the smaller RMS error.
+  RdPoint prefix;
   // prefix error / LOD error (RMS, Hausdorff); NaN without a prefix or when the LOD's error is 0.
   double rms_ratio = 0, hausdorff_ratio = 0;
 };

@@ -130,6 +130,28 @@ TEST(LodAnchorTest, ComparisonPicksTheFinestPrefixThatFits) {
   EXPECT_TRUE(std::isnan(c[3].hausdorff_ratio));
 }
 
+// The stream cut at a LOD's bytes (kCutCodec) is this codec's prefix where it errs less than the finest
+// whole level that fits, and only then; a cut larger than the LOD does not count.
+TEST(LodAnchorTest, ComparisonTakesTheCutStreamWhereItErrsLess) {
+  RdPoint cut = Point(kCutCodec, 2, 399, 0.15, 3.0);
+  cut.partial = true;
+  const std::vector<RdPoint> points = {
+      Point("iwavelet", 1, 200, 0.4, 4.0), Point("iwavelet", 2, 400, 0.2, 2.0),
+      Point(kLodCodec, 16, 399, 0.1, 1.0), cut,
+      Point(kLodCodec, 4, 800, 0.05, 1.0), Point(kCutCodec, 3, 800, 0.5, 1.0),
+      Point(kCutCodec, 1, 801, 0.0, 0.0),
+  };
+  const std::vector<LodPrefixComparison> c = CompareLodsWithPrefixes(points);
+  ASSERT_EQ(c.size(), 2u);
+  ASSERT_TRUE(c[0].prefix_fits);
+  EXPECT_EQ(c[0].prefix.codec, kCutCodec);
+  EXPECT_TRUE(c[0].prefix.partial);
+  EXPECT_DOUBLE_EQ(c[0].rms_ratio, 1.5);
+  ASSERT_TRUE(c[1].prefix_fits);
+  EXPECT_EQ(c[1].prefix.codec, kCutCodec);  // 0.15 at 399 bytes beats 0.5 at 800 and level 2's 0.2
+  EXPECT_DOUBLE_EQ(c[1].rms_ratio, 3.0);
+}
+
 // In the comparison: three LOD points (coarsest first, bytes growing), their errors measured, with the
 // rate-distortion curves; none for a mesh under the size and none without the curves.
 TEST(LodAnchorTest, CompareMeshAddsTheLodPoints) {
@@ -145,6 +167,16 @@ TEST(LodAnchorTest, CompareMeshAddsTheLodPoints) {
     if (p.codec == kLodCodec) lods.push_back(p);
   }
   ASSERT_EQ(lods.size(), 3u);
+  // The stream cut at each LOD's bytes that hold the base, decoded as a loader would.
+  size_t cuts = 0;
+  for (const RdPoint &p : result.value().rate_distortion) {
+    if (p.codec != kCutCodec) continue;
+    ++cuts;
+    EXPECT_GT(p.error.rms, 0);
+    EXPECT_GT(p.faces, 0u);
+  }
+  EXPECT_GE(cuts, 1u);
+  EXPECT_LE(cuts, 3u);
   for (size_t k = 0; k < 3; ++k) {
     EXPECT_EQ(lods[k].setting, LodAnchorOptions().divisors[k]);
     EXPECT_GT(lods[k].error.rms, 0);

@@ -309,6 +309,8 @@ std::string RdSvg(const MeshComparison &m) {
     const double error = m.diagonal > 0 ? 100 * p.error.rms / m.diagonal : p.error.rms;
     if (p.codec == "iwavelet") {
       iw.points.push_back({static_cast<double>(p.bytes), error, "L" + std::to_string(p.setting)});
+    } else if (p.codec == kCutCodec) {
+      continue;  // in the LOD table
     } else if (p.codec == kLodCodec) {
       lod.points.push_back(
           {static_cast<double>(p.bytes), error, "1/" + std::to_string(p.setting) + (p.sloppy ? " sloppy" : "")});
@@ -361,9 +363,9 @@ Table LodTable(const std::vector<MeshComparison> &meshes) {
                                       Percent(m, c.lod.error.hausdorff)};
       if (c.prefix_fits) {
         row.insert(row.end(),
-                   {std::to_string(c.prefix.setting), std::to_string(c.prefix.faces), std::to_string(c.prefix.bytes),
-                    Percent(m, c.prefix.error.rms), Percent(m, c.prefix.error.hausdorff), RatioText(c.rms_ratio),
-                    RatioText(c.hausdorff_ratio)});
+                   {std::to_string(c.prefix.setting) + (c.prefix.partial ? " (cut)" : ""),
+                    std::to_string(c.prefix.faces), std::to_string(c.prefix.bytes), Percent(m, c.prefix.error.rms),
+                    Percent(m, c.prefix.error.hausdorff), RatioText(c.rms_ratio), RatioText(c.hausdorff_ratio)});
       } else {
         row.insert(row.end(), {"no prefix fits (base " + std::to_string(base_bytes) + " B)", "", "", "", "", "", ""});
       }
@@ -385,8 +387,11 @@ std::string LodNote(const CompareOptions &options) {
          "meshopt_simplify stops above " +
          Fixed(lod.max_overshoot, 1) + " x the target), each LOD coded by Draco cl 10 at qp " +
          std::to_string(options.quantization_bits) +
-         ", positions only, its error measured against the original as this codec's. Prefix: this codec's finest "
-         "level whose stream prefix fits in the LOD's bytes. Ratio: the prefix's error over the LOD's (below 1: "
+         ", positions only, its error measured against the original as this codec's. Prefix: this codec's best "
+         "mesh within the LOD's bytes: its finest level whose stream prefix fits, or the stream cut at the LOD's "
+         "bytes as a loader decodes it (marked cut: the level the bytes cut short, its new vertices without their "
+         "details at the wavelet's prediction), whichever errs less. Ratio: the prefix's error over the LOD's (below "
+         "1: "
          "the prefix is better). Errors in % of the bounding-box diagonal; meshes under " +
          std::to_string(lod.min_faces) + " faces get no LODs.\n";
 }
@@ -543,6 +548,7 @@ draco::Status WriteReport(const std::string &dir, const std::vector<MeshComparis
                                        {"faces", p.faces},
                                        {"error", ErrorJson(p.error)}});
       if (p.codec == kLodCodec) jm["rate_distortion"].back()["sloppy"] = p.sloppy;
+      if (p.codec == kCutCodec) jm["rate_distortion"].back()["partial"] = p.partial;
     }
     json["meshes"].push_back(jm);
     if (!m.rate_distortion.empty()) DRACO_RETURN_IF_ERROR(WriteFile(dir + "/rd_" + m.name + ".svg", RdSvg(m)));

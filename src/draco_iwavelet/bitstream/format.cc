@@ -18,6 +18,7 @@ draco::StatusOr<FormatFeatures> FeaturesOfVersion(uint8_t major, uint8_t minor) 
   features.level_frames = minor >= 5;
   features.attributes = minor >= 6;
   features.attribute_references = minor >= 7;
+  features.weighted_update = minor >= 7;
   return features;
 }
 

@@ -61,6 +61,9 @@ struct FormatFeatures {
   // predicted with (attributes earlier in the list), and its chunks may predict the tangent's direction
   // from them and the level's positions (prediction mode 3, attributes/attribute_coder.h).
   bool attribute_references = true;
+  // 0.7 on: the header's lifting byte may be 2, the update step weighted by the faces of eq. 9's K(tau)
+  // (wavelet/lifting.h, UpdateSupports).
+  bool weighted_update = true;
 };
 
 // The features of version major.minor; an error naming the version for one this decoder does not read.

@@ -25,7 +25,7 @@ void WriteHeader(const StreamHeader &header, ByteWriter *out) {
   out->PutU8(header.version_minor);
   out->PutU8(header.quantization_bits);
   out->PutU8(header.predictor);
-  out->PutU8(header.lifting ? 1 : 0);
+  out->PutU8(!header.lifting ? 0 : header.weighted_update ? 2 : 1);
   if (header.version_minor >= 5) out->PutU8(header.flags);
   for (const float o : header.origin) out->PutF32(o);
   out->PutF32(header.range);
@@ -170,8 +170,11 @@ draco::Status ReadHeader(ByteReader *in, StreamHeader *header, StreamError *erro
                    error);
   }
   if (h.predictor > 1) return Failure(StreamError::kCorrupt, "unknown predictor " + std::to_string(h.predictor), error);
-  if (lifting > 1) return Failure(StreamError::kCorrupt, "unknown lifting mode " + std::to_string(lifting), error);
-  h.lifting = lifting == 1;
+  if (lifting > (h.features.weighted_update ? 2 : 1)) {
+    return Failure(StreamError::kCorrupt, "unknown lifting mode " + std::to_string(lifting), error);
+  }
+  h.lifting = lifting != 0;
+  h.weighted_update = lifting == 2;
   if (h.features.level_frames) {
     if (!in->GetU8(&h.flags)) return truncated();
     if ((h.flags & ~kKnownFlags) != 0) {

@@ -50,6 +50,7 @@ struct StreamHeader {
   uint8_t quantization_bits = 11;  // 1..30
   uint8_t predictor = 0;           // 0: midpoint, 1: butterfly (wavelet/lifting.h's Predictor)
   bool lifting = false;            // with the update step of eq. 19-20
+  bool weighted_update = false;    // 0.7 on, with lifting: its weights from the faces (K(tau) of eq. 9)
   uint8_t flags = 0;               // 0.5 on: kFlagChecksums; 0 before
   // Draco's quantization of the positions: origin (minimum per axis) and range.
   std::array<float, 3> origin = {0, 0, 0};

@@ -1,5 +1,6 @@
 #include "draco_iwavelet/bitstream/layout.h"
 
+#include <algorithm>
 #include <string>
 
 namespace draco_iwavelet {
@@ -20,6 +21,23 @@ size_t ChunkEnd(const uint8_t *stream, const ByteReader &in) {
 draco::Status Malformed(const std::string &where, StreamError *error) {
   *error = StreamError::kCorrupt;
   return draco::Status(draco::Status::DRACO_ERROR, "iwavelet stream: " + where + ": a malformed size field");
+}
+
+// The level whose frame starts at `in` but is cut short: what of it the bytes hold (StreamLayout::partial).
+void ReadPartialLevel(const uint8_t *data, ByteReader in, LevelLayout *level, StreamLayout *layout) {
+  uint64_t frame_size = 0;
+  if (!in.GetVarint(&frame_size)) return;
+  ByteReader body(in.position(), static_cast<size_t>(std::min<uint64_t>(frame_size, in.remaining())));
+  const uint8_t *chunk;
+  size_t chunk_size;
+  uint64_t geometry_size = 0;
+  if (!body.GetChunk(&chunk, &chunk_size)) return;
+  level->chunks[0] = SpanOf(data, chunk, chunk_size);
+  if (body.MalformedVarint() || !body.GetVarint(&geometry_size)) return;
+  level->chunks[1] =
+      SpanOf(data, body.position(), static_cast<size_t>(std::min<uint64_t>(geometry_size, body.remaining())));
+  layout->partial = *level;
+  layout->has_partial = true;
 }
 
 }  // namespace
@@ -82,9 +100,16 @@ draco::Status ReadLayout(const uint8_t *data, size_t size, StreamLayout *layout,
       const uint8_t *frame;
       size_t frame_size;
       if (in.MalformedVarint()) return Malformed("level " + std::to_string(j + 1), error);
-      if (!in.GetChunk(&frame, &frame_size)) return draco::OkStatus();
+      const ByteReader frame_start = in;  // GetChunk may consume the size field of a frame cut short
+      if (!in.GetChunk(&frame, &frame_size)) {
+        ReadPartialLevel(data, frame_start, &level, layout);
+        return draco::OkStatus();
+      }
       if (checksums) {
-        if (!in.GetU32(&level.checksum)) return draco::OkStatus();
+        if (!in.GetU32(&level.checksum)) {
+          ReadPartialLevel(data, frame_start, &level, layout);  // the frame without its checksum
+          return draco::OkStatus();
+        }
         level.has_checksum = true;
       }
       body = ByteReader(frame, frame_size);

@@ -51,6 +51,11 @@ struct StreamLayout {
   size_t next_part_end = 0;
   // Bytes after the last level (only when every level is whole).
   size_t trailing_bytes = 0;
+  // The level after the last whole one, when the bytes cut it short but hold its frame's size field, its
+  // connectivity chunk whole and its geometry chunk's size field (0.5 on): begin, chunks[0] the
+  // connectivity chunk, chunks[1] the geometry chunk's bytes that are there; the others and end unset.
+  bool has_partial = false;
+  LevelLayout partial;
 
   bool complete() const { return base_complete && levels.size() == header.num_levels; }
 };

@@ -50,16 +50,18 @@ std::vector<uint8_t> EncodeOrDie(const draco::Mesh &mesh, const EncoderOptions &
   return bytes.ok() ? bytes.value() : std::vector<uint8_t>();
 }
 
-std::vector<uint8_t> EncodeOrDie(const draco::Mesh &mesh, int qp, bool lifting = false) {
+std::vector<uint8_t> EncodeOrDie(const draco::Mesh &mesh, int qp, bool lifting = false, bool weighted = true) {
   EncoderOptions options;
   options.quantization_bits = qp;
   options.lifting = lifting;
+  options.weighted_update = weighted;
   return EncodeOrDie(mesh, options);
 }
 
-void ExpectLosslessAgainstDraco(const draco::Mesh &mesh, int qp, bool lifting = false) {
-  SCOPED_TRACE("qp " + std::to_string(qp) + (lifting ? " with the update step" : ""));
-  const std::vector<uint8_t> bytes = EncodeOrDie(mesh, qp, lifting);
+void ExpectLosslessAgainstDraco(const draco::Mesh &mesh, int qp, bool lifting = false, bool weighted = true) {
+  SCOPED_TRACE("qp " + std::to_string(qp) +
+               (lifting ? weighted ? " with the weighted update" : " with the update step" : ""));
+  const std::vector<uint8_t> bytes = EncodeOrDie(mesh, qp, lifting, weighted);
   auto decoded = Decode(bytes.data(), bytes.size(), DecoderOptions());
   ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
   const IndexedMesh reference = DracoRoundTrip(mesh, qp);
@@ -289,8 +291,63 @@ TEST(CodecTest, GeneratedMeshesAreLosslessAgainstDraco) {
     SCOPED_TRACE(names[k]);
     const auto mesh = Generated(meshes[k]);
     for (const int qp : {8, 11, 14, 16}) ExpectLosslessAgainstDraco(*mesh, qp);
-    ExpectLosslessAgainstDraco(*mesh, 14, true);  // with the update step
+    ExpectLosslessAgainstDraco(*mesh, 14, true, false);  // with the uniform update step
+    ExpectLosslessAgainstDraco(*mesh, 14, true);         // with the update weighted by the faces (0.7)
   }
+}
+
+TEST(LiftingTest, UpdateSupportsCountTheFacesOfEquationNine) {
+  // A uniform 4:1 subdivision of the icosahedron: every coarse vertex has 5 coarse faces of 4 fine faces
+  // each (S_v = 20), every new vertex 6 fine faces; a 2:1 split of one face changes its three vertices'.
+  const IndexedMesh ico = testdata::Icosahedron();
+  const CornerTable coarse = CornerTable::Create(static_cast<uint32_t>(ico.positions.size()), ico.faces).value();
+  std::vector<uint8_t> codes(coarse.num_faces(), 10);
+  SubdivisionResult sub = Subdivide(coarse, codes).value();
+  UpdateSupports supports;
+  ASSERT_TRUE(ComputeUpdateSupports(coarse, codes, sub.mesh, &supports));
+  EXPECT_EQ(supports.coarse_support, std::vector<uint32_t>(12, 20));
+  EXPECT_EQ(supports.child_support, std::vector<uint32_t>(30, 6));
+  // The weighted update of a detail of 48 on every new vertex: 5 children x 6 x 48 / (2 x 20) = 36, that
+  // is 1/8 of each child's detail per child where the uniform update gives 1/12 (5 x 48 / 10 = 24).
+  const std::vector<IntPosition> details(sub.parents.size(), IntPosition{48, -48, 0});
+  std::vector<IntPosition> weighted, uniform;
+  ComputeWeightedUpdate(sub.parents, details, supports, 0, coarse.num_vertices(), &weighted);
+  ComputeUpdate(sub.parents, details, 0, coarse.num_vertices(), &uniform);
+  EXPECT_EQ(weighted, std::vector<IntPosition>(12, IntPosition{36, -36, 0}));
+  EXPECT_EQ(uniform, std::vector<IntPosition>(12, IntPosition{24, -24, 0}));
+  // Tables and codes that do not match are refused.
+  codes.pop_back();
+  EXPECT_FALSE(ComputeUpdateSupports(coarse, codes, sub.mesh, &supports));
+}
+
+TEST(LiftingTest, WeightedUpdateNeedsFormat07AndItsHeaderModeOnly) {
+  const auto mesh = Generated(testdata::Blob(16));
+  EncoderOptions options;
+  options.quantization_bits = 12;
+  options.lifting = true;
+  options.weighted_update = true;
+  options.format_minor = 6;  // 0.6 has the uniform update only
+  const std::vector<uint8_t> uniform = EncodeOrDie(*mesh, options);
+  ASSERT_GT(uniform.size(), 8u);
+  EXPECT_EQ(uniform[8], 1) << "the header's lifting mode";
+  options.format_minor = kVersionMinor;
+  const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, options);
+  ASSERT_GT(bytes.size(), 8u);
+  EXPECT_EQ(bytes[8], 2) << "the header's lifting mode";
+  // A 0.6 stream with lifting mode 2 is corrupt (0.6 knows modes 0 and 1); without checksums, so that
+  // the header's reader, not the base's checksum, refuses it.
+  options.weighted_update = false;
+  options.format_minor = 6;
+  options.checksums = false;
+  std::vector<uint8_t> old = EncodeOrDie(*mesh, options);
+  ASSERT_GT(old.size(), 8u);
+  ASSERT_EQ(old[8], 1);
+  old[8] = 2;
+  StreamError error = StreamError::kNone;
+  const auto decoded = Decode(old.data(), old.size(), DecoderOptions(), &error);
+  ASSERT_FALSE(decoded.ok());
+  EXPECT_EQ(error, StreamError::kCorrupt);
+  EXPECT_NE(decoded.status().error_msg_string().find("lifting mode"), std::string::npos);
 }
 
 TEST(CodecTest, DroppingCostlyCoarseLevelsIsLosslessAndNeverLarger) {
@@ -437,6 +494,101 @@ TEST(CodecTest, EveryPrefixLevelDecodesToAValidCoarserMesh) {
     EXPECT_TRUE(table.value().Validate().ok());
   }
   EXPECT_EQ(previous, mesh->num_faces());
+}
+
+// A stream cut inside a level (DecoderOptions::partial_level): once the cut holds the level's connectivity,
+// the level decodes with all its vertices and faces; its first `exact` new vertices (in the geometry
+// chunk's order, their numbering) sit where the whole level has them and the others at the prediction;
+// `exact` grows with the cut and reaches every vertex at the level's end. Without the option the same
+// cuts give the last whole level. With the update step every cut decodes too, and the level's end is exact.
+TEST(CodecTest, ALevelCutShortDecodesItsExactDetails) {
+  const auto mesh = Generated(testdata::GenusSurface(3, 40));
+  for (const bool lifting : {false, true}) {
+    SCOPED_TRACE(lifting ? "with the update step" : "without the update step");
+    const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 12, lifting);
+    StreamLayout layout;
+    StreamError error;
+    ASSERT_TRUE(ReadLayout(bytes.data(), bytes.size(), &layout, &error).ok());
+    ASSERT_GE(layout.levels.size(), 3u);
+    const size_t j = layout.levels.size() - 1;  // the finest level, cut
+    const LevelLayout &level = layout.levels[j];
+    DecoderOptions whole_options;
+    whole_options.max_level = static_cast<int>(j + 1);
+    auto whole = Decode(bytes.data(), bytes.size(), whole_options);
+    whole_options.max_level = static_cast<int>(j);
+    auto coarse = Decode(bytes.data(), bytes.size(), whole_options);
+    ASSERT_TRUE(whole.ok() && coarse.ok());
+    const size_t first_new = coarse.value().mesh.positions.size();
+    const size_t new_vertices = whole.value().mesh.positions.size() - first_new;
+    const size_t connectivity_end = level.chunks[0].offset + level.chunks[0].size;
+    DecoderOptions cut;
+    cut.allow_prefix = true;
+    cut.partial_level = true;
+    size_t previous_exact = 0, cuts = 0;
+    for (size_t end = level.begin + 1; end < level.end; end += 1 + (level.end - level.begin) / 97) {
+      SCOPED_TRACE("cut at " + std::to_string(end));
+      auto decoded = Decode(bytes.data(), end, cut, &error);
+      ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+      const DecodedMesh &d = decoded.value();
+      // A cut before the geometry chunk's size field gives the last whole level.
+      if (end < connectivity_end + 1) {
+        EXPECT_FALSE(d.partial);
+        EXPECT_EQ(d.level, static_cast<int>(j));
+        continue;
+      }
+      if (!d.partial) {
+        EXPECT_LE(end, connectivity_end + 10) << "only a cut inside the size field gives no partial level";
+        continue;
+      }
+      ++cuts;
+      EXPECT_EQ(d.level, static_cast<int>(j + 1));
+      EXPECT_EQ(d.partial_vertices, new_vertices);
+      EXPECT_GE(d.partial_exact, previous_exact);
+      EXPECT_LE(d.partial_exact, new_vertices);
+      previous_exact = d.partial_exact;
+      EXPECT_EQ(d.mesh.faces, whole.value().mesh.faces);
+      ASSERT_EQ(d.mesh.positions.size(), whole.value().mesh.positions.size());
+      if (!lifting) {
+        for (size_t k = 0; k < d.partial_exact; ++k) {
+          EXPECT_EQ(d.mesh.positions[first_new + k], whole.value().mesh.positions[first_new + k]) << k;
+        }
+        for (size_t v = 0; v < first_new; ++v) EXPECT_EQ(d.mesh.positions[v], coarse.value().mesh.positions[v]);
+      }
+      // Without the option: the last whole level.
+      DecoderOptions whole_only;
+      whole_only.allow_prefix = true;
+      auto plain = Decode(bytes.data(), end, whole_only);
+      ASSERT_TRUE(plain.ok());
+      EXPECT_EQ(plain.value().level, static_cast<int>(j));
+      EXPECT_EQ(plain.value().mesh.positions.size(), first_new);
+    }
+    EXPECT_GE(cuts, 40u);
+    EXPECT_GT(previous_exact, new_vertices / 2);
+    // The level's frame without its checksum: every detail is there, the level is whole but unchecked.
+    auto almost = Decode(bytes.data(), level.end - 1, cut);
+    ASSERT_TRUE(almost.ok());
+    EXPECT_TRUE(almost.value().partial);
+    EXPECT_EQ(almost.value().partial_exact, new_vertices);
+    EXPECT_EQ(almost.value().mesh.positions, whole.value().mesh.positions);
+  }
+}
+
+// A level cut short whose connectivity chunk is damaged fails (kCorrupt), whatever the cut.
+TEST(CodecTest, ALevelCutShortWithBadConnectivityFails) {
+  const auto mesh = Generated(testdata::GenusSurface(3, 40));
+  std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 12);
+  StreamLayout layout;
+  StreamError error;
+  ASSERT_TRUE(ReadLayout(bytes.data(), bytes.size(), &layout, &error).ok());
+  const LevelLayout &level = layout.levels.back();
+  const ChunkSpan connectivity = level.chunks[0];
+  for (size_t i = 0; i < connectivity.size; ++i) bytes[connectivity.offset + i] ^= 0x5A;
+  DecoderOptions cut;
+  cut.allow_prefix = true;
+  cut.partial_level = true;
+  auto decoded = Decode(bytes.data(), (level.begin + level.end) / 2, cut, &error);
+  EXPECT_FALSE(decoded.ok());
+  EXPECT_EQ(error, StreamError::kCorrupt);
 }
 
 TEST(CodecTest, MustFailStreamsFailCleanly) {

@@ -141,14 +141,14 @@ draco::Status DecodeBase(const uint8_t *stream, const BaseLayout &layout, Decode
   return draco::OkStatus();
 }
 
-// One level: every stage on its chunk, in order (level_stages.h); `where` names the level in messages.
-draco::Status DecodeLevel(const std::string &where, const uint8_t *stream, const LevelLayout &layout,
-                          DecoderState *state) {
+// The state of the next level as every stage sees it (level_stages.h).
+LevelState LevelStateOf(DecoderState *state) {
   const StreamHeader &header = state->header;
   LevelState level;
   level.features = &header.features;
   level.predictor = static_cast<Predictor>(header.predictor);
   level.lifting = header.lifting;
+  level.weighted_update = header.weighted_update;
   level.base_vertices = state->base_vertices;
   level.coarse = &state->mesh;
   level.coarse_values = &state->values;
@@ -161,11 +161,33 @@ draco::Status DecodeLevel(const std::string &where, const uint8_t *stream, const
   level.fine_positions = &state->values;  // the position stage makes them level j's
   if (!state->attributes.empty()) level.face_parent_out = &state->face_parent;
   level.attributes = &state->attributes;
+  return level;
+}
+
+// One level: every stage on its chunk, in order (level_stages.h); `where` names the level in messages.
+draco::Status DecodeLevel(const std::string &where, const uint8_t *stream, const LevelLayout &layout,
+                          DecoderState *state) {
+  LevelState level = LevelStateOf(state);
   for (size_t i = 0; i < state->stages.size(); ++i) {
     const ChunkSpan &chunk = layout.chunks[i];
     const draco::Status status = state->stages[i]->Decode(&level, stream + chunk.offset, chunk.size);
     if (!status.ok()) return Error(where + status.error_msg_string());
   }
+  state->mesh = std::move(state->subdivided.mesh);
+  return draco::OkStatus();
+}
+
+// A level cut short (StreamLayout::partial): its connectivity chunk, then the bytes of its geometry
+// chunk that are there (positions only: the stream has no attribute stages).
+draco::Status DecodePartialLevel(const std::string &where, const uint8_t *stream, const LevelLayout &layout,
+                                 DecoderState *state, size_t *exact, size_t *vertices) {
+  LevelState level = LevelStateOf(state);
+  if (state->stages.size() != kLevelChunks) return Error(where + "a stream with attributes");
+  const ChunkSpan &connectivity = layout.chunks[0], &geometry = layout.chunks[1];
+  draco::Status status = state->stages[0]->Decode(&level, stream + connectivity.offset, connectivity.size);
+  if (status.ok()) status = state->stages[1]->DecodePrefix(&level, stream + geometry.offset, geometry.size, exact);
+  if (!status.ok()) return Error(where + status.error_msg_string());
+  *vertices = level.parents->size();
   state->mesh = std::move(state->subdivided.mesh);
   return draco::OkStatus();
 }
@@ -245,6 +267,14 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
     status = DecodeLevel(where, data, level, &state);
     if (!status.ok()) return fail(StreamError::kCorrupt, status);
   }
+  if (options.allow_prefix && options.partial_level && last < wanted && last == whole && layout.has_partial &&
+      header.attributes.empty() && header.features.context_geometry) {
+    // The level the bytes cut short: its connectivity whole, its details as far as the bytes go.
+    const std::string where = "level " + std::to_string(last + 1) + " (cut short): ";
+    status = DecodePartialLevel(where, data, layout.partial, &state, &out.partial_exact, &out.partial_vertices);
+    if (!status.ok()) return fail(StreamError::kCorrupt, status);
+    out.partial = true;
+  }
   if (last == out.num_levels &&
       (state.mesh.num_faces() != header.num_faces || state.mesh.num_vertices() != header.num_vertices)) {
     return fail(StreamError::kCorrupt, Error("the decoded mesh does not have the declared size"));
@@ -260,8 +290,8 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
     if (!consistent)
       return fail(StreamError::kCorrupt, Error("attribute " + std::to_string(i) + ": inconsistent values"));
   }
-  out.level = last;
-  out.bytes_used = last == 0 ? layout.base.end : layout.levels[last - 1].end;
+  out.level = out.partial ? last + 1 : last;
+  out.bytes_used = out.partial ? size : last == 0 ? layout.base.end : layout.levels[last - 1].end;
   if (last < wanted) out.next_level_end = layout.next_part_end;  // last == whole: the next level is cut short
   QuantizationParams quantization;
   quantization.bits = header.quantization_bits;

@@ -24,6 +24,11 @@ struct DecoderOptions {
   // A prefix of a stream decodes to the finest level it holds whole (instead of failing as truncated);
   // it must still hold the base. Corruption inside a level it holds whole is an error either way.
   bool allow_prefix = false;
+  // With allow_prefix: also the level the bytes cut short, when they hold its connectivity chunk (and the
+  // stream has no attributes besides the positions): the new vertices whose details the bytes hold,
+  // exactly, the others at the wavelet's prediction (with the update step, the update of the details it
+  // holds undone). A level cut short has no checksum to check.
+  bool partial_level = false;
   // Check the CRC-32 of the base and of every level decoded, where the stream has them (0.5 on).
   bool verify_checksums = true;
 };
@@ -35,7 +40,11 @@ struct DecodedMesh {
   // (MakeDracoAttribute, attributes/attribute_quantization.h, gives Draco's floats).
   std::vector<AttributeDescriptor> attribute_descriptors;
   std::vector<AttributeState> attributes;
-  int level = 0;          // the level decoded (0 = base)
+  int level = 0;  // the level decoded (0 = base); with a partial level, that level
+  // A partial level (DecoderOptions::partial_level): its new vertices, and how many of them (the first in
+  // the geometry chunk's order) have their details.
+  bool partial = false;
+  size_t partial_vertices = 0, partial_exact = 0;
   int num_levels = 0;     // in the stream
   size_t bytes_used = 0;  // the stream's bytes up to the end of that level
   // The stream length that holds the next level whole, when the bytes given tell it (0 when they do not

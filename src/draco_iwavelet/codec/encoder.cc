@@ -91,6 +91,7 @@ std::vector<uint8_t> AssembleStream(const Hierarchy &h, const CornerTable &table
   header.quantization_bits = static_cast<uint8_t>(params.bits);
   header.predictor = static_cast<uint8_t>(predictor);
   header.lifting = options.lifting;
+  header.weighted_update = options.lifting && options.weighted_update;
   header.flags = features.level_frames && options.checksums ? kFlagChecksums : 0;
   header.origin = params.origin;
   header.range = params.range;
@@ -229,6 +230,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     level.features = &features;
     level.predictor = predictor;
     level.lifting = options.lifting;
+    level.weighted_update = options.lifting && options.weighted_update;
     level.base_vertices = base_vertices;
     level.coarse = &r.coarse;
     level.coarse_values = &decoded_values;
@@ -279,12 +281,21 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     // lifted[j]: level j's values after the update steps of the levels above it.
     std::vector<std::vector<IntPosition>> level_details(num_levels), lifted(num_levels);
     std::vector<IntPosition> level_values = finest_values, update;
+    UpdateSupports supports;
     for (size_t j = num_levels; j-- > 0;) {
       const LevelRecord &r = records[j];
       AnalyzeLevel(predictor, r.coarse, r.parents, r.parent_corners, level_values, &level_details[j]);
       level_values.resize(r.coarse.num_vertices());
       // No update of the base vertices: their values travel in the Draco stream encoded above.
-      ComputeUpdate(r.parents, level_details[j], base_vertices, r.coarse.num_vertices(), &update);
+      if (options.weighted_update) {
+        const CornerTable &fine = j + 1 < num_levels ? records[j + 1].coarse : finest;
+        if (!ComputeUpdateSupports(r.coarse, r.coarse_codes, fine, &supports)) {
+          return Error("the update's supports do not match the level");
+        }
+        ComputeWeightedUpdate(r.parents, level_details[j], supports, base_vertices, r.coarse.num_vertices(), &update);
+      } else {
+        ComputeUpdate(r.parents, level_details[j], base_vertices, r.coarse.num_vertices(), &update);
+      }
       if (!AddUpdate(update, &level_values)) return Error("a lifted value leaves the 32-bit range");
       lifted[j] = level_values;
     }
@@ -381,8 +392,9 @@ HierarchyOptions CodecHierarchyOptions() {
   return options;
 }
 
-draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const EncoderOptions &options,
+draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const EncoderOptions &requested,
                                              EncoderStats *stats) {
+  EncoderOptions options = requested;
   if ((options.compression_level < 0 || options.compression_level > 10) &&
       options.compression_level != EncoderOptions::kAutoCompressionLevel) {
     return Error("compression level must be 0 to 10 (or automatic)");
@@ -396,6 +408,8 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   }
   DRACO_ASSIGN_OR_RETURN(const FormatFeatures features,
                          FeaturesOfVersion(kVersionMajor, static_cast<uint8_t>(options.format_minor)));
+  // The update the format has: the weighted one from 0.7 on.
+  options.weighted_update = options.lifting && options.weighted_update && features.weighted_update;
   // The attributes besides the positions, quantized as Draco quantizes them (formats before 0.6: none).
   std::vector<draco::GeometryAttribute::Type> dropped;
   std::vector<QuantizedAttribute> quantized;

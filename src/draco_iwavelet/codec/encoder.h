@@ -43,6 +43,10 @@ struct EncoderOptions {
   // Code the levels with both predictors and keep the smaller stream; `predictor` is then the first tried.
   bool choose_predictor = true;
   bool lifting = false;  // the update step of eq. 19-20 (measured: it does not pay for lossless coding)
+  // With lifting: the update weighted by the faces (UpdateSupports, eq. 9's K(tau)), where the format has
+  // it (0.7 on; 0.6 and older get the uniform update). Measured on six meshes at qp 12 against the
+  // uniform update: lossless -0.19 %, the prefixes' RMS error 1 to 8 % lower.
+  bool weighted_update = true;
   // Leave out the coarsest levels where Draco's coding of a finer level (or of the input) as the base
   // costs less than those levels (searched coarse to fine until the estimate rises twice; kept only when
   // the stream gets smaller). Measured at qp 12 (format 0.1): -18.5 % over the 12 closed baseline meshes,

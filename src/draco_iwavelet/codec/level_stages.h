@@ -53,6 +53,7 @@ struct LevelState {
   const FormatFeatures *features = nullptr;
   Predictor predictor = Predictor::kButterfly;
   bool lifting = false;                                     // the update step of eq. 19-20
+  bool weighted_update = false;                             // with lifting: UpdateSupports' weights
   uint32_t base_vertices = 0;                               // the update never changes them
   const CornerTable *coarse = nullptr;                      // level j - 1
   const std::vector<IntPosition> *coarse_values = nullptr;  // as the decoder holds them before level j
@@ -63,6 +64,8 @@ struct LevelState {
   const std::vector<CornerIndex> *parent_corners = nullptr;
   const std::vector<VertexIndex> *edge_vertex = nullptr;
   const CornerTable *fine = nullptr;
+  // The coarse faces' subdivision cases (the weighted update's K(tau)).
+  const std::vector<uint8_t> *codes = nullptr;
   // With attributes: the coarse face of each fine face (FaceParents), and level j's positions as the
   // decoder has them after the position stage (the decoder points it at `values`). For the base: coarse,
   // parents and face_parent null, fine the base, fine_positions its positions.
@@ -118,6 +121,13 @@ class LevelStageDecoder {
   virtual bool CodesBase() const { return false; }
   virtual draco::Status DecodeBase(LevelState * /*base*/, const uint8_t * /*chunk*/, size_t /*size*/) {
     return draco::OkStatus();
+  }
+  // A level cut short (a stream's prefix): the bytes of the chunk that are there. Only the position stage
+  // takes one (its exactly decoded details, the other new vertices at their prediction; *exact the
+  // number decoded exactly); the others refuse it.
+  virtual draco::Status DecodePrefix(LevelState * /*level*/, const uint8_t * /*chunk*/, size_t /*size*/,
+                                     size_t * /*exact*/) {
+    return draco::Status(draco::Status::DRACO_ERROR, "this stage does not decode a level cut short");
   }
 };
 

@@ -44,6 +44,7 @@ class ConnectivityStageDecoder final : public LevelStageDecoder {
     level->parent_corners = &sub.parent_corners;
     level->edge_vertex = &sub.edge_vertex;
     level->fine = &sub.mesh;
+    level->codes = &codes_;
     // The swaps, with contexts from the coarse positions and the predictions of the new vertices.
     if (UsesPredictions(features)) {
       PredictLevel(level->predictor, coarse, *level->coarse_values, sub.parents, sub.parent_corners, level->predicted,
@@ -67,6 +68,17 @@ class PositionStageDecoder final : public LevelStageDecoder {
   explicit PositionStageDecoder(const FormatFeatures &features) : coder_(features.rounding_contexts) {}
 
   draco::Status Decode(LevelState *level, const uint8_t *chunk, size_t size) override {
+    return Run(level, chunk, size, nullptr);
+  }
+  draco::Status DecodePrefix(LevelState *level, const uint8_t *chunk, size_t size, size_t *exact) override {
+    // With the update step, the update of the details it holds is undone (the others' is unknown: 0).
+    if (!level->features->context_geometry) return Error("a level cut short decodes only with 0.2's details");
+    return Run(level, chunk, size, exact);
+  }
+
+ private:
+  // With `exact`, the chunk may be cut short (DecodePrefix).
+  draco::Status Run(LevelState *level, const uint8_t *chunk, size_t size, size_t *exact) {
     const FormatFeatures &features = *level->features;
     const CornerTable &coarse = *level->coarse;
     std::vector<IntPosition> &values = *level->values;
@@ -76,12 +88,29 @@ class PositionStageDecoder final : public LevelStageDecoder {
       draco::DecoderBuffer buffer = DracoDecoderBuffer(chunk, size);
       DRACO_RETURN_IF_ERROR(DecodeDetails(level->parents->size(), &buffer, &details_));
     } else {
-      DRACO_RETURN_IF_ERROR(coder_.Decode(
-          {&coarse, &values, level->parents, level->parent_corners, level->edge_vertex, level->fine, level->predictor,
-           predictions ? level->predicted : nullptr, predictions ? level->rounding : nullptr},
-          chunk, size, &details_));
+      const LevelGeometry geometry = {&coarse,
+                                      &values,
+                                      level->parents,
+                                      level->parent_corners,
+                                      level->edge_vertex,
+                                      level->fine,
+                                      level->predictor,
+                                      predictions ? level->predicted : nullptr,
+                                      predictions ? level->rounding : nullptr};
+      if (exact != nullptr) {
+        DRACO_RETURN_IF_ERROR(coder_.DecodePrefix(geometry, chunk, size, &details_, exact));
+      } else {
+        DRACO_RETURN_IF_ERROR(coder_.Decode(geometry, chunk, size, &details_));
+      }
     }
-    if (level->lifting) {
+    if (level->lifting && level->weighted_update) {
+      if (level->codes == nullptr || !ComputeUpdateSupports(coarse, *level->codes, *level->fine, &supports_)) {
+        return Error("the update's supports do not match the level");
+      }
+      ComputeWeightedUpdate(*level->parents, details_, supports_, level->base_vertices, coarse.num_vertices(),
+                            &update_);
+      if (!SubtractUpdate(update_, &values)) return Error("a value leaves the 32-bit range");
+    } else if (level->lifting) {
       ComputeUpdate(*level->parents, details_, level->base_vertices, coarse.num_vertices(), &update_);
       if (!SubtractUpdate(update_, &values)) return Error("a value leaves the 32-bit range");
     }
@@ -106,9 +135,9 @@ class PositionStageDecoder final : public LevelStageDecoder {
     return draco::OkStatus();
   }
 
- private:
   GeometryCoder coder_;  // its models carry over from level to level
   std::vector<IntPosition> details_, update_;
+  UpdateSupports supports_;
 };
 
 // One attribute's seams and values at the level, and at the base.

@@ -115,6 +115,7 @@ struct DecodeSide {
   static constexpr bool kDecoding = true;
   DecodeSide(const uint8_t *data, size_t size) : rc(data, size) {}
   RangeDecoder rc;
+  size_t exact = 0;  // the details decoded before the decoder first read past its bytes
 };
 
 }  // namespace
@@ -243,6 +244,7 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, Side *side, std::vecto
       d[f.axis[0]] = static_cast<int32_t>(u);
       d[f.axis[1]] = static_cast<int32_t>(v);
       d[f.axis[2]] = static_cast<int32_t>(z);
+      if (!side->rc.overrun()) side->exact = k + 1;
     } else {
       const int64_t x = d[f.axis[0]] - s[f.axis[0]], y = d[f.axis[1]] - s[f.axis[1]];
       EncodeValue(&side->rc, models[0], x);
@@ -270,6 +272,26 @@ draco::Status GeometryCoder::Decode(const LevelGeometry &level, const uint8_t *d
   DecodeSide side(data, size);
   if (!CodeLevel(level, &side, details)) return Error("details: corrupt (a value out of range)");
   if (!side.rc.Finish()) return Error("details: truncated or corrupt");
+  return draco::OkStatus();
+}
+
+draco::Status GeometryCoder::DecodePrefix(const LevelGeometry &level, const uint8_t *data, size_t size,
+                                          std::vector<IntPosition> *details, size_t *exact) {
+  details->assign(level.parents->size(), IntPosition{0, 0, 0});
+  DRACO_RETURN_IF_ERROR(Prepare(level, details->size()));
+  DecodeSide side(data, size);
+  const bool ok = CodeLevel(level, &side, details);
+  if (!side.rc.overrun()) {
+    // The bytes held every detail: the chunk is whole (and must end where they do).
+    if (!ok) return Error("details: corrupt (a value out of range)");
+    if (!side.rc.Finish()) return Error("details: truncated or corrupt");
+    *exact = details->size();
+    return draco::OkStatus();
+  }
+  // Every decision before the first byte read past the end used the stream's own bytes: those details are
+  // exact; from there on (the detail being read then included) nothing is known.
+  *exact = side.exact;
+  std::fill(details->begin() + static_cast<std::ptrdiff_t>(side.exact), details->end(), IntPosition{0, 0, 0});
   return draco::OkStatus();
 }
 

@@ -66,6 +66,11 @@ class GeometryCoder {
   // Reads exactly `size` bytes: the details of one level, one per parent. Safe for untrusted input:
   // truncated, over-long or inconsistent data is an error, never a read outside the buffer.
   draco::Status Decode(const LevelGeometry &level, const uint8_t *data, size_t size, std::vector<IntPosition> *details);
+  // A prefix of a level's chunk (a stream cut short): the details that the bytes hold exactly, the first
+  // *exact of them in coding order, the others 0 (their vertices at the wavelet's prediction). The same
+  // as Decode when the bytes hold the whole chunk. Safe for untrusted input.
+  draco::Status DecodePrefix(const LevelGeometry &level, const uint8_t *data, size_t size,
+                             std::vector<IntPosition> *details, size_t *exact);
 
   static constexpr int kRoles = 3;  // first tangential axis, second, then the normal-axis residual
   static constexpr int kLengthClasses = 24;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "draco_iwavelet/hierarchy/subdivision_cases.h"
+
 namespace draco_iwavelet {
 
 IntPosition Predict(Predictor predictor, const CornerTable &coarse, const std::vector<IntPosition> &values,
@@ -155,6 +157,50 @@ void ComputeUpdate(const std::vector<std::array<VertexIndex, 2>> &parents, const
       const int64_t s = sum[v][i];
       const int64_t q = s >= 0 ? s / d : -((-s + d - 1) / d);  // floor
       (*update)[v][i] = static_cast<int32_t>(q);
+    }
+  }
+}
+
+bool ComputeUpdateSupports(const CornerTable &coarse, const std::vector<uint8_t> &codes, const CornerTable &fine,
+                           UpdateSupports *supports) {
+  if (codes.size() != coarse.num_faces() || fine.num_vertices() < coarse.num_vertices()) return false;
+  supports->coarse_support.assign(coarse.num_vertices(), 0);
+  for (uint32_t c = 0; c < coarse.num_corners(); ++c) {
+    const uint8_t code = codes[c / 3];
+    if (code >= kNumSubdivisionCases) return false;
+    supports->coarse_support[coarse.Vertex(CornerIndex(c)).value()] += static_cast<uint32_t>(NumFineFaces(code));
+  }
+  const uint32_t first_new = coarse.num_vertices();
+  supports->child_support.assign(fine.num_vertices() - first_new, 0);
+  for (uint32_t c = 0; c < fine.num_corners(); ++c) {
+    const uint32_t v = fine.Vertex(CornerIndex(c)).value();
+    if (v >= first_new) ++supports->child_support[v - first_new];
+  }
+  return true;
+}
+
+void ComputeWeightedUpdate(const std::vector<std::array<VertexIndex, 2>> &parents,
+                           const std::vector<IntPosition> &details, const UpdateSupports &supports,
+                           uint32_t first_updated, uint32_t num_coarse, std::vector<IntPosition> *update) {
+  // Each sum below 2^62: |d| <= 2^31 and the F_m of all new vertices together count at most the level's
+  // corners, below 2^31 (kMaxStreamFaces). The quotient is clamped to 32 bits (the same on both sides).
+  std::vector<std::array<int64_t, 3>> sum(num_coarse, {0, 0, 0});
+  const size_t n = std::min({parents.size(), details.size(), supports.child_support.size()});
+  for (size_t k = 0; k < n; ++k) {
+    const int64_t weight = supports.child_support[k];
+    for (const VertexIndex &p : parents[k]) {
+      if (p.value() >= num_coarse) continue;
+      for (int i = 0; i < 3; ++i) sum[p.value()][i] += weight * details[k][i];
+    }
+  }
+  update->assign(num_coarse, IntPosition{0, 0, 0});
+  for (uint32_t v = first_updated; v < num_coarse && v < supports.coarse_support.size(); ++v) {
+    if (supports.coarse_support[v] == 0) continue;
+    const int64_t d = 2 * int64_t{supports.coarse_support[v]};
+    for (int i = 0; i < 3; ++i) {
+      const int64_t s = sum[v][i];
+      const int64_t q = s >= 0 ? s / d : -((-s + d - 1) / d);  // floor
+      (*update)[v][i] = static_cast<int32_t>(std::max<int64_t>(INT32_MIN, std::min<int64_t>(INT32_MAX, q)));
     }
   }
 }

@@ -103,6 +103,25 @@ bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
 void ComputeUpdate(const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &details,
                    uint32_t first_updated, uint32_t num_coarse, std::vector<IntPosition> *update);
 
+// The supports of the face-weighted update (0.7 on, the header's lifting mode 2): eq. 9's inner product
+// weighs each coarse face tau by K(tau), the fine faces it splits into (about its area in fine faces), so
+// that the integral of a coarse hat function is a third of S_v, the sum of K over the coarse faces about
+// v, and a fine one's a third of F_m, the fine faces about new vertex m. The wavelet of m with one
+// vanishing moment spreads F_m / 2 over each parent: the update of coarse vertex v is
+// floor(sum over its children m of F_m d_m / (2 S_v)) (1/8 of each detail on a regular 4:1 level,
+// where the uniform update gives 1/12; more where fewer faces were merged into v's coarse faces).
+// coarse_support[v] = S_v for every coarse vertex, child_support[k] = F_m of new vertex k (after the
+// level's swaps: the fine table's faces about it). Fails on tables and codes that do not match.
+struct UpdateSupports {
+  std::vector<uint32_t> coarse_support, child_support;
+};
+bool ComputeUpdateSupports(const CornerTable &coarse, const std::vector<uint8_t> &codes, const CornerTable &fine,
+                           UpdateSupports *supports);
+// ComputeUpdate with those weights.
+void ComputeWeightedUpdate(const std::vector<std::array<VertexIndex, 2>> &parents,
+                           const std::vector<IntPosition> &details, const UpdateSupports &supports,
+                           uint32_t first_updated, uint32_t num_coarse, std::vector<IntPosition> *update);
+
 // The update step itself, the one place both sides apply it: the analysis (encoder) adds ComputeUpdate's
 // update[v] to values[v], the synthesis (decoder) subtracts it, for every v < update.size() (at most
 // values->size()). False, with values partly changed, when a result leaves the 32-bit range.
