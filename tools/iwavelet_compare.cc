@@ -150,11 +150,9 @@ int main(int argc, char **argv) {
     } else if (arg == "--lifting") {
       options.lifting = true;
     } else if (arg == "--update-weights" && has_value) {
-      int faces = 0;
-      if (!tools::ParseChoice(argv[++i], {{"uniform", 0}, {"faces", 1}}, &faces)) {
+      if (!tools::ParseUpdateWeights(argv[++i], &options.weighted_update)) {
         return Fail("--update-weights must be uniform or faces");
       }
-      options.weighted_update = faces == 1;
     } else if (arg == "--runs" && has_value) {
       if (!tools::ParseInt(argv[++i], 1, 1000, &options.runs)) return Fail("--runs must be 1 to 1000");
     } else if (arg == "--face-samples" && has_value) {

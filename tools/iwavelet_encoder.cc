@@ -119,11 +119,9 @@ int main(int argc, char **argv) {
     } else if (arg == "--lifting") {
       tuning.lifting = true;
     } else if (arg == "--update-weights" && has_value) {
-      int faces = 0;
-      if (!tools::ParseChoice(argv[++i], {{"uniform", 0}, {"faces", 1}}, &faces)) {
+      if (!tools::ParseUpdateWeights(argv[++i], &tuning.weighted_update)) {
         return Fail("--update-weights must be uniform or faces");
       }
-      tuning.weighted_update = faces == 1;
     } else if (arg == "--coarse-levels" && has_value) {
       if (!tools::ParseChoice(
               argv[++i],

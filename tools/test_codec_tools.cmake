@@ -28,6 +28,43 @@ string(JSON bf GET "${out}" faces)
 if(NOT rc EQUAL 0 OR NOT level EQUAL 0 OR NOT bf LESS faces OR NOT EXISTS "${OUT}/base.obj")
   message(FATAL_ERROR "--level 0 failed (${rc}, level ${level}, ${bf} faces): ${err}")
 endif()
+# --bytes: a prefix cut inside the last level decodes that level cut short (partial in the JSON, all its
+# faces), --whole-levels the level before; with --lifting --update-weights faces (and uniform) the round
+# trip keeps the counts.
+string(JSON levels GET "${out}" levels)
+file(SIZE "${OUT}/blob.iwv" size)
+math(EXPR cut "${size} - 40")
+execute_process(COMMAND "${DECODER}" -i "${OUT}/blob.iwv" -o "${OUT}/cut_level.ply" --bytes ${cut} --json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(JSON partial GET "${out}" partial)
+string(JSON cl GET "${out}" level)
+string(JSON cf GET "${out}" faces)
+if(NOT rc EQUAL 0 OR NOT partial OR NOT cl EQUAL levels OR NOT cf EQUAL faces)
+  message(FATAL_ERROR "--bytes ${cut} must cut the last level short (${rc}, partial ${partial}, level ${cl}, ${cf} faces): ${err}")
+endif()
+execute_process(COMMAND "${DECODER}" -i "${OUT}/blob.iwv" -o "${OUT}/whole_levels.ply" --bytes ${cut} --whole-levels --json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(JSON partial GET "${out}" partial)
+string(JSON wl GET "${out}" level)
+math(EXPR before "${levels} - 1")
+if(NOT rc EQUAL 0 OR partial OR NOT wl EQUAL before)
+  message(FATAL_ERROR "--whole-levels must give level ${before} (${rc}, partial ${partial}, level ${wl}): ${err}")
+endif()
+foreach(weights faces uniform)
+  execute_process(COMMAND "${ENCODER}" -i "${MESH}" -o "${OUT}/lifted_${weights}.iwv" -qp 11 --lifting --update-weights ${weights}
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  execute_process(COMMAND "${DECODER}" -i "${OUT}/lifted_${weights}.iwv" -o "${OUT}/lifted_${weights}.ply" --json
+                  RESULT_VARIABLE rc2 OUTPUT_VARIABLE out ERROR_VARIABLE err2)
+  string(JSON lf GET "${out}" faces)
+  if(NOT rc EQUAL 0 OR NOT rc2 EQUAL 0 OR NOT lf EQUAL faces)
+    message(FATAL_ERROR "--lifting --update-weights ${weights} (${rc}, ${rc2}, ${lf} faces): ${err} ${err2}")
+  endif()
+endforeach()
+execute_process(COMMAND "${ENCODER}" -i "${MESH}" -o "${OUT}/bad_weights.iwv" --lifting --update-weights other
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "update-weights" OR EXISTS "${OUT}/bad_weights.iwv")
+  message(FATAL_ERROR "--update-weights other must fail (${rc}): ${err}")
+endif()
 # Failures: a truncated stream, a bad -qp, an unreadable input; none leaves an output file.
 execute_process(COMMAND ${CMAKE_COMMAND} -E copy "${OUT}/blob.iwv" "${OUT}/cut.iwv")
 execute_process(COMMAND truncate -s 100 "${OUT}/cut.iwv")

@@ -192,6 +192,14 @@ bool ParseChoice(const std::string &text, std::initializer_list<std::pair<const 
   return false;
 }
 
+// --update-weights uniform|faces (iwavelet_encoder's and iwavelet_compare's): *weighted true for faces.
+inline bool ParseUpdateWeights(const std::string &text, bool *weighted) {
+  int faces = 0;
+  if (!ParseChoice(text, {{"uniform", 0}, {"faces", 1}}, &faces)) return false;
+  *weighted = faces == 1;
+  return true;
+}
+
 // The help lines of the attribute flags (ParseAttributeFlag), their descriptions starting at column
 // `indent`.
 inline std::string AttributeFlagsHelp(int indent) {

@@ -369,8 +369,10 @@ bool OctahedralToVector(const draco::OctahedronToolBox &octahedron, int32_t s, i
   return false;
 }
 
-AttributeCoder::AttributeCoder(const AttributeDescriptor &descriptor)
-    : descriptor_(descriptor), components_(descriptor.coded_components()) {
+AttributeCoder::AttributeCoder(const AttributeDescriptor &descriptor, bool normal_parent_contexts)
+    : descriptor_(descriptor),
+      components_(descriptor.coded_components()),
+      normal_parent_contexts_(normal_parent_contexts) {
   if (descriptor.transform == AttributeTransform::kOctahedron) octahedron_.SetQuantizationBits(descriptor.bits);
   // A tangent's direction d maps to q_k = (d_k - min_k) (2^bits - 1) / range: in fixed point,
   // scale = (2^bits - 1) 2^20 / range and offset_k = -min_k (2^bits - 1) 2^20 / range, exactly from the
@@ -694,7 +696,8 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
       const CornerIndex c0(wedge_corners_[0]);
       const VertexIndex v = fine.Vertex(c0);
       const uint32_t face = coarse == nullptr ? 0 : (*level.face_parent)[FaceOf(c0).value()];
-      uint32_t value = kUnset;  // the wedge's, once known
+      uint32_t value = kUnset;                                 // the wedge's, once known
+      const int32_t *parent_a = nullptr, *parent_b = nullptr;  // a new vertex's parents' own values
       int value_class[kMaxComponents] = {kBaseClass, kBaseClass, kBaseClass, kBaseClass};
       int rounding[kMaxComponents] = {0, 0, 0, 0};  // the prediction lies about halfway between integers
       if (pass == 2) {
@@ -738,6 +741,8 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         }
         const bool own = own_a && own_b;
         const int32_t *pa = own ? components(va) : nullptr, *pb = own ? components(vb) : nullptr;
+        parent_a = pa;
+        parent_b = pb;
         AffineWeights w;
         bool affine = false;
         const int32_t *px = nullptr;
@@ -826,6 +831,19 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         octahedron_.IntegerVectorToQuantizedOctahedralCoords(u, &st[0], &st[1]);
         prediction[0] = st[0];
         prediction[1] = st[1];
+        if (normal_parent_contexts_ && parent_a != nullptr && parent_b != nullptr) {
+          // 0.7 on: the residuals' class by how far the parents' normals lie from this prediction, in its
+          // frame (where the geometry and the normals disagree nearby, they disagree here too).
+          int64_t distance = 0;
+          for (const int32_t *p : {parent_a, parent_b}) {
+            int32_t vec[3], w[3], q[2];
+            if (!OctahedralToVector(octahedron_, p[0], p[1], vec)) return false;
+            NormalFrame(predicted_normal).To(vec, w);
+            octahedron_.IntegerVectorToQuantizedOctahedralCoords(w, &q[0], &q[1]);
+            distance += Abs64(int64_t{q[0]} - st[0]) + Abs64(int64_t{q[1]} - st[1]);
+          }
+          value_class[0] = value_class[1] = 1 + std::min((BitLength(static_cast<uint64_t>(distance)) + 1) / 2, 15);
+        }
       }
       if (value == kUnset) {
         // The value as its difference from the prediction.

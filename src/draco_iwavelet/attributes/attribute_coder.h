@@ -65,7 +65,9 @@ struct AttributeLevel {
 // and stream, used for the base, then levels 1, 2, ... in order by the encoder and the decoder alike.
 class AttributeCoder {
  public:
-  explicit AttributeCoder(const AttributeDescriptor &descriptor);
+  // normal_parent_contexts (0.7 on, FormatFeatures): a new vertex's normal residuals in the context of how
+  // far its parents' normals lie from its prediction.
+  AttributeCoder(const AttributeDescriptor &descriptor, bool normal_parent_contexts);
 
   // Codes level.fine's values: fine_value[c] for every corner c of level.fine, coarse_value[c] every
   // corner of level.coarse (null for the base), both indices into `values` (coded_components() integers
@@ -91,6 +93,7 @@ class AttributeCoder {
 
   AttributeDescriptor descriptor_;
   int components_;
+  bool normal_parent_contexts_;
   int mode_ = 1;  // the prediction mode of the chunk being coded (its first two bits)
   // Tangents with texture coordinates (mode 3): the map of a unit direction's components to coded
   // integers, q = round((scale d + offset[k]) / 2^kTangentFixedBits), from the header's quantization;

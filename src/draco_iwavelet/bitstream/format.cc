@@ -19,6 +19,7 @@ draco::StatusOr<FormatFeatures> FeaturesOfVersion(uint8_t major, uint8_t minor) 
   features.attributes = minor >= 6;
   features.attribute_references = minor >= 7;
   features.weighted_update = minor >= 7;
+  features.normal_parent_contexts = minor >= 7;
   return features;
 }
 

@@ -64,6 +64,9 @@ struct FormatFeatures {
   // 0.7 on: the header's lifting byte may be 2, the update step weighted by the faces of eq. 9's K(tau)
   // (wavelet/lifting.h, UpdateSupports).
   bool weighted_update = true;
+  // 0.7 on: a new vertex's normal residuals in the context of its parents' distance from its prediction
+  // (attributes/attribute_coder.h).
+  bool normal_parent_contexts = true;
 };
 
 // The features of version major.minor; an error naming the version for one this decoder does not read.

@@ -143,8 +143,9 @@ class PositionStageDecoder final : public LevelStageDecoder {
 // One attribute's seams and values at the level, and at the base.
 class AttributeStageDecoder final : public LevelStageDecoder {
  public:
-  AttributeStageDecoder(size_t index, const std::vector<AttributeDescriptor> &descriptors)
-      : index_(index), descriptor_(descriptors[index]), coder_(descriptor_) {
+  AttributeStageDecoder(size_t index, const std::vector<AttributeDescriptor> &descriptors,
+                        const FormatFeatures &features)
+      : index_(index), descriptor_(descriptors[index]), coder_(descriptor_, features.normal_parent_contexts) {
     if (descriptor_.normal_reference != 0) normal_bits_ = descriptors[descriptor_.normal_reference - 1].bits;
   }
 
@@ -195,7 +196,7 @@ std::vector<std::unique_ptr<LevelStageDecoder>> MakeLevelStageDecoders(
   stages.push_back(std::make_unique<ConnectivityStageDecoder>());
   stages.push_back(std::make_unique<PositionStageDecoder>(features));
   for (size_t i = 0; i < attributes.size(); ++i) {
-    stages.push_back(std::make_unique<AttributeStageDecoder>(i, attributes));
+    stages.push_back(std::make_unique<AttributeStageDecoder>(i, attributes, features));
   }
   return stages;
 }

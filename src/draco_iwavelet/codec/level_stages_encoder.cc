@@ -62,8 +62,9 @@ class PositionStageEncoder final : public LevelStageEncoder {
 // One attribute's seams and values at the level, and at the base.
 class AttributeStageEncoder final : public LevelStageEncoder {
  public:
-  AttributeStageEncoder(size_t index, const std::vector<AttributeDescriptor> &descriptors)
-      : index_(index), descriptor_(descriptors[index]), coder_(descriptor_) {
+  AttributeStageEncoder(size_t index, const std::vector<AttributeDescriptor> &descriptors,
+                        const FormatFeatures &features)
+      : index_(index), descriptor_(descriptors[index]), coder_(descriptor_, features.normal_parent_contexts) {
     if (descriptor_.normal_reference != 0) normal_bits_ = descriptors[descriptor_.normal_reference - 1].bits;
   }
 
@@ -105,7 +106,7 @@ std::vector<std::unique_ptr<LevelStageEncoder>> MakeLevelStageEncoders(
   stages.push_back(std::make_unique<ConnectivityStageEncoder>());
   stages.push_back(std::make_unique<PositionStageEncoder>(features));
   for (size_t i = 0; i < attributes.size(); ++i) {
-    stages.push_back(std::make_unique<AttributeStageEncoder>(i, attributes));
+    stages.push_back(std::make_unique<AttributeStageEncoder>(i, attributes, features));
   }
   return stages;
 }
