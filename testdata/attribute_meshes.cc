@@ -398,6 +398,57 @@ std::unique_ptr<draco::Mesh> CubeWithUvIslands() {
                     })});
 }
 
+std::unique_ptr<draco::Mesh> BumpyGridWithTangents() {
+  IndexedMesh m = Grid(32);
+  std::vector<std::array<double, 2>> uv(m.positions.size());
+  for (size_t v = 0; v < m.positions.size(); ++v) {
+    Position &p = m.positions[v];
+    uv[v] = {p[0], p[1]};
+    p[2] = static_cast<float>(0.08 * std::sin(9.0 * p[0]) * std::cos(7.0 * p[1]) +
+                              0.03 * std::sin(23.0 * p[0] + 17.0 * p[1]));
+  }
+  // MikkTSpace's way, per vertex: the sum of its faces' normals, and of their tangents (the direction of
+  // growing u), made orthogonal to the normal.
+  std::vector<Vec> normal(m.positions.size(), Vec{0, 0, 0}), tangent(m.positions.size(), Vec{0, 0, 0});
+  for (const Face &f : m.faces) {
+    const Vec a = ToVec(m.positions[f[0].value()]), b = ToVec(m.positions[f[1].value()]);
+    const Vec c = ToVec(m.positions[f[2].value()]);
+    const Vec e1 = Sub(b, a), e2 = Sub(c, a);
+    const auto &ua = uv[f[0].value()], &ub = uv[f[1].value()], &uc = uv[f[2].value()];
+    const double du1 = ub[0] - ua[0], dv1 = ub[1] - ua[1], du2 = uc[0] - ua[0], dv2 = uc[1] - ua[1];
+    const double det = du1 * dv2 - du2 * dv1;
+    const Vec n = Cross(e1, e2);
+    for (const VertexIndex &v : f) {
+      for (int k = 0; k < 3; ++k) {
+        normal[v.value()][k] += n[k];
+        tangent[v.value()][k] += (e1[k] * dv2 - e2[k] * dv1) / det;
+      }
+    }
+  }
+  for (size_t v = 0; v < m.positions.size(); ++v) {
+    normal[v] = Normalized(normal[v]);
+    const double d = Dot(tangent[v], normal[v]);
+    for (int k = 0; k < 3; ++k) tangent[v][k] -= d * normal[v][k];
+    tangent[v] = Normalized(tangent[v]);
+  }
+  const size_t n = m.faces.size();
+  using GA = draco::GeometryAttribute;
+  const auto vertex = [&](size_t f, int c) { return m.faces[f][c].value(); };
+  return BuildSoup(m, {PerCorner(GA::TEX_COORD, draco::DT_FLOAT32, 2, false, n,
+                                 [&](size_t f, int c, double *out) {
+                                   out[0] = uv[vertex(f, c)][0];
+                                   out[1] = uv[vertex(f, c)][1];
+                                 }),
+                       PerCorner(GA::NORMAL, draco::DT_FLOAT32, 3, false, n,
+                                 [&](size_t f, int c, double *out) {
+                                   for (int k = 0; k < 3; ++k) out[k] = normal[vertex(f, c)][k];
+                                 }),
+                       PerCorner(GA::TANGENT, draco::DT_FLOAT32, 4, false, n, [&](size_t f, int c, double *out) {
+                         for (int k = 0; k < 3; ++k) out[k] = tangent[vertex(f, c)][k];
+                         out[3] = 1;
+                       })});
+}
+
 const std::vector<AttributeMeshGenerator> &AttributeMeshGenerators() {
   static const std::vector<AttributeMeshGenerator> generators = {
       {"sphere_uv_seam", SphereWithUvSeam},
@@ -409,6 +460,7 @@ const std::vector<AttributeMeshGenerator> &AttributeMeshGenerators() {
       {"torus_skinned", SkinnedTorus},
       {"torus_generic", TorusWithGenericAttributes},
       {"cube_uv_islands", CubeWithUvIslands},
+      {"bumpy_grid_tangents", BumpyGridWithTangents},
   };
   return generators;
 }

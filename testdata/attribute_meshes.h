@@ -55,6 +55,11 @@ std::unique_ptr<draco::Mesh> TorusWithGenericAttributes();
 // on the same edges).
 std::unique_ptr<draco::Mesh> CubeWithUvIslands();
 
+// Grid(32) (2048 faces, open) over a bumpy height field: float TEX_COORD = (x, y) of the flat grid, float
+// NORMAL and float TANGENT x 4 per vertex as MikkTSpace makes them from the faces (the sum of the faces'
+// normals; of the faces' directions of growing u, made orthogonal to the normal; w = +1). No seams.
+std::unique_ptr<draco::Mesh> BumpyGridWithTangents();
+
 // All of the above by name (names usable in test names: letters, digits, underscores).
 struct AttributeMeshGenerator {
   const char *name;

@@ -369,10 +369,8 @@ bool OctahedralToVector(const draco::OctahedronToolBox &octahedron, int32_t s, i
   return false;
 }
 
-AttributeCoder::AttributeCoder(const AttributeDescriptor &descriptor, bool normal_parent_contexts)
-    : descriptor_(descriptor),
-      components_(descriptor.coded_components()),
-      normal_parent_contexts_(normal_parent_contexts) {
+AttributeCoder::AttributeCoder(const AttributeDescriptor &descriptor, const FormatFeatures &features)
+    : descriptor_(descriptor), components_(descriptor.coded_components()), features_(features) {
   if (descriptor.transform == AttributeTransform::kOctahedron) octahedron_.SetQuantizationBits(descriptor.bits);
   // A tangent's direction d maps to q_k = (d_k - min_k) (2^bits - 1) / range: in fixed point,
   // scale = (2^bits - 1) 2^20 / range and offset_k = -min_k (2^bits - 1) 2^20 / range, exactly from the
@@ -769,7 +767,10 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
               affine ? 2 * a + FloorDiv(4 * (w.s * (b - a) + w.t * (px[k] - a)) + w.det, 2 * w.det) : a + b;
           prediction[k] = FloorDiv(h, 2);
           rounding[k] = static_cast<int>(h & 1);
-          value_class[k] = 1 + std::min((BitLength(Abs64(b - a)) + 1) / 2, 15);
+          // The class: by the parents' difference; 0.7 on, for an affine prediction, by how far it lies
+          // from the parents' midpoint (in half units: where the map bends the values, they vary more).
+          const uint64_t spread = features_.affine_deviation_contexts && affine ? Abs64(h - (a + b)) : Abs64(b - a);
+          value_class[k] = 1 + std::min((BitLength(spread) + 1) / 2, 15);
         }
       } else {
         // A base vertex.
@@ -831,7 +832,7 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         octahedron_.IntegerVectorToQuantizedOctahedralCoords(u, &st[0], &st[1]);
         prediction[0] = st[0];
         prediction[1] = st[1];
-        if (normal_parent_contexts_ && parent_a != nullptr && parent_b != nullptr) {
+        if (features_.normal_parent_contexts && parent_a != nullptr && parent_b != nullptr) {
           // 0.7 on: the residuals' class by how far the parents' normals lie from this prediction, in its
           // frame (where the geometry and the normals disagree nearby, they disagree here too).
           int64_t distance = 0;

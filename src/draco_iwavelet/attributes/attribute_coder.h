@@ -13,7 +13,9 @@
 //     keep their value (a seam new at the level), from the values coded around them.
 // Normals are predicted from the geometry of their wedge instead, in the frame of that prediction;
 // tangents (0.7 on, prediction mode 3) from the direction in which their texture coordinates grow over
-// the wedge's faces, orthogonal to the wedge's normal (both attributes coded before them). The
+// the wedge's faces, orthogonal to the wedge's normal (both attributes coded before them). 0.7 also
+// classes a new vertex's residuals by how far its affine prediction lies from its parents' midpoint, and a
+// new normal's by how far its parents' normals lie from its prediction. The
 // base is coded as one pass, every vertex predicted from the wedges decoded before it. Encoder and decoder
 // run the same template, so they cannot disagree.
 #ifndef DRACO_IWAVELET_ATTRIBUTES_ATTRIBUTE_CODER_H_
@@ -65,9 +67,8 @@ struct AttributeLevel {
 // and stream, used for the base, then levels 1, 2, ... in order by the encoder and the decoder alike.
 class AttributeCoder {
  public:
-  // normal_parent_contexts (0.7 on, FormatFeatures): a new vertex's normal residuals in the context of how
-  // far its parents' normals lie from its prediction.
-  AttributeCoder(const AttributeDescriptor &descriptor, bool normal_parent_contexts);
+  // `features`: the stream's version's (0.7's contexts: normal_parent_contexts, affine_deviation_contexts).
+  AttributeCoder(const AttributeDescriptor &descriptor, const FormatFeatures &features);
 
   // Codes level.fine's values: fine_value[c] for every corner c of level.fine, coarse_value[c] every
   // corner of level.coarse (null for the base), both indices into `values` (coded_components() integers
@@ -93,7 +94,7 @@ class AttributeCoder {
 
   AttributeDescriptor descriptor_;
   int components_;
-  bool normal_parent_contexts_;
+  FormatFeatures features_;
   int mode_ = 1;  // the prediction mode of the chunk being coded (its first two bits)
   // Tangents with texture coordinates (mode 3): the map of a unit direction's components to coded
   // integers, q = round((scale d + offset[k]) / 2^kTangentFixedBits), from the header's quantization;

@@ -67,6 +67,9 @@ struct FormatFeatures {
   // 0.7 on: a new vertex's normal residuals in the context of its parents' distance from its prediction
   // (attributes/attribute_coder.h).
   bool normal_parent_contexts = true;
+  // 0.7 on: an attribute value's residual class, for an affine prediction from its parents, by how far
+  // the prediction lies from the parents' midpoint (else by the parents' difference).
+  bool affine_deviation_contexts = true;
 };
 
 // The features of version major.minor; an error naming the version for one this decoder does not read.

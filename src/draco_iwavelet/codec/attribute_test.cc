@@ -692,10 +692,11 @@ size_t BytesOfType(const EncodeStats &stats, GA::Type type) {
 }
 
 // 0.7's tangents from the texture coordinates and normals (mode 3) against 0.6's from their parents'
-// values alone: the torus's tangents follow its u direction, so the direction of the texture is the
-// better prediction, and both streams decode to Draco's round trip.
+// values alone: on a bumpy surface whose tangents are made from its faces (as MikkTSpace makes them, as
+// glTF assets carry them) the direction of the texture over the wedge's faces is the better prediction;
+// both streams decode to Draco's round trip.
 TEST(AttributeTangentTest, TangentsFromTextureCoordinatesAreSmallerAndExact) {
-  const std::unique_ptr<draco::Mesh> mesh = testdata::SkinnedTorus();
+  const std::unique_ptr<draco::Mesh> mesh = testdata::BumpyGridWithTangents();
   for (const int tangent_bits : {8, 12}) {
     SCOPED_TRACE(tangent_bits);
     AttributeBits bits;

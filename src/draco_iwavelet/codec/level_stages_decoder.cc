@@ -145,7 +145,7 @@ class AttributeStageDecoder final : public LevelStageDecoder {
  public:
   AttributeStageDecoder(size_t index, const std::vector<AttributeDescriptor> &descriptors,
                         const FormatFeatures &features)
-      : index_(index), descriptor_(descriptors[index]), coder_(descriptor_, features.normal_parent_contexts) {
+      : index_(index), descriptor_(descriptors[index]), coder_(descriptor_, features) {
     if (descriptor_.normal_reference != 0) normal_bits_ = descriptors[descriptor_.normal_reference - 1].bits;
   }
 

@@ -64,7 +64,7 @@ class AttributeStageEncoder final : public LevelStageEncoder {
  public:
   AttributeStageEncoder(size_t index, const std::vector<AttributeDescriptor> &descriptors,
                         const FormatFeatures &features)
-      : index_(index), descriptor_(descriptors[index]), coder_(descriptor_, features.normal_parent_contexts) {
+      : index_(index), descriptor_(descriptors[index]), coder_(descriptor_, features) {
     if (descriptor_.normal_reference != 0) normal_bits_ = descriptors[descriptor_.normal_reference - 1].bits;
   }
 
