@@ -161,6 +161,10 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, Side *side, std::vecto
   const std::vector<VertexIndex> &edge_vertex = *level.edge_vertex;
   const uint32_t first_new = coarse.num_vertices();
   for (uint32_t k = 0; k < details->size(); ++k) {
+    if constexpr (Side::kDecoding) {
+      // Past the bytes nothing more is exact (DecodePrefix) and the chunk is bad (Decode: Finish fails).
+      if (side->rc.overrun()) return true;
+    }
     const CornerIndex c = (*level.parent_corners)[k];
     const IntPosition &va = values[coarse.Vertex(c).value()], &vb = values[coarse.Vertex(Next(c)).value()];
     const IntPosition &vc = values[coarse.Vertex(Previous(c)).value()];
