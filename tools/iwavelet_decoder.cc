@@ -183,7 +183,9 @@ int main(int argc, char **argv) {
           "wavelet's prediction.\n",
           result.level, result.partial_exact, result.partial_vertices);
     }
-    if (prefix_bytes >= 0 && (result.level < result.num_levels || result.partial) && result.next_level_end > 0) {
+    if (prefix_bytes >= 0 && result.partial && result.next_level_end > 0) {
+      std::printf("Level %d is whole with the first %zu bytes of the stream.\n", result.level, result.next_level_end);
+    } else if (prefix_bytes >= 0 && result.level < result.num_levels && result.next_level_end > 0) {
       std::printf("The next level needs the first %zu bytes of the stream.\n", result.next_level_end);
     }
   }

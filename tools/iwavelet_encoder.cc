@@ -44,8 +44,8 @@ void Usage(FILE *out) {
   std::fprintf(out,
                "  -cl N|auto Draco's compression level 0 to 10 for the base mesh; auto (default): the\n"
                "             smaller of Draco's streams at 7 and at 10\n"
-               "  --lifting  add the wavelet update step (eq. 19-20): smoother coarse levels; for\n"
-               "             lossless size it does not pay (measured +0.01 percent), so it is off by default\n"
+               "  --lifting  add the wavelet update step (eq. 19-20): coarse levels and prefixes about\n"
+               "             25 percent more accurate, for about 1.5 percent more bytes; off by default\n"
                "  --update-weights uniform|faces\n"
                "             with --lifting: weighted by the faces about each child and its parents\n"
                "             (faces, eq. 9's K(tau): default; formats before 0.7 have uniform only), or\n"

@@ -169,7 +169,7 @@ struct DecodeOptions {
 struct DecodeInfo {
   int level = 0;  // the level decoded (0 = base); with a partial level (DecodeOptions), that level
   // A partial level: its new vertices, and how many of them have their details (the others sit at the
-  // wavelet's prediction).
+  // wavelet's prediction); next_level_end is then where that level is whole.
   bool partial = false;
   size_t partial_vertices = 0, partial_exact = 0;
   int num_levels = 0;     // in the stream

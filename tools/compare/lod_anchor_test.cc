@@ -102,8 +102,8 @@ RdPoint Point(const std::string &codec, int setting, size_t bytes, double rms, d
   return p;
 }
 
-// The finest level whose prefix fits (equal bytes fit), none when the base is larger; Draco's qp points
-// and the order of the list do not matter.
+// Of the levels whose prefix fits (equal bytes fit) the one of the lowest RMS error (here, as usually, the
+// finest), none when the base is larger; Draco's qp points and the order of the list do not matter.
 TEST(LodAnchorTest, ComparisonPicksTheFinestPrefixThatFits) {
   const std::vector<RdPoint> points = {
       Point("iwavelet", 2, 400, 0.2, 2.0),  Point("iwavelet", 0, 100, 0.8, 8.0),   Point(kLodCodec, 64, 90, 0.5, 1.0),
@@ -136,13 +136,14 @@ TEST(LodAnchorTest, ComparisonTakesTheCutStreamWhereItErrsLess) {
   RdPoint cut = Point(kCutCodec, 2, 399, 0.15, 3.0);
   cut.partial = true;
   const std::vector<RdPoint> points = {
-      Point("iwavelet", 1, 200, 0.4, 4.0), Point("iwavelet", 2, 400, 0.2, 2.0),
-      Point(kLodCodec, 16, 399, 0.1, 1.0), cut,
-      Point(kLodCodec, 4, 800, 0.05, 1.0), Point(kCutCodec, 3, 800, 0.5, 1.0),
-      Point(kCutCodec, 1, 801, 0.0, 0.0),
+      Point("iwavelet", 1, 200, 0.4, 4.0),  Point("iwavelet", 2, 400, 0.2, 2.0),
+      Point(kLodCodec, 16, 399, 0.1, 1.0),  cut,
+      Point(kLodCodec, 4, 800, 0.05, 1.0),  Point(kCutCodec, 3, 800, 0.5, 1.0),
+      Point(kCutCodec, 1, 1001, 0.0, 0.0),  Point("iwavelet", 4, 1000, 0.01, 0.1),
+      Point(kLodCodec, 2, 1000, 0.02, 1.0), Point(kCutCodec, 4, 1000, 0.03, 1.0),
   };
   const std::vector<LodPrefixComparison> c = CompareLodsWithPrefixes(points);
-  ASSERT_EQ(c.size(), 2u);
+  ASSERT_EQ(c.size(), 3u);
   ASSERT_TRUE(c[0].prefix_fits);
   EXPECT_EQ(c[0].prefix.codec, kCutCodec);
   EXPECT_TRUE(c[0].prefix.partial);
@@ -150,6 +151,10 @@ TEST(LodAnchorTest, ComparisonTakesTheCutStreamWhereItErrsLess) {
   ASSERT_TRUE(c[1].prefix_fits);
   EXPECT_EQ(c[1].prefix.codec, kCutCodec);  // 0.15 at 399 bytes beats 0.5 at 800 and level 2's 0.2
   EXPECT_DOUBLE_EQ(c[1].rms_ratio, 3.0);
+  ASSERT_TRUE(c[2].prefix_fits);
+  EXPECT_EQ(c[2].prefix.codec, "iwavelet");  // the whole level 4 (0.01) beats the cut at 1000 (0.03)
+  EXPECT_EQ(c[2].prefix.setting, 4);
+  EXPECT_DOUBLE_EQ(c[2].rms_ratio, 0.5);
 }
 
 // In the comparison: three LOD points (coarsest first, bytes growing), their errors measured, with the

@@ -298,7 +298,7 @@ TEST(CodecTest, GeneratedMeshesAreLosslessAgainstDraco) {
 
 TEST(LiftingTest, UpdateSupportsCountTheFacesOfEquationNine) {
   // A uniform 4:1 subdivision of the icosahedron: every coarse vertex has 5 coarse faces of 4 fine faces
-  // each (S_v = 20), every new vertex 6 fine faces; a 2:1 split of one face changes its three vertices'.
+  // each (S_v = 20), every new vertex 6 fine faces.
   const IndexedMesh ico = testdata::Icosahedron();
   const CornerTable coarse = CornerTable::Create(static_cast<uint32_t>(ico.positions.size()), ico.faces).value();
   std::vector<uint8_t> codes(coarse.num_faces(), 10);
@@ -318,6 +318,39 @@ TEST(LiftingTest, UpdateSupportsCountTheFacesOfEquationNine) {
   // Tables and codes that do not match are refused.
   codes.pop_back();
   EXPECT_FALSE(ComputeUpdateSupports(coarse, codes, sub.mesh, &supports));
+
+  // Not uniform: every face kept 1:1 but face 0 and its neighbour across edge 0, each split 2:1 on that
+  // edge. Their shared edge's ends a, b have 5 coarse faces, two of them of 2 fine faces (S = 7), their
+  // third corners 5 with one of 2 (S = 6), the others 5 (S = 5); the one new vertex has 4 fine faces.
+  const CornerIndex across = coarse.Opposite(CornerIndex(2));  // edge 0 of face 0 is opposite corner 2
+  ASSERT_NE(across, kInvalidCornerIndex);
+  const uint32_t g = across.value() / 3;
+  const int j = static_cast<int>((across.value() % 3 + 1) % 3);  // the edge in the other face
+  std::vector<uint8_t> two(coarse.num_faces(), 0);
+  two[0] = CaseCode(1, 0);
+  two[g] = CaseCode(static_cast<uint8_t>(1u << j), 0);
+  const SubdivisionResult split = Subdivide(coarse, two).value();
+  ASSERT_EQ(split.parents.size(), 1u);
+  ASSERT_TRUE(ComputeUpdateSupports(coarse, two, split.mesh, &supports));
+  const VertexIndex a = split.parents[0][0], b = split.parents[0][1];
+  const VertexIndex x = coarse.Vertex(CornerIndex(2)), y = coarse.Vertex(across);
+  for (uint32_t v = 0; v < coarse.num_vertices(); ++v) {
+    const uint32_t want = v == a.value() || v == b.value() ? 7 : v == x.value() || v == y.value() ? 6 : 5;
+    EXPECT_EQ(supports.coarse_support[v], want) << v;
+  }
+  EXPECT_EQ(supports.child_support, std::vector<uint32_t>(1, 4));
+  // A detail of 49: 4 x 49 / (2 x 7) = 14 on each parent, nothing elsewhere; below first_updated (the base's
+  // vertices) nothing either.
+  const std::vector<IntPosition> one(1, IntPosition{49, -49, 7});
+  ComputeWeightedUpdate(split.parents, one, supports, 0, coarse.num_vertices(), &weighted);
+  for (uint32_t v = 0; v < coarse.num_vertices(); ++v) {
+    const bool parent = v == a.value() || v == b.value();
+    EXPECT_EQ(weighted[v], parent ? (IntPosition{14, -14, 2}) : (IntPosition{0, 0, 0})) << v;
+  }
+  const uint32_t first = std::max(a.value(), b.value());
+  ComputeWeightedUpdate(split.parents, one, supports, first, coarse.num_vertices(), &weighted);
+  EXPECT_EQ(weighted[std::min(a.value(), b.value())], (IntPosition{0, 0, 0}));
+  EXPECT_EQ(weighted[first], (IntPosition{14, -14, 2}));
 }
 
 TEST(LiftingTest, WeightedUpdateNeedsFormat07AndItsHeaderModeOnly) {
@@ -586,9 +619,13 @@ TEST(CodecTest, ALevelCutShortWithBadConnectivityFails) {
   DecoderOptions cut;
   cut.allow_prefix = true;
   cut.partial_level = true;
-  auto decoded = Decode(bytes.data(), (level.begin + level.end) / 2, cut, &error);
-  EXPECT_FALSE(decoded.ok());
-  EXPECT_EQ(error, StreamError::kCorrupt);
+  const size_t geometry = level.chunks[1].offset;
+  for (const size_t end : {geometry + 1, (geometry + level.end) / 2, level.end - 5, level.end - 1}) {
+    SCOPED_TRACE("cut at " + std::to_string(end));
+    auto decoded = Decode(bytes.data(), end, cut, &error);
+    EXPECT_FALSE(decoded.ok());
+    EXPECT_EQ(error, StreamError::kCorrupt);
+  }
 }
 
 TEST(CodecTest, MustFailStreamsFailCleanly) {
@@ -1117,6 +1154,21 @@ TEST(CodecTest, EncoderWritesTheGoldenStream) {
   const std::vector<uint8_t> encoded = EncodeOrDie(*mesh, 12);
   const std::vector<uint8_t> golden = Golden("genus3_24_qp12_encoder.iwv", &encoded);
   ASSERT_GT(golden.size(), 6u);
+  auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
+  ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+  EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));
+  EXPECT_EQ(encoded, golden);
+}
+
+TEST(CodecTest, EncoderWritesTheGoldenLiftedStream) {
+  // testdata/golden/genus3_24_qp12_lifting_encoder.iwv: the same surface with the update step weighted by
+  // the faces (format 0.7, lifting mode 2), frozen, so that a change of the update's weights on either
+  // side shows (encoder and decoder share them, so a round trip alone would not). Rewritten as above.
+  const auto mesh = Generated(testdata::GenusSurface(3, 24));
+  const std::vector<uint8_t> encoded = EncodeOrDie(*mesh, 12, true);
+  const std::vector<uint8_t> golden = Golden("genus3_24_qp12_lifting_encoder.iwv", &encoded);
+  ASSERT_GT(golden.size(), 8u);
+  EXPECT_EQ(golden[8], 2) << "lifting mode 2";
   auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
   ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
   EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));

@@ -42,7 +42,9 @@ struct EncoderOptions {
   Predictor predictor = Predictor::kButterfly;
   // Code the levels with both predictors and keep the smaller stream; `predictor` is then the first tried.
   bool choose_predictor = true;
-  bool lifting = false;  // the update step of eq. 19-20 (measured: it does not pay for lossless coding)
+  // The update step of eq. 19-20: prefixes about 25 % more accurate (RMS), lossless streams about 1.5 %
+  // larger (six meshes at qp 12, docs/results.md), so off by default.
+  bool lifting = false;
   // With lifting: the update weighted by the faces (UpdateSupports, eq. 9's K(tau)), where the format has
   // it (0.7 on; 0.6 and older get the uniform update). Measured on six meshes at qp 12 against the
   // uniform update: lossless -0.19 %, the prefixes' RMS error 1 to 8 % lower.
