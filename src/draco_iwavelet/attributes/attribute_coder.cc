@@ -802,18 +802,21 @@ bool AttributeCoder::Code(const AttributeLevel &level, Side *side) {
         int64_t g[3];
         int area_bits = 0;
         if (TextureTangent(fine, positions, wedge_corners_, level.uv, normal_vector, g, &area_bits)) {
-          const int over = BitLength(Abs64(g[0]) | Abs64(g[1]) | Abs64(g[2])) - 28;
+          // The unit direction in 2^-36 units (g below 2^24, its length below 2^25: 64-bit division), then
+          // q = round((d scale + offset 2^36) / 2^56) in 128 bits, by a shift (no 128-bit division).
+          const int over = BitLength(Abs64(g[0]) | Abs64(g[1]) | Abs64(g[2])) - 24;
           if (over > 0) {
             for (int k = 0; k < 3; ++k) g[k] = ShiftTowardZero(g[k], over);
           }
           const int64_t length = IntSqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
           if (length > 0) {
-            const Int128 unit = static_cast<Int128>(length) << kTangentFixedBits;
             for (int k = 0; k < 3; ++k) {
-              prediction[k] = static_cast<int64_t>(FloorDiv128(
-                  2 * (static_cast<Int128>(g[k]) * tangent_scale_ + static_cast<Int128>(tangent_offset_[k]) * length) +
-                      unit,
-                  2 * unit));
+              const int64_t d = FloorDiv(g[k] * (int64_t{1} << 36), length);
+              const Int128 x = static_cast<Int128>(d) * tangent_scale_ +
+                               static_cast<Int128>(tangent_offset_[k]) * (int64_t{1} << 36) +
+                               (static_cast<Int128>(1) << 55);
+              prediction[k] =
+                  static_cast<int64_t>(x >= 0 ? x >> 56 : -((-x + ((static_cast<Int128>(1) << 56) - 1)) >> 56));
               rounding[k] = 0;
               value_class[k] = 1 + std::min(area_bits / 2, 15);
             }
