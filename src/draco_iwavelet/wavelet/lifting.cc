@@ -138,27 +138,45 @@ bool SynthesizeLevel(Predictor predictor, const CornerTable &coarse,
   return true;
 }
 
-void ComputeUpdate(const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &details,
-                   uint32_t first_updated, uint32_t num_coarse, std::vector<IntPosition> *update) {
+namespace {
+
+// Both updates: update[v] = floor(sum over the children k of v of w_k d_k / (2 S_v)) per coordinate, with
+// w_k = child_weight[k] (1 without weights) and S_v = support[v] (without supports: v's number of
+// children), clamped to 32 bits (a no-op for the uniform update, whose quotient stays below the largest
+// detail); nothing where S_v = 0 or v < first_updated. The sums stay below 2^62 (ComputeWeightedUpdate).
+void SpreadUpdate(const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &details,
+                  size_t count, const uint32_t *child_weight, const std::vector<uint32_t> *support,
+                  uint32_t first_updated, uint32_t num_coarse, std::vector<IntPosition> *update) {
   std::vector<std::array<int64_t, 3>> sum(num_coarse, {0, 0, 0});
-  std::vector<int64_t> children(num_coarse, 0);
-  for (size_t k = 0; k < parents.size() && k < details.size(); ++k) {
+  std::vector<uint32_t> children;
+  if (support == nullptr) children.assign(num_coarse, 0);
+  for (size_t k = 0; k < count; ++k) {
+    const int64_t weight = child_weight != nullptr ? child_weight[k] : 1;
     for (const VertexIndex &p : parents[k]) {
       if (p.value() >= num_coarse) continue;
-      ++children[p.value()];
-      for (int i = 0; i < 3; ++i) sum[p.value()][i] += details[k][i];
+      if (support == nullptr) ++children[p.value()];
+      for (int i = 0; i < 3; ++i) sum[p.value()][i] += weight * details[k][i];
     }
   }
+  const std::vector<uint32_t> &s_v = support != nullptr ? *support : children;
   update->assign(num_coarse, IntPosition{0, 0, 0});
-  for (uint32_t v = first_updated; v < num_coarse; ++v) {
-    if (children[v] == 0) continue;
-    const int64_t d = 2 * children[v];
+  for (uint32_t v = first_updated; v < num_coarse && v < s_v.size(); ++v) {
+    if (s_v[v] == 0) continue;
+    const int64_t d = 2 * int64_t{s_v[v]};
     for (int i = 0; i < 3; ++i) {
-      const int64_t s = sum[v][i];
-      const int64_t q = s >= 0 ? s / d : -((-s + d - 1) / d);  // floor
-      (*update)[v][i] = static_cast<int32_t>(q);
+      const int64_t x = sum[v][i];
+      const int64_t q = x >= 0 ? x / d : -((-x + d - 1) / d);  // floor
+      (*update)[v][i] = static_cast<int32_t>(std::max<int64_t>(INT32_MIN, std::min<int64_t>(INT32_MAX, q)));
     }
   }
+}
+
+}  // namespace
+
+void ComputeUpdate(const std::vector<std::array<VertexIndex, 2>> &parents, const std::vector<IntPosition> &details,
+                   uint32_t first_updated, uint32_t num_coarse, std::vector<IntPosition> *update) {
+  SpreadUpdate(parents, details, std::min(parents.size(), details.size()), nullptr, nullptr, first_updated, num_coarse,
+               update);
 }
 
 bool ComputeUpdateSupports(const CornerTable &coarse, const std::vector<uint8_t> &codes, const CornerTable &fine,
@@ -183,26 +201,10 @@ void ComputeWeightedUpdate(const std::vector<std::array<VertexIndex, 2>> &parent
                            const std::vector<IntPosition> &details, const UpdateSupports &supports,
                            uint32_t first_updated, uint32_t num_coarse, std::vector<IntPosition> *update) {
   // Each sum below 2^62: |d| <= 2^31 and the F_m of all new vertices together count at most the level's
-  // corners, below 2^31 (kMaxStreamFaces). The quotient is clamped to 32 bits (the same on both sides).
-  std::vector<std::array<int64_t, 3>> sum(num_coarse, {0, 0, 0});
-  const size_t n = std::min({parents.size(), details.size(), supports.child_support.size()});
-  for (size_t k = 0; k < n; ++k) {
-    const int64_t weight = supports.child_support[k];
-    for (const VertexIndex &p : parents[k]) {
-      if (p.value() >= num_coarse) continue;
-      for (int i = 0; i < 3; ++i) sum[p.value()][i] += weight * details[k][i];
-    }
-  }
-  update->assign(num_coarse, IntPosition{0, 0, 0});
-  for (uint32_t v = first_updated; v < num_coarse && v < supports.coarse_support.size(); ++v) {
-    if (supports.coarse_support[v] == 0) continue;
-    const int64_t d = 2 * int64_t{supports.coarse_support[v]};
-    for (int i = 0; i < 3; ++i) {
-      const int64_t s = sum[v][i];
-      const int64_t q = s >= 0 ? s / d : -((-s + d - 1) / d);  // floor
-      (*update)[v][i] = static_cast<int32_t>(std::max<int64_t>(INT32_MIN, std::min<int64_t>(INT32_MAX, q)));
-    }
-  }
+  // corners, below 2^31 (kMaxStreamFaces).
+  const size_t count = std::min({parents.size(), details.size(), supports.child_support.size()});
+  SpreadUpdate(parents, details, count, supports.child_support.data(), &supports.coarse_support, first_updated,
+               num_coarse, update);
 }
 
 void PredictLevel(Predictor predictor, const CornerTable &coarse, const std::vector<IntPosition> &coarse_values,
