@@ -14,8 +14,8 @@ namespace draco_iwavelet {
 
 constexpr char kMagic[4] = {'I', 'W', 'V', 'L'};
 constexpr uint8_t kVersionMajor = 0;
-// The version the encoder writes by default. A decoder reads 0.1 to 0.7.
-constexpr uint8_t kVersionMinor = 7;
+// The version the encoder writes by default. A decoder reads 0.1 to 0.8.
+constexpr uint8_t kVersionMinor = 8;
 constexpr uint8_t kOldestVersionMinor = 1;
 constexpr uint32_t kMaxLevels = 64;
 // No stream has more faces, whatever a decoder's limit: Draco and the corner tables count corners in
@@ -70,6 +70,10 @@ struct FormatFeatures {
   // 0.7 on: an attribute value's residual class, for an affine prediction from its parents, by how far
   // the prediction lies from the parents' midpoint (else by the parents' difference).
   bool affine_deviation_contexts = true;
+  // 0.8 on: each level's geometry chunk starts with a mode byte, the share of the ring prediction and
+  // whether the neighbour prediction is used (entropy/geometry_coder.h, GeometryMode); before, every level
+  // has 7/8 and the neighbours.
+  bool geometry_modes = true;
 };
 
 // The features of version major.minor; an error naming the version for one this decoder does not read.

@@ -606,6 +606,11 @@ TEST(AttributeGoldenTest, TangentsFromTextureCoordinatesStream) {
   ExpectGoldenWithAttributes("skinned_torus_qp12_v0.7.iwv", *testdata::SkinnedTorus(), 7, 5);
 }
 
+TEST(AttributeGoldenTest, GeometryModesStreamWithAttributes) {
+  // Format 0.8: the same torus with a geometry mode per level.
+  ExpectGoldenWithAttributes("skinned_torus_qp12_v0.8.iwv", *testdata::SkinnedTorus(), 8, 5);
+}
+
 }  // namespace
 }  // namespace draco_iwavelet
 

@@ -1123,17 +1123,19 @@ TEST(CodecTest, NearMidpointHierarchyIsTriedWhereManySplitsLieFar) {
   }
 }
 
-TEST(CodecTest, GoldenStreamsOfFormats02To06KeepDecoding) {
+TEST(CodecTest, GoldenStreamsOfFormats02To07KeepDecoding) {
   // Written from the genus-3 surface below at qp 12 by earlier encoders: genus3_24_qp12_v0.2.iwv by format
   // 0.2's first (butterfly, 12 levels), genus3_24_qp12_v0.2_midpoint.iwv by its last (the position-guided
   // hierarchy and the midpoint predictor), genus3_24_qp12_v0.3.iwv by the last of format 0.3,
   // genus3_24_qp12_v0.4.iwv by the last of format 0.4, genus3_24_qp12_v0.5.iwv by the last of 0.5,
-  // genus3_24_qp12_v0.6.iwv by the last of 0.6 (no attributes: 0.7 differs from it in its version byte).
+  // genus3_24_qp12_v0.6.iwv by the last of 0.6 (no attributes: 0.7 differs from it in its version byte),
+  // genus3_24_qp12_v0.7.iwv and genus3_24_qp12_lifting_v0.7.iwv (lifting mode 2) by the last of 0.7.
   // Frozen: they must keep decoding to Draco's round trip.
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
   const std::pair<const char *, uint8_t> goldens[] = {
       {"genus3_24_qp12_v0.2.iwv", 2}, {"genus3_24_qp12_v0.2_midpoint.iwv", 2}, {"genus3_24_qp12_v0.3.iwv", 3},
-      {"genus3_24_qp12_v0.4.iwv", 4}, {"genus3_24_qp12_v0.5.iwv", 5},          {"genus3_24_qp12_v0.6.iwv", 6}};
+      {"genus3_24_qp12_v0.4.iwv", 4}, {"genus3_24_qp12_v0.5.iwv", 5},          {"genus3_24_qp12_v0.6.iwv", 6},
+      {"genus3_24_qp12_v0.7.iwv", 7}, {"genus3_24_qp12_lifting_v0.7.iwv", 7}};
   for (const auto &[name, minor] : goldens) {
     SCOPED_TRACE(name);
     const std::vector<uint8_t> golden = Golden(name);
@@ -1162,7 +1164,7 @@ TEST(CodecTest, EncoderWritesTheGoldenStream) {
 
 TEST(CodecTest, EncoderWritesTheGoldenLiftedStream) {
   // testdata/golden/genus3_24_qp12_lifting_encoder.iwv: the same surface with the update step weighted by
-  // the faces (format 0.7, lifting mode 2), frozen, so that a change of the update's weights on either
+  // the faces (lifting mode 2, 0.7 on), frozen, so that a change of the update's weights on either
   // side shows (encoder and decoder share them, so a round trip alone would not). Rewritten as above.
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
   const std::vector<uint8_t> encoded = EncodeOrDie(*mesh, 12, true);
@@ -1175,18 +1177,19 @@ TEST(CodecTest, EncoderWritesTheGoldenLiftedStream) {
   EXPECT_EQ(encoded, golden);
 }
 
-TEST(CodecTest, EncoderStillWritesTheFrozenFormat04To06Streams) {
+TEST(CodecTest, EncoderStillWritesTheFrozenFormat04To07Streams) {
   // The encoder writes 0.4 on request (no level frames, no checksums), 0.5 (level frames and checksums,
-  // no attributes) and 0.6 (attributes, tangents without references): the streams of those formats for
-  // the hierarchy it builds now, genus3_24_qp12_v0.{4,5,6}_encoder.iwv (rewritten, as
+  // no attributes), 0.6 (attributes, tangents without references) and 0.7 (one geometry mode for every
+  // level): the streams of those formats for the hierarchy it builds now,
+  // genus3_24_qp12_v0.{4,5,6,7}_encoder.iwv (rewritten, as
   // EncoderWritesTheGoldenStream's, only for a deliberate change of the encoder's choices: the seeds by
   // midpoint deviation changed the hierarchy).
-  // genus3_24_qp12_v0.{4,5,6}.iwv, the last 0.4, 0.5 and 0.6 encoders' streams, stay as decoder goldens
-  // (GoldenStreamsOfFormats02To06KeepDecoding). All decode to Draco's round trip.
+  // genus3_24_qp12_v0.{4,5,6,7}.iwv, the last 0.4 to 0.7 encoders' streams, stay as decoder goldens
+  // (GoldenStreamsOfFormats02To07KeepDecoding). All decode to Draco's round trip.
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
   EncoderOptions options;
   options.quantization_bits = 12;
-  for (const int minor : {4, 5, 6}) {
+  for (const int minor : {4, 5, 6, 7}) {
     SCOPED_TRACE(minor);
     options.format_minor = minor;
     const std::vector<uint8_t> encoded = EncodeOrDie(*mesh, options);

@@ -65,7 +65,8 @@ class ConnectivityStageDecoder final : public LevelStageDecoder {
 // The details of the new vertices, the update step undone on the coarse values, the new values made.
 class PositionStageDecoder final : public LevelStageDecoder {
  public:
-  explicit PositionStageDecoder(const FormatFeatures &features) : coder_(features.rounding_contexts) {}
+  explicit PositionStageDecoder(const FormatFeatures &features)
+      : coder_(features.rounding_contexts, features.geometry_modes) {}
 
   draco::Status Decode(LevelState *level, const uint8_t *chunk, size_t size) override {
     return Run(level, chunk, size, nullptr);

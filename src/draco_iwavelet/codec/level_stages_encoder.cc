@@ -32,10 +32,13 @@ class ConnectivityStageEncoder final : public LevelStageEncoder {
 };
 
 // The details of the new vertices against the connectivity stage's prediction (without the update
-// step: level j's values minus it, which spares a second prediction of every new vertex).
+// step: level j's values minus it, which spares a second prediction of every new vertex). From 0.8 on
+// each level is coded in every mode of kTriedGeometryModes, each with a copy of the coder, and the
+// smallest chunk is kept with its copy.
 class PositionStageEncoder final : public LevelStageEncoder {
  public:
-  explicit PositionStageEncoder(const FormatFeatures &features) : coder_(features.rounding_contexts) {}
+  explicit PositionStageEncoder(const FormatFeatures &features)
+      : coder_(features.rounding_contexts, features.geometry_modes), level_modes_(features.geometry_modes) {}
 
   draco::Status Encode(LevelState *level, std::vector<uint8_t> *chunk) override {
     const CornerTable &coarse = *level->coarse;
@@ -49,14 +52,36 @@ class PositionStageEncoder final : public LevelStageEncoder {
         for (int i = 0; i < 3; ++i) details[k][i] = static_cast<int32_t>(int64_t{v[i]} - p[i]);
       }
     }
+    const LevelGeometry geometry = {
+        &coarse,     level->coarse_values, level->parents,   level->parent_corners, level->edge_vertex,
+        level->fine, level->predictor,     level->predicted, level->rounding};
     chunk->clear();
-    return coder_.Encode({&coarse, level->coarse_values, level->parents, level->parent_corners, level->edge_vertex,
-                          level->fine, level->predictor, level->predicted, level->rounding},
-                         details, chunk);
+    if (!level_modes_) return coder_.Encode(geometry, details, chunk);
+    bool first = true;
+    for (const GeometryMode &mode : kTriedGeometryModes) {
+      GeometryCoder trial = coder_;
+      trial_chunk_.clear();
+      DRACO_RETURN_IF_ERROR(trial.Encode(geometry, details, &trial_chunk_, mode));
+      if (first || trial_chunk_.size() < chunk->size()) {
+        chunk->swap(trial_chunk_);
+        best_ = std::move(trial);
+        first = false;
+      }
+    }
+    coder_ = std::move(best_);
+    return draco::OkStatus();
   }
 
  private:
-  GeometryCoder coder_;  // its models carry over from level to level
+  // The modes tried per level: 7/8 of the ring (every level before 0.8) and 3/8, each with the neighbour
+  // prediction, and neither (flat CAD parts). Measured on the 43 corpus meshes at qp 12, positions only:
+  // 2,103,385 bytes with 7/8 alone, 2,037,608 with these three, 2,037,598 with 4/8 and 0/8 with the
+  // neighbours instead of 3/8, 2,037,011 with nine modes; one mode per stream (the best of 0 and 7/8):
+  // 2,084,154. Encoding codes each level's geometry three times (about +5 % encode time).
+  static constexpr GeometryMode kTriedGeometryModes[] = {{7, true}, {3, true}, {0, false}};
+  GeometryCoder coder_, best_;  // the models carry over from level to level
+  const bool level_modes_;
+  std::vector<uint8_t> trial_chunk_;
 };
 
 // One attribute's seams and values at the level, and at the base.

@@ -85,20 +85,11 @@ inline int64_t FloorShift12(int64_t x) {
   return static_cast<int64_t>((static_cast<uint64_t>(x) + (uint64_t{1} << 62)) >> 12) - (int64_t{1} << 50);
 }
 
-// The ring prediction's weight, 7/8 divided by the ring's size m, in 1/65536: (114688 + m) / (2 m) in
-// integers (57344 / m rounded half up), from this table for m < 32.
-constexpr uint32_t kRingWeights = 32;
-constexpr int64_t kRingWeight[kRingWeights] = {0,    57344, 28672, 19115, 14336, 11469, 9557, 8192, 7168, 6372, 5734,
-                                               5213, 4779,  4411,  4096,  3823,  3584,  3373, 3186, 3018, 2867, 2731,
-                                               2607, 2493,  2389,  2294,  2206,  2124,  2048, 1977, 1911, 1850};
-
-constexpr bool RingWeightsFollowTheFormula() {
-  for (uint32_t m = 1; m < kRingWeights; ++m) {
-    if (kRingWeight[m] != (114688 + int64_t{m}) / (2 * int64_t{m})) return false;
-  }
-  return true;
-}
-static_assert(RingWeightsFollowTheFormula(), "kRingWeight must hold (114688 + m) / (2 m)");
+// The ring prediction's weight for a share of e eighths and a ring of m vertices, e / 8 divided by m in
+// 1/65536: (16384 e + m) / (2 m) in integers (8192 e / m rounded half up; 7/8: (114688 + m) / (2 m), the
+// weight of every level before 0.8). Looked up per level for rings below kRingTable vertices.
+inline int64_t RingWeight(int eighths, uint32_t m) { return (16384 * int64_t{eighths} + m) / (2 * int64_t{m}); }
+constexpr uint32_t kRingTable = 32;
 
 // floor(x / 65536) for |x| < 2^62.
 inline int64_t FloorShift16(int64_t x) {
@@ -155,7 +146,10 @@ draco::Status GeometryCoder::Prepare(const LevelGeometry &level, size_t num_deta
 }
 
 template <class Side>
-bool GeometryCoder::CodeLevel(const LevelGeometry &level, Side *side, std::vector<IntPosition> *details) {
+bool GeometryCoder::CodeLevel(const LevelGeometry &level, const GeometryMode &mode, Side *side,
+                              std::vector<IntPosition> *details) {
+  int64_t ring_weight[kRingTable] = {0};
+  for (uint32_t m = 1; m < kRingTable; ++m) ring_weight[m] = RingWeight(mode.ring_eighths, m);
   const CornerTable &coarse = *level.coarse;
   const std::vector<IntPosition> &values = *level.values;
   const std::vector<VertexIndex> &edge_vertex = *level.edge_vertex;
@@ -172,12 +166,13 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, Side *side, std::vecto
     const IntPosition &vd = od != kInvalidCornerIndex ? values[coarse.Vertex(od).value()] : va;
     Frame f;
     MakeFrame(va, vb, vc, vd, &f);
-    // The neighbour prediction: (3 + 2 m) / 16 of the mean detail of the new vertices already coded on the other
-    // edges of the split edge's two faces (without branches: which of them come earlier is unpredictable).
+    // The neighbour prediction (unless the mode turns it off): (3 + 2 m) / 16 of the mean detail of the new
+    // vertices already coded on the other edges of the split edge's two faces (without branches: which of
+    // them come earlier is unpredictable).
     int64_t sum[3] = {0, 0, 0};
     uint32_t count = 0;
     const CornerIndex wings[4] = {Next(c), Previous(c), od, od != kInvalidCornerIndex ? Previous(od) : od};
-    const int num_wings = od != kInvalidCornerIndex ? 4 : 2;
+    const int num_wings = !mode.neighbours ? 0 : od != kInvalidCornerIndex ? 4 : 2;
     for (int w = 0; w < num_wings; ++w) {
       const uint32_t q = edge_vertex[wings[w].value()].value() - first_new;  // invalid or old: huge
       const uint32_t before = q < k ? 1u : 0u;
@@ -188,10 +183,10 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, Side *side, std::vecto
     }
     int64_t s[3];
     for (int i = 0; i < 3; ++i) s[i] = FloorShift12(sum[i] * kNeighbourWeight[count] + 2048);
-    // The ring prediction: 7/8 of the way from the wavelet's prediction to the centroid of the vertex's
-    // neighbours in the fine mesh (V(Next(x)) for its corners x: a new vertex is interior, so each once;
-    // their values or predictions, predicted_), in the tangent plane (the normal-axis part
-    // follows from the two others, as for the details).
+    // The ring prediction: the mode's eighths (7 before 0.8) of the way from the wavelet's prediction to the centroid
+    // of the vertex's neighbours in the fine mesh (V(Next(x)) for its corners x: a new vertex is interior, so each
+    // once; their values or predictions, predicted_), in the tangent plane (the normal-axis part follows from the two
+    // others, as for the details).
     int64_t ring[3] = {0, 0, 0};
     uint32_t ring_count = 0;
     level.fine->ForEachCorner(VertexIndex(first_new + k), [&](CornerIndex x) {
@@ -199,9 +194,9 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, Side *side, std::vecto
       for (int i = 0; i < 3; ++i) ring[i] += p[i];
       ++ring_count;
     });
-    if (ring_count != 0) {
-      const int64_t weight = ring_count < kRingWeights ? kRingWeight[ring_count]
-                                                       : (114688 + int64_t{ring_count}) / (2 * int64_t{ring_count});
+    if (ring_count != 0 && mode.ring_eighths != 0) {
+      const int64_t weight =
+          ring_count < kRingTable ? ring_weight[ring_count] : RingWeight(mode.ring_eighths, ring_count);
       const IntPosition &pk = predicted_[first_new + k];
       int64_t t[3];
       for (int role = 0; role < 2; ++role) {
@@ -259,12 +254,28 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, Side *side, std::vecto
   return true;
 }
 
+draco::Status GeometryCoder::ReadMode(const uint8_t **data, size_t *size, GeometryMode *mode) const {
+  *mode = GeometryMode();
+  if (!level_modes_) return draco::OkStatus();
+  if (*size == 0) return Error("details: truncated (no mode byte)");
+  if (!GeometryMode::FromByte(**data, mode)) return Error("details: bad mode byte " + std::to_string(**data));
+  ++*data;
+  --*size;
+  return draco::OkStatus();
+}
+
 draco::Status GeometryCoder::Encode(const LevelGeometry &level, const std::vector<IntPosition> &details,
-                                    std::vector<uint8_t> *out) {
+                                    std::vector<uint8_t> *out, GeometryMode mode) {
+  GeometryMode check;
+  if (mode.ring_eighths < 0 || !GeometryMode::FromByte(mode.Byte(), &check) || !(check == mode) ||
+      (!level_modes_ && !(mode == GeometryMode()))) {
+    return Error("geometry: a mode this format cannot carry");
+  }
   DRACO_RETURN_IF_ERROR(Prepare(level, details.size()));
+  if (level_modes_) out->push_back(mode.Byte());
   EncodeSide side(out);
   std::vector<IntPosition> copy = details;
-  if (!CodeLevel(level, &side, &copy)) return Error("geometry: a detail the coder cannot take");
+  if (!CodeLevel(level, mode, &side, &copy)) return Error("geometry: a detail the coder cannot take");
   side.rc.Finish();
   return draco::OkStatus();
 }
@@ -273,8 +284,10 @@ draco::Status GeometryCoder::Decode(const LevelGeometry &level, const uint8_t *d
                                     std::vector<IntPosition> *details) {
   details->assign(level.parents->size(), IntPosition{0, 0, 0});
   DRACO_RETURN_IF_ERROR(Prepare(level, details->size()));
+  GeometryMode mode;
+  DRACO_RETURN_IF_ERROR(ReadMode(&data, &size, &mode));
   DecodeSide side(data, size);
-  if (!CodeLevel(level, &side, details)) return Error("details: corrupt (a value out of range)");
+  if (!CodeLevel(level, mode, &side, details)) return Error("details: corrupt (a value out of range)");
   if (!side.rc.Finish()) return Error("details: truncated or corrupt");
   return draco::OkStatus();
 }
@@ -283,8 +296,12 @@ draco::Status GeometryCoder::DecodePrefix(const LevelGeometry &level, const uint
                                           std::vector<IntPosition> *details, size_t *exact) {
   details->assign(level.parents->size(), IntPosition{0, 0, 0});
   DRACO_RETURN_IF_ERROR(Prepare(level, details->size()));
+  *exact = 0;
+  if (level_modes_ && size == 0) return draco::OkStatus();  // not even the mode: no detail known
+  GeometryMode mode;
+  DRACO_RETURN_IF_ERROR(ReadMode(&data, &size, &mode));
   DecodeSide side(data, size);
-  const bool ok = CodeLevel(level, &side, details);
+  const bool ok = CodeLevel(level, mode, &side, details);
   if (!side.rc.overrun()) {
     // The bytes held every detail: the chunk is whole (and must end where they do).
     if (!ok) return Error("details: corrupt (a value out of range)");

@@ -1,4 +1,4 @@
-// The geometry code of formats 0.2 to 0.4: the details of each level through an adaptive binary range coder
+// The geometry code of formats 0.2 on: the details of each level through an adaptive binary range coder
 // (entropy/range_coder.h), in a per-vertex order taken from the coarse mesh, which the decoder has before
 // it reads them. Specified in docs/bitstream.md ("Geometry chunk").
 //
@@ -9,6 +9,8 @@
 // round(-(n_x x + n_y y) / n_z), all in integers, so it inverts exactly. The magnitudes are binarized as
 // bit length (a binary tree up to 7, unary beyond) plus mantissa plus sign; the bit-length bins of each role have their
 // own models per bit length of the split edge's L1 length in quantized units (longer edges, larger details).
+// Two predictions are subtracted before: from the details already coded nearby, and from the vertex's ring
+// of neighbours; from 0.8 on each level's mode byte sets them (GeometryMode).
 #ifndef DRACO_IWAVELET_ENTROPY_GEOMETRY_CODER_H_
 #define DRACO_IWAVELET_ENTROPY_GEOMETRY_CODER_H_
 
@@ -49,6 +51,26 @@ struct LevelGeometry {
   const std::vector<uint8_t> *rounding = nullptr;
 };
 
+// The choices of one level's predictions (0.8 on: the first byte of its chunk, ring_eighths in bits 0-3,
+// bit 4 set when neighbours is false, the other bits 0; before 0.8 every level has the defaults). The ring
+// prediction (Laplacian smoothing in the tangent plane) pays on evenly sampled surfaces and costs on flat
+// CAD parts, whose vertices sit at feature lines rather than at their neighbours' centroid (measured at
+// qp 12: without it featuretype's details take 610 bytes instead of 1,947, bunny_closed's 63,897
+// instead of 60,615), so the encoder picks it per level.
+struct GeometryMode {
+  int ring_eighths = 7;    // the ring prediction's share of the way to the ring's centroid, 0..8 eighths
+  bool neighbours = true;  // the neighbour prediction from the details already coded nearby
+  static constexpr int kMaxRingEighths = 8;
+  uint8_t Byte() const { return static_cast<uint8_t>(ring_eighths | (neighbours ? 0 : 0x10)); }
+  // False for a byte no encoder writes.
+  static bool FromByte(uint8_t byte, GeometryMode *mode) {
+    if ((byte & 0xe0) != 0 || (byte & 0x0f) > kMaxRingEighths) return false;
+    *mode = {byte & 0x0f, (byte & 0x10) == 0};
+    return true;
+  }
+  bool operator==(const GeometryMode &o) const { return ring_eighths == o.ring_eighths && neighbours == o.neighbours; }
+};
+
 // The coder's probabilities, carried from one level to the next: one coder per stream, used for levels
 // 1, 2, ... in order by the encoder and the decoder alike.
 class GeometryCoder {
@@ -59,10 +81,17 @@ class GeometryCoder {
   // prediction rounded down by half a unit or more leaves a detail that leans positive: on blade (a
   // subdivision surface whose new vertices sit at the rounded midpoints) the detail is 0 where a + b is
   // even and 0 or 1 where it is odd.
-  explicit GeometryCoder(bool rounding_contexts = false) : rounding_contexts_(rounding_contexts) {}
+  // level_modes (format 0.8 on): each chunk starts with its GeometryMode's byte; without, every level
+  // has the default mode.
+  explicit GeometryCoder(bool rounding_contexts = false, bool level_modes = false)
+      : rounding_contexts_(rounding_contexts), level_modes_(level_modes) {}
 
-  // Appends the range-coded details of one level to *out. Fails on a level whose tables do not match.
-  draco::Status Encode(const LevelGeometry &level, const std::vector<IntPosition> &details, std::vector<uint8_t> *out);
+  // Appends the range-coded details of one level to *out (after the mode's byte with level modes). Fails
+  // on a level whose tables do not match, and on a mode other than the default without level modes.
+  // The models carry over to the next level: an encoder that tries several modes codes each with a copy
+  // of the coder and keeps the copy of the one it writes.
+  draco::Status Encode(const LevelGeometry &level, const std::vector<IntPosition> &details, std::vector<uint8_t> *out,
+                       GeometryMode mode = {});
   // Reads exactly `size` bytes: the details of one level, one per parent. Safe for untrusted input:
   // truncated, over-long or inconsistent data is an error, never a read outside the buffer.
   draco::Status Decode(const LevelGeometry &level, const uint8_t *data, size_t size, std::vector<IntPosition> *details);
@@ -79,9 +108,12 @@ class GeometryCoder {
  private:
   draco::Status Prepare(const LevelGeometry &level, size_t num_details);
   template <class Side>
-  bool CodeLevel(const LevelGeometry &level, Side *side, std::vector<IntPosition> *details);
+  bool CodeLevel(const LevelGeometry &level, const GeometryMode &mode, Side *side, std::vector<IntPosition> *details);
+  // Reads the chunk's mode (level modes) or gives the default; moves data and size past it.
+  draco::Status ReadMode(const uint8_t **data, size_t *size, GeometryMode *mode) const;
 
-  const bool rounding_contexts_;
+  bool rounding_contexts_;
+  bool level_modes_;
   BitModel tree_[kRoles][kLengthClasses][8];  // bit-length tree nodes 1..7
   BitModel extra_[kRoles][8];                 // unary bins of bit lengths beyond 7
   BitModel mantissa_[kRoles][kMaxBitLength + 1];

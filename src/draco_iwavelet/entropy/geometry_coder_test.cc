@@ -1,6 +1,8 @@
 #include "draco_iwavelet/entropy/geometry_coder.h"
 
+#include <algorithm>
 #include <random>
+#include <string>
 
 #include "draco_iwavelet/hierarchy/forward_subdivision.h"
 #include "gtest/gtest.h"
@@ -151,6 +153,116 @@ TEST(GeometryCoderTest, TruncatedAndCorruptChunksFailCleanly) {
     wrong.parent_corners = &short_corners;
     EXPECT_FALSE(GeometryCoder(rounding).Decode(wrong, chunk.data(), chunk.size(), &back[0]).ok());
   }
+}
+
+// Every mode a 0.8 chunk can name: each share of the ring, with and without the neighbour prediction.
+std::vector<GeometryMode> AllModes() {
+  std::vector<GeometryMode> modes;
+  for (int eighths = 0; eighths <= GeometryMode::kMaxRingEighths; ++eighths) {
+    for (const bool neighbours : {true, false}) modes.push_back({eighths, neighbours});
+  }
+  return modes;
+}
+
+TEST(GeometryCoderTest, EveryLevelModeRoundTripsAfterItsByte) {
+  std::vector<Level> levels;
+  for (uint32_t seed = 31; seed <= 33; ++seed) {
+    levels.push_back(
+        MakeLevel(seed, 12, seed % 2 ? 0 : 4, [](std::mt19937 &rng) { return static_cast<int32_t>(rng() % 61) - 30; }));
+  }
+  const std::vector<GeometryMode> modes = AllModes();
+  for (size_t first = 0; first < modes.size(); ++first) {
+    // Level j in mode first + j: the models carry over between levels of different modes.
+    GeometryCoder encoder(true, true), decoder(true, true);
+    for (size_t j = 0; j < levels.size(); ++j) {
+      const GeometryMode mode = modes[(first + j) % modes.size()];
+      SCOPED_TRACE(testing::Message() << "level " << j << " ring " << mode.ring_eighths << "/8, neighbours "
+                                      << mode.neighbours);
+      std::vector<uint8_t> chunk;
+      ASSERT_TRUE(encoder.Encode(levels[j].View(), levels[j].details, &chunk, mode).ok());
+      ASSERT_FALSE(chunk.empty());
+      EXPECT_EQ(chunk[0], mode.Byte());
+      GeometryMode read;
+      ASSERT_TRUE(GeometryMode::FromByte(chunk[0], &read));
+      EXPECT_TRUE(read == mode);
+      std::vector<IntPosition> back;
+      const draco::Status status = decoder.Decode(levels[j].View(), chunk.data(), chunk.size(), &back);
+      ASSERT_TRUE(status.ok()) << status.error_msg_string();
+      EXPECT_EQ(back, levels[j].details);
+    }
+  }
+}
+
+TEST(GeometryCoderTest, TheDefaultModeIsTheCodeOfEarlierFormats) {
+  // 0.8's chunk in the default mode is the chunk of 0.4 to 0.7 after one byte: 7/8 of the ring and the
+  // neighbours are what every level of those formats used.
+  std::vector<Level> levels = {
+      MakeLevel(41, 12, 0, [](std::mt19937 &rng) { return static_cast<int32_t>(rng() % 31) - 15; }),
+      MakeLevel(42, 12, 5, [](std::mt19937 &rng) { return static_cast<int32_t>(rng() % 31) - 15; })};
+  GeometryCoder before(true), with_modes(true, true);
+  for (const Level &level : levels) {
+    std::vector<uint8_t> old_chunk, chunk;
+    ASSERT_TRUE(before.Encode(level.View(), level.details, &old_chunk).ok());
+    ASSERT_TRUE(with_modes.Encode(level.View(), level.details, &chunk).ok());
+    ASSERT_EQ(chunk.size(), old_chunk.size() + 1);
+    EXPECT_EQ(chunk[0], GeometryMode().Byte());
+    EXPECT_TRUE(std::equal(old_chunk.begin(), old_chunk.end(), chunk.begin() + 1));
+  }
+}
+
+TEST(GeometryCoderTest, NoRingPaysWhereTheDetailsAreZero) {
+  // New vertices exactly at the wavelet's prediction (a flat part subdivided at its midpoints): the ring
+  // moves every prediction off them, so the modes without it code the level in fewer bytes.
+  const Level level = MakeLevel(51, 12, 0, [](std::mt19937 &) { return 0; });
+  std::vector<size_t> sizes;
+  for (const GeometryMode mode : {GeometryMode{7, true}, GeometryMode{3, true}, GeometryMode{0, false}}) {
+    GeometryCoder coder(true, true);
+    std::vector<uint8_t> chunk;
+    ASSERT_TRUE(coder.Encode(level.View(), level.details, &chunk, mode).ok());
+    sizes.push_back(chunk.size());
+  }
+  EXPECT_LT(sizes[1], sizes[0]);
+  EXPECT_LT(sizes[2] * 4, sizes[1]) << "without the ring the zero details cost next to nothing";
+}
+
+TEST(GeometryCoderTest, ModesTheFormatCannotCarryAreRefused) {
+  const Level level = MakeLevel(61, 12, 0, [](std::mt19937 &rng) { return static_cast<int32_t>(rng() % 9) - 4; });
+  std::vector<uint8_t> chunk;
+  // Before 0.8 a level has the default mode only.
+  EXPECT_FALSE(GeometryCoder(true).Encode(level.View(), level.details, &chunk, {0, true}).ok());
+  EXPECT_FALSE(GeometryCoder(true).Encode(level.View(), level.details, &chunk, {7, false}).ok());
+  for (const int eighths : {-1, 9, 16}) {
+    EXPECT_FALSE(GeometryCoder(true, true).Encode(level.View(), level.details, &chunk, {eighths, true}).ok())
+        << eighths;
+  }
+  EXPECT_TRUE(chunk.empty()) << "nothing written by a refused mode";
+}
+
+TEST(GeometryCoderTest, BadModeBytesAndChunksWithoutOneFail) {
+  const Level level = MakeLevel(71, 12, 0, [](std::mt19937 &rng) { return static_cast<int32_t>(rng() % 9) - 4; });
+  std::vector<uint8_t> chunk;
+  ASSERT_TRUE(GeometryCoder(true, true).Encode(level.View(), level.details, &chunk, {3, true}).ok());
+  std::vector<IntPosition> back;
+  ASSERT_TRUE(GeometryCoder(true, true).Decode(level.View(), chunk.data(), chunk.size(), &back).ok());
+  for (const uint8_t byte : {0x09, 0x0f, 0x19, 0x20, 0x40, 0x80, 0xff}) {
+    std::vector<uint8_t> bad = chunk;
+    bad[0] = byte;
+    GeometryMode mode;
+    EXPECT_FALSE(GeometryMode::FromByte(byte, &mode)) << int{byte};
+    const draco::Status status = GeometryCoder(true, true).Decode(level.View(), bad.data(), bad.size(), &back);
+    EXPECT_FALSE(status.ok()) << int{byte};
+    EXPECT_NE(status.error_msg_string().find("mode byte"), std::string::npos) << status.error_msg_string();
+  }
+  EXPECT_FALSE(GeometryCoder(true, true).Decode(level.View(), chunk.data(), 0, &back).ok());
+  // A stream cut before the mode byte knows no detail; cut after it, the prefix's details are exact.
+  size_t exact = 99;
+  ASSERT_TRUE(GeometryCoder(true, true).DecodePrefix(level.View(), chunk.data(), 0, &back, &exact).ok());
+  EXPECT_EQ(exact, 0u);
+  EXPECT_EQ(back, std::vector<IntPosition>(level.details.size(), IntPosition{0, 0, 0}));
+  ASSERT_TRUE(GeometryCoder(true, true).DecodePrefix(level.View(), chunk.data(), chunk.size() / 2, &back, &exact).ok());
+  EXPECT_GT(exact, 0u);
+  EXPECT_LT(exact, level.details.size());
+  for (size_t k = 0; k < exact; ++k) EXPECT_EQ(back[k], level.details[k]) << k;
 }
 
 }  // namespace
