@@ -161,6 +161,7 @@ if(IWAVELET_BUILD_TESTS)
     src/draco_iwavelet/codec/attribute_test.cc
     src/draco_iwavelet/attributes/attribute_coder_test.cc
     src/draco_iwavelet/iwavelet_test.cc
+    src/draco_iwavelet/entropy/connectivity_models_test.cc
     src/draco_iwavelet/entropy/geometry_coder_test.cc
     src/draco_iwavelet/entropy/range_coder_test.cc
     src/draco_iwavelet/metrics/surface_distance_test.cc

@@ -74,6 +74,9 @@ struct FormatFeatures {
   // whether the neighbour prediction is used (entropy/geometry_coder.h, GeometryMode); before, every level
   // has 7/8 and the neighbours.
   bool geometry_modes = true;
+  // 0.8 on: the split and swap flags' contexts also by the angles opposite the edge (AngleClass in
+  // entropy/connectivity_models.h).
+  bool angle_contexts = true;
 };
 
 // The features of version major.minor; an error naming the version for one this decoder does not read.
