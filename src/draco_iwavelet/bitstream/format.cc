@@ -23,6 +23,7 @@ draco::StatusOr<FormatFeatures> FeaturesOfVersion(uint8_t major, uint8_t minor) 
   features.affine_deviation_contexts = minor >= 7;
   features.geometry_modes = minor >= 8;
   features.angle_contexts = minor >= 8;
+  features.diagonal_contexts = minor >= 8;
   return features;
 }
 

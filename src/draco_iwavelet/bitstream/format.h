@@ -77,6 +77,8 @@ struct FormatFeatures {
   // 0.8 on: the split and swap flags' contexts also by the angles opposite the edge (AngleClass in
   // entropy/connectivity_models.h).
   bool angle_contexts = true;
+  // 0.8 on: a 3:1 face's diagonal flag by which of its two diagonals is the shorter (DiagonalClass).
+  bool diagonal_contexts = true;
 };
 
 // The features of version major.minor; an error naming the version for one this decoder does not read.

@@ -31,14 +31,21 @@ draco::Status DecodeCodes(const FormatFeatures &features, const CornerTable &coa
     DRACO_RETURN_IF_ERROR(GetSection(in, "split flags", &data, &size));
     RangeDecoder coder(data, size);
     SplitFlagModels splits(features, coarse, *geometry.coarse_values);
-    BitModel diagonal;
+    BitModel diagonal[kDiagonalClasses];
     ForEachSplitFlagEdge(features, coarse, [&](uint32_t f, int i, CornerIndex c) {
       const bool split = coder.DecodeBit(splits.For(context, f, i, c)) != 0;
       context.Record(f, i, c, split);
       if (split) record(f, i, c);
     });
+    const std::vector<IntPosition> &values = *geometry.coarse_values;
     for (uint32_t f = 0; f < coarse.num_faces(); ++f) {
-      (*codes)[f] = CaseCode(mask[f], two_split(mask[f]) && coder.DecodeBit(&diagonal) ? 1 : 0);
+      int d = 0;
+      if (two_split(mask[f])) {
+        // The unsplit edge e_k: the zero bit of the mask.
+        const int k = (mask[f] & 1u) == 0 ? 0 : (mask[f] & 2u) == 0 ? 1 : 2;
+        d = coder.DecodeBit(&diagonal[features.diagonal_contexts ? DiagonalClass(coarse, values, f, k) : 0]);
+      }
+      (*codes)[f] = CaseCode(mask[f], static_cast<uint8_t>(d));
     }
     if (!coder.Finish()) return Error("split and diagonal flags: truncated or corrupt");
     return draco::OkStatus();

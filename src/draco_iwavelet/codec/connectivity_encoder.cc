@@ -18,15 +18,18 @@ draco::Status EncodeCodesWithContexts(const FormatFeatures &features, const Corn
   std::vector<uint8_t> bytes;
   RangeEncoder coder(&bytes);
   SplitFlagModels splits(features, coarse, values);
-  BitModel diagonal;
+  BitModel diagonal[kDiagonalClasses];
   SplitContext context(coarse);
   ForEachSplitFlagEdge(features, coarse, [&](uint32_t f, int i, CornerIndex c) {
     const bool split = (SplitMask(codes[f]) >> i & 1u) != 0;
     coder.EncodeBit(splits.For(context, f, i, c), split);
     context.Record(f, i, c, split);
   });
-  for (const uint8_t code : codes) {
-    if (NumFineFaces(code) == 3) coder.EncodeBit(&diagonal, Diagonal(code) != 0);
+  for (uint32_t f = 0; f < codes.size(); ++f) {
+    if (NumFineFaces(codes[f]) != 3) continue;
+    const int k = (codes[f] - 4) / 2;  // the unsplit edge
+    const int model = features.diagonal_contexts ? DiagonalClass(coarse, values, f, k) : 0;
+    coder.EncodeBit(&diagonal[model], Diagonal(codes[f]) != 0);
   }
   coder.Finish();
   PutSection(bytes, out);

@@ -220,6 +220,35 @@ inline int AngleClass(const CornerTable &m, const std::vector<IntPosition> &v, C
   return 2 * (first.cosine * second.cosine - first.sine * second.sine) + first.norm * second.norm > 0 ? 0 : 1;
 }
 
+// The model of the diagonal flag of a 3:1 face f whose edge e_k is unsplit (0.8 on; one model before):
+// which of the quad's two diagonals, v_k-w (flag 0) or v_{k+1}-u (flag 1) with w and u the midpoints of
+// the split edges e_{k+1} and e_{k+2} (hierarchy/subdivision_cases.h), is the shorter by the coarse
+// positions: class 0 when 3/2 |v_k - w|^2 < |v_{k+1} - u|^2, 2 when the other way round, else 1. In
+// integers, from the doubled vectors 2 v_k - v_{k+1} - v_{k+2} and 2 v_{k+1} - v_{k+2} - v_k, both shifted
+// toward zero by max(0, bitlength(OR of their six |components|) - 29). The merge keeps the shorter
+// diagonal more often: measured on the corpus at qp 12, connectivity -1.1 %.
+constexpr int kDiagonalClasses = 3;
+inline int DiagonalClass(const CornerTable &m, const std::vector<IntPosition> &v, uint32_t f, int k) {
+  const IntPosition &a = v[m.Vertex(CornerIndex(3 * f + k)).value()];
+  const IntPosition &b = v[m.Vertex(CornerIndex(3 * f + (k + 1) % 3)).value()];
+  const IntPosition &x = v[m.Vertex(CornerIndex(3 * f + (k + 2) % 3)).value()];
+  int64_t d0[3], d1[3];
+  uint64_t big = 0;
+  for (int i = 0; i < 3; ++i) {
+    d0[i] = 2 * int64_t{a[i]} - b[i] - x[i];
+    d1[i] = 2 * int64_t{b[i]} - x[i] - a[i];
+    big |= Abs64(d0[i]) | Abs64(d1[i]);
+  }
+  const int s = std::max(0, draco_iwavelet::BitLength(big) - 29);
+  uint64_t l0 = 0, l1 = 0;
+  for (int i = 0; i < 3; ++i) {
+    const int64_t p = ShiftTowardZero(d0[i], s), q = ShiftTowardZero(d1[i], s);
+    l0 += static_cast<uint64_t>(p * p);
+    l1 += static_cast<uint64_t>(q * q);
+  }
+  return 3 * l0 < 2 * l1 ? 0 : 3 * l1 < 2 * l0 ? 2 : 1;
+}
+
 // The models of one level's split flags and their contexts: split edges nearby (0..4) x length class
 // (0..3), and from 0.3 on also x the faces about the edge's two ends together (at most 9, 11, 13, or more):
 // an edge between vertices of many faces is split more often, its ends being coarse vertices about which

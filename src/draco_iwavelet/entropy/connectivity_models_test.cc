@@ -10,6 +10,7 @@ namespace {
 using connectivity_internal::Angle;
 using connectivity_internal::AngleAt;
 using connectivity_internal::AngleClass;
+using connectivity_internal::DiagonalClass;
 using connectivity_internal::FloorSqrt;
 
 // Two triangles on the edge a-b (vertices 0 and 1), apexes x (2) and y (3); the edge is opposite corner
@@ -56,9 +57,31 @@ TEST(ConnectivityModelsTest, AngleClassIsDefinedOnExtremeAndHostileValues) {
   EXPECT_LE(c, 2);
 }
 
+int DiagonalOf(const IntPosition &v0, const IntPosition &v1, const IntPosition &v2, int k) {
+  const std::vector<IntPosition> v = {v0, v1, v2};
+  const CornerTable m = CornerTable::Create(3, {{VertexIndex(0), VertexIndex(1), VertexIndex(2)}}).value();
+  return DiagonalClass(m, v, 0, k);
+}
+
+TEST(ConnectivityModelsTest, DiagonalClassNamesTheShorterDiagonal) {
+  // e_0 = v0-v1 unsplit; w = the midpoint of v1-v2, u that of v2-v0. An equilateral face: both diagonals
+  // alike.
+  EXPECT_EQ(DiagonalOf({0, 0, 0}, {1000, 0, 0}, {500, 866, 0}, 0), 1);
+  // v2 far out to the right: v0-w is the longer diagonal (2 v0 - v1 - v2 = (-4000, -2000) against
+  // 2 v1 - v2 - v0 = (-1000, -2000)); far out to the left, the shorter.
+  EXPECT_EQ(DiagonalOf({0, 0, 0}, {1000, 0, 0}, {3000, 2000, 0}, 0), 2);
+  EXPECT_EQ(DiagonalOf({0, 0, 0}, {1000, 0, 0}, {-2000, 2000, 0}, 0), 0);
+  // The same face with its corners rotated: the class follows the unsplit edge.
+  EXPECT_EQ(DiagonalOf({1000, 0, 0}, {3000, 2000, 0}, {0, 0, 0}, 2), 2);
+  // Hostile values: defined, no overflow.
+  const int c = DiagonalOf({INT32_MIN, INT32_MAX, INT32_MIN}, {INT32_MAX, INT32_MIN, INT32_MAX}, {0, 0, 0}, 1);
+  EXPECT_GE(c, 0);
+  EXPECT_LE(c, 2);
+}
+
 TEST(ConnectivityModelsTest, FloorSqrtIsExact) {
-  for (const uint64_t r : {uint64_t{0}, uint64_t{1}, uint64_t{2}, uint64_t{3037000499}, (uint64_t{1} << 31) - 1,
-                           uint64_t{1} << 31}) {
+  for (const uint64_t r :
+       {uint64_t{0}, uint64_t{1}, uint64_t{2}, uint64_t{3037000499}, (uint64_t{1} << 31) - 1, uint64_t{1} << 31}) {
     const uint64_t square = r * r;
     EXPECT_EQ(FloorSqrt(square), r);
     if (square > 0) {
