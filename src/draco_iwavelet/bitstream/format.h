@@ -79,6 +79,8 @@ struct FormatFeatures {
   bool angle_contexts = true;
   // 0.8 on: a 3:1 face's diagonal flag by which of its two diagonals is the shorter (DiagonalClass).
   bool diagonal_contexts = true;
+  // 0.8 on: the split flags' contexts also by whether a neighbouring edge is known unsplit (SplitFlagModels).
+  bool unsplit_contexts = true;
 };
 
 // The features of version major.minor; an error naming the version for one this decoder does not read.

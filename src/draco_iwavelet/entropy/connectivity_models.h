@@ -102,34 +102,43 @@ inline draco::Status DecodeSortedKeys(uint32_t key_limit, draco::DecoderBuffer *
 
 // The context of an edge's split flag: how many of the other edges of its two faces (its only face on a
 // boundary), coded before it, are split (0, 1, 2 or more). Subdivision splits edges in clusters (4:1
-// regions), so this predicts well.
+// regions), so this predicts well. It also keeps which of them are known unsplit (0.8's contexts).
 constexpr int kSplitContexts = 3;
 class SplitContext {
  public:
-  explicit SplitContext(const CornerTable &coarse) : coarse_(coarse), split_(coarse.num_faces(), 0) {}
+  explicit SplitContext(const CornerTable &coarse)
+      : coarse_(coarse), split_(coarse.num_faces(), 0), known_(coarse.num_faces(), 0) {}
   int Of(uint32_t f, int i, CornerIndex c) const {
     const int n = SplitNeighbours(f, i, c);
     return n < kSplitContexts ? n : kSplitContexts - 1;
   }
   // The other edges of the edge's one or two faces known to be split so far, 0..4.
-  int SplitNeighbours(uint32_t f, int i, CornerIndex c) const {
-    const CornerIndex o = coarse_.Opposite(c);
-    int n = Count(split_[f] & ~(1u << i));
-    if (o != kInvalidCornerIndex) n += Count(split_[o.value() / 3] & ~(1u << Edge(o)));
-    return n;
+  int SplitNeighbours(uint32_t f, int i, CornerIndex c) const { return Neighbours(split_, f, i, c); }
+  // The other edges of the edge's faces coded so far and not split, 0..4.
+  int UnsplitNeighbours(uint32_t f, int i, CornerIndex c) const {
+    return Neighbours(known_, f, i, c) - Neighbours(split_, f, i, c);
   }
   void Record(uint32_t f, int i, CornerIndex c, bool split) {
-    if (!split) return;
     const CornerIndex o = coarse_.Opposite(c);
+    known_[f] |= static_cast<uint8_t>(1u << i);
+    if (o != kInvalidCornerIndex) known_[o.value() / 3] |= static_cast<uint8_t>(1u << Edge(o));
+    if (!split) return;
     split_[f] |= static_cast<uint8_t>(1u << i);
     if (o != kInvalidCornerIndex) split_[o.value() / 3] |= static_cast<uint8_t>(1u << Edge(o));
   }
 
  private:
+  int Neighbours(const std::vector<uint8_t> &bits, uint32_t f, int i, CornerIndex c) const {
+    const CornerIndex o = coarse_.Opposite(c);
+    int n = Count(bits[f] & ~(1u << i));
+    if (o != kInvalidCornerIndex) n += Count(bits[o.value() / 3] & ~(1u << Edge(o)));
+    return n;
+  }
   static int Edge(CornerIndex opposite_corner) { return (opposite_corner.value() % 3 + 1) % 3; }
   static int Count(unsigned m) { return (m & 1u) + (m >> 1 & 1u) + (m >> 2 & 1u); }
   const CornerTable &coarse_;
   std::vector<uint8_t> split_;  // per face, the edges known to be split so far
+  std::vector<uint8_t> known_;  // per face, the edges coded so far
 };
 
 // --- Geometric contexts (0.2 on) ---
@@ -253,8 +262,10 @@ inline int DiagonalClass(const CornerTable &m, const std::vector<IntPosition> &v
 // (0..3), and from 0.3 on also x the faces about the edge's two ends together (at most 9, 11, 13, or more):
 // an edge between vertices of many faces is split more often, its ends being coarse vertices about which
 // the level's new vertices gather. Measured at qp 12: connectivity -2.4 % on 13 corpus meshes, -4.0 % on
-// mc_gyroid_ball, -1.5 % on dragon_vrip. From 0.8 on also x the angle class (AngleClass). Fresh models
-// every level.
+// mc_gyroid_ball, -1.5 % on dragon_vrip. From 0.8 on also x the angle class (AngleClass), and x whether any
+// of the other edges of the edge's faces is known unsplit (0 or 1: of the edges coded so far, on 2:1
+// levels a split edge's faces rarely have another split; corpus at qp 12: connectivity -0.9 %, beast
+// -5.2 %, bunny_scan -3.3 %). Fresh models every level.
 constexpr int kFanClasses = 4;
 class SplitFlagModels {
  public:
@@ -263,7 +274,9 @@ class SplitFlagModels {
         values_(values),
         fans_(features.fan_split_contexts),
         angles_(features.angle_contexts),
-        models_(kSplitNeighbourContexts * kLengthClasses * (fans_ ? kFanClasses : 1) * (angles_ ? kAngleClasses : 1)) {
+        unsplit_(features.unsplit_contexts),
+        models_(kSplitNeighbourContexts * kLengthClasses * (fans_ ? kFanClasses : 1) * (angles_ ? kAngleClasses : 1) *
+                (unsplit_ ? 2 : 1)) {
     if (!fans_) return;
     faces_.assign(coarse.num_vertices(), 0);
     for (uint32_t c = 0; c < coarse.num_corners(); ++c) ++faces_[coarse.Vertex(CornerIndex(c)).value()];
@@ -277,6 +290,7 @@ class SplitFlagModels {
       k = k * kFanClasses + (n <= 9 ? 0 : n <= 11 ? 1 : n <= 13 ? 2 : 3);
     }
     if (angles_) k = k * kAngleClasses + AngleClass(coarse_, values_, c);
+    if (unsplit_) k = k * 2 + (context.UnsplitNeighbours(f, i, c) != 0 ? 1 : 0);
     return &models_[k];
   }
 
@@ -285,6 +299,7 @@ class SplitFlagModels {
   const std::vector<IntPosition> &values_;
   const bool fans_;
   const bool angles_;
+  const bool unsplit_;
   std::vector<uint32_t> faces_;  // per coarse vertex, the faces about it
   std::vector<BitModel> models_;
 };

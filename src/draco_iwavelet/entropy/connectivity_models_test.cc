@@ -12,6 +12,7 @@ using connectivity_internal::AngleAt;
 using connectivity_internal::AngleClass;
 using connectivity_internal::DiagonalClass;
 using connectivity_internal::FloorSqrt;
+using connectivity_internal::SplitContext;
 
 // Two triangles on the edge a-b (vertices 0 and 1), apexes x (2) and y (3); the edge is opposite corner
 // 2 of face 0.
@@ -77,6 +78,26 @@ TEST(ConnectivityModelsTest, DiagonalClassNamesTheShorterDiagonal) {
   const int c = DiagonalOf({INT32_MIN, INT32_MAX, INT32_MIN}, {INT32_MAX, INT32_MIN, INT32_MAX}, {0, 0, 0}, 1);
   EXPECT_GE(c, 0);
   EXPECT_LE(c, 2);
+}
+
+TEST(ConnectivityModelsTest, SplitContextCountsKnownSplitAndUnsplitNeighbours) {
+  // Two faces on the edge 0-1: face 0 (0, 1, 2), face 1 (1, 0, 3). Edge i of a face is opposite its
+  // corner i + 2; the shared edge is edge 0 of face 0 (opposite corner 2).
+  const CornerTable m = CornerTable::Create(4, {{VertexIndex(0), VertexIndex(1), VertexIndex(2)},
+                                                {VertexIndex(1), VertexIndex(0), VertexIndex(3)}})
+                            .value();
+  SplitContext context(m);
+  const CornerIndex shared(2);
+  EXPECT_EQ(context.SplitNeighbours(0, 0, shared), 0);
+  EXPECT_EQ(context.UnsplitNeighbours(0, 0, shared), 0);
+  context.Record(0, 1, CornerIndex(0), true);   // edge 1-2 of face 0, split
+  context.Record(0, 2, CornerIndex(1), false);  // edge 2-0 of face 0, not split
+  context.Record(1, 1, CornerIndex(3), false);  // edge 0-3 of face 1, not split
+  EXPECT_EQ(context.SplitNeighbours(0, 0, shared), 1);
+  EXPECT_EQ(context.UnsplitNeighbours(0, 0, shared), 2);
+  // Seen from the other face the same edge has the same neighbours.
+  EXPECT_EQ(context.SplitNeighbours(1, 0, m.Opposite(shared)), 1);
+  EXPECT_EQ(context.UnsplitNeighbours(1, 0, m.Opposite(shared)), 2);
 }
 
 TEST(ConnectivityModelsTest, FloorSqrtIsExact) {
