@@ -43,6 +43,7 @@ DecodeOptions Options(int max_level = -1, bool verify = true) {
   options.max_faces = kMaxFaces;
   options.max_level = max_level;
   options.verify_checksums = verify;
+  options.partial_level = false;  // whole levels, unless a property turns it on
   return options;
 }
 

@@ -600,7 +600,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   for (size_t k = 0; k <= info.levels.size(); ++k) {
     const size_t end = k == 0 ? info.base_end : info.levels[k - 1].end;
     FUZZ_CHECK(stats.level_end_bytes[k] == end);
+    draco_iwavelet::DecodeOptions whole;  // the last whole level (a level cut short: the decode fuzzer's)
+    whole.partial_level = false;
     draco_iwavelet::Decoder prefix;
+    prefix.SetOptions(whole);
     auto level = prefix.DecodePrefix(bytes, end);
     FUZZ_CHECK_MSG(level.ok(), "the prefix to level " + std::to_string(k) + " (" + std::to_string(end) +
                                    " bytes) does not decode: " + level.status().error_msg_string());
@@ -616,6 +619,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     }
     // One byte short of this level's end: the level before (or, for the base, truncated).
     draco_iwavelet::Decoder short_prefix;
+    short_prefix.SetOptions(whole);
     auto shorter = short_prefix.DecodePrefix(bytes, end - 1);
     if (k == 0) {
       FUZZ_CHECK(!shorter.ok() && short_prefix.last_info().error == draco_iwavelet::StreamError::kTruncated);

@@ -161,9 +161,11 @@ struct DecodeOptions {
   bool verify_checksums = true;  // where the stream has them
   // DecodePrefix also decodes the level the bytes cut short, when they hold its connectivity (streams with
   // positions alone): its new vertices whose details the bytes hold exactly,
-  // the others at the wavelet's prediction (a smooth guess); last_info() tells how many. A level cut
-  // short has no checksum to check. Off: the finest level the bytes hold whole.
-  bool partial_level = false;
+  // the others at the wavelet's prediction (a smooth guess); last_info() tells how many. The best mesh
+  // the bytes hold, so on by default. A level cut short has no checksum to check (the whole levels
+  // before it have theirs checked), and a damaged one fails the call: off gives the finest level the
+  // bytes hold whole, every level of it checked.
+  bool partial_level = true;
 };
 
 struct DecodeInfo {
@@ -196,9 +198,11 @@ class Decoder {
   draco::StatusOr<std::unique_ptr<draco::Mesh>> DecodeMeshFromBuffer(draco::DecoderBuffer *in_buffer);
   // The same on a byte range.
   draco::StatusOr<std::unique_ptr<draco::Mesh>> Decode(const uint8_t *data, size_t size);
-  // Streaming: the first `size` bytes of a stream decode to the finest level they hold whole;
-  // last_info().next_level_end says how long the stream must be for the next one. Fails (kTruncated) when
-  // the bytes do not hold the base yet; corruption inside a level they hold whole is an error (kCorrupt).
+  // Streaming: the first `size` bytes of a stream decode to the finest level they hold whole, and (the
+  // default, DecodeOptions::partial_level) for streams of positions alone to the level they cut short
+  // where they hold its connectivity; last_info() says which, and next_level_end how long the stream must
+  // be for the next whole level. Fails (kTruncated) when the bytes do not hold the base yet; corruption
+  // inside a level they hold is an error (kCorrupt).
   draco::StatusOr<std::unique_ptr<draco::Mesh>> DecodePrefix(const uint8_t *data, size_t size);
   // The last call's level, sizes and error kind.
   const DecodeInfo &last_info() const { return info_; }

@@ -159,11 +159,34 @@ void ExpectEveryPrefixDecodes(const std::vector<uint8_t> &bytes) {
     level_points.push_back(decoded.value()->num_points());
   }
   int expected = -1;
+  size_t partial_prefixes = 0;
+  const size_t stride = bytes.size() / 400 + 1;
   for (size_t n = 0; n <= bytes.size(); ++n) {
     while (expected < num_levels && level_end[expected + 1] <= n) ++expected;
     const std::vector<uint8_t> prefix(bytes.begin(), bytes.begin() + n);  // its own allocation
     Decoder decoder;
+    DecodeOptions whole;
+    whole.partial_level = false;
+    decoder.SetOptions(whole);
     auto decoded = decoder.DecodePrefix(prefix.data(), prefix.size());
+    // By default the same prefix also gives the level it cuts short (positions-only streams), with the
+    // faces of that level, or else the same level (checked on about 400 prefixes a stream: a level cut
+    // short is decoded whole).
+    if (n % stride == 0) {
+      Decoder streaming;
+      auto best = streaming.DecodePrefix(prefix.data(), prefix.size());
+      ASSERT_EQ(best.ok(), decoded.ok()) << n << " bytes";
+      const DecodeInfo &got = streaming.last_info();
+      if (best.ok() && got.partial) {
+        ASSERT_LT(expected, num_levels) << n << " bytes";
+        ASSERT_EQ(got.level, expected + 1) << n << " bytes";
+        ASSERT_EQ(best.value()->num_faces(), levels[expected + 1].size()) << n << " bytes";
+        ASSERT_LE(got.partial_exact, got.partial_vertices) << n << " bytes";
+        ++partial_prefixes;
+      } else if (best.ok()) {
+        ASSERT_EQ(got.level, expected) << n << " bytes";
+      }
+    }
     if (expected < 0) {
       ASSERT_FALSE(decoded.ok()) << n << " bytes";
       ASSERT_EQ(decoder.last_info().error, StreamError::kTruncated) << n << " bytes";
@@ -186,6 +209,10 @@ void ExpectEveryPrefixDecodes(const std::vector<uint8_t> &bytes) {
     if (n == level_end[expected]) {
       ASSERT_TRUE(TrianglesOf(*decoded.value()) == levels[expected]) << n;
     }
+  }
+  // Streams of positions alone cut inside a level decode that level by default.
+  if (num_levels > 0) {
+    EXPECT_GT(partial_prefixes, 0u);
   }
   // A stream cut inside a level is a coarser mesh for DecodePrefix, an error for Decode.
   if (num_levels > 0) {
