@@ -1117,8 +1117,21 @@ TEST(CodecTest, NearMidpointHierarchyIsTriedWhereManySplitsLieFar) {
       EXPECT_EQ(chosen, never);
     } else {
       EXPECT_GE(auto_stats.far_split_percent, EncoderOptions::kFarSplitPercent);
-      EXPECT_EQ(chosen, always.size() < never.size() ? always : never);
-      EXPECT_EQ(auto_stats.near_midpoints, always.size() < never.size());
+      // The smaller stream, unless only the other is progressive and costs at most
+      // kProgressiveCostPercent more.
+      const auto progressive = [&](const EncoderStats &s) {
+        return s.levels >= EncoderOptions::kProgressiveLevels && uint64_t{s.base_faces} * 20 <= mesh->num_faces();
+      };
+      bool near = always.size() < never.size();
+      if (progressive(always_stats) != progressive(never_stats)) {
+        const std::vector<uint8_t> &p = progressive(always_stats) ? always : never;
+        const std::vector<uint8_t> &q = progressive(always_stats) ? never : always;
+        if (p.size() * 100 <= q.size() * (100 + EncoderOptions::kProgressiveCostPercent)) {
+          near = progressive(always_stats);
+        }
+      }
+      EXPECT_EQ(chosen, near ? always : never);
+      EXPECT_EQ(auto_stats.near_midpoints, near);
     }
   }
 }
@@ -1201,6 +1214,31 @@ TEST(CodecTest, EncoderStillWritesTheFrozenFormat04To07Streams) {
     ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
     EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));
   }
+}
+
+// femur: most of its splits lie far from their edge's midpoint, and the near-midpoint hierarchy, 3 % smaller
+// at qp 12, stalls at the input; the default keeps the progressive stream (EncoderOptions::
+// kProgressiveCostPercent), the smallest-stream setting the other.
+TEST(CorpusCodecTest, FemurKeepsItsPrefixesByDefault) {
+  const std::string path = CorpusDir() + "/femur.ply";
+  if (!std::ifstream(path).good()) GTEST_SKIP() << path << " not found";
+  auto mesh = draco::ReadMeshFromFile(path);
+  ASSERT_TRUE(mesh.ok());
+  EncoderOptions options;
+  options.quantization_bits = 12;
+  EncoderStats stats, smallest_stats;
+  auto bytes = Encode(*mesh.value(), options, &stats);
+  ASSERT_TRUE(bytes.ok()) << bytes.status().error_msg_string();
+  EXPECT_GE(stats.levels, EncoderOptions::kProgressiveLevels);
+  EXPECT_LE(uint64_t{stats.base_faces} * 20, mesh.value()->num_faces());
+  EXPECT_FALSE(stats.near_midpoints);
+  options.drop_costly_coarse_levels = EncoderOptions::DropCoarseLevels::kAlways;
+  auto smallest = Encode(*mesh.value(), options, &smallest_stats);
+  ASSERT_TRUE(smallest.ok());
+  EXPECT_LT(smallest.value().size(), bytes.value().size());
+  EXPECT_LT(smallest_stats.levels, EncoderOptions::kProgressiveLevels);
+  EXPECT_LE(bytes.value().size() * 100, smallest.value().size() * (100 + EncoderOptions::kProgressiveCostPercent));
+  ExpectLosslessAgainstDraco(*mesh.value(), 12);
 }
 
 // Every mesh of the corpus manifest (boundaries, many components, non-manifold edges and vertices, flipped

@@ -497,7 +497,17 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
     EncoderStats near_stats;
     DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> near_bytes, encode_hierarchy(near, &near_stats));
     coding_seconds += SecondsSince(start);
-    if (near_bytes.size() < bytes.size()) {
+    bool take_near = near_bytes.size() < bytes.size();
+    const auto progressive = [&](const EncoderStats &s) {
+      return s.levels >= EncoderOptions::kProgressiveLevels && uint64_t{s.base_faces} * 20 <= table.num_faces();
+    };
+    if (options.drop_costly_coarse_levels != Drop::kAlways && progressive(near_stats) != progressive(out_stats)) {
+      const bool near_progressive = progressive(near_stats);
+      const uint64_t kept = near_progressive ? near_bytes.size() : bytes.size();
+      const uint64_t other = near_progressive ? bytes.size() : near_bytes.size();
+      if (kept * 100 <= other * (100 + EncoderOptions::kProgressiveCostPercent)) take_near = near_progressive;
+    }
+    if (take_near) {
       bytes = std::move(near_bytes);
       out_stats = std::move(near_stats);
       out_stats.near_midpoints = true;

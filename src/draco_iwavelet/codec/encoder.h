@@ -66,9 +66,16 @@ struct EncoderOptions {
   // first hierarchy have their new vertex outside the sphere over the edge (FarSplitPercent), the bounded
   // hierarchy is coded too and the smaller stream kept. Measured at qp 12 (see docs/hierarchy.md):
   // cheese 37,515 -> 24,997 bytes, featuretype 8,060 -> 6,159, no change on smooth meshes.
+  // Of the two, a progressive stream (at least kProgressiveLevels levels and a base of at most a
+  // twentieth of the faces) is kept over one that is not when it costs at most kProgressiveCostPercent
+  // more, unless drop_costly_coarse_levels is kAlways (the smallest stream asked for): prefixes are what
+  // the codec is for. Measured at qp 12: femur (+3.1 %: 10 levels, a base of 92 faces instead of a single
+  // Draco base) and bones (+4.7 %: 6 levels, 124 faces) keep prefixes; the corpus +0.03 %.
   enum class NearMidpoints : uint8_t { kNever, kAuto, kAlways };
   static constexpr uint32_t kNearMidpointLimit = 16;
   static constexpr uint32_t kFarSplitPercent = 8;
+  static constexpr uint32_t kProgressiveLevels = 4;
+  static constexpr uint32_t kProgressiveCostPercent = 6;
   NearMidpoints near_midpoints = NearMidpoints::kAuto;
   // 1: everything on the calling thread. 2 or more: the parts of large levels are coarsened on that many
   // threads (hierarchy.level.part_faces), and the levels' codings with each predictor run on two threads
