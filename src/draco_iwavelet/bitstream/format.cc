@@ -22,7 +22,6 @@ draco::StatusOr<FormatFeatures> FeaturesOfVersion(uint8_t major, uint8_t minor) 
   features.normal_parent_contexts = minor >= 7;
   features.affine_deviation_contexts = minor >= 7;
   features.geometry_modes = minor >= 8;
-  features.angle_contexts = minor >= 8;
   features.diagonal_contexts = minor >= 8;
   features.unsplit_contexts = minor >= 8;
   return features;

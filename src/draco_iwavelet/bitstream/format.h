@@ -74,9 +74,6 @@ struct FormatFeatures {
   // whether the neighbour prediction is used (entropy/geometry_coder.h, GeometryMode); before, every level
   // has 7/8 and the neighbours.
   bool geometry_modes = true;
-  // 0.8 on: the split and swap flags' contexts also by the angles opposite the edge (AngleClass in
-  // entropy/connectivity_models.h).
-  bool angle_contexts = true;
   // 0.8 on: a 3:1 face's diagonal flag by which of its two diagonals is the shorter (DiagonalClass).
   bool diagonal_contexts = true;
   // 0.8 on: the split flags' contexts also by whether a neighbouring edge is known unsplit (SplitFlagModels).

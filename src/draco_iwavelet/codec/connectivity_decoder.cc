@@ -95,7 +95,7 @@ draco::Status DecodeAndUndoSwaps(const FormatFeatures &features, const Connectiv
       RangeDecoder coder(data, size);
       BitModel models[kSwapContexts];
       ForEachInteriorEdge(*mesh, [&](uint32_t, int, CornerIndex c) {
-        if (coder.DecodeBit(&models[SwapContext(*mesh, geometry, c, features.angle_contexts)])) edges.push_back(c);
+        if (coder.DecodeBit(&models[SwapContext(*mesh, geometry, c)])) edges.push_back(c);
       });
       if (!coder.Finish()) return Error("swap flags: truncated or corrupt");
     } else if (mode == 0) {

@@ -146,7 +146,7 @@ draco::Status EncodeUndoneLevelSwaps(const FormatFeatures &features, const Corne
         RangeEncoder coder(&bytes);
         BitModel models[kSwapContexts];
         ForEachInteriorEdge(*mesh, [&](uint32_t, int, CornerIndex c) {
-          coder.EncodeBit(&models[SwapContext(*mesh, geometry, c, features.angle_contexts)], marked[c.value()] != 0);
+          coder.EncodeBit(&models[SwapContext(*mesh, geometry, c)], marked[c.value()] != 0);
         });
         coder.Finish();
         PutSection(bytes, &as_flags);

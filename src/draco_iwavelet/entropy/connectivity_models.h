@@ -6,7 +6,6 @@
 #define DRACO_IWAVELET_ENTROPY_CONNECTIVITY_MODELS_H_
 
 #include <algorithm>
-#include <cmath>
 #include <optional>
 #include <string>
 
@@ -175,60 +174,6 @@ inline int LengthClass(const CornerTable &m, const std::vector<IntPosition> &v, 
   return length >= (longest >> 2) ? 1 : 0;   // at least a quarter
 }
 
-// floor(sqrt(x)), exactly, on every platform (the double's square root is correctly rounded; the
-// loops take its rounding off).
-inline uint64_t FloorSqrt(uint64_t x) {
-  uint64_t r = static_cast<uint64_t>(std::sqrt(static_cast<double>(x)));
-  while (r > 0 && r * r > x) --r;
-  while ((r + 1) * (r + 1) <= x) ++r;
-  return r;
-}
-
-// The angle at x of the triangle (a, x, b) as integers proportional to its cosine and sine, D = u.w and
-// X = floor(|u x w|), and N = floor(|u| |w|), u = a - x, w = b - x first reduced to at most 14 bits
-// (shifted toward zero alike), so that products of two of them stay below 2^61.
-struct Angle {
-  int64_t cosine, sine, norm;
-};
-inline Angle AngleAt(const IntPosition &x, const IntPosition &a, const IntPosition &b) {
-  int64_t u[3], w[3];
-  uint64_t big = 0;
-  for (int i = 0; i < 3; ++i) {
-    u[i] = int64_t{a[i]} - x[i];
-    w[i] = int64_t{b[i]} - x[i];
-    big |= Abs64(u[i]) | Abs64(w[i]);
-  }
-  const int s = std::max(0, draco_iwavelet::BitLength(big) - 14);
-  for (int i = 0; i < 3; ++i) {
-    u[i] = ShiftTowardZero(u[i], s);
-    w[i] = ShiftTowardZero(w[i], s);
-  }
-  const int64_t cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2], cz = u[0] * w[1] - u[1] * w[0];
-  const uint64_t uu = static_cast<uint64_t>(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-  const uint64_t ww = static_cast<uint64_t>(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-  return {u[0] * w[0] + u[1] * w[1] + u[2] * w[2],
-          static_cast<int64_t>(FloorSqrt(static_cast<uint64_t>(cx * cx + cy * cy + cz * cz))),
-          static_cast<int64_t>(FloorSqrt(uu * ww))};
-}
-
-// The angle class of the coarse edge opposite corner c (0.8 on), by the sum s of the angles opposite it
-// in its two faces (its one face's angle on a boundary): 0 when s < 120 degrees, 1 when s < 180, 2 from
-// 180 on (the edge is not locally Delaunay) or on degenerate faces. In integers: with the Angles of the
-// two faces (the second D = N = 1, X = 0 on a boundary), sin s > 0 when X1 D2 + D1 X2 > 0, and cos s > -1/2
-// when 2 (D1 D2 - X1 X2) + N1 N2 > 0. A split coarse edge had a vertex on it that the merge removed, which
-// leaves the faces about it flattened toward it. Measured on the corpus at qp 12: connectivity -1.9 %
-// (bunny_closed -4.0 %, dragon_vrip -2.2 %; meshes of a few hundred split flags up to +4 %, the models
-// being three times as many).
-constexpr int kAngleClasses = 3;
-inline int AngleClass(const CornerTable &m, const std::vector<IntPosition> &v, CornerIndex c) {
-  const IntPosition &a = v[m.Vertex(Next(c)).value()], &b = v[m.Vertex(Previous(c)).value()];
-  const Angle first = AngleAt(v[m.Vertex(c).value()], a, b);
-  const CornerIndex o = m.Opposite(c);
-  const Angle second = o != kInvalidCornerIndex ? AngleAt(v[m.Vertex(o).value()], b, a) : Angle{1, 0, 1};
-  if (first.sine * second.cosine + first.cosine * second.sine <= 0) return 2;
-  return 2 * (first.cosine * second.cosine - first.sine * second.sine) + first.norm * second.norm > 0 ? 0 : 1;
-}
-
 // The model of the diagonal flag of a 3:1 face f whose edge e_k is unsplit (0.8 on; one model before):
 // which of the quad's two diagonals, v_k-w (flag 0) or v_{k+1}-u (flag 1) with w and u the midpoints of
 // the split edges e_{k+1} and e_{k+2} (hierarchy/subdivision_cases.h), is the shorter by the coarse
@@ -262,10 +207,12 @@ inline int DiagonalClass(const CornerTable &m, const std::vector<IntPosition> &v
 // (0..3), and from 0.3 on also x the faces about the edge's two ends together (at most 9, 11, 13, or more):
 // an edge between vertices of many faces is split more often, its ends being coarse vertices about which
 // the level's new vertices gather. Measured at qp 12: connectivity -2.4 % on 13 corpus meshes, -4.0 % on
-// mc_gyroid_ball, -1.5 % on dragon_vrip. From 0.8 on also x the angle class (AngleClass), and x whether any
-// of the other edges of the edge's faces is known unsplit (0 or 1: of the edges coded so far, on 2:1
-// levels a split edge's faces rarely have another split; corpus at qp 12: connectivity -0.9 %, beast
-// -5.2 %, bunny_scan -3.3 %). Fresh models every level.
+// mc_gyroid_ball, -1.5 % on dragon_vrip. From 0.8 on also x whether any of the other edges of the edge's
+// faces is known unsplit (0 or 1: of the edges coded so far; on 2:1 levels a split edge's faces rarely
+// have another split; corpus at qp 12: connectivity -0.9 %, beast -5.2 %, bunny_scan -3.3 %). (Also by
+// the angles opposite the edge, below 60 degrees both, adding up to 180 or more, or neither: connectivity
+// -1.9 % on the corpus, but decoding the split flags three times as slow, dragon_vrip's decode +25 %:
+// dropped.) Fresh models every level.
 constexpr int kFanClasses = 4;
 class SplitFlagModels {
  public:
@@ -273,10 +220,8 @@ class SplitFlagModels {
       : coarse_(coarse),
         values_(values),
         fans_(features.fan_split_contexts),
-        angles_(features.angle_contexts),
         unsplit_(features.unsplit_contexts),
-        models_(kSplitNeighbourContexts * kLengthClasses * (fans_ ? kFanClasses : 1) * (angles_ ? kAngleClasses : 1) *
-                (unsplit_ ? 2 : 1)) {
+        models_(kSplitNeighbourContexts * kLengthClasses * (fans_ ? kFanClasses : 1) * (unsplit_ ? 2 : 1)) {
     if (!fans_) return;
     faces_.assign(coarse.num_vertices(), 0);
     for (uint32_t c = 0; c < coarse.num_corners(); ++c) ++faces_[coarse.Vertex(CornerIndex(c)).value()];
@@ -289,7 +234,6 @@ class SplitFlagModels {
           uint64_t{faces_[coarse_.Vertex(Next(c)).value()]} + faces_[coarse_.Vertex(Previous(c)).value()];
       k = k * kFanClasses + (n <= 9 ? 0 : n <= 11 ? 1 : n <= 13 ? 2 : 3);
     }
-    if (angles_) k = k * kAngleClasses + AngleClass(coarse_, values_, c);
     if (unsplit_) k = k * 2 + (context.UnsplitNeighbours(f, i, c) != 0 ? 1 : 0);
     return &models_[k];
   }
@@ -298,7 +242,6 @@ class SplitFlagModels {
   const CornerTable &coarse_;
   const std::vector<IntPosition> &values_;
   const bool fans_;
-  const bool angles_;
   const bool unsplit_;
   std::vector<uint32_t> faces_;  // per coarse vertex, the faces about it
   std::vector<BitModel> models_;
@@ -310,12 +253,11 @@ class SplitFlagModels {
 // the new vertices at their wavelet predictions (PredictLevel). Measured on bunny_closed: 88 % of the
 // swaps join two old vertices across a new one, and 94 % of those shorten the edge. (A fourth factor,
 // whether the swap makes the valences more regular, made the stream larger.) Models 0..17, and 18 for
-// every edge between two new vertices; from 0.8 on (angles) the first 18 also by the angle class of the
-// edge in the level as the flags see it (AngleClass: 27 c more for class c; corpus at qp 12: connectivity
-// -1.3 %).
-constexpr int kSwapBaseContexts = 27;
-constexpr int kSwapContexts = kSwapBaseContexts * kAngleClasses;
-inline int SwapContext(const CornerTable &m, const ConnectivityPositions &g, CornerIndex c, bool angles) {
+// every edge between two new vertices. (Also by the angles opposite the edge: connectivity -1.3 % on the
+// corpus at qp 12, but the swap flags' decoding three times as slow, a pass over every edge per round:
+// dropped.)
+constexpr int kSwapContexts = 27;
+inline int SwapContext(const CornerTable &m, const ConnectivityPositions &g, CornerIndex c) {
   const VertexIndex a = m.Vertex(Next(c)), b = m.Vertex(Previous(c)), x = m.Vertex(c), y = m.Vertex(m.Opposite(c));
   const int new_ends = (a.value() >= g.first_new_vertex) + (b.value() >= g.first_new_vertex);
   const int new_opposite = (x.value() >= g.first_new_vertex) + (y.value() >= g.first_new_vertex);
@@ -325,8 +267,7 @@ inline int SwapContext(const CornerTable &m, const ConnectivityPositions &g, Cor
   const uint64_t now = SquaredLength(v[a.value()], v[b.value()]), after = SquaredLength(v[x.value()], v[y.value()]);
   // 0: the swap would lengthen the edge; 1: shorten it; 2: shorten it to less than half (squared).
   const int shorter = now <= after ? 0 : (now - after > after ? 2 : 1);
-  const int context = (new_ends * 3 + new_opposite) * 3 + shorter;
-  return angles ? context + kSwapBaseContexts * AngleClass(m, v, c) : context;
+  return (new_ends * 3 + new_opposite) * 3 + shorter;
 }
 
 // Swap flags cost the decoder a pass over every interior edge, a list only its entries: the encoder
