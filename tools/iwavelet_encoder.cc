@@ -80,9 +80,9 @@ void Usage(FILE *out) {
                "  --no-checksums  leave out the CRC-32 of the base and of each level (4 bytes each):\n"
                "             a damaged stream may then decode to another mesh\n"
                "  --format 0.4|0.5|0.6|0.7|0.8  the format written (default 0.8; 0.7 predicts every\n"
-               "             level's positions in one way, 0.6 also tangents from their parents only, 0.5\n"
-               "             and 0.4 carry no attributes, 0.4 no checksums and no level frames, for\n"
-               "             decoders of those versions)\n"
+               "             level's positions in one way and has fewer connectivity contexts, 0.6 also\n"
+               "             predicts tangents from their parents only, 0.5 and 0.4 carry no attributes,\n"
+               "             0.4 no checksums and no level frames, for decoders of those versions)\n"
                "  --json     print the statistics as one JSON object\n"
                "  -h         this help\n");
 }

@@ -77,7 +77,9 @@ class PositionStageEncoder final : public LevelStageEncoder {
   // prediction, and neither (flat CAD parts). Measured on the 43 corpus meshes at qp 12, positions only:
   // 2,103,385 bytes with 7/8 alone, 2,037,608 with these three, 2,037,598 with 4/8 and 0/8 with the
   // neighbours instead of 3/8, 2,037,011 with nine modes; one mode per stream (the best of 0 and 7/8):
-  // 2,084,154. Encoding codes each level's geometry three times (about +5 % encode time).
+  // 2,084,154; two modes ({7/8}, neither) 2,030,742 against 2,029,011 with the final contexts. Each
+  // level's geometry is coded three times: the coding stage about twice as long, the whole encode +2 to
+  // +20 % (the coding runs beside the rebuild of the levels; dragon_vrip +8 %, bunny_closed +20 %).
   static constexpr GeometryMode kTriedGeometryModes[] = {{7, true}, {3, true}, {0, false}};
   GeometryCoder coder_, best_;  // the models carry over from level to level
   const bool level_modes_;
