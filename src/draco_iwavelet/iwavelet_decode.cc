@@ -168,7 +168,18 @@ draco::StatusOr<std::unique_ptr<draco::Mesh>> Decoder::Decode(const uint8_t *dat
 }
 
 draco::StatusOr<std::unique_ptr<draco::Mesh>> Decoder::DecodePrefix(const uint8_t *data, size_t size) {
-  return Run(data, size, true);
+  auto mesh = Run(data, size, true);
+  if (mesh.ok() || !options_.partial_level || info_.error != StreamError::kCorrupt) return mesh;
+  // Perhaps the level the bytes cut short is damaged (nothing checks it): the whole levels before it, each
+  // under its checksum, are still worth a mesh. Damage in those fails this decode too.
+  const DecodeOptions asked = options_;
+  const DecodeInfo failed = info_;
+  options_.partial_level = false;
+  auto whole = Run(data, size, true);
+  options_ = asked;
+  if (whole.ok()) return whole;
+  info_ = failed;
+  return mesh;
 }
 
 draco::StatusOr<std::unique_ptr<draco::Mesh>> Decoder::DecodeMeshFromBuffer(draco::DecoderBuffer *in_buffer) {

@@ -161,13 +161,13 @@ void ExpectEveryPrefixDecodes(const std::vector<uint8_t> &bytes) {
   int expected = -1;
   size_t partial_prefixes = 0;
   const size_t stride = bytes.size() / 400 + 1;
+  DecodeOptions whole_levels;
+  whole_levels.partial_level = false;
   for (size_t n = 0; n <= bytes.size(); ++n) {
     while (expected < num_levels && level_end[expected + 1] <= n) ++expected;
     const std::vector<uint8_t> prefix(bytes.begin(), bytes.begin() + n);  // its own allocation
     Decoder decoder;
-    DecodeOptions whole;
-    whole.partial_level = false;
-    decoder.SetOptions(whole);
+    decoder.SetOptions(whole_levels);
     auto decoded = decoder.DecodePrefix(prefix.data(), prefix.size());
     // By default the same prefix also gives the level it cuts short (positions-only streams), with the
     // faces of that level, or else the same level (checked on about 400 prefixes a stream: a level cut
@@ -211,8 +211,32 @@ void ExpectEveryPrefixDecodes(const std::vector<uint8_t> &bytes) {
     }
   }
   // Streams of positions alone cut inside a level decode that level by default.
-  if (num_levels > 0) {
+  auto inspected = Inspect(bytes.data(), bytes.size());
+  ASSERT_TRUE(inspected.ok());
+  if (num_levels > 0 && inspected.value().attributes.empty()) {
     EXPECT_GT(partial_prefixes, 0u);
+    // Damage in the level a prefix cuts short never costs the whole levels before it: wherever the whole
+    // levels decode, so does the default, the level cut short or (where that fails) the last whole one.
+    // (Damage to the frame's own size fields is refused by both.)
+    const size_t begin = level_end[num_levels - 1], n = std::min(bytes.size() - 1, begin + 48);
+    int fell_back = 0;
+    for (size_t at = begin; at < n; ++at) {
+      std::vector<uint8_t> damaged(bytes.begin(), bytes.begin() + n);
+      damaged[at] ^= 0xA5;
+      Decoder whole_only;
+      whole_only.SetOptions(whole_levels);
+      const bool whole_ok = whole_only.DecodePrefix(damaged.data(), damaged.size()).ok();
+      Decoder streaming;
+      auto best = streaming.DecodePrefix(damaged.data(), damaged.size());
+      ASSERT_EQ(best.ok(), whole_ok) << "byte " << at << ": " << best.status().error_msg_string();
+      if (!best.ok()) continue;
+      ASSERT_GE(streaming.last_info().level, num_levels - 1) << "byte " << at;
+      if (!streaming.last_info().partial) {
+        ++fell_back;
+        EXPECT_EQ(best.value()->num_faces(), levels[num_levels - 1].size()) << "byte " << at;
+      }
+    }
+    EXPECT_GT(fell_back, 0) << "some damage fails the level cut short";
   }
   // A stream cut inside a level is a coarser mesh for DecodePrefix, an error for Decode.
   if (num_levels > 0) {

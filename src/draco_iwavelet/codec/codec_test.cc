@@ -1216,6 +1216,23 @@ TEST(CodecTest, EncoderStillWritesTheFrozenFormat04To07Streams) {
   }
 }
 
+TEST(CodecTest, EncoderStillWritesTheFrozenLiftedFormat07Stream) {
+  // genus3_24_qp12_lifting_v0.7.iwv: the last 0.7 encoder's stream with the update weighted by the faces
+  // (lifting mode 2); --format 0.7 with --lifting still writes it byte for byte (rewritten, as the other
+  // encoder goldens, only for a deliberate change of the encoder's choices).
+  const auto mesh = Generated(testdata::GenusSurface(3, 24));
+  EncoderOptions options;
+  options.quantization_bits = 12;
+  options.format_minor = 7;
+  options.lifting = true;
+  const std::vector<uint8_t> encoded = EncodeOrDie(*mesh, options);
+  const std::vector<uint8_t> golden = Golden("genus3_24_qp12_lifting_v0.7.iwv", &encoded);
+  ASSERT_GT(golden.size(), 8u);
+  EXPECT_EQ(golden[5], 7);
+  EXPECT_EQ(golden[8], 2) << "lifting mode 2";
+  EXPECT_EQ(encoded, golden);
+}
+
 // femur: most of its splits lie far from their edge's midpoint, and the near-midpoint hierarchy, 3 % smaller
 // at qp 12, stalls at the input; the default keeps the progressive stream (EncoderOptions::
 // kProgressiveCostPercent), the smallest-stream setting the other.
