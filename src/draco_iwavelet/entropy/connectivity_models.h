@@ -180,7 +180,8 @@ inline int LengthClass(const CornerTable &m, const std::vector<IntPosition> &v, 
 // positions: class 0 when 3/2 |v_k - w|^2 < |v_{k+1} - u|^2, 2 when the other way round, else 1. In
 // integers, from the doubled vectors 2 v_k - v_{k+1} - v_{k+2} and 2 v_{k+1} - v_{k+2} - v_k, both shifted
 // toward zero by max(0, bitlength(OR of their six |components|) - 29). The merge keeps the shorter
-// diagonal more often: measured on the corpus at qp 12, connectivity -1.1 %.
+// diagonal more often: measured on the corpus at qp 12, connectivity -1.1 % (with the angle contexts
+// below, since dropped; with the unsplit-neighbour bit, from 0.7's 489,318 bytes to 483,927).
 constexpr int kDiagonalClasses = 3;
 inline int DiagonalClass(const CornerTable &m, const std::vector<IntPosition> &v, uint32_t f, int k) {
   const IntPosition &a = v[m.Vertex(CornerIndex(3 * f + k)).value()];
@@ -209,7 +210,8 @@ inline int DiagonalClass(const CornerTable &m, const std::vector<IntPosition> &v
 // the level's new vertices gather. Measured at qp 12: connectivity -2.4 % on 13 corpus meshes, -4.0 % on
 // mc_gyroid_ball, -1.5 % on dragon_vrip. From 0.8 on also x whether any of the other edges of the edge's
 // faces is known unsplit (0 or 1: of the edges coded so far; on 2:1 levels a split edge's faces rarely
-// have another split; corpus at qp 12: connectivity -0.9 %, beast -5.2 %, bunny_scan -3.3 %). (Also by
+// have another split; corpus at qp 12, measured beside the angle contexts: connectivity -0.9 %, beast
+// -5.2 %, bunny_scan -3.3 %). (Also by
 // the angles opposite the edge, below 60 degrees both, adding up to 180 or more, or neither: connectivity
 // -1.9 % on the corpus, but decoding the split flags three times as slow, dragon_vrip's decode +25 %:
 // dropped.) Fresh models every level.
