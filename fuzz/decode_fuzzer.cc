@@ -16,7 +16,8 @@
 //    bytes (k = 0 and the level before the last), and DecodeMeshFromBuffer consumes the whole buffer;
 //  - DecodePrefix with partial_level (on the bytes and on their first three quarters) succeeds or fails
 //    cleanly; it decodes DecodePrefix's levels and at most the one they cut short, with at most its new
-//    vertices' details exact, and none when every level is whole.
+//    vertices' details exact, and none when every level is whole; on the bytes it succeeds wherever
+//    DecodePrefix without it does.
 // A stream with checksums that fails as corrupt is also decoded without verifying them, so that the
 // fuzzer reaches the level decoders behind a CRC it cannot forge.
 #include <cstddef>
@@ -225,6 +226,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     const DecodeInfo &p = partial.last_info();
     if (!partial_decoded.ok()) {
       CheckFailure(partial_decoded, p);
+      // Whatever happens to the level cut short, the whole levels DecodePrefix decodes are still given
+      // (the fallback to whole levels).
+      FUZZ_CHECK_MSG(cut != size || !prefix_decoded.ok(),
+                     "DecodePrefix decodes whole levels but fails with partial_level: " +
+                         partial_decoded.status().error_msg_string());
       continue;
     }
     FUZZ_CHECK(p.error == StreamError::kNone);

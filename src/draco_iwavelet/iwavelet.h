@@ -163,8 +163,8 @@ struct DecodeOptions {
   // positions alone): its new vertices whose details the bytes hold exactly,
   // the others at the wavelet's prediction (a smooth guess); last_info() tells how many. The best mesh
   // the bytes hold, so on by default. A level cut short has no checksum to check (the whole levels
-  // before it have theirs checked); where it fails as corrupt, DecodePrefix gives the finest whole level
-  // instead (last_info().partial false). Off: always the finest level the bytes hold whole.
+  // before it have theirs checked); where it fails, DecodePrefix gives the finest whole level instead
+  // (last_info().partial false). Off: always the finest level the bytes hold whole.
   bool partial_level = true;
 };
 

@@ -169,9 +169,10 @@ draco::StatusOr<std::unique_ptr<draco::Mesh>> Decoder::Decode(const uint8_t *dat
 
 draco::StatusOr<std::unique_ptr<draco::Mesh>> Decoder::DecodePrefix(const uint8_t *data, size_t size) {
   auto mesh = Run(data, size, true);
-  if (mesh.ok() || !options_.partial_level || info_.error != StreamError::kCorrupt) return mesh;
+  if (mesh.ok() || !options_.partial_level) return mesh;
   // Perhaps the level the bytes cut short is damaged (nothing checks it): the whole levels before it, each
-  // under its checksum, are still worth a mesh. Damage in those fails this decode too.
+  // under its checksum, are still worth a mesh. Damage in those fails this decode too (and a prefix
+  // without the base, again as truncated).
   const DecodeOptions asked = options_;
   const DecodeInfo failed = info_;
   options_.partial_level = false;
