@@ -391,9 +391,8 @@ std::string LodNote(const CompareOptions &options) {
          "mesh within the LOD's bytes: its finest level whose stream prefix fits, or the stream cut at the LOD's "
          "bytes as a loader decodes it (marked cut: the level the bytes cut short, its new vertices without their "
          "details at the wavelet's prediction): of all of them, the one of the lowest RMS error. Ratio: the prefix's "
-         "error over the LOD's (below "
-         "1: "
-         "the prefix is better). Errors in % of the bounding-box diagonal; meshes under " +
+         "error over the LOD's (below 1: the prefix is better). Errors in % of the bounding-box diagonal; meshes "
+         "under " +
          std::to_string(lod.min_faces) + " faces get no LODs.\n";
 }
 

@@ -287,14 +287,10 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       AnalyzeLevel(predictor, r.coarse, r.parents, r.parent_corners, level_values, &level_details[j]);
       level_values.resize(r.coarse.num_vertices());
       // No update of the base vertices: their values travel in the Draco stream encoded above.
-      if (options.weighted_update) {
-        const CornerTable &fine = j + 1 < num_levels ? records[j + 1].coarse : finest;
-        if (!ComputeUpdateSupports(r.coarse, r.coarse_codes, fine, &supports)) {
-          return Error("the update's supports do not match the level");
-        }
-        ComputeWeightedUpdate(r.parents, level_details[j], supports, base_vertices, r.coarse.num_vertices(), &update);
-      } else {
-        ComputeUpdate(r.parents, level_details[j], base_vertices, r.coarse.num_vertices(), &update);
+      const CornerTable &fine = j + 1 < num_levels ? records[j + 1].coarse : finest;
+      if (!ComputeLevelUpdate(options.weighted_update, r.coarse, &r.coarse_codes, fine, r.parents, level_details[j],
+                              base_vertices, &supports, &update)) {
+        return Error("the update's supports do not match the level");
       }
       if (!AddUpdate(update, &level_values)) return Error("a lifted value leaves the 32-bit range");
       lifted[j] = level_values;

@@ -104,15 +104,11 @@ class PositionStageDecoder final : public LevelStageDecoder {
         DRACO_RETURN_IF_ERROR(coder_.Decode(geometry, chunk, size, &details_));
       }
     }
-    if (level->lifting && level->weighted_update) {
-      if (level->codes == nullptr || !ComputeUpdateSupports(coarse, *level->codes, *level->fine, &supports_)) {
+    if (level->lifting) {
+      if (!ComputeLevelUpdate(level->weighted_update, coarse, level->codes, *level->fine, *level->parents, details_,
+                              level->base_vertices, &supports_, &update_)) {
         return Error("the update's supports do not match the level");
       }
-      ComputeWeightedUpdate(*level->parents, details_, supports_, level->base_vertices, coarse.num_vertices(),
-                            &update_);
-      if (!SubtractUpdate(update_, &values)) return Error("a value leaves the 32-bit range");
-    } else if (level->lifting) {
-      ComputeUpdate(*level->parents, details_, level->base_vertices, coarse.num_vertices(), &update_);
       if (!SubtractUpdate(update_, &values)) return Error("a value leaves the 32-bit range");
     }
     values.resize(level->fine->num_vertices());

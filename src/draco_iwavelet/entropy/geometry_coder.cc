@@ -282,13 +282,11 @@ draco::Status GeometryCoder::Encode(const LevelGeometry &level, const std::vecto
 
 draco::Status GeometryCoder::Decode(const LevelGeometry &level, const uint8_t *data, size_t size,
                                     std::vector<IntPosition> *details) {
-  details->assign(level.parents->size(), IntPosition{0, 0, 0});
-  DRACO_RETURN_IF_ERROR(Prepare(level, details->size()));
-  GeometryMode mode;
-  DRACO_RETURN_IF_ERROR(ReadMode(&data, &size, &mode));
-  DecodeSide side(data, size);
-  if (!CodeLevel(level, mode, &side, details)) return Error("details: corrupt (a value out of range)");
-  if (!side.rc.Finish()) return Error("details: truncated or corrupt");
+  if (level_modes_ && size == 0) return Error("details: truncated (no mode byte)");
+  size_t exact = 0;
+  DRACO_RETURN_IF_ERROR(DecodePrefix(level, data, size, details, &exact));
+  // The whole chunk, or the bytes ran out before the last detail.
+  if (exact != details->size()) return Error("details: truncated or corrupt");
   return draco::OkStatus();
 }
 

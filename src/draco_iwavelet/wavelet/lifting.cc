@@ -207,6 +207,19 @@ void ComputeWeightedUpdate(const std::vector<std::array<VertexIndex, 2>> &parent
                num_coarse, update);
 }
 
+bool ComputeLevelUpdate(bool weighted, const CornerTable &coarse, const std::vector<uint8_t> *codes,
+                        const CornerTable &fine, const std::vector<std::array<VertexIndex, 2>> &parents,
+                        const std::vector<IntPosition> &details, uint32_t first_updated, UpdateSupports *supports,
+                        std::vector<IntPosition> *update) {
+  if (!weighted) {
+    ComputeUpdate(parents, details, first_updated, coarse.num_vertices(), update);
+    return true;
+  }
+  if (codes == nullptr || !ComputeUpdateSupports(coarse, *codes, fine, supports)) return false;
+  ComputeWeightedUpdate(parents, details, *supports, first_updated, coarse.num_vertices(), update);
+  return true;
+}
+
 void PredictLevel(Predictor predictor, const CornerTable &coarse, const std::vector<IntPosition> &coarse_values,
                   const std::vector<std::array<VertexIndex, 2>> &parents,
                   const std::vector<CornerIndex> &parent_corners, std::vector<IntPosition> *out,

@@ -122,6 +122,15 @@ void ComputeWeightedUpdate(const std::vector<std::array<VertexIndex, 2>> &parent
                            const std::vector<IntPosition> &details, const UpdateSupports &supports,
                            uint32_t first_updated, uint32_t num_coarse, std::vector<IntPosition> *update);
 
+// The update of one level, as the analysis (encoder) and the synthesis (decoder) both compute it:
+// weighted (the supports of coarse, its faces' codes and the fine level into *supports, then
+// ComputeWeightedUpdate) or uniform (ComputeUpdate), of the vertices from first_updated on. False when
+// the supports do not match the level (codes missing or of the wrong size).
+bool ComputeLevelUpdate(bool weighted, const CornerTable &coarse, const std::vector<uint8_t> *codes,
+                        const CornerTable &fine, const std::vector<std::array<VertexIndex, 2>> &parents,
+                        const std::vector<IntPosition> &details, uint32_t first_updated, UpdateSupports *supports,
+                        std::vector<IntPosition> *update);
+
 // The update step itself, the one place both sides apply it: the analysis (encoder) adds ComputeUpdate's
 // update[v] to values[v], the synthesis (decoder) subtracts it, for every v < update.size() (at most
 // values->size()). False, with values partly changed, when a result leaves the 32-bit range.
