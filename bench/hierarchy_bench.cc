@@ -346,6 +346,50 @@ void BM_FacadeDecodeMeshFromBuffer(benchmark::State &state) {
 }
 BENCHMARK(BM_FacadeDecodeMeshFromBuffer)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
+// The meshes the decode-speed targets name (bunny_closed, dragon_vrip, beast), positions only at qp 12,
+// decoded by this codec and by Draco cl 10 in the same run: the ratio of the two is the one quoted.
+// Corpus meshes only; without the corpus these report an error and skip.
+const char *kSpeedMeshes[] = {"bunny_closed.ply", "dragon_vrip.ply", "beast.obj"};
+
+const std::unique_ptr<draco::Mesh> &SpeedMesh(int which) {
+  static std::unique_ptr<draco::Mesh> meshes[3];
+  if (meshes[which] == nullptr) {
+    auto read = ReadIndexedMesh(testdata::CorpusDir() + "/" + kSpeedMeshes[which]);
+    if (read.ok()) meshes[which] = ToDracoMesh(read.value().positions, read.value().faces);
+  }
+  return meshes[which];
+}
+
+void BM_DecodeSpeedMesh(benchmark::State &state) {
+  const std::unique_ptr<draco::Mesh> &mesh = SpeedMesh(static_cast<int>(state.range(0)));
+  if (mesh == nullptr) return state.SkipWithError("no corpus");
+  EncoderOptions options;
+  options.quantization_bits = 12;
+  const std::vector<uint8_t> bytes = Encode(*mesh, options, nullptr).value();
+  for (auto _ : state) benchmark::DoNotOptimize(Decode(bytes.data(), bytes.size(), DecoderOptions()));
+  state.SetLabel(kSpeedMeshes[state.range(0)]);
+  state.SetItemsProcessed(state.iterations() * mesh->num_faces());
+}
+BENCHMARK(BM_DecodeSpeedMesh)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+void BM_DracoDecodeSpeedMesh(benchmark::State &state) {
+  const std::unique_ptr<draco::Mesh> &mesh = SpeedMesh(static_cast<int>(state.range(0)));
+  if (mesh == nullptr) return state.SkipWithError("no corpus");
+  draco::Encoder encoder;
+  encoder.SetSpeedOptions(0, 0);
+  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, 12);
+  draco::EncoderBuffer buffer;
+  if (!encoder.EncodeMeshToBuffer(*mesh, &buffer).ok()) return state.SkipWithError("cannot encode");
+  for (auto _ : state) {
+    draco::DecoderBuffer in;
+    in.Init(buffer.data(), buffer.size());
+    benchmark::DoNotOptimize(draco::Decoder().DecodeMeshFromBuffer(&in));
+  }
+  state.SetLabel(kSpeedMeshes[state.range(0)]);
+  state.SetItemsProcessed(state.iterations() * mesh->num_faces());
+}
+BENCHMARK(BM_DracoDecodeSpeedMesh)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
 // The framing of a whole stream (bitstream/layout.h), which every decode and DecodePrefix reads first.
 void BM_ReadLayout(benchmark::State &state) {
   const IndexedMesh &m = Mesh(static_cast<int>(state.range(0)));

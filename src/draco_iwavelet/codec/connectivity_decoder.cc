@@ -13,13 +13,6 @@ draco::Status DecodeCodes(const FormatFeatures &features, const CornerTable &coa
                           const ConnectivityPositions &geometry, draco::DecoderBuffer *in,
                           std::vector<uint8_t> *codes) {
   codes->assign(coarse.num_faces(), 0);
-  std::vector<uint8_t> mask(coarse.num_faces(), 0);
-  const auto record = [&](uint32_t f, int i, CornerIndex c) {
-    mask[f] |= static_cast<uint8_t>(1u << i);
-    const CornerIndex o = coarse.Opposite(c);
-    if (o == kInvalidCornerIndex) return;                                          // a boundary edge: no other face
-    mask[o.value() / 3] |= static_cast<uint8_t>(1u << ((o.value() % 3 + 1) % 3));  // the edge in the other face
-  };
   const auto two_split = [](uint8_t m) { return m == 3 || m == 5 || m == 6; };
   SplitContext context(coarse);
   if (features.geometric_contexts) {
@@ -33,19 +26,18 @@ draco::Status DecodeCodes(const FormatFeatures &features, const CornerTable &coa
     SplitFlagModels splits(features, coarse, *geometry.coarse_values);
     BitModel diagonal[kDiagonalClasses];
     ForEachSplitFlagEdge(features, coarse, [&](uint32_t f, int i, CornerIndex c) {
-      const bool split = coder.DecodeBit(splits.For(context, f, i, c)) != 0;
-      context.Record(f, i, c, split);
-      if (split) record(f, i, c);
+      context.Record(f, i, c, coder.DecodeBit(splits.For(context, f, i, c)) != 0);
     });
     const std::vector<IntPosition> &values = *geometry.coarse_values;
     for (uint32_t f = 0; f < coarse.num_faces(); ++f) {
+      const uint8_t mask = context.SplitEdges(f);
       int d = 0;
-      if (two_split(mask[f])) {
+      if (two_split(mask)) {
         // The unsplit edge e_k: the zero bit of the mask.
-        const int k = (mask[f] & 1u) == 0 ? 0 : (mask[f] & 2u) == 0 ? 1 : 2;
+        const int k = (mask & 1u) == 0 ? 0 : (mask & 2u) == 0 ? 1 : 2;
         d = coder.DecodeBit(&diagonal[features.diagonal_contexts ? DiagonalClass(coarse, values, f, k) : 0]);
       }
-      (*codes)[f] = CaseCode(mask[f], static_cast<uint8_t>(d));
+      (*codes)[f] = CaseCode(mask, static_cast<uint8_t>(d));
     }
     if (!coder.Finish()) return Error("split and diagonal flags: truncated or corrupt");
     return draco::OkStatus();
@@ -55,14 +47,13 @@ draco::Status DecodeCodes(const FormatFeatures &features, const CornerTable &coa
     if (!coder.StartDecoding(in)) return Error("split flags: truncated or corrupt");
   }
   ForEachSplitFlagEdge(features, coarse, [&](uint32_t f, int i, CornerIndex c) {
-    const bool split = splits[context.Of(f, i, c)].DecodeNextBit();
-    context.Record(f, i, c, split);
-    if (split) record(f, i, c);
+    context.Record(f, i, c, splits[context.Of(f, i, c)].DecodeNextBit());
   });
   for (auto &coder : splits) coder.EndDecoding();
   if (!diagonals.StartDecoding(in)) return Error("diagonal flags: truncated or corrupt");
   for (uint32_t f = 0; f < coarse.num_faces(); ++f) {
-    (*codes)[f] = CaseCode(mask[f], two_split(mask[f]) && diagonals.DecodeNextBit() ? 1 : 0);
+    const uint8_t mask = context.SplitEdges(f);
+    (*codes)[f] = CaseCode(mask, two_split(mask) && diagonals.DecodeNextBit() ? 1 : 0);
   }
   diagonals.EndDecoding();
   return draco::OkStatus();
@@ -79,8 +70,9 @@ draco::Status DecodeAndUndoSwaps(const FormatFeatures &features, const Connectiv
   if (rounds > mesh->num_faces()) return Error("swap rounds: more rounds than faces");
   // The corners opposite the edges of a round: its swaps share no face, so swapping one leaves the
   // corners of the others where they are (no search by vertex pair needed).
-  std::vector<CornerIndex> edges;
+  std::vector<CornerIndex> edges, round_edges;
   std::vector<uint32_t> keys;
+  std::vector<uint8_t> contexts;
   int flag_rounds = 0;
   for (uint32_t r = 0; r < rounds; ++r) {
     uint8_t mode;
@@ -94,9 +86,10 @@ draco::Status DecodeAndUndoSwaps(const FormatFeatures &features, const Connectiv
       DRACO_RETURN_IF_ERROR(GetSection(in, "swap flags", &data, &size));
       RangeDecoder coder(data, size);
       BitModel models[kSwapContexts];
-      ForEachInteriorEdge(*mesh, [&](uint32_t, int, CornerIndex c) {
-        if (coder.DecodeBit(&models[SwapContext(*mesh, geometry, c)])) edges.push_back(c);
-      });
+      SwapRoundEdges(*mesh, geometry, &round_edges, &contexts);
+      for (size_t k = 0; k < round_edges.size(); ++k) {
+        if (coder.DecodeBit(&models[contexts[k]])) edges.push_back(round_edges[k]);
+      }
       if (!coder.Finish()) return Error("swap flags: truncated or corrupt");
     } else if (mode == 0) {
       draco::RAnsBitDecoder flags;

@@ -103,7 +103,8 @@ draco::Status EncodeUndoneLevelSwaps(const FormatFeatures &features, const Corne
   // yet), made only for rounds whose flags are coded: rounds from undone_from on are undone on it.
   std::optional<CornerTable> mesh;
   size_t undone_from = swap_corners.size();
-  std::vector<uint8_t> marked;
+  std::vector<uint8_t> marked, contexts;
+  std::vector<CornerIndex> round_edges;
   std::vector<uint32_t> keys;
   int flag_rounds = 0;
   for (size_t r = swap_corners.size(); r-- > 0;) {
@@ -145,9 +146,10 @@ draco::Status EncodeUndoneLevelSwaps(const FormatFeatures &features, const Corne
         std::vector<uint8_t> bytes;
         RangeEncoder coder(&bytes);
         BitModel models[kSwapContexts];
-        ForEachInteriorEdge(*mesh, [&](uint32_t, int, CornerIndex c) {
-          coder.EncodeBit(&models[SwapContext(*mesh, geometry, c)], marked[c.value()] != 0);
-        });
+        SwapRoundEdges(*mesh, geometry, &round_edges, &contexts);
+        for (size_t k = 0; k < round_edges.size(); ++k) {
+          coder.EncodeBit(&models[contexts[k]], marked[round_edges[k].value()] != 0);
+        }
         coder.Finish();
         PutSection(bytes, &as_flags);
       } else {

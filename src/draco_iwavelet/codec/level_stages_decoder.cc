@@ -33,7 +33,7 @@ class ConnectivityStageDecoder final : public LevelStageDecoder {
     if (fine_faces > level->max_faces) {
       return Error("grows beyond the declared " + std::to_string(level->max_faces) + " faces");
     }
-    DRACO_ASSIGN_OR_RETURN(*level->subdivided, Subdivide(coarse, codes_));
+    DRACO_RETURN_IF_ERROR(Subdivide(coarse, codes_, level->subdivided));
     if (level->face_parent_out != nullptr) {
       FaceParents(codes_, level->face_parent_out);
       level->face_parent = level->face_parent_out;

@@ -105,39 +105,49 @@ inline draco::Status DecodeSortedKeys(uint32_t key_limit, draco::DecoderBuffer *
 constexpr int kSplitContexts = 3;
 class SplitContext {
  public:
-  explicit SplitContext(const CornerTable &coarse)
-      : coarse_(coarse), split_(coarse.num_faces(), 0), known_(coarse.num_faces(), 0) {}
+  explicit SplitContext(const CornerTable &coarse) : coarse_(coarse), edges_(coarse.num_faces(), 0) {}
   int Of(uint32_t f, int i, CornerIndex c) const {
     const int n = SplitNeighbours(f, i, c);
     return n < kSplitContexts ? n : kSplitContexts - 1;
   }
   // The other edges of the edge's one or two faces known to be split so far, 0..4.
-  int SplitNeighbours(uint32_t f, int i, CornerIndex c) const { return Neighbours(split_, f, i, c); }
+  int SplitNeighbours(uint32_t f, int i, CornerIndex c) const {
+    int split, unsplit;
+    Neighbours(f, i, c, &split, &unsplit);
+    return split;
+  }
   // The other edges of the edge's faces coded so far and not split, 0..4.
   int UnsplitNeighbours(uint32_t f, int i, CornerIndex c) const {
-    return Neighbours(known_, f, i, c) - Neighbours(split_, f, i, c);
+    int split, unsplit;
+    Neighbours(f, i, c, &split, &unsplit);
+    return unsplit;
   }
-  void Record(uint32_t f, int i, CornerIndex c, bool split) {
+  // Both at once: *split = SplitNeighbours, *unsplit = UnsplitNeighbours.
+  void Neighbours(uint32_t f, int i, CornerIndex c, int *split, int *unsplit) const {
+    unsigned m = edges_[f] & ~(0x9u << i);
     const CornerIndex o = coarse_.Opposite(c);
-    known_[f] |= static_cast<uint8_t>(1u << i);
-    if (o != kInvalidCornerIndex) known_[o.value() / 3] |= static_cast<uint8_t>(1u << Edge(o));
-    if (!split) return;
-    split_[f] |= static_cast<uint8_t>(1u << i);
-    if (o != kInvalidCornerIndex) split_[o.value() / 3] |= static_cast<uint8_t>(1u << Edge(o));
+    unsigned n = 0;
+    if (o != kInvalidCornerIndex) n = edges_[o.value() / 3] & ~(0x9u << Edge(o));
+    *split = Count(m & 7u) + Count(n & 7u);
+    *unsplit = Count(m >> 3 & ~m) + Count(n >> 3 & ~n);
   }
+  // Without branches (the flags are unpredictable): a boundary edge's other side is its own face again.
+  void Record(uint32_t f, int i, CornerIndex c, bool split) {
+    const unsigned bits = 8u | (split ? 1u : 0u);
+    edges_[f] |= static_cast<uint8_t>(bits << i);
+    const CornerIndex o = coarse_.Opposite(c);
+    const bool interior = o != kInvalidCornerIndex;
+    edges_[interior ? o.value() / 3 : f] |= static_cast<uint8_t>(bits << (interior ? Edge(o) : i));
+  }
+  // The split edges of face f known so far (bit i: edge e_i), as a subdivision case's split mask.
+  uint8_t SplitEdges(uint32_t f) const { return edges_[f] & 7u; }
 
  private:
-  int Neighbours(const std::vector<uint8_t> &bits, uint32_t f, int i, CornerIndex c) const {
-    const CornerIndex o = coarse_.Opposite(c);
-    int n = Count(bits[f] & ~(1u << i));
-    if (o != kInvalidCornerIndex) n += Count(bits[o.value() / 3] & ~(1u << Edge(o)));
-    return n;
-  }
   static int Edge(CornerIndex opposite_corner) { return (opposite_corner.value() % 3 + 1) % 3; }
   static int Count(unsigned m) { return (m & 1u) + (m >> 1 & 1u) + (m >> 2 & 1u); }
   const CornerTable &coarse_;
-  std::vector<uint8_t> split_;  // per face, the edges known to be split so far
-  std::vector<uint8_t> known_;  // per face, the edges coded so far
+  // Per face, bit i: edge i known split so far; bit 3 + i: edge i coded so far.
+  std::vector<uint8_t> edges_;
 };
 
 // --- Geometric contexts (0.2 on) ---
@@ -169,9 +179,11 @@ inline int LengthClass(const CornerTable &m, const std::vector<IntPosition> &v, 
     const IntPosition &y = v[m.Vertex(o).value()];
     longest = std::max(longest, std::max(SquaredLength(a, y), SquaredLength(b, y)));
   }
-  if (length >= longest) return 3;
-  if (length >= longest - length) return 2;  // at least half as long
-  return length >= (longest >> 2) ? 1 : 0;   // at least a quarter
+  // 3, 2, 1 or 0 as a sum (no branches: the classes are unpredictable); longest - length only when positive.
+  const int at_least = length >= longest ? 1 : 0;
+  const int half = at_least | (length >= longest - length ? 1 : 0);  // at least half as long
+  const int quarter = half | (length >= (longest >> 2) ? 1 : 0);     // at least a quarter
+  return at_least + half + quarter;
 }
 
 // The model of the diagonal flag of a 3:1 face f whose edge e_k is unsplit (0.8 on; one model before):
@@ -230,13 +242,15 @@ class SplitFlagModels {
   }
   // The model of the split flag of edge i of face f (opposite corner c).
   BitModel *For(const SplitContext &context, uint32_t f, int i, CornerIndex c) {
-    int k = context.SplitNeighbours(f, i, c) * kLengthClasses + LengthClass(coarse_, values_, c);
+    int split = 0, unsplit = 0;
+    context.Neighbours(f, i, c, &split, &unsplit);
+    int k = split * kLengthClasses + LengthClass(coarse_, values_, c);
     if (fans_) {
       const uint64_t n =
           uint64_t{faces_[coarse_.Vertex(Next(c)).value()]} + faces_[coarse_.Vertex(Previous(c)).value()];
-      k = k * kFanClasses + (n <= 9 ? 0 : n <= 11 ? 1 : n <= 13 ? 2 : 3);
+      k = k * kFanClasses + (n > 9 ? 1 : 0) + (n > 11 ? 1 : 0) + (n > 13 ? 1 : 0);
     }
-    if (unsplit_) k = k * 2 + (context.UnsplitNeighbours(f, i, c) != 0 ? 1 : 0);
+    if (unsplit_) k = k * 2 + (unsplit != 0 ? 1 : 0);
     return &models_[k];
   }
 
@@ -263,13 +277,38 @@ inline int SwapContext(const CornerTable &m, const ConnectivityPositions &g, Cor
   const VertexIndex a = m.Vertex(Next(c)), b = m.Vertex(Previous(c)), x = m.Vertex(c), y = m.Vertex(m.Opposite(c));
   const int new_ends = (a.value() >= g.first_new_vertex) + (b.value() >= g.first_new_vertex);
   const int new_opposite = (x.value() >= g.first_new_vertex) + (y.value() >= g.first_new_vertex);
-  // Edges between two new vertices are (almost) never swapped: one context, no lengths to compare.
-  if (new_ends == 2) return 2 * 9;
   const std::vector<IntPosition> &v = *g.fine_values;
   const uint64_t now = SquaredLength(v[a.value()], v[b.value()]), after = SquaredLength(v[x.value()], v[y.value()]);
-  // 0: the swap would lengthen the edge; 1: shorten it; 2: shorten it to less than half (squared).
-  const int shorter = now <= after ? 0 : (now - after > after ? 2 : 1);
-  return (new_ends * 3 + new_opposite) * 3 + shorter;
+  // 0: the swap would lengthen the edge; 1: shorten it; 2: shorten it to less than half (squared). As
+  // sums and selects: the classes are unpredictable.
+  const int shorter_by = now > after ? 1 : 0;
+  const int shorter = shorter_by + (shorter_by & (now - after > after ? 1 : 0));
+  // Edges between two new vertices are (almost) never swapped: one context.
+  return new_ends == 2 ? 2 * 9 : (new_ends * 3 + new_opposite) * 3 + shorter;
+}
+
+// A flag round's edges: the interior edges in canonical order (ForEachInteriorEdge), as the corners
+// opposite them, and the SwapContext of each, gathered before any flag of the round is coded (a round's
+// swaps are made after its flags, so the mesh is the same throughout). Without branches: whether an edge
+// is taken is unpredictable.
+inline void SwapRoundEdges(const CornerTable &m, const ConnectivityPositions &g, std::vector<CornerIndex> *corners,
+                           std::vector<uint8_t> *contexts) {
+  const uint32_t faces = m.num_faces();
+  corners->resize(m.num_corners() + 1);
+  CornerIndex *out = corners->data();
+  uint32_t count = 0;
+  for (uint32_t f = 0; f < faces; ++f) {
+    for (int i = 0; i < 3; ++i) {
+      // Edge e_i is opposite corner i + 2; taken from f when its other face comes later.
+      const CornerIndex c(3 * f + (i + 2) % 3);
+      const uint32_t o = m.Opposite(c).value();
+      out[count] = c;
+      count += (o != kInvalidCornerIndex.value() && o / 3 > f) ? 1 : 0;
+    }
+  }
+  corners->resize(count);
+  contexts->resize(count);
+  for (uint32_t k = 0; k < count; ++k) (*contexts)[k] = static_cast<uint8_t>(SwapContext(m, g, (*corners)[k]));
 }
 
 // Swap flags cost the decoder a pass over every interior edge, a list only its entries: the encoder

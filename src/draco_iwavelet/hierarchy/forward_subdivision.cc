@@ -20,6 +20,7 @@ struct CasePattern {
   uint8_t symbol[12] = {};
   int8_t edge_half[12] = {};  // -1: inside the face
   int8_t inner[12] = {};      // the opposite fine corner inside the face, -1 when none (or on an edge)
+  int8_t half[6] = {};        // half[2 i + h]: the fine corner opposite half h of edge e_i, -1 when none
 };
 
 std::array<CasePattern, kNumSubdivisionCases> MakeCasePatterns() {
@@ -32,6 +33,8 @@ std::array<CasePattern, kNumSubdivisionCases> MakeCasePatterns() {
     for (int i = 0; i < 3; ++i) m[i] = (mask >> i & 1u) ? VertexIndex(3 + i) : kInvalidVertexIndex;
     std::array<Face, 4> out;
     p.num_faces = FineFaces(static_cast<uint8_t>(code), v, m, &out);
+    for (int8_t &h : p.half) h = -1;
+    for (int8_t &x : p.inner) x = -1;
     for (int q = 0; q < p.num_faces; ++q) {
       for (int k = 0; k < 3; ++k) {
         const int c = 3 * q + k;
@@ -49,6 +52,7 @@ std::array<CasePattern, kNumSubdivisionCases> MakeCasePatterns() {
           }
         }
         p.edge_half[c] = static_cast<int8_t>(on);
+        if (on >= 0) p.half[on] = static_cast<int8_t>(c);
         p.inner[c] = -1;
         if (on >= 0) continue;
         for (int q2 = 0; q2 < p.num_faces; ++q2) {
@@ -67,88 +71,133 @@ const std::array<CasePattern, kNumSubdivisionCases> &CasePatterns() {
   return patterns;
 }
 
+// The first edge of `coarse` split on one side only (Subdivide found one), for the message.
+draco::Status OneSidedSplit(const CornerTable &coarse, const std::vector<uint8_t> &codes) {
+  for (uint32_t f = 0; f < coarse.num_faces(); ++f) {
+    for (int i = 0; i < 3; ++i) {
+      const CornerIndex o = coarse.Opposite(CornerIndex(3 * f + (i + 2) % 3));
+      if (o == kInvalidCornerIndex) continue;
+      const int j = (o.value() % 3 + 1) % 3;
+      if ((SplitMask(codes[o.value() / 3]) >> j & 1u) != (SplitMask(codes[f]) >> i & 1u)) {
+        return Error("subdivision: edge " + std::to_string(i) + " of face " + std::to_string(f) +
+                     " is split on one side only");
+      }
+    }
+  }
+  return Error("subdivision: an edge split on one side only");
+}
+
 }  // namespace
 
-draco::StatusOr<SubdivisionResult> Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &codes) {
+// Per face and edge, the decisions below are data (selects and writes to a spare entry), not branches:
+// they follow the case codes, which a branch predictor cannot.
+draco::Status Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &codes, SubdivisionResult *result) {
   const uint32_t nf = coarse.num_faces();
   if (codes.size() != nf) {
     return Error("subdivision: " + std::to_string(codes.size()) + " case codes for " + std::to_string(nf) + " faces");
   }
-  SubdivisionResult result;
-  result.edge_vertex.assign(3 * static_cast<size_t>(nf), kInvalidVertexIndex);
-  uint32_t next_vertex = coarse.num_vertices();
-  uint64_t num_fine = 0;
+  uint64_t num_fine = 0, split_sides = 0;
   for (uint32_t f = 0; f < nf; ++f) {
     if (codes[f] >= kNumSubdivisionCases) {
       return Error("subdivision: face " + std::to_string(f) + " has case code " + std::to_string(codes[f]));
     }
     num_fine += NumFineFaces(codes[f]);
-  }
-  for (uint32_t f = 0; f < nf; ++f) {
     const uint8_t mask = SplitMask(codes[f]);
+    split_sides += (mask & 1u) + (mask >> 1 & 1u) + (mask >> 2 & 1u);
+  }
+  // Every array is the caller's from the level before, refilled: their memory is reused, not allocated anew.
+  // The new vertices: one per split edge, at its first face. parents and parent_corners take an entry for
+  // every edge and keep it only for a new vertex (one spare entry at the end).
+  std::vector<VertexIndex> &edge_vertex = result->edge_vertex;
+  std::vector<std::array<VertexIndex, 2>> &parents = result->parents;
+  std::vector<CornerIndex> &parent_corners = result->parent_corners;
+  edge_vertex.resize(3 * static_cast<size_t>(nf));
+  parents.resize(split_sides + 1);
+  parent_corners.resize(split_sides + 1);
+  const uint32_t first_new = coarse.num_vertices();
+  uint32_t count = 0;
+  bool one_sided = false;
+  for (uint32_t f = 0; f < nf; ++f) {
+    const unsigned mask = SplitMask(codes[f]);
     for (int i = 0; i < 3; ++i) {
-      const bool split = mask >> i & 1u;
-      // Edge e_i is opposite corner i + 2.
+      // Edge e_i is opposite corner i + 2; j: the same edge's index in the other face g (nf: none).
       const CornerIndex o = coarse.Opposite(CornerIndex(3 * f + (i + 2) % 3));
-      const uint32_t g = o == kInvalidCornerIndex ? nf : o.value() / 3;
-      const int j = o == kInvalidCornerIndex ? 0 : (o.value() % 3 + 1) % 3;
-      if (o != kInvalidCornerIndex && (SplitMask(codes[g]) >> j & 1u) != split) {
-        return Error("subdivision: edge " + std::to_string(i) + " of face " + std::to_string(f) +
-                     " is split on one side only");
-      }
-      if (!split) continue;
-      if (g < f) {
-        result.edge_vertex[3 * f + i] = result.edge_vertex[3 * g + j];
-      } else {
-        const CornerIndex c(3 * f + i);
-        result.edge_vertex[3 * f + i] = VertexIndex(next_vertex++);
-        result.parents.push_back({coarse.Vertex(c), coarse.Vertex(Next(c))});
-        result.parent_corners.push_back(c);
-      }
+      const bool interior = o != kInvalidCornerIndex;
+      const uint32_t g = interior ? o.value() / 3 : nf;
+      const uint32_t j = interior ? (o.value() % 3 + 1) % 3 : 0;
+      const unsigned split = mask >> i & 1u;
+      const unsigned theirs = SplitMask(codes[interior ? g : f]) >> (interior ? j : i) & 1u;
+      one_sided |= theirs != split;
+      const bool is_new = split != 0 && g > f;
+      const VertexIndex shared = edge_vertex[g < f ? 3 * g + j : 3 * f + i];  // valid when split and g < f
+      edge_vertex[3 * f + i] = is_new ? VertexIndex(first_new + count) : split != 0 ? shared : kInvalidVertexIndex;
+      const CornerIndex c(3 * f + i);
+      parents[count] = {coarse.Vertex(c), coarse.Vertex(Next(c))};
+      parent_corners[count] = c;
+      count += is_new ? 1 : 0;
     }
   }
+  if (one_sided) return OneSidedSplit(coarse, codes);
+  parents.resize(count);
+  parent_corners.resize(count);
   // The fine faces, and their opposites without any search: inside a coarse face from the case's own
-  // faces, across a coarse edge from the coarse opposite. slot[2 (3 f + i) + h] is the fine corner
-  // opposite half h of edge e_i of coarse face f (h = 0 from v_i, 1 towards v_{i+1}; an unsplit edge has
-  // only half 0).
-  // Built in the corner table's own arrays, which it then adopts without a copy.
-  draco::IndexTypeVector<CornerIndex, VertexIndex> corner_vertex;
-  corner_vertex.reserve(3 * num_fine);
-  draco::IndexTypeVector<CornerIndex, CornerIndex> opposite(3 * num_fine, kInvalidCornerIndex);
-  std::vector<uint32_t> slot(6 * static_cast<size_t>(nf), UINT32_MAX);
+  // faces, across a coarse edge from the coarse opposite, linked from the edge's later face (the earlier
+  // one's fine corners are known by then: first[g] and its case's half[]). Half h of edge e_i runs from v_i
+  // (h = 0) or towards v_{i+1} (h = 1); an unsplit edge has only half 0. Each face writes all 12 corners
+  // of a case (the next face overwrites those beyond its own), and a link that is not made goes to the
+  // spare entry `sink`.
+  draco::IndexTypeVector<CornerIndex, VertexIndex> &corner_vertex = result->corner_vertex_scratch;
+  draco::IndexTypeVector<CornerIndex, CornerIndex> &opposite = result->opposite_scratch;
+  const uint32_t corners = static_cast<uint32_t>(3 * num_fine), sink = corners + 12;
+  corner_vertex.resize(corners + 12);
+  opposite.resize(sink + 1);
+  std::vector<uint32_t> &first = result->first_corner_scratch;  // per coarse face, its first fine corner
+  first.resize(nf);
   const std::array<CasePattern, kNumSubdivisionCases> &patterns = CasePatterns();
+  uint32_t base = 0;
+  bool inconsistent = false;
   for (uint32_t f = 0; f < nf; ++f) {
     const Face v = coarse.FaceVertices(FaceIndex(f));
     const VertexIndex symbols[6] = {
-        v[0], v[1], v[2], result.edge_vertex[3 * f], result.edge_vertex[3 * f + 1], result.edge_vertex[3 * f + 2]};
+        v[0], v[1], v[2], edge_vertex[3 * f], edge_vertex[3 * f + 1], edge_vertex[3 * f + 2]};
     const CasePattern &p = patterns[codes[f]];
-    const uint32_t first = static_cast<uint32_t>(corner_vertex.size());
-    for (int c = 0; c < 3 * p.num_faces; ++c) {
-      corner_vertex.push_back(symbols[p.symbol[c]]);
-      if (p.edge_half[c] >= 0) {
-        slot[6 * static_cast<size_t>(f) + p.edge_half[c]] = first + c;
-      } else if (p.inner[c] >= 0) {
-        opposite[CornerIndex(first + c)] = CornerIndex(first + p.inner[c]);
-      }
+    first[f] = base;
+    for (int c = 0; c < 12; ++c) {
+      corner_vertex[CornerIndex(base + c)] = symbols[p.symbol[c]];
+      // Inner corners now (inner = -1: invalid, as every corner on an edge until it is linked).
+      const uint32_t none = static_cast<uint32_t>(int32_t{p.inner[c]} >> 31);
+      opposite[CornerIndex(base + c)] = CornerIndex((base + static_cast<uint32_t>(int32_t{p.inner[c]})) | none);
     }
-  }
-  for (uint32_t f = 0; f < nf; ++f) {
     for (int i = 0; i < 3; ++i) {
       const CornerIndex o = coarse.Opposite(CornerIndex(3 * f + (i + 2) % 3));
-      if (o == kInvalidCornerIndex) continue;
-      const uint32_t g = o.value() / 3;
-      const int j = (o.value() % 3 + 1) % 3;
-      const bool split = result.edge_vertex[3 * f + i] != kInvalidVertexIndex;
+      const bool earlier = o != kInvalidCornerIndex && o.value() / 3 < f;
+      const uint32_t g = earlier ? o.value() / 3 : f;
+      const int j = earlier ? static_cast<int>((o.value() % 3 + 1) % 3) : i;
+      const CasePattern &q = patterns[codes[g]];
+      const bool split = edge_vertex[3 * f + i] != kInvalidVertexIndex;
       // The neighbour runs the edge the other way: its half 1 is this face's half 0.
-      for (int h = 0; h < (split ? 2 : 1); ++h) {
-        const uint32_t mine = slot[2 * (3 * f + i) + h];
-        const uint32_t theirs = slot[2 * (3 * g + j) + (split ? 1 - h : 0)];
-        if (mine == UINT32_MAX || theirs == UINT32_MAX) return Error("subdivision: inconsistent coarse edge");
-        opposite[CornerIndex(mine)] = CornerIndex(theirs);
+      for (int h = 0; h < 2; ++h) {
+        const bool link = earlier && (h == 0 || split);
+        const int mine = p.half[2 * i + h], theirs = q.half[2 * j + (split ? 1 - h : 0)];
+        inconsistent |= link && (mine < 0 || theirs < 0);
+        const uint32_t x = link ? base + static_cast<uint32_t>(mine) : sink;
+        const uint32_t y = link ? first[g] + static_cast<uint32_t>(theirs) : sink;
+        opposite[CornerIndex(x)] = CornerIndex(y);
+        opposite[CornerIndex(y)] = CornerIndex(x);
       }
     }
+    base += 3 * static_cast<uint32_t>(p.num_faces);
   }
-  result.mesh = CornerTable::AdoptCornersAndOpposites(next_vertex, &corner_vertex, &opposite);
+  if (inconsistent) return Error("subdivision: inconsistent coarse edge");
+  corner_vertex.resize(corners);
+  opposite.resize(corners);
+  result->mesh.Adopt(first_new + count, &corner_vertex, &opposite);
+  return draco::OkStatus();
+}
+
+draco::StatusOr<SubdivisionResult> Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &codes) {
+  SubdivisionResult result;
+  DRACO_RETURN_IF_ERROR(Subdivide(coarse, codes, &result));
   return result;
 }
 

@@ -25,13 +25,20 @@ constexpr int kNumSubdivisionCases = 11;
 
 // These four run per face and edge in the decoder's and the level builder's inner loops, so they are
 // inline here.
-// Bit i set when edge e_i is split (codes above 9 read as 4:1).
-constexpr uint8_t SplitMask(uint8_t code) {
-  return code == 0   ? 0
-         : code <= 3 ? static_cast<uint8_t>(1u << (code - 1))
-         : code <= 9 ? static_cast<uint8_t>(7u & ~(1u << ((code - 4) / 2)))
-                     : 7;
-}
+// Bit i set when edge e_i is split (codes above 9 read as 4:1); a table, as the codes are unpredictable.
+struct SplitMaskTable {
+  constexpr SplitMaskTable() : mask() {
+    for (int code = 0; code < 256; ++code) {
+      mask[code] = code == 0   ? 0
+                   : code <= 3 ? static_cast<uint8_t>(1u << (code - 1))
+                   : code <= 9 ? static_cast<uint8_t>(7u & ~(1u << ((code - 4) / 2)))
+                               : 7;
+    }
+  }
+  uint8_t mask[256];
+};
+inline constexpr SplitMaskTable kSplitMasks{};
+constexpr uint8_t SplitMask(uint8_t code) { return kSplitMasks.mask[code]; }
 // Diagonal bit of a 3:1 case, 0 otherwise.
 constexpr uint8_t Diagonal(uint8_t code) { return code >= 4 && code <= 9 ? (code - 4) % 2 : 0; }
 // Code from a split mask and a diagonal bit (ignored unless exactly two edges are split).
@@ -56,7 +63,7 @@ constexpr uint8_t CaseCode(uint8_t split_mask, uint8_t diagonal) {
 // Number of fine faces: 1, 2, 3 or 4.
 constexpr int NumFineFaces(uint8_t code) {
   const uint8_t mask = SplitMask(code);
-  return 1 + ((mask & 1u) != 0) + ((mask >> 1 & 1u) != 0) + ((mask >> 2 & 1u) != 0);
+  return 1 + (mask & 1u) + (mask >> 1 & 1u) + (mask >> 2 & 1u);
 }
 // The code of the same subdivision seen from a frame whose corner 0 is this frame's corner r.
 uint8_t RotateCase(uint8_t code, int r);
