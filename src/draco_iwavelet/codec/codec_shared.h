@@ -42,6 +42,26 @@ void ForEachInteriorEdge(const CornerTable &m, Fn fn) {
   });
 }
 
+// The corners opposite the edges ForEachEdge (with_boundary) or ForEachInteriorEdge visits, in the same
+// order, gathered without branches (whether an edge is taken from a face is unpredictable) for loops that
+// then run over them without any.
+inline void CanonicalEdgeCorners(const CornerTable &m, bool with_boundary, std::vector<CornerIndex> *corners) {
+  const uint32_t faces = m.num_faces();
+  corners->resize(m.num_corners() + 1);
+  CornerIndex *out = corners->data();
+  uint32_t count = 0;
+  for (uint32_t f = 0; f < faces; ++f) {
+    for (int i = 0; i < 3; ++i) {
+      const CornerIndex c(3 * f + (i + 2) % 3);
+      const uint32_t o = m.Opposite(c).value();
+      out[count] = c;
+      // kInvalidCornerIndex / 3 is above every face: a boundary edge is taken unless interior ones only.
+      count += (o / 3 > f && (with_boundary || o != kInvalidCornerIndex.value())) ? 1 : 0;
+    }
+  }
+  corners->resize(count);
+}
+
 // The connectivity code of one level in the decoder's order: S^j of `coarse` (one case code per face)
 // and the swap rounds undone on `subdivided` (= Subdivide(coarse, codes).mesh), round r as vertex pairs.
 struct LevelConnectivity {

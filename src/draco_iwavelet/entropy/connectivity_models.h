@@ -293,22 +293,10 @@ inline int SwapContext(const CornerTable &m, const ConnectivityPositions &g, Cor
 // is taken is unpredictable.
 inline void SwapRoundEdges(const CornerTable &m, const ConnectivityPositions &g, std::vector<CornerIndex> *corners,
                            std::vector<uint8_t> *contexts) {
-  const uint32_t faces = m.num_faces();
-  corners->resize(m.num_corners() + 1);
-  CornerIndex *out = corners->data();
-  uint32_t count = 0;
-  for (uint32_t f = 0; f < faces; ++f) {
-    for (int i = 0; i < 3; ++i) {
-      // Edge e_i is opposite corner i + 2; taken from f when its other face comes later.
-      const CornerIndex c(3 * f + (i + 2) % 3);
-      const uint32_t o = m.Opposite(c).value();
-      out[count] = c;
-      count += (o != kInvalidCornerIndex.value() && o / 3 > f) ? 1 : 0;
-    }
-  }
-  corners->resize(count);
+  CanonicalEdgeCorners(m, false, corners);
+  const size_t count = corners->size();
   contexts->resize(count);
-  for (uint32_t k = 0; k < count; ++k) (*contexts)[k] = static_cast<uint8_t>(SwapContext(m, g, (*corners)[k]));
+  for (size_t k = 0; k < count; ++k) (*contexts)[k] = static_cast<uint8_t>(SwapContext(m, g, (*corners)[k]));
 }
 
 // Swap flags cost the decoder a pass over every interior edge, a list only its entries: the encoder

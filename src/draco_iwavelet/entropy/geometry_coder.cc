@@ -154,6 +154,19 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, const GeometryMode &mo
   const std::vector<IntPosition> &values = *level.values;
   const std::vector<VertexIndex> &edge_vertex = *level.edge_vertex;
   const uint32_t first_new = coarse.num_vertices();
+  // The rings, summed over the fine corners in order rather than walked about each vertex (a walk is a
+  // chain of dependent loads): each corner x at a new vertex adds V(Next(x)), so every corner of the
+  // vertex's fan counts once, as a walk would count it.
+  const CornerTable &fine = *level.fine;
+  ring_sum_.assign(details->size(), {0, 0, 0});
+  ring_count_.assign(details->size(), 0);
+  for (uint32_t x = 0; x < fine.num_corners(); ++x) {
+    const uint32_t k = fine.Vertex(CornerIndex(x)).value() - first_new;  // old vertices: huge
+    if (k >= details->size()) continue;
+    const IntPosition &p = predicted_[fine.Vertex(Next(CornerIndex(x))).value()];
+    for (int i = 0; i < 3; ++i) ring_sum_[k][i] += p[i];
+    ++ring_count_[k];
+  }
   for (uint32_t k = 0; k < details->size(); ++k) {
     if constexpr (Side::kDecoding) {
       // Past the bytes nothing more is exact (DecodePrefix) and the chunk is bad (Decode: Finish fails).
@@ -187,13 +200,8 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, const GeometryMode &mo
     // of the vertex's neighbours in the fine mesh (V(Next(x)) for its corners x: a new vertex is interior, so each
     // once; their values or predictions, predicted_), in the tangent plane (the normal-axis part follows from the two
     // others, as for the details).
-    int64_t ring[3] = {0, 0, 0};
-    uint32_t ring_count = 0;
-    level.fine->ForEachCorner(VertexIndex(first_new + k), [&](CornerIndex x) {
-      const IntPosition &p = predicted_[level.fine->Vertex(Next(x)).value()];
-      for (int i = 0; i < 3; ++i) ring[i] += p[i];
-      ++ring_count;
-    });
+    const std::array<int64_t, 3> &ring = ring_sum_[k];
+    const uint32_t ring_count = ring_count_[k];
     if (ring_count != 0 && mode.ring_eighths != 0) {
       const int64_t weight =
           ring_count < kRingTable ? ring_weight[ring_count] : RingWeight(mode.ring_eighths, ring_count);
