@@ -46,17 +46,22 @@ void ForEachInteriorEdge(const CornerTable &m, Fn fn) {
 // order, gathered without branches (whether an edge is taken from a face is unpredictable) for loops that
 // then run over them without any.
 inline void CanonicalEdgeCorners(const CornerTable &m, bool with_boundary, std::vector<CornerIndex> *corners) {
+  // kInvalidCornerIndex / 3 is above every face: a boundary edge is taken unless interior ones only.
+  const auto taken = [&](uint32_t f, CornerIndex c) {
+    const uint32_t o = m.Opposite(c).value();
+    return o / 3 > f && (with_boundary || o != kInvalidCornerIndex.value());
+  };
   const uint32_t faces = m.num_faces();
-  corners->resize(m.num_corners() + 1);
+  size_t count = 0;
+  for (uint32_t c = 0; c < m.num_corners(); ++c) count += taken(c / 3, CornerIndex(c)) ? 1 : 0;
+  corners->resize(count + 1);  // and a spare entry, written for the last edge if it is not taken
   CornerIndex *out = corners->data();
-  uint32_t count = 0;
+  count = 0;
   for (uint32_t f = 0; f < faces; ++f) {
     for (int i = 0; i < 3; ++i) {
       const CornerIndex c(3 * f + (i + 2) % 3);
-      const uint32_t o = m.Opposite(c).value();
       out[count] = c;
-      // kInvalidCornerIndex / 3 is above every face: a boundary edge is taken unless interior ones only.
-      count += (o / 3 > f && (with_boundary || o != kInvalidCornerIndex.value())) ? 1 : 0;
+      count += taken(f, c) ? 1 : 0;
     }
   }
   corners->resize(count);

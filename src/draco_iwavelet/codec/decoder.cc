@@ -173,7 +173,7 @@ draco::Status DecodeLevel(const std::string &where, const uint8_t *stream, const
     const draco::Status status = state->stages[i]->Decode(&level, stream + chunk.offset, chunk.size);
     if (!status.ok()) return Error(where + status.error_msg_string());
   }
-  std::swap(state->mesh, state->subdivided.mesh);  // the coarse mesh's memory is the next level's
+  state->mesh = std::move(state->subdivided.mesh);
   return draco::OkStatus();
 }
 
@@ -188,7 +188,7 @@ draco::Status DecodePartialLevel(const std::string &where, const uint8_t *stream
   if (status.ok()) status = state->stages[1]->DecodePrefix(&level, stream + geometry.offset, geometry.size, exact);
   if (!status.ok()) return Error(where + status.error_msg_string());
   *vertices = level.parents->size();
-  std::swap(state->mesh, state->subdivided.mesh);  // the coarse mesh's memory is the next level's
+  state->mesh = std::move(state->subdivided.mesh);
   return draco::OkStatus();
 }
 

@@ -1,6 +1,7 @@
 #include "draco_iwavelet/entropy/geometry_coder.h"
 
 #include <algorithm>
+#include <array>
 #include <string>
 
 #include "draco_iwavelet/entropy/value_coding.h"
@@ -157,15 +158,16 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, const GeometryMode &mo
   // The rings, summed over the fine corners in order rather than walked about each vertex (a walk is a
   // chain of dependent loads): each corner x at a new vertex adds V(Next(x)), so every corner of the
   // vertex's fan counts once, as a walk would count it.
+  // Per new vertex: the sum of its fine neighbours' predicted_ values and their number (the level's only).
   const CornerTable &fine = *level.fine;
-  ring_sum_.assign(details->size(), {0, 0, 0});
-  ring_count_.assign(details->size(), 0);
+  std::vector<std::array<int64_t, 3>> ring_sum(details->size(), {0, 0, 0});
+  std::vector<uint32_t> ring_count_of(details->size(), 0);
   for (uint32_t x = 0; x < fine.num_corners(); ++x) {
     const uint32_t k = fine.Vertex(CornerIndex(x)).value() - first_new;  // old vertices: huge
     if (k >= details->size()) continue;
     const IntPosition &p = predicted_[fine.Vertex(Next(CornerIndex(x))).value()];
-    for (int i = 0; i < 3; ++i) ring_sum_[k][i] += p[i];
-    ++ring_count_[k];
+    for (int i = 0; i < 3; ++i) ring_sum[k][i] += p[i];
+    ++ring_count_of[k];
   }
   for (uint32_t k = 0; k < details->size(); ++k) {
     if constexpr (Side::kDecoding) {
@@ -200,8 +202,8 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, const GeometryMode &mo
     // of the vertex's neighbours in the fine mesh (V(Next(x)) for its corners x: a new vertex is interior, so each
     // once; their values or predictions, predicted_), in the tangent plane (the normal-axis part follows from the two
     // others, as for the details).
-    const std::array<int64_t, 3> &ring = ring_sum_[k];
-    const uint32_t ring_count = ring_count_[k];
+    const std::array<int64_t, 3> &ring = ring_sum[k];
+    const uint32_t ring_count = ring_count_of[k];
     if (ring_count != 0 && mode.ring_eighths != 0) {
       const int64_t weight =
           ring_count < kRingTable ? ring_weight[ring_count] : RingWeight(mode.ring_eighths, ring_count);

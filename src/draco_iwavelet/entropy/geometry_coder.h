@@ -128,10 +128,7 @@ class GeometryCoder {
   std::vector<IntPosition> own_predicted_;  // PredictLevel, when the caller gives none
   std::vector<uint8_t> own_rounding_;       // its rounding bits, likewise
   const IntPosition *predicted_ = nullptr;  // the coarse values, then the new vertices' predictions
-  // Per new vertex of the level: the sum of its fine neighbours' predicted_ values, and their number (the
-  // ring prediction's), gathered in one pass over the fine corners before the details.
-  std::vector<std::array<int64_t, 3>> ring_sum_;
-  std::vector<uint32_t> ring_count_;
+
   const uint8_t *rounding_ = nullptr;  // per new vertex, RoundingBits of its prediction
 };
 

@@ -96,24 +96,28 @@ draco::Status Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &c
   if (codes.size() != nf) {
     return Error("subdivision: " + std::to_string(codes.size()) + " case codes for " + std::to_string(nf) + " faces");
   }
+  // The fine faces, and the new vertices: a split edge counts once from each of its faces, a boundary
+  // one twice from its only face.
   uint64_t num_fine = 0, split_sides = 0;
   for (uint32_t f = 0; f < nf; ++f) {
     if (codes[f] >= kNumSubdivisionCases) {
       return Error("subdivision: face " + std::to_string(f) + " has case code " + std::to_string(codes[f]));
     }
     num_fine += NumFineFaces(codes[f]);
-    const uint8_t mask = SplitMask(codes[f]);
-    split_sides += (mask & 1u) + (mask >> 1 & 1u) + (mask >> 2 & 1u);
+    const unsigned mask = SplitMask(codes[f]);
+    for (int i = 0; i < 3; ++i) {
+      const bool boundary = coarse.Opposite(CornerIndex(3 * f + (i + 2) % 3)) == kInvalidCornerIndex;
+      split_sides += (mask >> i & 1u) << (boundary ? 1 : 0);
+    }
   }
-  // Every array is the caller's from the level before, refilled: their memory is reused, not allocated anew.
-  // The new vertices: one per split edge, at its first face. parents and parent_corners take an entry for
+  // The new vertices, one per split edge at its first face: parents and parent_corners take an entry for
   // every edge and keep it only for a new vertex (one spare entry at the end).
   std::vector<VertexIndex> &edge_vertex = result->edge_vertex;
   std::vector<std::array<VertexIndex, 2>> &parents = result->parents;
   std::vector<CornerIndex> &parent_corners = result->parent_corners;
   edge_vertex.resize(3 * static_cast<size_t>(nf));
-  parents.resize(split_sides + 1);
-  parent_corners.resize(split_sides + 1);
+  parents.resize(split_sides / 2 + 1);
+  parent_corners.resize(split_sides / 2 + 1);
   const uint32_t first_new = coarse.num_vertices();
   uint32_t count = 0;
   bool one_sided = false;
@@ -146,13 +150,11 @@ draco::Status Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &c
   // (h = 0) or towards v_{i+1} (h = 1); an unsplit edge has only half 0. Each face writes all 12 corners
   // of a case (the next face overwrites those beyond its own), and a link that is not made goes to the
   // spare entry `sink`.
-  draco::IndexTypeVector<CornerIndex, VertexIndex> &corner_vertex = result->corner_vertex_scratch;
-  draco::IndexTypeVector<CornerIndex, CornerIndex> &opposite = result->opposite_scratch;
+  // Built in the corner table's own arrays, which it then adopts without a copy.
   const uint32_t corners = static_cast<uint32_t>(3 * num_fine), sink = corners + 12;
-  corner_vertex.resize(corners + 12);
-  opposite.resize(sink + 1);
-  std::vector<uint32_t> &first = result->first_corner_scratch;  // per coarse face, its first fine corner
-  first.resize(nf);
+  draco::IndexTypeVector<CornerIndex, VertexIndex> corner_vertex(corners + 12);
+  draco::IndexTypeVector<CornerIndex, CornerIndex> opposite(sink + 1);
+  std::vector<uint32_t> first(nf);  // per coarse face, its first fine corner
   const std::array<CasePattern, kNumSubdivisionCases> &patterns = CasePatterns();
   uint32_t base = 0;
   bool inconsistent = false;
@@ -191,7 +193,7 @@ draco::Status Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &c
   if (inconsistent) return Error("subdivision: inconsistent coarse edge");
   corner_vertex.resize(corners);
   opposite.resize(corners);
-  result->mesh.Adopt(first_new + count, &corner_vertex, &opposite);
+  result->mesh = CornerTable::AdoptCornersAndOpposites(first_new + count, &corner_vertex, &opposite);
   return draco::OkStatus();
 }
 

@@ -24,20 +24,12 @@ struct SubdivisionResult {
   // parent_corners[k]: the corner of coarse at parents[k][0] whose face holds parents[k][0] -> parents[k][1]
   // (what coarse.FindHalfEdge(parents[k][0], parents[k][1]) returns), so that no one has to search.
   std::vector<CornerIndex> parent_corners;
-
-  // Working memory of Subdivide, kept so that a result subdivided again reuses it (with the arrays
-  // above and the mesh's): a decoder that subdivides level after level into the same result, and swaps
-  // the mesh out of it, allocates only where a level outgrows the ones before.
-  draco::IndexTypeVector<CornerIndex, VertexIndex> corner_vertex_scratch;
-  draco::IndexTypeVector<CornerIndex, CornerIndex> opposite_scratch;
-  std::vector<uint32_t> first_corner_scratch;
 };
 
 // Subdivides every face f of `coarse` by case codes[f] (0..10, see subdivision_cases.h). Fails on a
 // wrong number of codes, a code out of range, or an edge split on one side and not the other.
 draco::StatusOr<SubdivisionResult> Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &codes);
-// The same into *result, whose arrays (and its mesh's) are refilled in the memory they hold. On failure
-// *result holds no usable level.
+// The same into *result (its arrays refilled, the mesh replaced). On failure *result holds no usable level.
 draco::Status Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &codes, SubdivisionResult *result);
 
 // The coarse face each fine face of Subdivide(coarse, codes) lies in (swaps keep face indices, so this

@@ -166,25 +166,19 @@ CornerTable CornerTable::AdoptCornersAndOpposites(uint32_t num_vertices,
                                                   draco::IndexTypeVector<CornerIndex, VertexIndex> *corner_vertex,
                                                   draco::IndexTypeVector<CornerIndex, CornerIndex> *opposite) {
   CornerTable t;
-  t.Adopt(num_vertices, corner_vertex, opposite);
-  return t;
-}
-
-void CornerTable::Adopt(uint32_t num_vertices, draco::IndexTypeVector<CornerIndex, VertexIndex> *corner_vertex,
-                        draco::IndexTypeVector<CornerIndex, CornerIndex> *opposite) {
-  corner_vertex_.swap(*corner_vertex);
-  opposite_.swap(*opposite);
-  vertex_corner_.assign(num_vertices, kInvalidCornerIndex);
-  has_boundary_ = false;
-  const uint32_t n = static_cast<uint32_t>(corner_vertex_.size());
+  t.corner_vertex_.swap(*corner_vertex);
+  t.opposite_.swap(*opposite);
+  t.vertex_corner_.assign(num_vertices, kInvalidCornerIndex);
+  const uint32_t n = static_cast<uint32_t>(t.corner_vertex_.size());
   for (uint32_t c = 0; c < n; ++c) {
     const CornerIndex ci(c);
-    has_boundary_ |= opposite_[ci] == kInvalidCornerIndex;
+    t.has_boundary_ |= t.opposite_[ci] == kInvalidCornerIndex;
     // A boundary fan's corner is its first counter-clockwise, the one with no face clockwise of it (one
     // per fan: the caller's vertices have one fan each); an interior vertex keeps its lowest corner.
-    CornerIndex &first = vertex_corner_[corner_vertex_[ci]];
-    if (first == kInvalidCornerIndex || opposite_[Previous(ci)] == kInvalidCornerIndex) first = ci;
+    CornerIndex &first = t.vertex_corner_[t.corner_vertex_[ci]];
+    if (first == kInvalidCornerIndex || t.opposite_[Previous(ci)] == kInvalidCornerIndex) first = ci;
   }
+  return t;
 }
 
 bool CornerTable::IsBoundaryVertex(VertexIndex v) const {

@@ -89,11 +89,6 @@ class CornerTable {
   static CornerTable AdoptCornersAndOpposites(uint32_t num_vertices,
                                               draco::IndexTypeVector<CornerIndex, VertexIndex> *corner_vertex,
                                               draco::IndexTypeVector<CornerIndex, CornerIndex> *opposite);
-  // The same into this table: it takes the two arrays and gives back its own in their place (for the
-  // caller to refill: no allocation where they are large enough), and rebuilds its vertex corners in the
-  // memory it has.
-  void Adopt(uint32_t num_vertices, draco::IndexTypeVector<CornerIndex, VertexIndex> *corner_vertex,
-             draco::IndexTypeVector<CornerIndex, CornerIndex> *opposite);
 
   uint32_t num_vertices() const { return static_cast<uint32_t>(vertex_corner_.size()); }
   uint32_t num_faces() const { return static_cast<uint32_t>(corner_vertex_.size() / 3); }
