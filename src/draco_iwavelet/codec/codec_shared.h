@@ -46,25 +46,24 @@ void ForEachInteriorEdge(const CornerTable &m, Fn fn) {
 // order, gathered without branches (whether an edge is taken from a face is unpredictable) for loops that
 // then run over them without any.
 inline void CanonicalEdgeCorners(const CornerTable &m, bool with_boundary, std::vector<CornerIndex> *corners) {
-  // kInvalidCornerIndex / 3 is above every face: a boundary edge is taken unless interior ones only.
-  const auto taken = [&](uint32_t f, CornerIndex c) {
-    const uint32_t o = m.Opposite(c).value();
-    return o / 3 > f && (with_boundary || o != kInvalidCornerIndex.value());
-  };
-  const uint32_t faces = m.num_faces();
-  size_t count = 0;
-  for (uint32_t c = 0; c < m.num_corners(); ++c) count += taken(c / 3, CornerIndex(c)) ? 1 : 0;
+  // Every interior edge has two corners opposite it, a boundary edge one.
+  const uint32_t n = m.num_corners();
+  uint32_t boundary = 0;
+  for (uint32_t c = 0; c < n; ++c) boundary += m.Opposite(CornerIndex(c)) == kInvalidCornerIndex ? 1 : 0;
+  const uint32_t count = (n - boundary) / 2 + (with_boundary ? boundary : 0);
   corners->resize(count + 1);  // and a spare entry, written for the last edge if it is not taken
   CornerIndex *out = corners->data();
-  count = 0;
-  for (uint32_t f = 0; f < faces; ++f) {
+  uint32_t k = 0;
+  for (uint32_t f = 0; f < m.num_faces(); ++f) {
     for (int i = 0; i < 3; ++i) {
       const CornerIndex c(3 * f + (i + 2) % 3);
-      out[count] = c;
-      count += taken(f, c) ? 1 : 0;
+      const uint32_t o = m.Opposite(c).value();
+      out[k < count ? k : count] = c;  // never past the spare entry, whatever the table
+      // kInvalidCornerIndex / 3 is above every face: a boundary edge is taken unless interior ones only.
+      k += static_cast<uint32_t>(o / 3 > f) & static_cast<uint32_t>(with_boundary || o != kInvalidCornerIndex.value());
     }
   }
-  corners->resize(count);
+  corners->resize(k < count ? k : count);  // k == count on a valid table
 }
 
 // The connectivity code of one level in the decoder's order: S^j of `coarse` (one case code per face)
