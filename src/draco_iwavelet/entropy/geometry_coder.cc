@@ -160,11 +160,13 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, const GeometryMode &mo
   // vertex's fan counts once, as a walk would count it.
   // Per new vertex: the sum of its fine neighbours' predicted_ values and their number (the level's only).
   const CornerTable &fine = *level.fine;
-  std::vector<std::array<int64_t, 3>> ring_sum(details->size(), {0, 0, 0});
-  std::vector<uint32_t> ring_count_of(details->size(), 0);
+  // A corner at an old vertex adds to the spare entry at the end (a branch there would be unpredictable).
+  const uint32_t spare = static_cast<uint32_t>(details->size());
+  std::vector<std::array<int64_t, 3>> ring_sum(spare + 1, {0, 0, 0});
+  std::vector<uint32_t> ring_count_of(spare + 1, 0);
   for (uint32_t x = 0; x < fine.num_corners(); ++x) {
-    const uint32_t k = fine.Vertex(CornerIndex(x)).value() - first_new;  // old vertices: huge
-    if (k >= details->size()) continue;
+    const uint32_t new_index = fine.Vertex(CornerIndex(x)).value() - first_new;  // old vertices: huge
+    const uint32_t k = new_index < spare ? new_index : spare;
     const IntPosition &p = predicted_[fine.Vertex(Next(CornerIndex(x))).value()];
     for (int i = 0; i < 3; ++i) ring_sum[k][i] += p[i];
     ++ring_count_of[k];
