@@ -11,16 +11,15 @@ namespace {
 draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
 
 // What subdividing one coarse face by a case code does, independent of the vertex numbers: the fine
-// faces' corners as symbols (0..2 the coarse corners v_i, 3..5 the new vertices m_i), and for each fine
-// corner either the half of the coarse edge its opposite edge lies on (2 i + h, h = 0 from v_i, 1 towards
-// v_{i+1}) or the fine corner inside the face opposite it. Worked out once from FineFaces on symbols, by
-// the matching the general code did per face.
+// faces' corners as symbols (0..2 the coarse corners v_i, 3..5 the new vertices m_i), for each half of a
+// coarse edge (2 i + h, h = 0 from v_i, 1 towards v_{i+1}) the fine corner whose opposite edge lies on it,
+// and for each other fine corner the fine corner inside the face opposite it. Worked out once from FineFaces on
+// symbols, by the matching the general code did per face.
 struct CasePattern {
   int num_faces = 0;
   uint8_t symbol[12] = {};
-  int8_t edge_half[12] = {};  // -1: inside the face
-  int8_t inner[12] = {};      // the opposite fine corner inside the face, -1 when none (or on an edge)
-  int8_t half[6] = {};        // half[2 i + h]: the fine corner opposite half h of edge e_i, -1 when none
+  int8_t inner[12] = {};  // the opposite fine corner inside the face, -1 when none (or on an edge)
+  int8_t half[6] = {};    // half[2 i + h]: the fine corner opposite half h of edge e_i, -1 when none
 };
 
 std::array<CasePattern, kNumSubdivisionCases> MakeCasePatterns() {
@@ -51,7 +50,6 @@ std::array<CasePattern, kNumSubdivisionCases> MakeCasePatterns() {
             on = 2 * i + 1;
           }
         }
-        p.edge_half[c] = static_cast<int8_t>(on);
         if (on >= 0) p.half[on] = static_cast<int8_t>(c);
         p.inner[c] = -1;
         if (on >= 0) continue;
@@ -111,7 +109,9 @@ draco::Status Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &c
     }
   }
   // The new vertices, one per split edge at its first face: parents and parent_corners take an entry for
-  // every edge and keep it only for a new vertex (one spare entry at the end).
+  // every edge and keep it only for a new vertex (one spare entry at the end). An edge split on one side
+  // only (a hostile stream's; an error below) may count beyond split_sides / 2: such entries go to the
+  // spare one.
   std::vector<VertexIndex> &edge_vertex = result->edge_vertex;
   std::vector<std::array<VertexIndex, 2>> &parents = result->parents;
   std::vector<CornerIndex> &parent_corners = result->parent_corners;
@@ -119,6 +119,7 @@ draco::Status Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &c
   parents.resize(split_sides / 2 + 1);
   parent_corners.resize(split_sides / 2 + 1);
   const uint32_t first_new = coarse.num_vertices();
+  const uint64_t spare = split_sides / 2;
   uint32_t count = 0;
   bool one_sided = false;
   for (uint32_t f = 0; f < nf; ++f) {
@@ -136,8 +137,9 @@ draco::Status Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &c
       const VertexIndex shared = edge_vertex[g < f ? 3 * g + j : 3 * f + i];  // valid when split and g < f
       edge_vertex[3 * f + i] = is_new ? VertexIndex(first_new + count) : split != 0 ? shared : kInvalidVertexIndex;
       const CornerIndex c(3 * f + i);
-      parents[count] = {coarse.Vertex(c), coarse.Vertex(Next(c))};
-      parent_corners[count] = c;
+      const size_t entry = count < spare ? count : spare;
+      parents[entry] = {coarse.Vertex(c), coarse.Vertex(Next(c))};
+      parent_corners[entry] = c;
       count += is_new ? 1 : 0;
     }
   }
@@ -151,6 +153,7 @@ draco::Status Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &c
   // of a case (the next face overwrites those beyond its own), and a link that is not made goes to the
   // spare entry `sink`.
   // Built in the corner table's own arrays, which it then adopts without a copy.
+  if (3 * num_fine + 13 > kInvalidCornerIndex.value()) return Error("subdivision: too many fine faces");
   const uint32_t corners = static_cast<uint32_t>(3 * num_fine), sink = corners + 12;
   draco::IndexTypeVector<CornerIndex, VertexIndex> corner_vertex(corners + 12);
   draco::IndexTypeVector<CornerIndex, CornerIndex> opposite(sink + 1);

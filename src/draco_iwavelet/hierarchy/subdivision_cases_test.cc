@@ -161,5 +161,27 @@ TEST(ForwardSubdivisionTest, RejectsInconsistentCodes) {
   EXPECT_NE(one_sided.status().error_msg_string().find("one side"), std::string::npos);
 }
 
+// Every face splits exactly the edges whose other face comes later, which split none of them: each edge
+// counts once where a consistent code counts it twice, so twice as many new vertices as the arrays are
+// sized for would be made (a hostile stream's case codes). The subdivision fails and writes nowhere else
+// (under the sanitizers of tools/fuzz.sh, and in ctest by its result).
+TEST(ForwardSubdivisionTest, RejectsEveryEdgeSplitOnOneSide) {
+  const IndexedMesh sphere = testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
+  const CornerTable coarse = CornerTable::Create(static_cast<uint32_t>(sphere.positions.size()), sphere.faces).value();
+  std::vector<uint8_t> codes(coarse.num_faces());
+  for (uint32_t f = 0; f < coarse.num_faces(); ++f) {
+    uint8_t mask = 0;
+    for (int i = 0; i < 3; ++i) {
+      const CornerIndex o = coarse.Opposite(CornerIndex(3 * f + (i + 2) % 3));
+      if (o.value() / 3 > f) mask = static_cast<uint8_t>(mask | 1u << i);
+    }
+    codes[f] = CaseCode(mask, 0);
+  }
+  SubdivisionResult result;
+  const draco::Status status = Subdivide(coarse, codes, &result);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.error_msg_string().find("one side only"), std::string::npos) << status.error_msg_string();
+}
+
 }  // namespace
 }  // namespace draco_iwavelet
