@@ -155,12 +155,12 @@ bool GeometryCoder::CodeLevel(const LevelGeometry &level, const GeometryMode &mo
   const std::vector<IntPosition> &values = *level.values;
   const std::vector<VertexIndex> &edge_vertex = *level.edge_vertex;
   const uint32_t first_new = coarse.num_vertices();
-  // The rings, summed over the fine corners in order rather than walked about each vertex (a walk is a
+  // Per new vertex, the sum of its fine neighbours' predicted_ values and their number (the ring
+  // prediction's), summed over the fine corners in order rather than walked about each vertex (a walk is a
   // chain of dependent loads): each corner x at a new vertex adds V(Next(x)), so every corner of the
-  // vertex's fan counts once, as a walk would count it.
-  // Per new vertex: the sum of its fine neighbours' predicted_ values and their number (the level's only).
+  // vertex's fan counts once, as a walk would count it. A corner at an old vertex adds to the spare entry
+  // at the end (a branch there would be unpredictable).
   const CornerTable &fine = *level.fine;
-  // A corner at an old vertex adds to the spare entry at the end (a branch there would be unpredictable).
   const uint32_t spare = static_cast<uint32_t>(details->size());
   std::vector<std::array<int64_t, 3>> ring_sum(spare + 1, {0, 0, 0});
   std::vector<uint32_t> ring_count_of(spare + 1, 0);

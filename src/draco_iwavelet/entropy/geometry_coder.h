@@ -128,8 +128,7 @@ class GeometryCoder {
   std::vector<IntPosition> own_predicted_;  // PredictLevel, when the caller gives none
   std::vector<uint8_t> own_rounding_;       // its rounding bits, likewise
   const IntPosition *predicted_ = nullptr;  // the coarse values, then the new vertices' predictions
-
-  const uint8_t *rounding_ = nullptr;  // per new vertex, RoundingBits of its prediction
+  const uint8_t *rounding_ = nullptr;       // per new vertex, RoundingBits of its prediction
 };
 
 }  // namespace draco_iwavelet
