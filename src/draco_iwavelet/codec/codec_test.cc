@@ -1175,6 +1175,47 @@ TEST(CodecTest, EncoderWritesTheGoldenStream) {
   EXPECT_EQ(encoded, golden);
 }
 
+// An open, irregular surface for the goldens: the icosahedron with a hole, subdivided at random three
+// times (boundary edges split too, new vertices at the midpoints), then every vertex pushed onto the unit
+// sphere so that the details are not zero.
+IndexedMesh OpenIrregularSphere() {
+  IndexedMesh m = testdata::SubdivideRandomly(testdata::IcosphereWithHole(1), 3, 0.6, 0.5, 11);
+  for (Position &p : m.positions) {
+    const float n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    for (float &x : p) x /= n;
+  }
+  return m;
+}
+
+TEST(CodecTest, EncoderWritesTheGoldenOpenStream) {
+  // testdata/golden/open_sphere_qp12_encoder.iwv: the encoder's stream (format 0.8) of an open irregular
+  // surface, whose hierarchy splits boundary edges and swaps, so that the split flags of boundary edges
+  // and the swap rounds of an open level are pinned byte for byte (the genus-3 goldens are closed).
+  // Rewritten as EncoderWritesTheGoldenStream's, only for a deliberate change of the encoder's choices.
+  const auto mesh = Generated(OpenIrregularSphere());
+  const std::vector<uint8_t> encoded = EncodeOrDie(*mesh, 12);
+  const std::vector<uint8_t> golden = Golden("open_sphere_qp12_encoder.iwv", &encoded);
+  ASSERT_GT(golden.size(), 6u);
+  EXPECT_EQ(golden[5], 8) << "format 0.8";
+  auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
+  ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+  EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));
+  EXPECT_GE(decoded.value().num_levels, 3);
+  // The base has fewer boundary edges than the surface: boundary edges were split on the way.
+  DecoderOptions base_only;
+  base_only.max_level = 0;
+  auto base = Decode(golden.data(), golden.size(), base_only);
+  ASSERT_TRUE(base.ok()) << base.status().error_msg_string();
+  const auto boundary_edges = [](const IndexedMesh &m) {
+    const CornerTable t = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
+    int n = 0;
+    for (uint32_t c = 0; c < t.num_corners(); ++c) n += t.Opposite(CornerIndex(c)) == kInvalidCornerIndex ? 1 : 0;
+    return n;
+  };
+  EXPECT_LT(boundary_edges(base.value().mesh), boundary_edges(decoded.value().mesh));
+  EXPECT_EQ(encoded, golden);
+}
+
 TEST(CodecTest, EncoderWritesTheGoldenLiftedStream) {
   // testdata/golden/genus3_24_qp12_lifting_encoder.iwv: the same surface with the update step weighted by
   // the faces (lifting mode 2, 0.7 on), frozen, so that a change of the update's weights on either
