@@ -234,7 +234,8 @@ void BM_DecodeDetails(benchmark::State &state) {
 }
 BENCHMARK(BM_DecodeDetails)->Unit(benchmark::kMicrosecond);
 
-// Format 0.2's geometry coder on the same level (a fresh coder each time, as for a level 1).
+// The geometry coder on the same level as format 0.8 runs it (rounding contexts, a mode byte, the default
+// mode: the ring at 7/8 and the neighbour prediction), a fresh coder each time, as for a level 1.
 LevelGeometry SphereLevelGeometry(const WaveletLevel &w) {
   return {&w.coarse,          &w.values,   &w.sub.parents,       &w.sub.parent_corners,
           &w.sub.edge_vertex, &w.sub.mesh, Predictor::kButterfly};
@@ -244,7 +245,7 @@ void BM_GeometryCoderEncode(benchmark::State &state) {
   const WaveletLevel &w = SphereLevel();
   std::vector<uint8_t> bytes;
   for (auto _ : state) {
-    GeometryCoder coder;
+    GeometryCoder coder(true, true);
     bytes.clear();
     if (!coder.Encode(SphereLevelGeometry(w), w.details, &bytes).ok()) state.SkipWithError("Encode failed");
   }
@@ -256,13 +257,16 @@ BENCHMARK(BM_GeometryCoderEncode)->Unit(benchmark::kMicrosecond);
 void BM_GeometryCoderDecode(benchmark::State &state) {
   const WaveletLevel &w = SphereLevel();
   std::vector<uint8_t> bytes;
-  GeometryCoder encoder;
+  GeometryCoder encoder(true, true);
   if (!encoder.Encode(SphereLevelGeometry(w), w.details, &bytes).ok()) state.SkipWithError("Encode failed");
   std::vector<IntPosition> details;
   for (auto _ : state) {
-    GeometryCoder coder;
-    benchmark::DoNotOptimize(coder.Decode(SphereLevelGeometry(w), bytes.data(), bytes.size(), &details));
+    GeometryCoder coder(true, true);
+    if (!coder.Decode(SphereLevelGeometry(w), bytes.data(), bytes.size(), &details).ok()) {
+      state.SkipWithError("Decode failed");
+    }
   }
+  if (details != w.details) state.SkipWithError("decoded details differ");
   state.SetItemsProcessed(state.iterations() * w.details.size());
 }
 BENCHMARK(BM_GeometryCoderDecode)->Unit(benchmark::kMicrosecond);
