@@ -121,38 +121,13 @@ draco::Status Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &c
   const uint32_t first_new = coarse.num_vertices();
   const uint64_t spare = split_sides / 2;
   uint32_t count = 0;
-  bool one_sided = false;
-  for (uint32_t f = 0; f < nf; ++f) {
-    const unsigned mask = SplitMask(codes[f]);
-    for (int i = 0; i < 3; ++i) {
-      // Edge e_i is opposite corner i + 2; j: the same edge's index in the other face g (nf: none).
-      const CornerIndex o = coarse.Opposite(CornerIndex(3 * f + (i + 2) % 3));
-      const bool interior = o != kInvalidCornerIndex;
-      const uint32_t g = interior ? o.value() / 3 : nf;
-      const uint32_t j = interior ? (o.value() % 3 + 1) % 3 : 0;
-      const unsigned split = mask >> i & 1u;
-      const unsigned theirs = SplitMask(codes[interior ? g : f]) >> (interior ? j : i) & 1u;
-      one_sided |= theirs != split;
-      const bool is_new = split != 0 && g > f;
-      const VertexIndex shared = edge_vertex[g < f ? 3 * g + j : 3 * f + i];  // valid when split and g < f
-      edge_vertex[3 * f + i] = is_new ? VertexIndex(first_new + count) : split != 0 ? shared : kInvalidVertexIndex;
-      const CornerIndex c(3 * f + i);
-      const size_t entry = count < spare ? count : spare;
-      parents[entry] = {coarse.Vertex(c), coarse.Vertex(Next(c))};
-      parent_corners[entry] = c;
-      count += is_new ? 1 : 0;
-    }
-  }
-  if (one_sided) return OneSidedSplit(coarse, codes);
-  parents.resize(count);
-  parent_corners.resize(count);
+  bool one_sided = false, inconsistent = false;
   // The fine faces, and their opposites without any search: inside a coarse face from the case's own
   // faces, across a coarse edge from the coarse opposite, linked from the edge's later face (the earlier
   // one's fine corners are known by then: first[g] and its case's half[]). Half h of edge e_i runs from v_i
   // (h = 0) or towards v_{i+1} (h = 1); an unsplit edge has only half 0. Each face writes all 12 corners
   // of a case (the next face overwrites those beyond its own), and a link that is not made goes to the
-  // spare entry `sink`.
-  // Built in the corner table's own arrays, which it then adopts without a copy.
+  // spare entry `sink`. Built in the corner table's own arrays, which it then adopts without a copy.
   if (3 * num_fine + 13 > kInvalidCornerIndex.value()) return Error("subdivision: too many fine faces");
   const uint32_t corners = static_cast<uint32_t>(3 * num_fine), sink = corners + 12;
   draco::IndexTypeVector<CornerIndex, VertexIndex> corner_vertex(corners + 12);
@@ -160,12 +135,36 @@ draco::Status Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &c
   std::vector<uint32_t> first(nf);  // per coarse face, its first fine corner
   const std::array<CasePattern, kNumSubdivisionCases> &patterns = CasePatterns();
   uint32_t base = 0;
-  bool inconsistent = false;
   for (uint32_t f = 0; f < nf; ++f) {
-    const Face v = coarse.FaceVertices(FaceIndex(f));
-    const VertexIndex symbols[6] = {
-        v[0], v[1], v[2], edge_vertex[3 * f], edge_vertex[3 * f + 1], edge_vertex[3 * f + 2]};
+    const unsigned mask = SplitMask(codes[f]);
     const CasePattern &p = patterns[codes[f]];
+    // The face's edges: e_i is opposite corner i + 2; g, j: the other face and the edge's index there
+    // (earlier: g comes before f, whose new vertex and fine corners are made).
+    bool earlier[3];
+    uint32_t other[3];
+    int other_edge[3];
+    VertexIndex edge_vertices[3];
+    for (int i = 0; i < 3; ++i) {
+      const CornerIndex o = coarse.Opposite(CornerIndex(3 * f + (i + 2) % 3));
+      const bool interior = o != kInvalidCornerIndex;
+      earlier[i] = interior && o.value() / 3 < f;
+      other[i] = interior ? o.value() / 3 : f;
+      other_edge[i] = interior ? static_cast<int>((o.value() % 3 + 1) % 3) : i;
+      const unsigned split = mask >> i & 1u;
+      one_sided |= (SplitMask(codes[other[i]]) >> other_edge[i] & 1u) != split;
+      const bool is_new = split != 0 && !earlier[i];
+      const uint32_t g = earlier[i] ? other[i] : f;
+      const VertexIndex shared = edge_vertex[3 * g + (earlier[i] ? other_edge[i] : i)];  // valid when split, earlier
+      edge_vertices[i] = is_new ? VertexIndex(first_new + count) : split != 0 ? shared : kInvalidVertexIndex;
+      edge_vertex[3 * f + i] = edge_vertices[i];
+      const CornerIndex c(3 * f + i);
+      const size_t entry = count < spare ? count : spare;
+      parents[entry] = {coarse.Vertex(c), coarse.Vertex(Next(c))};
+      parent_corners[entry] = c;
+      count += is_new ? 1 : 0;
+    }
+    const Face v = coarse.FaceVertices(FaceIndex(f));
+    const VertexIndex symbols[6] = {v[0], v[1], v[2], edge_vertices[0], edge_vertices[1], edge_vertices[2]};
     first[f] = base;
     for (int c = 0; c < 12; ++c) {
       corner_vertex[CornerIndex(base + c)] = symbols[p.symbol[c]];
@@ -174,25 +173,26 @@ draco::Status Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &c
       opposite[CornerIndex(base + c)] = CornerIndex((base + static_cast<uint32_t>(int32_t{p.inner[c]})) | none);
     }
     for (int i = 0; i < 3; ++i) {
-      const CornerIndex o = coarse.Opposite(CornerIndex(3 * f + (i + 2) % 3));
-      const bool earlier = o != kInvalidCornerIndex && o.value() / 3 < f;
-      const uint32_t g = earlier ? o.value() / 3 : f;
-      const int j = earlier ? static_cast<int>((o.value() % 3 + 1) % 3) : i;
-      const CasePattern &q = patterns[codes[g]];
-      const bool split = edge_vertex[3 * f + i] != kInvalidVertexIndex;
-      // The neighbour runs the edge the other way: its half 1 is this face's half 0.
+      const CasePattern &q = patterns[codes[other[i]]];
+      const bool split = edge_vertices[i] != kInvalidVertexIndex;
+      // The neighbour runs the edge the other way: its half 1 is this face's half 0. (With codes split on
+      // one side only, a half may be missing: not linked, and the level fails below.)
       for (int h = 0; h < 2; ++h) {
-        const bool link = earlier && (h == 0 || split);
-        const int mine = p.half[2 * i + h], theirs = q.half[2 * j + (split ? 1 - h : 0)];
-        inconsistent |= link && (mine < 0 || theirs < 0);
+        const bool wanted = earlier[i] && (h == 0 || split);
+        const int mine = p.half[2 * i + h], theirs = q.half[2 * other_edge[i] + (split ? 1 - h : 0)];
+        const bool link = wanted && mine >= 0 && theirs >= 0;
+        inconsistent |= wanted && !link;
         const uint32_t x = link ? base + static_cast<uint32_t>(mine) : sink;
-        const uint32_t y = link ? first[g] + static_cast<uint32_t>(theirs) : sink;
+        const uint32_t y = link ? first[other[i]] + static_cast<uint32_t>(theirs) : sink;
         opposite[CornerIndex(x)] = CornerIndex(y);
         opposite[CornerIndex(y)] = CornerIndex(x);
       }
     }
     base += 3 * static_cast<uint32_t>(p.num_faces);
   }
+  if (one_sided) return OneSidedSplit(coarse, codes);
+  parents.resize(count);
+  parent_corners.resize(count);
   if (inconsistent) return Error("subdivision: inconsistent coarse edge");
   corner_vertex.resize(corners);
   opposite.resize(corners);
