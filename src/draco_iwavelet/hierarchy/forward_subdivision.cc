@@ -138,8 +138,9 @@ draco::Status Subdivide(const CornerTable &coarse, const std::vector<uint8_t> &c
   for (uint32_t f = 0; f < nf; ++f) {
     const unsigned mask = SplitMask(codes[f]);
     const CasePattern &p = patterns[codes[f]];
-    // The face's edges: e_i is opposite corner i + 2; g, j: the other face and the edge's index there
-    // (earlier: g comes before f, whose new vertex and fine corners are made).
+    // The face's edges: e_i is opposite corner i + 2; other, other_edge: the face across it and the edge's
+    // index there (f and i on a boundary); earlier: that face comes before f, so the edge's new vertex and
+    // that face's fine corners exist already.
     bool earlier[3];
     uint32_t other[3];
     int other_edge[3];
