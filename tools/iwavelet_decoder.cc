@@ -2,6 +2,7 @@
 //
 //   iwavelet_decoder -i IN -o OUT.ply|OUT.obj [--level K] [--bytes N [--whole-levels]] [--json]
 //   iwavelet_decoder -i IN --info
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -139,12 +140,21 @@ int main(int argc, char **argv) {
   if (!read_error.empty()) return Fail(read_error);
   if (info) return PrintInfo(input, bytes);
   const auto t0 = std::chrono::steady_clock::now();
+  const size_t size = prefix_bytes < 0 ? bytes.size() : std::min(bytes.size(), static_cast<size_t>(prefix_bytes));
+  // About the heap the decoding will use, faulted in on the spare core while it runs (tools::HeapPrefault;
+  // the decoder itself runs on one): in a fresh process the kernel's page clearing took a quarter of
+  // dragon_vrip's decode. The decode's heap peaks at about 100 bytes a face of the finest level (dragon_vrip
+  // 86 MB, beast 13 MB); the stream's declared faces are its word, so no more than 200 bytes for each
+  // byte of the stream are faulted in.
+  constexpr size_t kHeapBytesPerFace = 100, kHeapBytesPerStreamByte = 200;
+  const auto stream_info = Inspect(bytes.data(), size);
+  const size_t declared_faces = stream_info.ok() ? static_cast<size_t>(stream_info.value().num_faces) : 0;
+  const tools::HeapPrefault prefault(std::min(kHeapBytesPerFace * declared_faces, kHeapBytesPerStreamByte * size));
   Decoder decoder;
   DecodeOptions decode_options;
   decode_options.max_level = max_level;
   decode_options.partial_level = !whole_levels;
   decoder.SetOptions(decode_options);
-  const size_t size = prefix_bytes < 0 ? bytes.size() : std::min(bytes.size(), static_cast<size_t>(prefix_bytes));
   auto decoded = prefix_bytes < 0 ? decoder.Decode(bytes.data(), size) : decoder.DecodePrefix(bytes.data(), size);
   if (!decoded.ok()) {
     return Fail("'" + input + "': " + decoded.status().error_msg_string() + " (" +
