@@ -42,6 +42,9 @@ void ForEachInteriorEdge(const CornerTable &m, Fn fn) {
   });
 }
 
+// The edge e_i of its face that corner c is opposite (e_i is opposite corner i + 2).
+inline int EdgeOppositeCorner(CornerIndex c) { return static_cast<int>((c.value() % 3 + 1) % 3); }
+
 // The corners opposite the edges ForEachEdge (with_boundary) or ForEachInteriorEdge visits, in the same
 // order, gathered without branches (whether an edge is taken from a face is unpredictable) for loops that
 // then run over them without any.

@@ -84,6 +84,22 @@ std::vector<uint8_t> Golden(const std::string &name, const std::vector<uint8_t> 
   return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+// The encoder's stream of `mesh` at qp 12 (with the weighted update step when `lifting`) against the
+// golden `name` (rewritten with IWAVELET_WRITE_GOLDEN set): the two equal, and the golden decoding to
+// Draco's round trip at qp 12. Returns the golden for the test's own checks.
+std::vector<uint8_t> ExpectEncoderWritesGolden(const draco::Mesh &mesh, const std::string &name, bool lifting = false) {
+  const std::vector<uint8_t> encoded = EncodeOrDie(mesh, 12, lifting);
+  const std::vector<uint8_t> golden = Golden(name, &encoded);
+  EXPECT_GT(golden.size(), 8u);
+  auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
+  EXPECT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+  if (decoded.ok()) {
+    EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(mesh, 12)));
+  }
+  EXPECT_EQ(encoded, golden);
+  return golden;
+}
+
 TEST(LiftingTest, EveryPredictorIsExactlyInvertibleAtThirtyBits) {
   // A coarse mesh, its 1:4 subdivision, and random 30-bit values (with the extremes) on the fine vertices.
   const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
@@ -1165,14 +1181,7 @@ TEST(CodecTest, EncoderWritesTheGoldenStream) {
   // change of these bytes is either a format change (a new version, and the old golden stays) or a
   // deliberate change of the encoder's choices; then rewrite it with IWAVELET_WRITE_GOLDEN set
   // (--gtest_filter=CodecTest.EncoderWritesTheGoldenStream) and say why in the commit.
-  const auto mesh = Generated(testdata::GenusSurface(3, 24));
-  const std::vector<uint8_t> encoded = EncodeOrDie(*mesh, 12);
-  const std::vector<uint8_t> golden = Golden("genus3_24_qp12_encoder.iwv", &encoded);
-  ASSERT_GT(golden.size(), 6u);
-  auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
-  ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
-  EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));
-  EXPECT_EQ(encoded, golden);
+  ExpectEncoderWritesGolden(*Generated(testdata::GenusSurface(3, 24)), "genus3_24_qp12_encoder.iwv");
 }
 
 // An open, irregular surface for the goldens: the icosahedron with a hole, subdivided at random three
@@ -1192,14 +1201,12 @@ TEST(CodecTest, EncoderWritesTheGoldenOpenStream) {
   // surface, whose hierarchy splits boundary edges and swaps, so that the split flags of boundary edges
   // and the swap rounds of an open level are pinned byte for byte (the genus-3 goldens are closed).
   // Rewritten as EncoderWritesTheGoldenStream's, only for a deliberate change of the encoder's choices.
-  const auto mesh = Generated(OpenIrregularSphere());
-  const std::vector<uint8_t> encoded = EncodeOrDie(*mesh, 12);
-  const std::vector<uint8_t> golden = Golden("open_sphere_qp12_encoder.iwv", &encoded);
-  ASSERT_GT(golden.size(), 6u);
+  const std::vector<uint8_t> golden =
+      ExpectEncoderWritesGolden(*Generated(OpenIrregularSphere()), "open_sphere_qp12_encoder.iwv");
+  ASSERT_GT(golden.size(), 8u);
   EXPECT_EQ(golden[5], 8) << "format 0.8";
   auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
   ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
-  EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));
   EXPECT_GE(decoded.value().num_levels, 3);
   // The base has fewer boundary edges than the surface: boundary edges were split on the way.
   DecoderOptions base_only;
@@ -1213,22 +1220,16 @@ TEST(CodecTest, EncoderWritesTheGoldenOpenStream) {
     return n;
   };
   EXPECT_LT(boundary_edges(base.value().mesh), boundary_edges(decoded.value().mesh));
-  EXPECT_EQ(encoded, golden);
 }
 
 TEST(CodecTest, EncoderWritesTheGoldenLiftedStream) {
   // testdata/golden/genus3_24_qp12_lifting_encoder.iwv: the same surface with the update step weighted by
   // the faces (lifting mode 2, 0.7 on), frozen, so that a change of the update's weights on either
   // side shows (encoder and decoder share them, so a round trip alone would not). Rewritten as above.
-  const auto mesh = Generated(testdata::GenusSurface(3, 24));
-  const std::vector<uint8_t> encoded = EncodeOrDie(*mesh, 12, true);
-  const std::vector<uint8_t> golden = Golden("genus3_24_qp12_lifting_encoder.iwv", &encoded);
+  const std::vector<uint8_t> golden =
+      ExpectEncoderWritesGolden(*Generated(testdata::GenusSurface(3, 24)), "genus3_24_qp12_lifting_encoder.iwv", true);
   ASSERT_GT(golden.size(), 8u);
   EXPECT_EQ(golden[8], 2) << "lifting mode 2";
-  auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
-  ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
-  EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(DracoRoundTrip(*mesh, 12)));
-  EXPECT_EQ(encoded, golden);
 }
 
 TEST(CodecTest, EncoderStillWritesTheFrozenFormat04To07Streams) {

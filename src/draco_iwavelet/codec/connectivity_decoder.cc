@@ -25,14 +25,9 @@ draco::Status DecodeCodes(const FormatFeatures &features, const CornerTable &coa
     RangeDecoder coder(data, size);
     SplitFlagModels splits(features, coarse, *geometry.coarse_values);
     BitModel diagonal[kDiagonalClasses];
-    // ForEachSplitFlagEdge's edges, listed first: a loop over them has no branch.
-    std::vector<CornerIndex> edges;
-    CanonicalEdgeCorners(coarse, features.split_boundary_edges, &edges);
-    for (const CornerIndex &c : edges) {
-      const uint32_t f = c.value() / 3;
-      const int i = static_cast<int>((c.value() - 3 * f + 1) % 3);  // edge e_i is opposite corner i + 2
+    ForEachSplitFlagEdge(features, coarse, [&](uint32_t f, int i, CornerIndex c) {
       context.Record(f, i, c, coder.DecodeBit(splits.For(context, f, i, c)) != 0);
-    }
+    });
     const std::vector<IntPosition> &values = *geometry.coarse_values;
     for (uint32_t f = 0; f < coarse.num_faces(); ++f) {
       const uint8_t mask = context.SplitEdges(f);

@@ -31,21 +31,21 @@ namespace connectivity_internal {
 
 inline draco::Status Error(const std::string &message) { return draco::Status(draco::Status::DRACO_ERROR, message); }
 
-// The edges whose split flags are coded: every edge, or only the interior ones before 0.2.
+// The edges whose split flags are coded: every edge, or only the interior ones before 0.2, in
+// ForEachEdge's order; listed first (CanonicalEdgeCorners), so that the loop over them, which decodes a
+// flag each, has no branch. fn(face, edge, corner opposite it).
 template <class Fn>
 inline void ForEachSplitFlagEdge(const FormatFeatures &features, const CornerTable &m, Fn fn) {
-  if (features.split_boundary_edges) {
-    ForEachEdge(m, fn);
-  } else {
-    ForEachInteriorEdge(m, fn);
-  }
+  std::vector<CornerIndex> edges;
+  CanonicalEdgeCorners(m, features.split_boundary_edges, &edges);
+  for (const CornerIndex &c : edges) fn(c.value() / 3, EdgeOppositeCorner(c), c);
 }
 
 // The sorted keys 3 f + i of a round's edges (edge i of face f) from the corners they are swapped at,
 // each in the lower of its edge's two faces (UndoSwapRound picks that one).
 inline void KeysOfCorners(const std::vector<CornerIndex> &corners, std::vector<uint32_t> *keys) {
   keys->clear();
-  for (const CornerIndex &c : corners) keys->push_back(c.value() / 3 * 3 + (c.value() % 3 + 1) % 3);
+  for (const CornerIndex &c : corners) keys->push_back(c.value() / 3 * 3 + EdgeOppositeCorner(c));
   std::sort(keys->begin(), keys->end());
 }
 
@@ -127,7 +127,7 @@ class SplitContext {
     unsigned m = edges_[f] & ~(0x9u << i);
     const CornerIndex o = coarse_.Opposite(c);
     unsigned n = 0;
-    if (o != kInvalidCornerIndex) n = edges_[o.value() / 3] & ~(0x9u << Edge(o));
+    if (o != kInvalidCornerIndex) n = edges_[o.value() / 3] & ~(0x9u << EdgeOppositeCorner(o));
     *split = Count(m & 7u) + Count(n & 7u);
     *unsplit = Count(m >> 3 & ~m) + Count(n >> 3 & ~n);
   }
@@ -137,13 +137,12 @@ class SplitContext {
     edges_[f] |= static_cast<uint8_t>(bits << i);
     const CornerIndex o = coarse_.Opposite(c);
     const bool interior = o != kInvalidCornerIndex;
-    edges_[interior ? o.value() / 3 : f] |= static_cast<uint8_t>(bits << (interior ? Edge(o) : i));
+    edges_[interior ? o.value() / 3 : f] |= static_cast<uint8_t>(bits << (interior ? EdgeOppositeCorner(o) : i));
   }
   // The split edges of face f known so far (bit i: edge e_i), as a subdivision case's split mask.
   uint8_t SplitEdges(uint32_t f) const { return edges_[f] & 7u; }
 
  private:
-  static int Edge(CornerIndex opposite_corner) { return (opposite_corner.value() % 3 + 1) % 3; }
   static int Count(unsigned m) { return (m & 1u) + (m >> 1 & 1u) + (m >> 2 & 1u); }
   const CornerTable &coarse_;
   // Per face, bit i: edge i known split so far; bit 3 + i: edge i coded so far.

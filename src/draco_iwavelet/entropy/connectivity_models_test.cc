@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "testdata/generators.h"
 
 namespace draco_iwavelet {
 namespace {
@@ -53,6 +54,35 @@ TEST(ConnectivityModelsTest, SplitContextCountsKnownSplitAndUnsplitNeighbours) {
   // Seen from the other face the same edge has the same neighbours.
   EXPECT_EQ(context.SplitNeighbours(1, 0, m.Opposite(shared)), 1);
   EXPECT_EQ(context.UnsplitNeighbours(1, 0, m.Opposite(shared)), 2);
+}
+
+TEST(ConnectivityModelsTest, EdgeListsFollowTheCanonicalOrder) {
+  // The flag loops run over CanonicalEdgeCorners' lists; streams are defined by ForEachEdge's and
+  // ForEachInteriorEdge's order. An open irregular mesh (boundary edges, neighbours before and after).
+  const IndexedMesh mesh = testdata::SubdivideRandomly(testdata::IcosphereWithHole(1), 2, 0.6, 0.5, 5);
+  const CornerTable m = CornerTable::Create(static_cast<uint32_t>(mesh.positions.size()), mesh.faces).value();
+  std::vector<CornerIndex> every, interior, listed;
+  ForEachEdge(m, [&](uint32_t f, int i, CornerIndex c) {
+    EXPECT_EQ(c.value() / 3, f);
+    EXPECT_EQ(EdgeOppositeCorner(c), i);
+    every.push_back(c);
+  });
+  ForEachInteriorEdge(m, [&](uint32_t, int, CornerIndex c) { interior.push_back(c); });
+  ASSERT_LT(interior.size(), every.size()) << "the mesh has a boundary";
+  CanonicalEdgeCorners(m, true, &listed);
+  EXPECT_EQ(listed, every);
+  CanonicalEdgeCorners(m, false, &listed);
+  EXPECT_EQ(listed, interior);
+  FormatFeatures features;
+  for (const bool boundary : {true, false}) {
+    features.split_boundary_edges = boundary;
+    std::vector<CornerIndex> visited;
+    connectivity_internal::ForEachSplitFlagEdge(features, m, [&](uint32_t f, int i, CornerIndex c) {
+      EXPECT_EQ(c, CornerIndex(3 * f + (i + 2) % 3));
+      visited.push_back(c);
+    });
+    EXPECT_EQ(visited, boundary ? every : interior);
+  }
 }
 
 }  // namespace
