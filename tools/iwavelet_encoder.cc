@@ -5,7 +5,7 @@
 //                    [-cl N|auto] [--lifting] [--update-weights uniform|faces]
 //                    [--coarse-levels all|auto|fewest] [--predictor auto|butterfly|midpoint]
 //                    [--near-midpoints auto|never|always] [--threads N] [--part-faces N] [--no-checksums]
-//                    [--format 0.4|0.5|0.6|0.7|0.8] [--json]
+//                    [--format 0.4|0.5|0.6|0.7|0.8|0.9] [--json]
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -29,7 +29,7 @@ void Usage(FILE *out) {
       "                        [-cl N|auto]\n"
       "                        [--lifting] [--update-weights uniform|faces] [--coarse-levels all|auto|fewest]\n"
       "                        [--predictor auto|butterfly|midpoint] [--near-midpoints auto|never|always]\n"
-      "                        [--threads N] [--part-faces N] [--no-checksums] [--format 0.4|0.5|0.6|0.7|0.8]\n"
+      "                        [--threads N] [--part-faces N] [--no-checksums] [--format 0.4|0.5|0.6|0.7|0.8|0.9]\n"
       "                        [--json]\n"
       "\n"
       "Encodes a mesh (PLY, OBJ, STL, glTF, GLB: what Draco reads) as an irregular wavelet\n"
@@ -79,8 +79,9 @@ void Usage(FILE *out) {
                "             meshes 0.3 to 0.9 percent smaller, the hierarchy ~1.4 x slower)\n"
                "  --no-checksums  leave out the CRC-32 of the base and of each level (4 bytes each):\n"
                "             a damaged stream may then decode to another mesh\n"
-               "  --format 0.4|0.5|0.6|0.7|0.8  the format written (default 0.8; 0.7 predicts every\n"
-               "             level's positions in one way and has fewer connectivity contexts, 0.6 also\n"
+               "  --format 0.4|0.5|0.6|0.7|0.8|0.9  the format written (default 0.9; 0.8 codes the\n"
+               "             split flags without the angle contexts, 0.7 also predicts every level's\n"
+               "             positions in one way and has fewer connectivity contexts, 0.6 also\n"
                "             predicts tangents from their parents only, 0.5 and 0.4 carry no attributes,\n"
                "             0.4 no checksums and no level frames, for decoders of those versions)\n"
                "  --json     print the statistics as one JSON object\n"
@@ -153,9 +154,9 @@ int main(int argc, char **argv) {
     } else if (arg == "--no-checksums") {
       options.checksums = false;
     } else if (arg == "--format" && has_value) {
-      if (!tools::ParseChoice(argv[++i], {{"0.4", 4}, {"0.5", 5}, {"0.6", 6}, {"0.7", 7}, {"0.8", 8}},
+      if (!tools::ParseChoice(argv[++i], {{"0.4", 4}, {"0.5", 5}, {"0.6", 6}, {"0.7", 7}, {"0.8", 8}, {"0.9", 9}},
                               &tuning.format_minor)) {
-        return Fail("--format must be 0.4, 0.5, 0.6, 0.7 or 0.8");
+        return Fail("--format must be 0.4, 0.5, 0.6, 0.7, 0.8 or 0.9");
       }
     } else if (arg == "--json") {
       json = true;

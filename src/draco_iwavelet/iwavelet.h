@@ -46,7 +46,7 @@ namespace draco_iwavelet {
 
 // The format version the encoder writes (docs/bitstream.md); decoders read 0.1 up to it.
 constexpr int kFormatVersionMajor = 0;
-constexpr int kFormatVersionMinor = 8;
+constexpr int kFormatVersionMinor = 9;
 
 // How much of the hierarchy a stream keeps: the trade between size and progressiveness.
 enum class Progression : uint8_t {

@@ -24,6 +24,7 @@ draco::StatusOr<FormatFeatures> FeaturesOfVersion(uint8_t major, uint8_t minor) 
   features.geometry_modes = minor >= 8;
   features.diagonal_contexts = minor >= 8;
   features.unsplit_contexts = minor >= 8;
+  features.angle_contexts = minor >= 9;
   return features;
 }
 

@@ -14,8 +14,8 @@ namespace draco_iwavelet {
 
 constexpr char kMagic[4] = {'I', 'W', 'V', 'L'};
 constexpr uint8_t kVersionMajor = 0;
-// The version the encoder writes by default. A decoder reads 0.1 to 0.8.
-constexpr uint8_t kVersionMinor = 8;
+// The version the encoder writes by default. A decoder reads 0.1 to 0.9.
+constexpr uint8_t kVersionMinor = 9;
 constexpr uint8_t kOldestVersionMinor = 1;
 constexpr uint32_t kMaxLevels = 64;
 // No stream has more faces, whatever a decoder's limit: Draco and the corner tables count corners in
@@ -78,6 +78,8 @@ struct FormatFeatures {
   bool diagonal_contexts = true;
   // 0.8 on: the split flags' contexts also by whether a neighbouring edge is known unsplit (SplitFlagModels).
   bool unsplit_contexts = true;
+  // 0.9 on: the split and swap flags' contexts also by the angles opposite the edge (AngleClass).
+  bool angle_contexts = true;
 };
 
 // The features of version major.minor; an error naming the version for one this decoder does not read.

@@ -611,6 +611,11 @@ TEST(AttributeGoldenTest, GeometryModesStreamWithAttributes) {
   ExpectGoldenWithAttributes("skinned_torus_qp12_v0.8.iwv", *testdata::SkinnedTorus(), 8, 5);
 }
 
+TEST(AttributeGoldenTest, AngleContextsStreamWithAttributes) {
+  // Format 0.9: the same torus with the split flags' angle classes.
+  ExpectGoldenWithAttributes("skinned_torus_qp12_v0.9.iwv", *testdata::SkinnedTorus(), 9, 5);
+}
+
 }  // namespace
 }  // namespace draco_iwavelet
 

@@ -1152,19 +1152,21 @@ TEST(CodecTest, NearMidpointHierarchyIsTriedWhereManySplitsLieFar) {
   }
 }
 
-TEST(CodecTest, GoldenStreamsOfFormats02To07KeepDecoding) {
+TEST(CodecTest, GoldenStreamsOfFormats02To08KeepDecoding) {
   // Written from the genus-3 surface below at qp 12 by earlier encoders: genus3_24_qp12_v0.2.iwv by format
   // 0.2's first (butterfly, 12 levels), genus3_24_qp12_v0.2_midpoint.iwv by its last (the position-guided
   // hierarchy and the midpoint predictor), genus3_24_qp12_v0.3.iwv by the last of format 0.3,
   // genus3_24_qp12_v0.4.iwv by the last of format 0.4, genus3_24_qp12_v0.5.iwv by the last of 0.5,
   // genus3_24_qp12_v0.6.iwv by the last of 0.6 (no attributes: 0.7 differs from it in its version byte),
-  // genus3_24_qp12_v0.7.iwv and genus3_24_qp12_lifting_v0.7.iwv (lifting mode 2) by the last of 0.7.
+  // genus3_24_qp12_v0.7.iwv and genus3_24_qp12_lifting_v0.7.iwv (lifting mode 2) by the last of 0.7,
+  // genus3_24_qp12_v0.8.iwv and genus3_24_qp12_lifting_v0.8.iwv by the last of 0.8.
   // Frozen: they must keep decoding to Draco's round trip.
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
   const std::pair<const char *, uint8_t> goldens[] = {
-      {"genus3_24_qp12_v0.2.iwv", 2}, {"genus3_24_qp12_v0.2_midpoint.iwv", 2}, {"genus3_24_qp12_v0.3.iwv", 3},
-      {"genus3_24_qp12_v0.4.iwv", 4}, {"genus3_24_qp12_v0.5.iwv", 5},          {"genus3_24_qp12_v0.6.iwv", 6},
-      {"genus3_24_qp12_v0.7.iwv", 7}, {"genus3_24_qp12_lifting_v0.7.iwv", 7}};
+      {"genus3_24_qp12_v0.2.iwv", 2},        {"genus3_24_qp12_v0.2_midpoint.iwv", 2}, {"genus3_24_qp12_v0.3.iwv", 3},
+      {"genus3_24_qp12_v0.4.iwv", 4},        {"genus3_24_qp12_v0.5.iwv", 5},          {"genus3_24_qp12_v0.6.iwv", 6},
+      {"genus3_24_qp12_v0.7.iwv", 7},        {"genus3_24_qp12_lifting_v0.7.iwv", 7},  {"genus3_24_qp12_v0.8.iwv", 8},
+      {"genus3_24_qp12_lifting_v0.8.iwv", 8}};
   for (const auto &[name, minor] : goldens) {
     SCOPED_TRACE(name);
     const std::vector<uint8_t> golden = Golden(name);
@@ -1197,17 +1199,24 @@ IndexedMesh OpenIrregularSphere() {
 }
 
 TEST(CodecTest, EncoderWritesTheGoldenOpenStream) {
-  // testdata/golden/open_sphere_qp12_encoder.iwv: the encoder's stream (format 0.8) of an open irregular
+  // testdata/golden/open_sphere_qp12_encoder.iwv: the encoder's stream (format 0.9) of an open irregular
   // surface, whose hierarchy splits boundary edges and swaps, so that the split flags of boundary edges
   // and the swap rounds of an open level are pinned byte for byte (the genus-3 goldens are closed).
   // Rewritten as EncoderWritesTheGoldenStream's, only for a deliberate change of the encoder's choices.
   const std::vector<uint8_t> golden =
       ExpectEncoderWritesGolden(*Generated(OpenIrregularSphere()), "open_sphere_qp12_encoder.iwv");
   ASSERT_GT(golden.size(), 8u);
-  EXPECT_EQ(golden[5], 8) << "format 0.8";
+  EXPECT_EQ(golden[5], 9) << "format 0.9";
   auto decoded = Decode(golden.data(), golden.size(), DecoderOptions());
   ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
   EXPECT_GE(decoded.value().num_levels, 3);
+  // open_sphere_qp12_v0.8.iwv, the last 0.8 encoder's stream of it (frozen), decodes to the same mesh.
+  const std::vector<uint8_t> frozen = Golden("open_sphere_qp12_v0.8.iwv");
+  ASSERT_GT(frozen.size(), 8u);
+  EXPECT_EQ(frozen[5], 8);
+  auto decoded_frozen = Decode(frozen.data(), frozen.size(), DecoderOptions());
+  ASSERT_TRUE(decoded_frozen.ok()) << decoded_frozen.status().error_msg_string();
+  EXPECT_TRUE(Triangles(decoded_frozen.value().mesh) == Triangles(decoded.value().mesh));
   // The base has fewer boundary edges than the surface: boundary edges were split on the way.
   DecoderOptions base_only;
   base_only.max_level = 0;
@@ -1232,19 +1241,19 @@ TEST(CodecTest, EncoderWritesTheGoldenLiftedStream) {
   EXPECT_EQ(golden[8], 2) << "lifting mode 2";
 }
 
-TEST(CodecTest, EncoderStillWritesTheFrozenFormat04To07Streams) {
+TEST(CodecTest, EncoderStillWritesTheFrozenFormat04To08Streams) {
   // The encoder writes 0.4 on request (no level frames, no checksums), 0.5 (level frames and checksums,
-  // no attributes), 0.6 (attributes, tangents without references) and 0.7 (one geometry mode for every
-  // level): the streams of those formats for the hierarchy it builds now,
-  // genus3_24_qp12_v0.{4,5,6,7}_encoder.iwv (rewritten, as
+  // no attributes), 0.6 (attributes, tangents without references), 0.7 (one geometry mode for every
+  // level) and 0.8 (split flags without angle classes): the streams of those formats for the hierarchy it
+  // builds now, genus3_24_qp12_v0.{4,5,6,7,8}_encoder.iwv (rewritten, as
   // EncoderWritesTheGoldenStream's, only for a deliberate change of the encoder's choices: the seeds by
   // midpoint deviation changed the hierarchy).
-  // genus3_24_qp12_v0.{4,5,6,7}.iwv, the last 0.4 to 0.7 encoders' streams, stay as decoder goldens
-  // (GoldenStreamsOfFormats02To07KeepDecoding). All decode to Draco's round trip.
+  // genus3_24_qp12_v0.{4,5,6,7,8}.iwv, the last 0.4 to 0.8 encoders' streams, stay as decoder goldens
+  // (GoldenStreamsOfFormats02To08KeepDecoding). All decode to Draco's round trip.
   const auto mesh = Generated(testdata::GenusSurface(3, 24));
   EncoderOptions options;
   options.quantization_bits = 12;
-  for (const int minor : {4, 5, 6, 7}) {
+  for (const int minor : {4, 5, 6, 7, 8}) {
     SCOPED_TRACE(minor);
     options.format_minor = minor;
     const std::vector<uint8_t> encoded = EncodeOrDie(*mesh, options);

@@ -23,11 +23,16 @@ draco::Status DecodeCodes(const FormatFeatures &features, const CornerTable &coa
     size_t size = 0;
     DRACO_RETURN_IF_ERROR(GetSection(in, "split flags", &data, &size));
     RangeDecoder coder(data, size);
-    SplitFlagModels splits(features, coarse, *geometry.coarse_values);
+    std::vector<CornerIndex> edges;
+    CanonicalEdgeCorners(coarse, features.split_boundary_edges, &edges);
+    SplitFlagModels splits(features, coarse, *geometry.coarse_values, edges);
     BitModel diagonal[kDiagonalClasses];
-    ForEachSplitFlagEdge(features, coarse, [&](uint32_t f, int i, CornerIndex c) {
-      context.Record(f, i, c, coder.DecodeBit(splits.For(context, f, i, c)) != 0);
-    });
+    for (size_t k = 0; k < edges.size(); ++k) {
+      const CornerIndex c = edges[k];
+      const uint32_t f = c.value() / 3;
+      const int i = EdgeOppositeCorner(c);
+      context.Record(f, i, c, coder.DecodeBit(splits.For(context, f, i, c, k)) != 0);
+    }
     const std::vector<IntPosition> &values = *geometry.coarse_values;
     for (uint32_t f = 0; f < coarse.num_faces(); ++f) {
       const uint8_t mask = context.SplitEdges(f);

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <optional>
 #include <string>
 
 #include "draco_iwavelet/codec/codec_shared.h"
@@ -17,14 +18,19 @@ draco::Status EncodeCodesWithContexts(const FormatFeatures &features, const Corn
                                       draco::EncoderBuffer *out) {
   std::vector<uint8_t> bytes;
   RangeEncoder coder(&bytes);
-  SplitFlagModels splits(features, coarse, values);
+  std::vector<CornerIndex> edges;
+  CanonicalEdgeCorners(coarse, features.split_boundary_edges, &edges);
+  SplitFlagModels splits(features, coarse, values, edges);
   BitModel diagonal[kDiagonalClasses];
   SplitContext context(coarse);
-  ForEachSplitFlagEdge(features, coarse, [&](uint32_t f, int i, CornerIndex c) {
+  for (size_t k = 0; k < edges.size(); ++k) {
+    const CornerIndex c = edges[k];
+    const uint32_t f = c.value() / 3;
+    const int i = EdgeOppositeCorner(c);
     const bool split = (SplitMask(codes[f]) >> i & 1u) != 0;
-    coder.EncodeBit(splits.For(context, f, i, c), split);
+    coder.EncodeBit(splits.For(context, f, i, c, k), split);
     context.Record(f, i, c, split);
-  });
+  }
   for (uint32_t f = 0; f < codes.size(); ++f) {
     if (NumFineFaces(codes[f]) != 3) continue;
     const int k = (codes[f] - 4) / 2;  // the unsplit edge

@@ -168,21 +168,121 @@ inline uint64_t SquaredLength(const IntPosition &a, const IntPosition &b) {
 // are split, 6 % of the shortest class).
 constexpr int kLengthClasses = 4;
 constexpr int kSplitNeighbourContexts = 5;  // 0..4 split edges known nearby
-inline int LengthClass(const CornerTable &m, const std::vector<IntPosition> &v, CornerIndex c) {
-  const IntPosition &a = v[m.Vertex(Next(c)).value()], &b = v[m.Vertex(Previous(c)).value()];
-  const IntPosition &x = v[m.Vertex(c).value()];
-  const uint64_t length = SquaredLength(a, b);
-  uint64_t longest = std::max(SquaredLength(a, x), SquaredLength(b, x));
-  const CornerIndex o = m.Opposite(c);
-  if (o != kInvalidCornerIndex) {
-    const IntPosition &y = v[m.Vertex(o).value()];
-    longest = std::max(longest, std::max(SquaredLength(a, y), SquaredLength(b, y)));
-  }
+// The class from the edge's squared length and the longest of the others' (EdgeClasses computes both).
+inline int LengthClassOf(uint64_t length, uint64_t longest) {
   // 3, 2, 1 or 0 as a sum (no branches: the classes are unpredictable); longest - length only when positive.
   const int at_least = length >= longest ? 1 : 0;
   const int half = at_least | (length >= longest - length ? 1 : 0);  // at least half as long
   const int quarter = half | (length >= (longest >> 2) ? 1 : 0);     // at least a quarter
   return at_least + half + quarter;
+}
+
+// The angles opposite an edge a-b: x's in its first face and y's in its second (when interior), as D =
+// u.w and N = |u|^2 |w|^2 of u, w the vectors from the corner to a and b. The four vectors are first shifted
+// toward zero alike by max(0, bitlength(largest |component|) - 15), so |u|^2 < 2^31.6, N and D^2 (at most
+// N) below 2^63.2, and |u x w|^2 = N - D^2 exactly. At Draco's usual quantizations (up to 15 bits) nothing
+// is shifted.
+struct AngleTerms {
+  int64_t dot;
+  uint64_t norms;
+};
+inline AngleTerms AngleTermsOf(const int64_t u[3], const int64_t w[3]) {
+  const int64_t uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2], ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+  return {u[0] * w[0] + u[1] * w[1] + u[2] * w[2], static_cast<uint64_t>(uu) * static_cast<uint64_t>(ww)};
+}
+// x / 2^s toward zero without a branch (the signs are unpredictable).
+inline int64_t ShiftTowardZeroBranchless(int64_t x, int s) {
+  const uint64_t m = 0 - (static_cast<uint64_t>(x) >> 63), magnitude = (static_cast<uint64_t>(x) ^ m) - m;
+  return static_cast<int64_t>(((magnitude >> s) ^ m) - m);
+}
+
+// The angle class of an edge (0.9 on) from the angles p and q opposite it in its two faces (q = 0 degrees,
+// D = N = 1, for a boundary edge): 2 when p + q >= 180 degrees (the edge is not locally Delaunay; also
+// for degenerate faces), 0 when both are below 60 degrees, else 1. In integers, with X = |u x w|: p + q
+// >= 180 when sin(p + q) = (X_p D_q + D_p X_q) / sqrt(N_p N_q) is at most 0: always when both D < 0; when
+// both D >= 0 only if both products are 0; else, with D_p >= 0 > D_q, when D_p^2 X_q^2 <= D_q^2 X_p^2 (in
+// 128 bits: GCC's and Clang's unsigned __int128), and the other way round; below 60 degrees when D > 0
+// and D^2 > floor(N / 4). Every decision a select: the classes are unpredictable. A split coarse edge had
+// a vertex on it that the merge removed, which leaves the faces about it flattened toward it.
+constexpr int kAngleClasses = 3;
+inline int AngleClassOf(const AngleTerms &p, const AngleTerms &q) {
+  const uint64_t dp = Abs64(p.dot), dq = Abs64(q.dot);
+  const uint64_t dp2 = dp * dp, dq2 = dq * dq, xp2 = p.norms - dp2, xq2 = q.norms - dq2;
+  const int p_obtuse = p.dot < 0 ? 1 : 0, q_obtuse = q.dot < 0 ? 1 : 0;
+  using U128 = unsigned __int128;
+  const U128 pq = static_cast<U128>(dp2) * xq2, qp = static_cast<U128>(dq2) * xp2;
+  // Both at most right angles: 180 only when sin(p + q)'s two terms are both 0.
+  const int right = ((xp2 == 0) | (dq == 0)) & ((dp == 0) | (xq2 == 0));
+  const int straight = (p_obtuse & q_obtuse) | ((p_obtuse ^ 1) & (q_obtuse ^ 1) & right) |
+                       (p_obtuse & (q_obtuse ^ 1) & (qp <= pq)) | (q_obtuse & (p_obtuse ^ 1) & (pq <= qp));
+  const int acute = (p.dot > 0) & (dp2 > (p.norms >> 2)) & (q.dot > 0) & (dq2 > (q.norms >> 2));
+  return straight ? 2 : 1 - acute;
+}
+// The same of the edge from a to b with x and (when interior) y opposite it, from the vectors
+// v[0] = a - x, v[1] = b - x, v[2] = b - y, v[3] = a - y (y = x on a boundary), which the caller may share
+// with the edge's squared lengths.
+inline int AngleClassOfVectors(int64_t v[4][3], bool interior) {
+  uint64_t big = 0;
+  for (int k = 0; k < 4; ++k) big |= Abs64(v[k][0]) | Abs64(v[k][1]) | Abs64(v[k][2]);
+  const int bits = draco_iwavelet::BitLength(big);
+  if (bits > 15) {
+    for (int k = 0; k < 4; ++k) {
+      for (int i = 0; i < 3; ++i) v[k][i] = ShiftTowardZeroBranchless(v[k][i], bits - 15);
+    }
+  }
+  return AngleClassOf(AngleTermsOf(v[0], v[1]), interior ? AngleTermsOf(v[2], v[3]) : AngleTerms{1, 1});
+}
+inline void EdgeVectors(const IntPosition &a, const IntPosition &b, const IntPosition &x, const IntPosition &y,
+                        int64_t v[4][3]) {
+  for (int i = 0; i < 3; ++i) {
+    v[0][i] = int64_t{a[i]} - x[i];
+    v[1][i] = int64_t{b[i]} - x[i];
+    v[2][i] = int64_t{b[i]} - y[i];
+    v[3][i] = int64_t{a[i]} - y[i];
+  }
+}
+inline int AngleClass(const IntPosition &a, const IntPosition &b, const IntPosition &x, const IntPosition *y) {
+  int64_t v[4][3];
+  EdgeVectors(a, b, x, y != nullptr ? *y : x, v);
+  return AngleClassOfVectors(v, y != nullptr);
+}
+
+// How a level's angle classes are computed: not at all (before 0.9); from the squared lengths of the
+// edge and the sides about it, where every difference of the level's values is below 2^15 in magnitude
+// (all values within [-2^14, 2^14): every quantization up to 14 bits; AngleClass then shifts nothing, and
+// D = (|a - x|^2 + |b - x|^2 - |a - b|^2) / 2 and N = |a - x|^2 |b - x|^2 are its terms exactly); or as
+// AngleClass computes them. The class is the same either way; the lengths save the dot products.
+enum class AngleMode : uint8_t { kOff, kFromLengths, kFromVectors };
+inline AngleMode AngleModeOf(bool angle_contexts, const std::vector<IntPosition> &values, size_t count) {
+  if (!angle_contexts) return AngleMode::kOff;
+  int32_t low = 0, high = 0;
+  for (size_t k = 0; k < count; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      low = std::min(low, values[k][i]);
+      high = std::max(high, values[k][i]);
+    }
+  }
+  return low >= -(1 << 14) && high < (1 << 14) ? AngleMode::kFromLengths : AngleMode::kFromVectors;
+}
+// AngleClass(a, b, x, y) given l = |a - b|^2, n0 = |a - x|^2, n1 = |b - x|^2, n2 = |b - y|^2, n3 = |a - y|^2
+// (y = x on a boundary), in a mode other than kOff.
+inline int EdgeAngleClass(AngleMode mode, const IntPosition &a, const IntPosition &b, const IntPosition &x,
+                          const IntPosition *y, uint64_t l, uint64_t n0, uint64_t n1, uint64_t n2, uint64_t n3) {
+  if (mode == AngleMode::kFromVectors) return AngleClass(a, b, x, y);
+  // Each below 2^31.6, and n0 + n1 - l = 2 (a - x).(b - x): D without rounding.
+  const AngleTerms p{(static_cast<int64_t>(n0 + n1) - static_cast<int64_t>(l)) / 2, n0 * n1};
+  const AngleTerms q{(static_cast<int64_t>(n2 + n3) - static_cast<int64_t>(l)) / 2, n2 * n3};
+  return AngleClassOf(p, y != nullptr ? q : AngleTerms{1, 1});
+}
+// Both classes of the edge from a to b with x and (when interior) y opposite it: LengthClassOf(a, b, x,
+// y), and AngleClass(a, b, x, y) (0 with kOff), sharing the squared lengths.
+inline void EdgeClasses(const IntPosition &a, const IntPosition &b, const IntPosition &x, const IntPosition *y,
+                        AngleMode mode, int *length_class, int *angle_class) {
+  const IntPosition &z = y != nullptr ? *y : x;
+  const uint64_t l = SquaredLength(a, b), n0 = SquaredLength(a, x), n1 = SquaredLength(b, x);
+  const uint64_t n2 = SquaredLength(b, z), n3 = SquaredLength(a, z);
+  *length_class = LengthClassOf(l, std::max(std::max(n0, n1), std::max(n2, n3)));
+  *angle_class = mode == AngleMode::kOff ? 0 : EdgeAngleClass(mode, a, b, x, y, l, n0, n1, n2, n3);
 }
 
 // The model of the diagonal flag of a 3:1 face f whose edge e_k is unsplit (0.8 on; one model before):
@@ -222,44 +322,59 @@ inline int DiagonalClass(const CornerTable &m, const std::vector<IntPosition> &v
 // mc_gyroid_ball, -1.5 % on dragon_vrip. From 0.8 on also x whether any of the other edges of the edge's
 // faces is known unsplit (0 or 1: of the edges coded so far; on 2:1 levels a split edge's faces rarely
 // have another split; corpus at qp 12, measured beside the angle contexts: connectivity -0.9 %, beast
-// -5.2 %, bunny_scan -3.3 %). (Also by
-// the angles opposite the edge, below 60 degrees both, adding up to 180 or more, or neither: connectivity
-// -1.9 % on the corpus, but decoding the split flags three times as slow, dragon_vrip's decode +25 %:
-// dropped.) Fresh models every level.
+// -5.2 %, bunny_scan -3.3 %). From 0.9 on also x the angle class (AngleClass: corpus at qp 12,
+// connectivity -2.1 %, the whole -0.49 %; decoding about 3 % slower, the classes gathered in a pass before
+// the flags and their terms taken from the squared lengths the length class needs). Fresh models every
+// level.
 constexpr int kFanClasses = 4;
 class SplitFlagModels {
  public:
-  SplitFlagModels(const FormatFeatures &features, const CornerTable &coarse, const std::vector<IntPosition> &values)
-      : coarse_(coarse),
-        values_(values),
-        fans_(features.fan_split_contexts),
-        unsplit_(features.unsplit_contexts),
-        models_(kSplitNeighbourContexts * kLengthClasses * (fans_ ? kFanClasses : 1) * (unsplit_ ? 2 : 1)) {
-    if (!fans_) return;
-    faces_.assign(coarse.num_vertices(), 0);
-    for (uint32_t c = 0; c < coarse.num_corners(); ++c) ++faces_[coarse.Vertex(CornerIndex(c)).value()];
+  // The models of the flags of `edges` (CanonicalEdgeCorners of coarse), the part of each context that
+  // depends on the coarse level alone (length, fan and angle classes) gathered for every edge first, in a
+  // pass of its own: that arithmetic then stays off the flags' loop, whose contexts wait on the flags
+  // decoded just before.
+  SplitFlagModels(const FormatFeatures &features, const CornerTable &coarse, const std::vector<IntPosition> &values,
+                  const std::vector<CornerIndex> &edges)
+      : unsplit_(features.unsplit_contexts),
+        shapes_(kLengthClasses * (features.fan_split_contexts ? kFanClasses : 1) *
+                (features.angle_contexts ? kAngleClasses : 1)),
+        models_(kSplitNeighbourContexts * (unsplit_ ? 2 : 1) * shapes_),
+        shape_(edges.size()) {
+    std::vector<uint32_t> faces;  // per coarse vertex, the faces about it
+    const AngleMode angles = AngleModeOf(features.angle_contexts, values, coarse.num_vertices());
+    if (features.fan_split_contexts) {
+      faces.assign(coarse.num_vertices(), 0);
+      for (uint32_t c = 0; c < coarse.num_corners(); ++c) ++faces[coarse.Vertex(CornerIndex(c)).value()];
+    }
+    for (size_t k = 0; k < edges.size(); ++k) {
+      const CornerIndex c = edges[k], o = coarse.Opposite(c);
+      const VertexIndex va = coarse.Vertex(Next(c)), vb = coarse.Vertex(Previous(c));
+      const IntPosition &a = values[va.value()], &b = values[vb.value()], &x = values[coarse.Vertex(c).value()];
+      const IntPosition *y = o != kInvalidCornerIndex ? &values[coarse.Vertex(o).value()] : nullptr;
+      int shape, angle;
+      EdgeClasses(a, b, x, y, angles, &shape, &angle);
+      if (features.fan_split_contexts) {
+        const uint64_t n = uint64_t{faces[va.value()]} + faces[vb.value()];
+        shape = shape * kFanClasses + (n > 9 ? 1 : 0) + (n > 11 ? 1 : 0) + (n > 13 ? 1 : 0);
+      }
+      if (features.angle_contexts) shape = shape * kAngleClasses + angle;
+      shape_[k] = static_cast<uint8_t>(shape);
+    }
   }
-  // The model of the split flag of edge i of face f (opposite corner c).
-  BitModel *For(const SplitContext &context, uint32_t f, int i, CornerIndex c) {
+  // The model of the split flag of edges[k], edge i of face f (opposite corner c). (The models are fresh
+  // every level, so how contexts map to them is free: the coarse part varies fastest.)
+  BitModel *For(const SplitContext &context, uint32_t f, int i, CornerIndex c, size_t k) {
     int split = 0, unsplit = 0;
     context.Neighbours(f, i, c, &split, &unsplit);
-    int k = split * kLengthClasses + LengthClass(coarse_, values_, c);
-    if (fans_) {
-      const uint64_t n =
-          uint64_t{faces_[coarse_.Vertex(Next(c)).value()]} + faces_[coarse_.Vertex(Previous(c)).value()];
-      k = k * kFanClasses + (n > 9 ? 1 : 0) + (n > 11 ? 1 : 0) + (n > 13 ? 1 : 0);
-    }
-    if (unsplit_) k = k * 2 + (unsplit != 0 ? 1 : 0);
-    return &models_[k];
+    const int known = unsplit_ ? 2 * split + (unsplit != 0 ? 1 : 0) : split;
+    return &models_[static_cast<size_t>(known) * shapes_ + shape_[k]];
   }
 
  private:
-  const CornerTable &coarse_;
-  const std::vector<IntPosition> &values_;
-  const bool fans_;
   const bool unsplit_;
-  std::vector<uint32_t> faces_;  // per coarse vertex, the faces about it
+  const size_t shapes_;  // coarse classes per known-neighbour class (at most 48)
   std::vector<BitModel> models_;
+  std::vector<uint8_t> shape_;  // per edge, its coarse class
 };
 
 // The context of the swap flag of the interior edge opposite corner c (a swap undone turns edge a-b into
@@ -268,9 +383,9 @@ class SplitFlagModels {
 // the new vertices at their wavelet predictions (PredictLevel). Measured on bunny_closed: 88 % of the
 // swaps join two old vertices across a new one, and 94 % of those shorten the edge. (A fourth factor,
 // whether the swap makes the valences more regular, made the stream larger.) Models 0..17, and 18 for
-// every edge between two new vertices. (Also by the angles opposite the edge: connectivity -1.3 % on the
-// corpus at qp 12, but the swap flags' decoding three times as slow, a pass over every edge per round:
-// dropped.)
+// every edge between two new vertices. (Also by the angle class, AngleClass: in 0.9's drafts a further
+// -0.9 % of connectivity, -0.21 % of the corpus at qp 12, but bunny_closed's decode +13 %, the rounds'
+// edges being twice the split flags': left out.)
 constexpr int kSwapContexts = 27;
 inline int SwapContext(const CornerTable &m, const ConnectivityPositions &g, CornerIndex c) {
   const VertexIndex a = m.Vertex(Next(c)), b = m.Vertex(Previous(c)), x = m.Vertex(c), y = m.Vertex(m.Opposite(c));

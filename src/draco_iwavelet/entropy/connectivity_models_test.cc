@@ -1,5 +1,6 @@
 #include "draco_iwavelet/entropy/connectivity_models.h"
 
+#include <random>
 #include <vector>
 
 #include "gtest/gtest.h"
@@ -7,7 +8,11 @@
 
 namespace draco_iwavelet {
 namespace {
+using connectivity_internal::AngleClass;
+using connectivity_internal::AngleMode;
+using connectivity_internal::AngleModeOf;
 using connectivity_internal::DiagonalClass;
+using connectivity_internal::EdgeClasses;
 using connectivity_internal::SplitContext;
 
 int DiagonalOf(const IntPosition &v0, const IntPosition &v1, const IntPosition &v2, int k) {
@@ -83,6 +88,80 @@ TEST(ConnectivityModelsTest, EdgeListsFollowTheCanonicalOrder) {
     });
     EXPECT_EQ(visited, boundary ? every : interior);
   }
+}
+
+// The angle class of the edge a = (0, 0, 0) to b = (1000, 0, 0) with x above it and y below it.
+int AngleOf(const IntPosition &x, const IntPosition &y) { return AngleClass({0, 0, 0}, {1000, 0, 0}, x, &y); }
+// The same edge on a boundary, with x alone.
+int BoundaryAngleOf(const IntPosition &x) { return AngleClass({0, 0, 0}, {1000, 0, 0}, x, nullptr); }
+
+TEST(ConnectivityModelsTest, AngleClassByTheAnglesOppositeTheEdge) {
+  // About equilateral faces: at a height of 866 (a hair under sqrt(3) / 2 of the edge) the angle opposite
+  // is just above 60 degrees, at 867 just below; both below 60 make class 0, one above class 1.
+  const IntPosition up50{500, 1072, 0}, down50{500, -1072, 0};
+  EXPECT_EQ(AngleOf({500, 867, 0}, IntPosition{500, -867, 0}), 0);
+  EXPECT_EQ(AngleOf({500, 866, 0}, IntPosition{500, -867, 0}), 1);
+  EXPECT_EQ(AngleOf(up50, down50), 0);
+  // Right angles on both sides (x, y on the circle over the edge): 180 exactly, class 2; just inside the
+  // circle on one side, above 180; just outside on both, below.
+  EXPECT_EQ(AngleOf({500, 500, 0}, IntPosition{500, -500, 0}), 2);
+  EXPECT_EQ(AngleOf({500, 499, 0}, IntPosition{500, -500, 0}), 2);
+  EXPECT_EQ(AngleOf({500, 501, 0}, IntPosition{500, -501, 0}), 1);
+  // An obtuse angle (120) against an acute one: 120 + 50 < 180, 120 + 70 > 180.
+  EXPECT_EQ(AngleOf({500, 289, 0}, down50), 1);
+  EXPECT_EQ(AngleOf({500, 289, 0}, IntPosition{500, -714, 0}), 2);
+  // Out of the plane: the angles are the faces' own, not their projections. Both faces folded up by 90
+  // degrees about the edge keep their angles.
+  EXPECT_EQ(AngleOf({500, 0, 867}, IntPosition{500, 0, -867}), 0);
+  EXPECT_EQ(AngleOf({500, 0, 500}, IntPosition{500, 0, -499}), 2);
+  // A boundary edge: its one angle, against 0 degrees.
+  EXPECT_EQ(BoundaryAngleOf(up50), 0);
+  EXPECT_EQ(BoundaryAngleOf({500, 100, 0}), 1);
+  // Degenerate faces (x on the edge, or on an end): class 2.
+  EXPECT_EQ(AngleOf({300, 0, 0}, down50), 2);
+  EXPECT_EQ(AngleOf({0, 0, 0}, down50), 2);
+  // Symmetric in the two faces.
+  EXPECT_EQ(AngleClass({1000, 0, 0}, {0, 0, 0}, down50, &up50), AngleOf(up50, down50));
+}
+
+TEST(ConnectivityModelsTest, AngleClassFromTheLengthsEqualsTheVectors) {
+  // EdgeClasses takes the angle terms from the squared lengths where the level's values allow it: the
+  // same classes as AngleClass, on random edges of every shape, and on values at the bound of that mode.
+  std::mt19937 random(7);
+  for (const int range : {8, 1000, 1 << 14}) {
+    std::uniform_int_distribution<int32_t> value(-range, range - 1);
+    std::vector<IntPosition> v(4);
+    for (int trial = 0; trial < 20000; ++trial) {
+      for (IntPosition &p : v) p = {value(random), value(random), value(random)};
+      ASSERT_EQ(AngleModeOf(true, v, 4), AngleMode::kFromLengths);
+      for (const bool interior : {true, false}) {
+        const IntPosition *y = interior ? &v[3] : nullptr;
+        int length_class, angle_class;
+        EdgeClasses(v[0], v[1], v[2], y, AngleMode::kFromLengths, &length_class, &angle_class);
+        ASSERT_EQ(angle_class, AngleClass(v[0], v[1], v[2], y)) << range << " " << trial;
+        int length_only, none;
+        EdgeClasses(v[0], v[1], v[2], y, AngleMode::kOff, &length_only, &none);
+        EXPECT_EQ(length_only, length_class);
+        EXPECT_EQ(none, 0);
+      }
+    }
+  }
+  EXPECT_EQ(AngleModeOf(true, {{0, 0, 1 << 14}}, 1), AngleMode::kFromVectors);
+  EXPECT_EQ(AngleModeOf(true, {{-(1 << 14) - 1, 0, 0}}, 1), AngleMode::kFromVectors);
+  EXPECT_EQ(AngleModeOf(false, {{0, 0, 0}}, 1), AngleMode::kOff);
+}
+
+TEST(ConnectivityModelsTest, AngleClassOfHostileValuesIsDefined) {
+  // Values a stream may carry anywhere in 32 bits: the vectors are shifted down before any product, and
+  // the classes stay those of the shape (the same edge scaled up by 2^18 and moved out keeps its class).
+  const int s = 1 << 18, z = INT32_MAX - 2;
+  const IntPosition a{-500 * s, 0, z}, b{500 * s, 0, z}, down50{0, -1072 * s, z}, down35{0, -714 * s, z};
+  EXPECT_EQ(AngleClass(a, b, {0, 1072 * s, z}, &down50), 0);
+  EXPECT_EQ(AngleClass(a, b, {0, 289 * s, z}, &down35), 2);  // 120 + 70 degrees
+  const IntPosition corner{INT32_MIN, INT32_MIN, INT32_MAX};
+  const int c = AngleClass({INT32_MIN, INT32_MAX, INT32_MIN}, {INT32_MAX, INT32_MIN, INT32_MAX}, {0, 0, 0}, &corner);
+  EXPECT_GE(c, 0);
+  EXPECT_LE(c, 2);
 }
 
 }  // namespace
