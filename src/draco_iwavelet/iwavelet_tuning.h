@@ -25,7 +25,8 @@ struct Encoder::Tuning {
   bool weighted_update = true;
   // Levels of more than this many faces are coarsened in parts (0: whole); -1: the encoder's default.
   int64_t part_faces = -1;
-  // 4 to 8 (attributes from 6 on, tangents from texture coordinates 7, geometry modes per level 8)
+  // 4 to 9 (attributes from 6 on, tangents from texture coordinates 7, geometry modes per level 8, the
+  // split flags by angle classes 9)
   int format_minor = kFormatVersionMinor;
 };
 

@@ -209,7 +209,7 @@ inline int AngleClassOf(const AngleTerms &p, const AngleTerms &q) {
   const uint64_t dp = Abs64(p.dot), dq = Abs64(q.dot);
   const uint64_t dp2 = dp * dp, dq2 = dq * dq, xp2 = p.norms - dp2, xq2 = q.norms - dq2;
   const int p_obtuse = p.dot < 0 ? 1 : 0, q_obtuse = q.dot < 0 ? 1 : 0;
-  using U128 = unsigned __int128;
+  __extension__ typedef unsigned __int128 U128;  // GCC and Clang
   const U128 pq = static_cast<U128>(dp2) * xq2, qp = static_cast<U128>(dq2) * xp2;
   // Both at most right angles: 180 only when sin(p + q)'s two terms are both 0.
   const int right = ((xp2 == 0) | (dq == 0)) & ((dp == 0) | (xq2 == 0));
@@ -384,7 +384,7 @@ class SplitFlagModels {
 // swaps join two old vertices across a new one, and 94 % of those shorten the edge. (A fourth factor,
 // whether the swap makes the valences more regular, made the stream larger.) Models 0..17, and 18 for
 // every edge between two new vertices. (Also by the angle class, AngleClass: in 0.9's drafts a further
-// -0.9 % of connectivity, -0.21 % of the corpus at qp 12, but bunny_closed's decode +13 %, the rounds'
+// -0.9 % of connectivity, -0.21 % of the corpus at qp 12, but bunny_closed's decode +13 to 16 %, the rounds'
 // edges being twice the split flags': left out.)
 constexpr int kSwapContexts = 27;
 inline int SwapContext(const CornerTable &m, const ConnectivityPositions &g, CornerIndex c) {
