@@ -25,6 +25,7 @@ draco::StatusOr<FormatFeatures> FeaturesOfVersion(uint8_t major, uint8_t minor) 
   features.diagonal_contexts = minor >= 8;
   features.unsplit_contexts = minor >= 8;
   features.angle_contexts = minor >= 9;
+  features.carried_flag_models = minor >= 9;
   return features;
 }
 

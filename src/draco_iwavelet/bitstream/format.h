@@ -78,8 +78,12 @@ struct FormatFeatures {
   bool diagonal_contexts = true;
   // 0.8 on: the split flags' contexts also by whether a neighbouring edge is known unsplit (SplitFlagModels).
   bool unsplit_contexts = true;
-  // 0.9 on: the split and swap flags' contexts also by the angles opposite the edge (AngleClass).
+  // 0.9 on: the split flags' contexts also by the angles opposite the edge (AngleClass).
   bool angle_contexts = true;
+  // 0.9 on: the split, diagonal and swap flags' models carry over from one level to the next, the swap
+  // flags' also from one flag round to the next (CodeModels); before, every level and round starts with
+  // fresh ones.
+  bool carried_flag_models = true;
 };
 
 // The features of version major.minor; an error naming the version for one this decoder does not read.

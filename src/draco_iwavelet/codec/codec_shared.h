@@ -13,6 +13,7 @@
 #include "draco/core/status.h"
 #include "draco/core/status_or.h"
 #include "draco_iwavelet/bitstream/format.h"
+#include "draco_iwavelet/entropy/range_coder.h"
 #include "draco_iwavelet/mesh/corner_table.h"
 #include "draco_iwavelet/wavelet/lifting.h"
 #include "draco_iwavelet/wavelet/quantization.h"
@@ -85,27 +86,44 @@ struct ConnectivityPositions {
   uint32_t first_new_vertex = 0;
 };
 
+// The adaptive models of the split and diagonal flags (0.2 on). From 0.9 on (carried_flag_models) they
+// carry over from one level to the next: the encoder and the decoder each keep one CodeModels per stream
+// and hand it to every level in order; before 0.9 (or given none) every level starts from fresh ones.
+// The swap flags' models (SwapModels) likewise, kept apart: an encoder codes the split flags once for
+// every predictor it tries, the swaps (whose contexts read the predictions) once per predictor.
+struct CodeModels {
+  std::vector<BitModel> split;
+  std::vector<BitModel> diagonal;
+};
+// From 0.9 on carried from one flag round to the next and from level to level (rounds coded as lists
+// leave them as they are); before, fresh for every flag round.
+using SwapModels = std::vector<BitModel>;
+
 // Writes the split flags of every coarse edge (of every interior one only, unless
 // features.split_boundary_edges; a split boundary edge is then an error), the diagonal flag of every 3:1
 // face, the number of swap rounds and, from the last round to the first, one flag per interior edge of
 // the mesh as it is before that round is undone; each kind with its own adaptive binary rANS coder.
 draco::Status EncodeLevelConnectivity(const FormatFeatures &features, const CornerTable &coarse,
                                       const CornerTable &subdivided, const LevelConnectivity &level,
-                                      const ConnectivityPositions &geometry, draco::EncoderBuffer *out);
-// Its two parts: the split and diagonal flags (which read only the coarse values, so an encoder that
-// codes the levels twice with the same coarse values can code them once), then the swap rounds.
+                                      const ConnectivityPositions &geometry, draco::EncoderBuffer *out,
+                                      CodeModels *models = nullptr, SwapModels *swap_models = nullptr);
+// Its two parts: the split and diagonal flags (which read only the coarse values and the models the
+// levels before left, so an encoder that codes the levels twice with the same coarse values can code them
+// once), then the swap rounds. `models`: the stream's CodeModels, updated; null: fresh ones.
 draco::Status EncodeLevelCodes(const FormatFeatures &features, const CornerTable &coarse,
                                const std::vector<uint8_t> &codes, const std::vector<IntPosition> *coarse_values,
-                               draco::EncoderBuffer *out);
+                               draco::EncoderBuffer *out, CodeModels *models = nullptr);
 draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable &subdivided,
                                const std::vector<std::vector<std::array<VertexIndex, 2>>> &swap_rounds,
-                               const ConnectivityPositions &geometry, draco::EncoderBuffer *out);
+                               const ConnectivityPositions &geometry, draco::EncoderBuffer *out,
+                               SwapModels *models = nullptr);
 // The same from the level with every round undone (`undone`) and the corners the rounds were undone at
 // (RebuiltLevel::swap_corners, trusted: they come from the encoder's own rebuild), with no lookups; only
 // for rounds whose flags are coded is the level copied and the rounds up to them redone on it.
 draco::Status EncodeUndoneLevelSwaps(const FormatFeatures &features, const CornerTable &undone,
                                      const std::vector<std::vector<CornerIndex>> &swap_corners,
-                                     const ConnectivityPositions &geometry, draco::EncoderBuffer *out);
+                                     const ConnectivityPositions &geometry, draco::EncoderBuffer *out,
+                                     SwapModels *models = nullptr);
 
 // Reads what EncodeLevelConnectivity wrote for `coarse` with the same features: first the codes
 // (DecodeCodes; one per face, their split flags consistent across interior edges by construction), then,
@@ -113,10 +131,12 @@ draco::Status EncodeUndoneLevelSwaps(const FormatFeatures &features, const Corne
 // untrusted input: every failure is a Status.
 // With geometric contexts, geometry's values must have the sizes the meshes need (checked); a parent out
 // of range is the caller's to check (Subdivide's parents are in range).
+// `models`: as for EncodeLevelCodes (the same sequence of states on both sides).
 draco::Status DecodeCodes(const FormatFeatures &features, const CornerTable &coarse,
-                          const ConnectivityPositions &geometry, draco::DecoderBuffer *in, std::vector<uint8_t> *codes);
+                          const ConnectivityPositions &geometry, draco::DecoderBuffer *in, std::vector<uint8_t> *codes,
+                          CodeModels *models = nullptr);
 draco::Status DecodeAndUndoSwaps(const FormatFeatures &features, const ConnectivityPositions &geometry,
-                                 draco::DecoderBuffer *in, CornerTable *mesh);
+                                 draco::DecoderBuffer *in, CornerTable *mesh, SwapModels *models = nullptr);
 
 // Format 0.1's geometry chunk: the details of one level, three signed components per new vertex, as
 // Draco's symbol coder codes them. Decoders still read it; encoders write format 0.2's geometry coder

@@ -10,8 +10,8 @@ namespace draco_iwavelet {
 using namespace connectivity_internal;
 
 draco::Status DecodeCodes(const FormatFeatures &features, const CornerTable &coarse,
-                          const ConnectivityPositions &geometry, draco::DecoderBuffer *in,
-                          std::vector<uint8_t> *codes) {
+                          const ConnectivityPositions &geometry, draco::DecoderBuffer *in, std::vector<uint8_t> *codes,
+                          CodeModels *models) {
   codes->assign(coarse.num_faces(), 0);
   const auto two_split = [](uint8_t m) { return m == 3 || m == 5 || m == 6; };
   SplitContext context(coarse);
@@ -25,8 +25,11 @@ draco::Status DecodeCodes(const FormatFeatures &features, const CornerTable &coa
     RangeDecoder coder(data, size);
     std::vector<CornerIndex> edges;
     CanonicalEdgeCorners(coarse, features.split_boundary_edges, &edges);
-    SplitFlagModels splits(features, coarse, *geometry.coarse_values, edges);
-    BitModel diagonal[kDiagonalClasses];
+    CodeModels fresh;
+    CodeModels &state = models != nullptr ? *models : fresh;
+    SplitFlagModels splits(features, coarse, *geometry.coarse_values, edges, &state.split);
+    PrepareModels(features, kDiagonalClasses, &state.diagonal);
+    BitModel *diagonal = state.diagonal.data();
     for (size_t k = 0; k < edges.size(); ++k) {
       const CornerIndex c = edges[k];
       const uint32_t f = c.value() / 3;
@@ -65,7 +68,7 @@ draco::Status DecodeCodes(const FormatFeatures &features, const CornerTable &coa
 }
 
 draco::Status DecodeAndUndoSwaps(const FormatFeatures &features, const ConnectivityPositions &geometry,
-                                 draco::DecoderBuffer *in, CornerTable *mesh) {
+                                 draco::DecoderBuffer *in, CornerTable *mesh, SwapModels *models) {
   if (features.geometric_contexts &&
       (geometry.fine_values == nullptr || geometry.fine_values->size() < mesh->num_vertices())) {
     return Error("swap flags: the level's positions are missing");
@@ -78,6 +81,8 @@ draco::Status DecodeAndUndoSwaps(const FormatFeatures &features, const Connectiv
   std::vector<CornerIndex> edges, round_edges;
   std::vector<uint32_t> keys;
   std::vector<uint8_t> contexts;
+  SwapModels fresh;
+  SwapModels &state = models != nullptr ? *models : fresh;
   int flag_rounds = 0;
   for (uint32_t r = 0; r < rounds; ++r) {
     uint8_t mode;
@@ -90,10 +95,11 @@ draco::Status DecodeAndUndoSwaps(const FormatFeatures &features, const Connectiv
       size_t size = 0;
       DRACO_RETURN_IF_ERROR(GetSection(in, "swap flags", &data, &size));
       RangeDecoder coder(data, size);
-      BitModel models[kSwapContexts];
+      PrepareSwapModels(features, &state);
+      BitModel *round_models = state.data();
       SwapRoundEdges(*mesh, geometry, &round_edges, &contexts);
       for (size_t k = 0; k < round_edges.size(); ++k) {
-        if (coder.DecodeBit(&models[contexts[k]])) edges.push_back(round_edges[k]);
+        if (coder.DecodeBit(&round_models[contexts[k]])) edges.push_back(round_edges[k]);
       }
       if (!coder.Finish()) return Error("swap flags: truncated or corrupt");
     } else if (mode == 0) {

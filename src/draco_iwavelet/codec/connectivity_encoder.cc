@@ -15,13 +15,16 @@ namespace {
 // 0.2 on: split flags (contexts: SplitFlagModels), then diagonal flags, one range-coded section.
 draco::Status EncodeCodesWithContexts(const FormatFeatures &features, const CornerTable &coarse,
                                       const std::vector<uint8_t> &codes, const std::vector<IntPosition> &values,
-                                      draco::EncoderBuffer *out) {
+                                      draco::EncoderBuffer *out, CodeModels *models) {
   std::vector<uint8_t> bytes;
   RangeEncoder coder(&bytes);
   std::vector<CornerIndex> edges;
   CanonicalEdgeCorners(coarse, features.split_boundary_edges, &edges);
-  SplitFlagModels splits(features, coarse, values, edges);
-  BitModel diagonal[kDiagonalClasses];
+  CodeModels fresh;
+  CodeModels &state = models != nullptr ? *models : fresh;
+  SplitFlagModels splits(features, coarse, values, edges, &state.split);
+  PrepareModels(features, kDiagonalClasses, &state.diagonal);
+  BitModel *diagonal = state.diagonal.data();
   SplitContext context(coarse);
   for (size_t k = 0; k < edges.size(); ++k) {
     const CornerIndex c = edges[k];
@@ -46,7 +49,7 @@ draco::Status EncodeCodesWithContexts(const FormatFeatures &features, const Corn
 
 draco::Status EncodeLevelCodes(const FormatFeatures &features, const CornerTable &coarse,
                                const std::vector<uint8_t> &codes, const std::vector<IntPosition> *coarse_values,
-                               draco::EncoderBuffer *out) {
+                               draco::EncoderBuffer *out, CodeModels *models) {
   if (codes.size() != coarse.num_faces()) return Error("one case code per coarse face expected");
   if (!features.split_boundary_edges) {
     for (uint32_t c = 0; c < coarse.num_corners(); ++c) {
@@ -61,7 +64,7 @@ draco::Status EncodeLevelCodes(const FormatFeatures &features, const CornerTable
     if (coarse_values == nullptr || coarse_values->size() < coarse.num_vertices()) {
       return Error("the connectivity contexts need the level's positions");
     }
-    return EncodeCodesWithContexts(features, coarse, codes, *coarse_values, out);
+    return EncodeCodesWithContexts(features, coarse, codes, *coarse_values, out, models);
   }
   draco::RAnsBitEncoder splits[kSplitContexts], diagonals;
   for (auto &coder : splits) coder.StartEncoding();
@@ -82,24 +85,29 @@ draco::Status EncodeLevelCodes(const FormatFeatures &features, const CornerTable
 
 draco::Status EncodeLevelConnectivity(const FormatFeatures &features, const CornerTable &coarse,
                                       const CornerTable &subdivided, const LevelConnectivity &level,
-                                      const ConnectivityPositions &geometry, draco::EncoderBuffer *out) {
-  DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, coarse, level.codes, geometry.coarse_values, out));
-  return EncodeLevelSwaps(features, subdivided, level.swap_rounds, geometry, out);
+                                      const ConnectivityPositions &geometry, draco::EncoderBuffer *out,
+                                      CodeModels *models, SwapModels *swap_models) {
+  DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, coarse, level.codes, geometry.coarse_values, out, models));
+  return EncodeLevelSwaps(features, subdivided, level.swap_rounds, geometry, out, swap_models);
 }
 
 draco::Status EncodeLevelSwaps(const FormatFeatures &features, const CornerTable &subdivided,
                                const std::vector<std::vector<std::array<VertexIndex, 2>>> &swap_rounds,
-                               const ConnectivityPositions &geometry, draco::EncoderBuffer *out) {
+                               const ConnectivityPositions &geometry, draco::EncoderBuffer *out, SwapModels *models) {
   CornerTable mesh = subdivided;
   std::vector<std::vector<CornerIndex>> corners(swap_rounds.size());
   for (size_t r = swap_rounds.size(); r-- > 0;)
     DRACO_RETURN_IF_ERROR(UndoSwapRound(swap_rounds[r], &mesh, &corners[r]));
-  return EncodeUndoneLevelSwaps(features, mesh, corners, geometry, out);
+  return EncodeUndoneLevelSwaps(features, mesh, corners, geometry, out, models);
 }
 
 draco::Status EncodeUndoneLevelSwaps(const FormatFeatures &features, const CornerTable &undone,
                                      const std::vector<std::vector<CornerIndex>> &swap_corners,
-                                     const ConnectivityPositions &geometry, draco::EncoderBuffer *out) {
+                                     const ConnectivityPositions &geometry, draco::EncoderBuffer *out,
+                                     SwapModels *models) {
+  SwapModels fresh;
+  SwapModels &state = models != nullptr ? *models : fresh;
+  SwapModels trial;  // a flag round's models, kept only when the round is coded as flags
   if (features.geometric_contexts &&
       (geometry.fine_values == nullptr || geometry.fine_values->size() < undone.num_vertices())) {
     return Error("the connectivity contexts need the level's positions");
@@ -151,10 +159,11 @@ draco::Status EncodeUndoneLevelSwaps(const FormatFeatures &features, const Corne
       if (features.geometric_contexts) {
         std::vector<uint8_t> bytes;
         RangeEncoder coder(&bytes);
-        BitModel models[kSwapContexts];
+        trial = state;
+        PrepareSwapModels(features, &trial);
         SwapRoundEdges(*mesh, geometry, &round_edges, &contexts);
         for (size_t k = 0; k < round_edges.size(); ++k) {
-          coder.EncodeBit(&models[contexts[k]], marked[round_edges[k].value()] != 0);
+          coder.EncodeBit(&trial[contexts[k]], marked[round_edges[k].value()] != 0);
         }
         coder.Finish();
         PutSection(bytes, &as_flags);
@@ -168,6 +177,7 @@ draco::Status EncodeUndoneLevelSwaps(const FormatFeatures &features, const Corne
     }
     const bool list = !flags_may_win || as_list.size() <= as_flags.size() + threshold;
     flag_rounds += list ? 0 : 1;
+    if (!list && features.geometric_contexts) state.swap(trial);
     out->Encode(static_cast<uint8_t>(list ? 1 : 0));
     const draco::EncoderBuffer &chosen = list ? as_list : as_flags;
     out->Encode(chosen.data(), chosen.size());

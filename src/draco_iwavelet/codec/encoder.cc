@@ -51,6 +51,7 @@ struct LevelRecord {
   std::once_flag prepared;
   draco::Status prepare_status;
   std::vector<uint8_t> codes;
+  CodeModels code_models;  // the split and diagonal models after these codes (carried to the next level)
 };
 
 // The chunks of every level coded with one predictor: chunks[j][i] is stage i's of record j (the
@@ -204,12 +205,16 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
   };
 
   // Record j's split and diagonal flags as coded without the update step, made once by whichever coding
-  // needs them first.
-  auto prepare = [&](size_t j) -> draco::Status {
+  // needs them first, after record j - 1's (whose models they start from: CodeModels).
+  std::function<draco::Status(size_t)> prepare = [&](size_t j) -> draco::Status {
     LevelRecord &r = records[j];
     std::call_once(r.prepared, [&] {
+      r.prepare_status = j > 0 ? prepare(j - 1) : draco::OkStatus();
+      if (!r.prepare_status.ok()) return;
+      if (j > 0) r.code_models = records[j - 1].code_models;
       draco::EncoderBuffer buffer;
-      r.prepare_status = EncodeLevelCodes(features, r.coarse, r.coarse_codes, &r.coarse_values, &buffer);
+      r.prepare_status =
+          EncodeLevelCodes(features, r.coarse, r.coarse_codes, &r.coarse_values, &buffer, &r.code_models);
       r.codes.assign(buffer.data(), buffer.data() + buffer.size());
     });
     return r.prepare_status;
@@ -295,9 +300,11 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
       if (!AddUpdate(update, &level_values)) return Error("a lifted value leaves the 32-bit range");
       lifted[j] = level_values;
     }
+    CodeModels code_models;  // carried from level to level (0.9 on)
     for (size_t j = 0; j < num_levels; ++j) {
       draco::EncoderBuffer codes;
-      DRACO_RETURN_IF_ERROR(EncodeLevelCodes(features, records[j].coarse, records[j].coarse_codes, &lifted[j], &codes));
+      DRACO_RETURN_IF_ERROR(
+          EncodeLevelCodes(features, records[j].coarse, records[j].coarse_codes, &lifted[j], &codes, &code_models));
       const std::vector<uint8_t> lifted_codes(codes.data(), codes.data() + codes.size());
       DRACO_RETURN_IF_ERROR(code_level(j, predictor, lifted[j], nullptr, &level_details[j], &lifted_codes, &stages,
                                        &predicted, &rounding, coded));

@@ -27,7 +27,7 @@ class ConnectivityStageDecoder final : public LevelStageDecoder {
     const CornerTable &coarse = *level->coarse;
     draco::DecoderBuffer in = DracoDecoderBuffer(chunk, size);
     ConnectivityPositions positions = {level->coarse_values, nullptr, coarse.num_vertices()};
-    DRACO_RETURN_IF_ERROR(DecodeCodes(features, coarse, positions, &in, &codes_));
+    DRACO_RETURN_IF_ERROR(DecodeCodes(features, coarse, positions, &in, &codes_, &code_models_));
     uint64_t fine_faces = 0;
     for (const uint8_t code : codes_) fine_faces += NumFineFaces(code);
     if (fine_faces > level->max_faces) {
@@ -51,7 +51,7 @@ class ConnectivityStageDecoder final : public LevelStageDecoder {
                    features.rounding_contexts ? level->rounding : nullptr);
       positions.fine_values = level->predicted;
     }
-    DRACO_RETURN_IF_ERROR(DecodeAndUndoSwaps(features, positions, &in, &sub.mesh));
+    DRACO_RETURN_IF_ERROR(DecodeAndUndoSwaps(features, positions, &in, &sub.mesh, &swap_models_));
     if (in.remaining_size() != 0) {
       return Error("the connectivity chunk has " + std::to_string(in.remaining_size()) + " bytes after its flags");
     }
@@ -60,6 +60,8 @@ class ConnectivityStageDecoder final : public LevelStageDecoder {
 
  private:
   std::vector<uint8_t> codes_;
+  CodeModels code_models_;  // carried from level to level (0.9 on)
+  SwapModels swap_models_;  // likewise
 };
 
 // The details of the new vertices, the update step undone on the coarse values, the new values made.

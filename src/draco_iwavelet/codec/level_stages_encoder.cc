@@ -20,7 +20,8 @@ class ConnectivityStageEncoder final : public LevelStageEncoder {
                  level->predicted, features.rounding_contexts ? level->rounding : nullptr);
     draco::EncoderBuffer swaps;
     const ConnectivityPositions positions = {level->coarse_values, level->predicted, coarse.num_vertices()};
-    DRACO_RETURN_IF_ERROR(EncodeUndoneLevelSwaps(features, *level->fine, *level->swap_corners, positions, &swaps));
+    DRACO_RETURN_IF_ERROR(
+        EncodeUndoneLevelSwaps(features, *level->fine, *level->swap_corners, positions, &swaps, &swap_models_));
     if (!level->split_codes) {
       return draco::Status(draco::Status::DRACO_ERROR, "the connectivity stage needs the level's split codes");
     }
@@ -29,6 +30,9 @@ class ConnectivityStageEncoder final : public LevelStageEncoder {
     chunk->insert(chunk->end(), swaps.data(), swaps.data() + swaps.size());
     return draco::OkStatus();
   }
+
+ private:
+  SwapModels swap_models_;  // carried from level to level (0.9 on)
 };
 
 // The details of the new vertices against the connectivity stage's prediction (without the update

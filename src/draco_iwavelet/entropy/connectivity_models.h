@@ -285,6 +285,12 @@ inline void EdgeClasses(const IntPosition &a, const IntPosition &b, const IntPos
   *angle_class = mode == AngleMode::kOff ? 0 : EdgeAngleClass(mode, a, b, x, y, l, n0, n1, n2, n3);
 }
 
+// A level's `count` models in *models: those the level before left where the format carries them over
+// (0.9 on: the split and diagonal flags' CodeModels), else fresh ones.
+inline void PrepareModels(const FormatFeatures &features, size_t count, std::vector<BitModel> *models) {
+  if (!features.carried_flag_models || models->size() != count) models->assign(count, BitModel());
+}
+
 // The model of the diagonal flag of a 3:1 face f whose edge e_k is unsplit (0.8 on; one model before):
 // which of the quad's two diagonals, v_k-w (flag 0) or v_{k+1}-u (flag 1) with w and u the midpoints of
 // the split edges e_{k+1} and e_{k+2} (hierarchy/subdivision_cases.h), is the shorter by the coarse
@@ -325,7 +331,7 @@ inline int DiagonalClass(const CornerTable &m, const std::vector<IntPosition> &v
 // -5.2 %, bunny_scan -3.3 %). From 0.9 on also x the angle class (AngleClass: corpus at qp 12,
 // connectivity -2.1 %, the whole -0.49 %; decoding about 3 % slower, the classes gathered in a pass before
 // the flags and their terms taken from the squared lengths the length class needs). Fresh models every
-// level.
+// level before 0.9; from 0.9 on they carry over from the level before (CodeModels).
 constexpr int kFanClasses = 4;
 class SplitFlagModels {
  public:
@@ -333,13 +339,15 @@ class SplitFlagModels {
   // depends on the coarse level alone (length, fan and angle classes) gathered for every edge first, in a
   // pass of its own: that arithmetic then stays off the flags' loop, whose contexts wait on the flags
   // decoded just before.
+  // The models are *models: the level before's where the format carries them over (0.9 on), else fresh.
   SplitFlagModels(const FormatFeatures &features, const CornerTable &coarse, const std::vector<IntPosition> &values,
-                  const std::vector<CornerIndex> &edges)
+                  const std::vector<CornerIndex> &edges, std::vector<BitModel> *models)
       : unsplit_(features.unsplit_contexts),
         shapes_(kLengthClasses * (features.fan_split_contexts ? kFanClasses : 1) *
                 (features.angle_contexts ? kAngleClasses : 1)),
-        models_(kSplitNeighbourContexts * (unsplit_ ? 2 : 1) * shapes_),
         shape_(edges.size()) {
+    PrepareModels(features, kSplitNeighbourContexts * (unsplit_ ? 2 : 1) * shapes_, models);
+    models_ = models->data();
     std::vector<uint32_t> faces;  // per coarse vertex, the faces about it
     const AngleMode angles = AngleModeOf(features.angle_contexts, values, coarse.num_vertices());
     if (features.fan_split_contexts) {
@@ -373,7 +381,7 @@ class SplitFlagModels {
  private:
   const bool unsplit_;
   const size_t shapes_;  // coarse classes per known-neighbour class (at most 48)
-  std::vector<BitModel> models_;
+  BitModel *models_;
   std::vector<uint8_t> shape_;  // per edge, its coarse class
 };
 
@@ -411,6 +419,12 @@ inline void SwapRoundEdges(const CornerTable &m, const ConnectivityPositions &g,
   const size_t count = corners->size();
   contexts->resize(count);
   for (size_t k = 0; k < count; ++k) (*contexts)[k] = static_cast<uint8_t>(SwapContext(m, g, (*corners)[k]));
+}
+
+// A flag round's models: those of the round before (of this level or the one before) where the format
+// carries them over (0.9 on), else fresh ones.
+inline void PrepareSwapModels(const FormatFeatures &features, SwapModels *models) {
+  if (!features.carried_flag_models || models->size() != kSwapContexts) models->assign(kSwapContexts, BitModel());
 }
 
 // Swap flags cost the decoder a pass over every interior edge, a list only its entries: the encoder
