@@ -915,6 +915,54 @@ TEST(CodecTest, SplitFlagsCountTheFansFromVersionThreeOn) {
   EXPECT_NE(bytes[0], bytes[1]);
 }
 
+TEST(CodecTest, FlagModelsCarryOverFromVersionNineOn) {
+  // The same level coded twice in a row, as two levels of a stream would be: from 0.9 on the second coding
+  // starts from the models the first left (CodeModels), so it is shorter here (the same statistics again)
+  // and decodes only with those models; before 0.9 both codings are the same bytes.
+  const IndexedMesh m = testdata::SubdivideUniformly(testdata::Icosahedron(), 3, true);
+  const CornerTable coarse = CornerTable::Create(static_cast<uint32_t>(m.positions.size()), m.faces).value();
+  const std::vector<uint8_t> codes = testdata::RandomSubdivisionCodes(coarse, 0.5, 0.5, 11);
+  std::vector<IntPosition> values;
+  for (const Position &p : m.positions) {
+    values.push_back({static_cast<int32_t>(1000 * (p[0] + 1)), static_cast<int32_t>(1000 * (p[1] + 1)),
+                      static_cast<int32_t>(1000 * (p[2] + 1))});
+  }
+  const ConnectivityPositions geometry = {&values, nullptr, coarse.num_vertices()};
+  const auto decode = [&](const FormatFeatures &features, const draco::EncoderBuffer &bytes, CodeModels *models,
+                          std::vector<uint8_t> *decoded) {
+    draco::DecoderBuffer in;
+    in.Init(bytes.data(), bytes.size(), draco::kDracoMeshBitstreamVersion);
+    return DecodeCodes(features, coarse, geometry, &in, decoded, models).ok();
+  };
+  for (const uint8_t minor : {8, 9}) {
+    SCOPED_TRACE(int{minor});
+    const FormatFeatures features = FeaturesOfVersion(0, minor).value();
+    EXPECT_EQ(features.carried_flag_models, minor >= 9);
+    CodeModels encoding;
+    draco::EncoderBuffer first, second;
+    ASSERT_TRUE(EncodeLevelCodes(features, coarse, codes, &values, &first, &encoding).ok());
+    ASSERT_TRUE(EncodeLevelCodes(features, coarse, codes, &values, &second, &encoding).ok());
+    CodeModels decoding;
+    std::vector<uint8_t> decoded;
+    ASSERT_TRUE(decode(features, first, &decoding, &decoded));
+    EXPECT_EQ(decoded, codes);
+    ASSERT_TRUE(decode(features, second, &decoding, &decoded));
+    EXPECT_EQ(decoded, codes);
+    const std::vector<uint8_t> a(first.data(), first.data() + first.size());
+    const std::vector<uint8_t> b(second.data(), second.data() + second.size());
+    if (minor < 9) {
+      EXPECT_EQ(a, b);
+      continue;
+    }
+    EXPECT_LT(b.size(), a.size());
+    // The second level with fresh models: refused (the section does not end where the flags do) or other
+    // codes.
+    std::vector<uint8_t> fresh_decoded;
+    const bool ok = decode(features, second, nullptr, &fresh_decoded);
+    EXPECT_TRUE(!ok || fresh_decoded != codes);
+  }
+}
+
 TEST(CodecTest, BoundarySplitsAreCodedFromVersionTwoOn) {
   // An open mesh whose hierarchy splits boundary edges: format 0.2 codes it, 0.1 refuses to.
   const IndexedMesh m = testdata::IcosphereWithHole(2);
