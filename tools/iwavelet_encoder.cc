@@ -80,9 +80,10 @@ void Usage(FILE *out) {
                "  --no-checksums  leave out the CRC-32 of the base and of each level (4 bytes each):\n"
                "             a damaged stream may then decode to another mesh\n"
                "  --format 0.4|0.5|0.6|0.7|0.8|0.9  the format written (default 0.9; 0.8 codes the\n"
-               "             split flags without the angle contexts, 0.7 also predicts every level's\n"
-               "             positions in one way and has fewer connectivity contexts, 0.6 also\n"
-               "             predicts tangents from their parents only, 0.5 and 0.4 carry no attributes,\n"
+               "             split flags without the angle classes and the flags with fresh models\n"
+               "             every level, 0.7 also predicts every level's positions in one way and\n"
+               "             has fewer connectivity contexts, 0.6 also predicts tangents from their\n"
+               "             parents only, 0.5 and 0.4 carry no attributes,\n"
                "             0.4 no checksums and no level frames, for decoders of those versions)\n"
                "  --json     print the statistics as one JSON object\n"
                "  -h         this help\n");

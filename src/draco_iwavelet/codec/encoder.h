@@ -83,8 +83,9 @@ struct EncoderOptions {
   // the same for any number.
   int threads = 2;
   HierarchyOptions hierarchy = CodecHierarchyOptions();
-  // The format written: 9 (the default, kVersionMinor), 8 (split flags without angle contexts), 7, 6
-  // (tangents without references), 5 (no attributes) or 4 (no level frames, no checksums, no attributes).
+  // The format written: 9 (the default, kVersionMinor), 8 (split flags without angle classes, fresh flag
+  // models every level), 7, 6 (tangents without references), 5 (no attributes) or 4 (no level frames, no
+  // checksums, no attributes).
   int format_minor = kVersionMinor;
   // Bits per attribute type besides POSITION (attributes/attribute_quantization.h: negative drops, 0
   // carries floats exactly); formats before 0.6 drop every attribute.
