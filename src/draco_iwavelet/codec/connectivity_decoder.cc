@@ -27,14 +27,14 @@ draco::Status DecodeCodes(const FormatFeatures &features, const CornerTable &coa
     CanonicalEdgeCorners(coarse, features.split_boundary_edges, &edges);
     CodeModels fresh;
     CodeModels &state = models != nullptr ? *models : fresh;
-    SplitFlagModels splits(features, coarse, *geometry.coarse_values, edges, &state.split);
+    SplitFlagModels splits(features, coarse, *geometry.coarse_values, &state.split);
     PrepareModels(features, kDiagonalClasses, &state.diagonal);
     BitModel *diagonal = state.diagonal.data();
     for (size_t k = 0; k < edges.size(); ++k) {
       const CornerIndex c = edges[k];
       const uint32_t f = c.value() / 3;
       const int i = EdgeOppositeCorner(c);
-      context.Record(f, i, c, coder.DecodeBit(splits.For(context, f, i, c, k)) != 0);
+      context.Record(f, i, c, coder.DecodeBit(splits.For(context, f, i, c)) != 0);
     }
     const std::vector<IntPosition> &values = *geometry.coarse_values;
     for (uint32_t f = 0; f < coarse.num_faces(); ++f) {

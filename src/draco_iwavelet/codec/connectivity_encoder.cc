@@ -22,7 +22,7 @@ draco::Status EncodeCodesWithContexts(const FormatFeatures &features, const Corn
   CanonicalEdgeCorners(coarse, features.split_boundary_edges, &edges);
   CodeModels fresh;
   CodeModels &state = models != nullptr ? *models : fresh;
-  SplitFlagModels splits(features, coarse, values, edges, &state.split);
+  SplitFlagModels splits(features, coarse, values, &state.split);
   PrepareModels(features, kDiagonalClasses, &state.diagonal);
   BitModel *diagonal = state.diagonal.data();
   SplitContext context(coarse);
@@ -31,7 +31,7 @@ draco::Status EncodeCodesWithContexts(const FormatFeatures &features, const Corn
     const uint32_t f = c.value() / 3;
     const int i = EdgeOppositeCorner(c);
     const bool split = (SplitMask(codes[f]) >> i & 1u) != 0;
-    coder.EncodeBit(splits.For(context, f, i, c, k), split);
+    coder.EncodeBit(splits.For(context, f, i, c), split);
     context.Record(f, i, c, split);
   }
   for (uint32_t f = 0; f < codes.size(); ++f) {

@@ -329,60 +329,60 @@ inline int DiagonalClass(const CornerTable &m, const std::vector<IntPosition> &v
 // faces is known unsplit (0 or 1: of the edges coded so far; on 2:1 levels a split edge's faces rarely
 // have another split; corpus at qp 12, measured beside the angle contexts: connectivity -0.9 %, beast
 // -5.2 %, bunny_scan -3.3 %). From 0.9 on also x the angle class (AngleClass: corpus at qp 12,
-// connectivity -2.1 %, the whole -0.49 %; decoding about 3 % slower, the classes gathered in a pass before
-// the flags and their terms taken from the squared lengths the length class needs). Fresh models every
+// connectivity -2.1 %, the whole -0.49 %; their terms are taken from the squared lengths the length class
+// needs). Fresh models every
 // level before 0.9; from 0.9 on they carry over from the level before (CodeModels).
 constexpr int kFanClasses = 4;
 class SplitFlagModels {
  public:
-  // The models of the flags of `edges` (CanonicalEdgeCorners of coarse), the part of each context that
-  // depends on the coarse level alone (length, fan and angle classes) gathered for every edge first, in a
-  // pass of its own: that arithmetic then stays off the flags' loop, whose contexts wait on the flags
-  // decoded just before.
   // The models are *models: the level before's where the format carries them over (0.9 on), else fresh.
+  // Each context is made as its flag is coded (a pass of their coarse classes before the flags was slower:
+  // bunny_closed's decode +13 %, dragon_vrip's +10 %, the classes one more pass over memory).
   SplitFlagModels(const FormatFeatures &features, const CornerTable &coarse, const std::vector<IntPosition> &values,
-                  const std::vector<CornerIndex> &edges, std::vector<BitModel> *models)
-      : unsplit_(features.unsplit_contexts),
-        shapes_(kLengthClasses * (features.fan_split_contexts ? kFanClasses : 1) *
-                (features.angle_contexts ? kAngleClasses : 1)),
-        shape_(edges.size()) {
+                  std::vector<BitModel> *models)
+      : coarse_(coarse),
+        values_(values),
+        fans_(features.fan_split_contexts),
+        unsplit_(features.unsplit_contexts),
+        angle_contexts_(features.angle_contexts),
+        angles_(AngleModeOf(features.angle_contexts, values, coarse.num_vertices())),
+        shapes_(kLengthClasses * (fans_ ? kFanClasses : 1) * (angle_contexts_ ? kAngleClasses : 1)) {
     PrepareModels(features, kSplitNeighbourContexts * (unsplit_ ? 2 : 1) * shapes_, models);
     models_ = models->data();
-    std::vector<uint32_t> faces;  // per coarse vertex, the faces about it
-    const AngleMode angles = AngleModeOf(features.angle_contexts, values, coarse.num_vertices());
-    if (features.fan_split_contexts) {
-      faces.assign(coarse.num_vertices(), 0);
-      for (uint32_t c = 0; c < coarse.num_corners(); ++c) ++faces[coarse.Vertex(CornerIndex(c)).value()];
-    }
-    for (size_t k = 0; k < edges.size(); ++k) {
-      const CornerIndex c = edges[k], o = coarse.Opposite(c);
-      const VertexIndex va = coarse.Vertex(Next(c)), vb = coarse.Vertex(Previous(c));
-      const IntPosition &a = values[va.value()], &b = values[vb.value()], &x = values[coarse.Vertex(c).value()];
-      const IntPosition *y = o != kInvalidCornerIndex ? &values[coarse.Vertex(o).value()] : nullptr;
-      int shape, angle;
-      EdgeClasses(a, b, x, y, angles, &shape, &angle);
-      if (features.fan_split_contexts) {
-        const uint64_t n = uint64_t{faces[va.value()]} + faces[vb.value()];
-        shape = shape * kFanClasses + (n > 9 ? 1 : 0) + (n > 11 ? 1 : 0) + (n > 13 ? 1 : 0);
-      }
-      if (features.angle_contexts) shape = shape * kAngleClasses + angle;
-      shape_[k] = static_cast<uint8_t>(shape);
-    }
+    if (!fans_) return;
+    faces_.assign(coarse.num_vertices(), 0);
+    for (uint32_t c = 0; c < coarse.num_corners(); ++c) ++faces_[coarse.Vertex(CornerIndex(c)).value()];
   }
-  // The model of the split flag of edges[k], edge i of face f (opposite corner c). (The models are fresh
-  // every level, so how contexts map to them is free: the coarse part varies fastest.)
-  BitModel *For(const SplitContext &context, uint32_t f, int i, CornerIndex c, size_t k) {
+  // The model of the split flag of edge i of face f (opposite corner c). (How contexts map to models is the
+  // coder's own: only the partition is the format. The coarse classes vary fastest.)
+  BitModel *For(const SplitContext &context, uint32_t f, int i, CornerIndex c) {
     int split = 0, unsplit = 0;
     context.Neighbours(f, i, c, &split, &unsplit);
     const int known = unsplit_ ? 2 * split + (unsplit != 0 ? 1 : 0) : split;
-    return &models_[static_cast<size_t>(known) * shapes_ + shape_[k]];
+    const CornerIndex o = coarse_.Opposite(c);
+    const VertexIndex va = coarse_.Vertex(Next(c)), vb = coarse_.Vertex(Previous(c));
+    const IntPosition &a = values_[va.value()], &b = values_[vb.value()], &x = values_[coarse_.Vertex(c).value()];
+    const IntPosition *y = o != kInvalidCornerIndex ? &values_[coarse_.Vertex(o).value()] : nullptr;
+    int shape, angle;
+    EdgeClasses(a, b, x, y, angles_, &shape, &angle);
+    if (fans_) {
+      const uint64_t n = uint64_t{faces_[va.value()]} + faces_[vb.value()];
+      shape = shape * kFanClasses + (n > 9 ? 1 : 0) + (n > 11 ? 1 : 0) + (n > 13 ? 1 : 0);
+    }
+    if (angle_contexts_) shape = shape * kAngleClasses + angle;
+    return &models_[static_cast<size_t>(known) * shapes_ + static_cast<size_t>(shape)];
   }
 
  private:
+  const CornerTable &coarse_;
+  const std::vector<IntPosition> &values_;
+  const bool fans_;
   const bool unsplit_;
+  const bool angle_contexts_;
+  const AngleMode angles_;
   const size_t shapes_;  // coarse classes per known-neighbour class (at most 48)
   BitModel *models_;
-  std::vector<uint8_t> shape_;  // per edge, its coarse class
+  std::vector<uint32_t> faces_;  // per coarse vertex, the faces about it
 };
 
 // The context of the swap flag of the interior edge opposite corner c (a swap undone turns edge a-b into
