@@ -23,19 +23,14 @@ draco::Status DecodeCodes(const FormatFeatures &features, const CornerTable &coa
     size_t size = 0;
     DRACO_RETURN_IF_ERROR(GetSection(in, "split flags", &data, &size));
     RangeDecoder coder(data, size);
-    std::vector<CornerIndex> edges;
-    CanonicalEdgeCorners(coarse, features.split_boundary_edges, &edges);
     CodeModels fresh;
     CodeModels &state = models != nullptr ? *models : fresh;
     SplitFlagModels splits(features, coarse, *geometry.coarse_values, &state.split);
     PrepareModels(features, kDiagonalClasses, &state.diagonal);
     BitModel *diagonal = state.diagonal.data();
-    for (size_t k = 0; k < edges.size(); ++k) {
-      const CornerIndex c = edges[k];
-      const uint32_t f = c.value() / 3;
-      const int i = EdgeOppositeCorner(c);
+    ForEachSplitFlagEdge(features, coarse, [&](uint32_t f, int i, CornerIndex c) {
       context.Record(f, i, c, coder.DecodeBit(splits.For(context, f, i, c)) != 0);
-    }
+    });
     const std::vector<IntPosition> &values = *geometry.coarse_values;
     for (uint32_t f = 0; f < coarse.num_faces(); ++f) {
       const uint8_t mask = context.SplitEdges(f);
@@ -95,7 +90,7 @@ draco::Status DecodeAndUndoSwaps(const FormatFeatures &features, const Connectiv
       size_t size = 0;
       DRACO_RETURN_IF_ERROR(GetSection(in, "swap flags", &data, &size));
       RangeDecoder coder(data, size);
-      PrepareSwapModels(features, &state);
+      PrepareModels(features, kSwapContexts, &state);
       BitModel *round_models = state.data();
       SwapRoundEdges(*mesh, geometry, &round_edges, &contexts);
       for (size_t k = 0; k < round_edges.size(); ++k) {

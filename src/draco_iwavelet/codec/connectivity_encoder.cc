@@ -18,22 +18,17 @@ draco::Status EncodeCodesWithContexts(const FormatFeatures &features, const Corn
                                       draco::EncoderBuffer *out, CodeModels *models) {
   std::vector<uint8_t> bytes;
   RangeEncoder coder(&bytes);
-  std::vector<CornerIndex> edges;
-  CanonicalEdgeCorners(coarse, features.split_boundary_edges, &edges);
   CodeModels fresh;
   CodeModels &state = models != nullptr ? *models : fresh;
   SplitFlagModels splits(features, coarse, values, &state.split);
   PrepareModels(features, kDiagonalClasses, &state.diagonal);
   BitModel *diagonal = state.diagonal.data();
   SplitContext context(coarse);
-  for (size_t k = 0; k < edges.size(); ++k) {
-    const CornerIndex c = edges[k];
-    const uint32_t f = c.value() / 3;
-    const int i = EdgeOppositeCorner(c);
+  ForEachSplitFlagEdge(features, coarse, [&](uint32_t f, int i, CornerIndex c) {
     const bool split = (SplitMask(codes[f]) >> i & 1u) != 0;
     coder.EncodeBit(splits.For(context, f, i, c), split);
     context.Record(f, i, c, split);
-  }
+  });
   for (uint32_t f = 0; f < codes.size(); ++f) {
     if (NumFineFaces(codes[f]) != 3) continue;
     const int k = (codes[f] - 4) / 2;  // the unsplit edge
@@ -160,7 +155,7 @@ draco::Status EncodeUndoneLevelSwaps(const FormatFeatures &features, const Corne
         std::vector<uint8_t> bytes;
         RangeEncoder coder(&bytes);
         trial = state;
-        PrepareSwapModels(features, &trial);
+        PrepareModels(features, kSwapContexts, &trial);
         SwapRoundEdges(*mesh, geometry, &round_edges, &contexts);
         for (size_t k = 0; k < round_edges.size(); ++k) {
           coder.EncodeBit(&trial[contexts[k]], marked[round_edges[k].value()] != 0);

@@ -190,11 +190,6 @@ inline AngleTerms AngleTermsOf(const int64_t u[3], const int64_t w[3]) {
   const int64_t uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2], ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
   return {u[0] * w[0] + u[1] * w[1] + u[2] * w[2], static_cast<uint64_t>(uu) * static_cast<uint64_t>(ww)};
 }
-// x / 2^s toward zero without a branch (the signs are unpredictable).
-inline int64_t ShiftTowardZeroBranchless(int64_t x, int s) {
-  const uint64_t m = 0 - (static_cast<uint64_t>(x) >> 63), magnitude = (static_cast<uint64_t>(x) ^ m) - m;
-  return static_cast<int64_t>(((magnitude >> s) ^ m) - m);
-}
 
 // The angle class of an edge (0.9 on) from the angles p and q opposite it in its two faces (q = 0 degrees,
 // D = N = 1, for a boundary edge): 2 when p + q >= 180 degrees (the edge is not locally Delaunay; also
@@ -218,33 +213,24 @@ inline int AngleClassOf(const AngleTerms &p, const AngleTerms &q) {
   const int acute = (p.dot > 0) & (dp2 > (p.norms >> 2)) & (q.dot > 0) & (dq2 > (q.norms >> 2));
   return straight ? 2 : 1 - acute;
 }
-// The same of the edge from a to b with x and (when interior) y opposite it, from the vectors
-// v[0] = a - x, v[1] = b - x, v[2] = b - y, v[3] = a - y (y = x on a boundary), which the caller may share
-// with the edge's squared lengths.
-inline int AngleClassOfVectors(int64_t v[4][3], bool interior) {
+// The same of the edge from a to b with x and (when interior) y opposite it: the terms of the vectors
+// a - x, b - x (and b - y, a - y), all four shifted alike as AngleTerms says.
+inline int AngleClass(const IntPosition &a, const IntPosition &b, const IntPosition &x, const IntPosition *y) {
+  const IntPosition &z = y != nullptr ? *y : x;
+  int64_t v[4][3];
   uint64_t big = 0;
-  for (int k = 0; k < 4; ++k) big |= Abs64(v[k][0]) | Abs64(v[k][1]) | Abs64(v[k][2]);
-  const int bits = draco_iwavelet::BitLength(big);
-  if (bits > 15) {
-    for (int k = 0; k < 4; ++k) {
-      for (int i = 0; i < 3; ++i) v[k][i] = ShiftTowardZeroBranchless(v[k][i], bits - 15);
-    }
-  }
-  return AngleClassOf(AngleTermsOf(v[0], v[1]), interior ? AngleTermsOf(v[2], v[3]) : AngleTerms{1, 1});
-}
-inline void EdgeVectors(const IntPosition &a, const IntPosition &b, const IntPosition &x, const IntPosition &y,
-                        int64_t v[4][3]) {
   for (int i = 0; i < 3; ++i) {
     v[0][i] = int64_t{a[i]} - x[i];
     v[1][i] = int64_t{b[i]} - x[i];
-    v[2][i] = int64_t{b[i]} - y[i];
-    v[3][i] = int64_t{a[i]} - y[i];
+    v[2][i] = int64_t{b[i]} - z[i];
+    v[3][i] = int64_t{a[i]} - z[i];
+    big |= Abs64(v[0][i]) | Abs64(v[1][i]) | Abs64(v[2][i]) | Abs64(v[3][i]);
   }
-}
-inline int AngleClass(const IntPosition &a, const IntPosition &b, const IntPosition &x, const IntPosition *y) {
-  int64_t v[4][3];
-  EdgeVectors(a, b, x, y != nullptr ? *y : x, v);
-  return AngleClassOfVectors(v, y != nullptr);
+  const int s = std::max(0, draco_iwavelet::BitLength(big) - 15);
+  for (int k = 0; k < 4; ++k) {
+    for (int i = 0; i < 3; ++i) v[k][i] = ShiftTowardZero(v[k][i], s);
+  }
+  return AngleClassOf(AngleTermsOf(v[0], v[1]), y != nullptr ? AngleTermsOf(v[2], v[3]) : AngleTerms{1, 1});
 }
 
 // How a level's angle classes are computed: not at all (before 0.9); from the squared lengths of the
@@ -285,8 +271,8 @@ inline void EdgeClasses(const IntPosition &a, const IntPosition &b, const IntPos
   *angle_class = mode == AngleMode::kOff ? 0 : EdgeAngleClass(mode, a, b, x, y, l, n0, n1, n2, n3);
 }
 
-// A level's `count` models in *models: those the level before left where the format carries them over
-// (0.9 on: the split and diagonal flags' CodeModels), else fresh ones.
+// A level's (or a swap round's) `count` models in *models: those the level (round) before left where the
+// format carries them over (0.9 on: CodeModels, SwapModels), else fresh ones.
 inline void PrepareModels(const FormatFeatures &features, size_t count, std::vector<BitModel> *models) {
   if (!features.carried_flag_models || models->size() != count) models->assign(count, BitModel());
 }
@@ -330,8 +316,8 @@ inline int DiagonalClass(const CornerTable &m, const std::vector<IntPosition> &v
 // have another split; corpus at qp 12, measured beside the angle contexts: connectivity -0.9 %, beast
 // -5.2 %, bunny_scan -3.3 %). From 0.9 on also x the angle class (AngleClass: corpus at qp 12,
 // connectivity -2.1 %, the whole -0.49 %; their terms are taken from the squared lengths the length class
-// needs). Fresh models every
-// level before 0.9; from 0.9 on they carry over from the level before (CodeModels).
+// needs). Fresh models every level before 0.9; from 0.9 on they carry over from the level before
+// (CodeModels).
 constexpr int kFanClasses = 4;
 class SplitFlagModels {
  public:
@@ -419,12 +405,6 @@ inline void SwapRoundEdges(const CornerTable &m, const ConnectivityPositions &g,
   const size_t count = corners->size();
   contexts->resize(count);
   for (size_t k = 0; k < count; ++k) (*contexts)[k] = static_cast<uint8_t>(SwapContext(m, g, (*corners)[k]));
-}
-
-// A flag round's models: those of the round before (of this level or the one before) where the format
-// carries them over (0.9 on), else fresh ones.
-inline void PrepareSwapModels(const FormatFeatures &features, SwapModels *models) {
-  if (!features.carried_flag_models || models->size() != kSwapContexts) models->assign(kSwapContexts, BitModel());
 }
 
 // Swap flags cost the decoder a pass over every interior edge, a list only its entries: the encoder

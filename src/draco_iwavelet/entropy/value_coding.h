@@ -33,9 +33,11 @@ inline uint64_t Abs64(int64_t x) {
 }
 
 // x / 2^s rounded toward zero (sign and magnitude), the same on every platform: how the coders reduce
-// differences before they multiply them.
+// differences before they multiply them. Without a branch (the signs are unpredictable): the magnitude
+// shifted, then negated back in unsigned arithmetic where x < 0.
 inline int64_t ShiftTowardZero(int64_t x, int s) {
-  return x < 0 ? -static_cast<int64_t>(Abs64(x) >> s) : static_cast<int64_t>(static_cast<uint64_t>(x) >> s);
+  const uint64_t negative = 0 - (static_cast<uint64_t>(x) >> 63);
+  return static_cast<int64_t>(((Abs64(x) >> s) ^ negative) - negative);
 }
 
 // The models one value is coded with.
