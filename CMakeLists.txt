@@ -42,6 +42,7 @@ add_library(iwavelet_decoding
   src/draco_iwavelet/wavelet/quantization.cc
   src/draco_iwavelet/wavelet/lifting.cc
   src/draco_iwavelet/codec/connectivity_decoder.cc
+  src/draco_iwavelet/codec/reversed_faces.cc
   src/draco_iwavelet/entropy/geometry_coder.cc
   src/draco_iwavelet/codec/level_stages_decoder.cc
   src/draco_iwavelet/codec/decoder.cc
@@ -51,6 +52,7 @@ add_library(iwavelet_decoding
 add_library(iwavelet
   src/draco_iwavelet/mesh/corner_matching.cc
   src/draco_iwavelet/mesh/draco_cleanup.cc
+  src/draco_iwavelet/mesh/face_orientation.cc
   src/draco_iwavelet/mesh/input_check.cc
   src/draco_iwavelet/hierarchy/level_parts.cc
   src/draco_iwavelet/hierarchy/inverse_subdivision.cc
@@ -151,6 +153,7 @@ if(IWAVELET_BUILD_TESTS)
   add_executable(iwavelet_tests
     src/draco_iwavelet/mesh/corner_table_test.cc
     src/draco_iwavelet/mesh/draco_conversion_test.cc
+    src/draco_iwavelet/mesh/face_orientation_test.cc
     src/draco_iwavelet/mesh/input_check_test.cc
     src/draco_iwavelet/hierarchy/edge_set_test.cc
     src/draco_iwavelet/hierarchy/subdivision_cases_test.cc

@@ -582,7 +582,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   FUZZ_CHECK_MSG(
       ours.faces.size() == theirs.faces.size(),
       std::to_string(ours.faces.size()) + " faces decoded, Draco's round trip " + std::to_string(theirs.faces.size()));
-  FUZZ_CHECK_MSG(ours.positions.size() == theirs.positions.size() || (with_attributes && !attribute_reference),
+  // Fewer vertices where faces were turned round (Draco splits where orientations disagree).
+  FUZZ_CHECK_MSG(ours.positions.size() == theirs.positions.size() || (with_attributes && !attribute_reference) ||
+                     (stats.reversed_faces > 0 && ours.positions.size() < theirs.positions.size()),
                  std::to_string(ours.positions.size()) + " vertices decoded, Draco's round trip " +
                      std::to_string(theirs.positions.size()));
   FUZZ_CHECK_MSG(draco_iwavelet::CanonicalTriangles(ours) == draco_iwavelet::CanonicalTriangles(theirs),

@@ -58,6 +58,7 @@ int PrintInfo(const std::string &input, const std::vector<uint8_t> &bytes) {
   out["predictor"] = info.predictor;
   out["lifting"] = info.lifting;
   out["checksums"] = info.checksums;
+  out["reversed_faces"] = info.reversed_faces;
   out["vertices"] = info.num_vertices;
   out["faces"] = info.num_faces;
   out["levels"] = info.num_levels;

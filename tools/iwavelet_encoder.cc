@@ -219,11 +219,10 @@ int main(int argc, char **argv) {
                     {"connectivity", stats.connectivity_bytes},
                     {"geometry", stats.geometry_bytes}};
     out["bits_per_vertex"] = 8.0 * stats.total_bytes / stats.vertices;
-    out["cleanup"] = {{"input_faces", stats.input_faces},
-                      {"input_positions", stats.input_positions},
-                      {"dropped_faces", stats.dropped_faces},
-                      {"unreferenced_positions", stats.unreferenced_positions},
-                      {"split_vertices", stats.split_vertices}};
+    out["cleanup"] = {
+        {"input_faces", stats.input_faces},       {"input_positions", stats.input_positions},
+        {"dropped_faces", stats.dropped_faces},   {"unreferenced_positions", stats.unreferenced_positions},
+        {"split_vertices", stats.split_vertices}, {"reversed_faces", stats.reversed_faces}};
     out["level_end_bytes"] = stats.level_end_bytes;
     nlohmann::json attributes = nlohmann::json::array(), dropped = nlohmann::json::array();
     for (size_t a = 0; a < stats.attribute_types.size(); ++a) {
@@ -262,6 +261,10 @@ int main(int argc, char **argv) {
           "As Draco's edgebreaker does: dropped %u faces with a repeated vertex and %u unused positions, "
           "split %u vertices at non-manifold edges or vertices\n",
           c.dropped_faces, c.unreferenced_positions, c.split_vertices);
+    }
+    if (c.reversed_faces > 0) {
+      std::printf("Turned %u faces round to agree with their neighbours (the decoder turns them back)\n",
+                  c.reversed_faces);
     }
   }
   return 0;

@@ -84,8 +84,9 @@ struct EncodeStats {
   uint32_t input_faces = 0, input_positions = 0;  // of the mesh given (position values, not points)
   uint32_t vertices = 0, faces = 0;               // as coded (after Draco's clean-up)
   // What the clean-up changed: faces with a repeated vertex dropped, unused positions dropped,
-  // vertices split at non-manifold places (docs/input.md).
-  uint32_t dropped_faces = 0, unreferenced_positions = 0, split_vertices = 0;
+  // vertices split at non-manifold places, and (format 0.9 on) faces turned round to agree with their
+  // neighbours, which the decoder turns back (docs/input.md).
+  uint32_t dropped_faces = 0, unreferenced_positions = 0, split_vertices = 0, reversed_faces = 0;
   uint32_t levels = 0, base_vertices = 0, base_faces = 0;
   int base_compression_level = 0;  // Draco's level for the base
   size_t header_bytes = 0, base_bytes = 0, connectivity_bytes = 0, geometry_bytes = 0, total_bytes = 0;
@@ -236,6 +237,9 @@ struct StreamInfo {
   float range = 0;
   const char *predictor = "";  // "midpoint" or "butterfly"
   bool lifting = false, checksums = false;
+  // Faces of the finest level the encoder turned round to orient the input, turned back by the decoder
+  // (0.9 on; the clean-up, docs/input.md): the finest level then has fewer vertices than Draco's decode.
+  bool reversed_faces = false;
   uint64_t num_vertices = 0, num_faces = 0, num_levels = 0;  // of the finest level
   std::vector<StreamAttribute> attributes;
   size_t header_bytes = 0;

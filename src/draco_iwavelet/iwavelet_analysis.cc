@@ -53,7 +53,10 @@ draco::StatusOr<HierarchyReport> AnalyzeHierarchy(const draco::Mesh &input, cons
   if (o.part_faces >= 0) options.level.part_faces = static_cast<uint32_t>(o.part_faces);
 
   // What the codec codes: Draco's edgebreaker clean-up of the input (mesh/draco_cleanup.h).
-  DRACO_ASSIGN_OR_RETURN(const IndexedMesh mesh, CleanUpAsDraco(input, nullptr));
+  CleanupOptions cleanup;
+  cleanup.orient_faces = true;  // as the encoder of the current format
+  DRACO_ASSIGN_OR_RETURN(const CleanedMesh cleaned, CleanUpAsDraco(input, cleanup, nullptr));
+  const IndexedMesh &mesh = cleaned.mesh;
   std::vector<IntPosition> guide;
   if (o.quantization_bits > 0) {
     DRACO_ASSIGN_OR_RETURN(const QuantizationParams params, ComputeQuantization(input, o.quantization_bits));

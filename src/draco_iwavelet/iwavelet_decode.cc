@@ -215,6 +215,7 @@ draco::StatusOr<StreamInfo> Inspect(const uint8_t *data, size_t size, StreamErro
   info.predictor = h.predictor == 0 ? "midpoint" : "butterfly";
   info.lifting = h.lifting;
   info.checksums = h.checksums();
+  info.reversed_faces = h.reversed_faces();
   info.num_vertices = h.num_vertices;
   info.num_faces = h.num_faces;
   info.num_levels = h.num_levels;

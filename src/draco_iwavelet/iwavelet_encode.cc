@@ -120,6 +120,7 @@ draco::Status Encoder::EncodeMeshToBuffer(const draco::Mesh &mesh, draco::Encode
   stats.dropped_faces = codec_stats.cleanup.dropped_faces;
   stats.unreferenced_positions = codec_stats.cleanup.unreferenced_values;
   stats.split_vertices = codec_stats.cleanup.split_vertices;
+  stats.reversed_faces = codec_stats.cleanup.reversed_faces;
   stats.levels = codec_stats.levels;
   stats.base_vertices = codec_stats.base_vertices;
   stats.base_faces = codec_stats.base_faces;

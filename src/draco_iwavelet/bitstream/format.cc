@@ -26,6 +26,7 @@ draco::StatusOr<FormatFeatures> FeaturesOfVersion(uint8_t major, uint8_t minor) 
   features.unsplit_contexts = minor >= 8;
   features.angle_contexts = minor >= 9;
   features.carried_flag_models = minor >= 9;
+  features.reversed_faces = minor >= 9;
   return features;
 }
 

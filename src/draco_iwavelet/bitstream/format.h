@@ -84,6 +84,10 @@ struct FormatFeatures {
   // flags' also from one flag round to the next (CodeModels); before, every level and round starts with
   // fresh ones.
   bool carried_flag_models = true;
+  // 0.9 on: the header's flag bit 1, faces of the finest level turned round: the encoder orients the
+  // input's faces consistently (mesh/face_orientation.h) and the stream records which it turned, in one
+  // more chunk of the finest level (codec/reversed_faces.h), so that the decoder turns them back.
+  bool reversed_faces = true;
 };
 
 // The features of version major.minor; an error naming the version for one this decoder does not read.

@@ -177,7 +177,7 @@ draco::Status ReadHeader(ByteReader *in, StreamHeader *header, StreamError *erro
   h.weighted_update = lifting == 2;
   if (h.features.level_frames) {
     if (!in->GetU8(&h.flags)) return truncated();
-    if ((h.flags & ~kKnownFlags) != 0) {
+    if ((h.flags & ~KnownFlags(h.features)) != 0) {
       return Failure(StreamError::kUnsupportedVersion, "unknown header flags " + std::to_string(h.flags), error);
     }
   }

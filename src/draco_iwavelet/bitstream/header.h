@@ -14,9 +14,13 @@
 
 namespace draco_iwavelet {
 
-// Header flag bits (0.5 on); a reader refuses a stream with any other bit set.
+// Header flag bits (0.5 on); a reader refuses a stream with any other bit set. Bit 1 (0.9 on): the
+// finest level has faces turned round, and one more chunk saying which (FormatFeatures::reversed_faces).
 constexpr uint8_t kFlagChecksums = 1;
-constexpr uint8_t kKnownFlags = kFlagChecksums;
+constexpr uint8_t kFlagReversedFaces = 2;
+inline uint8_t KnownFlags(const FormatFeatures &features) {
+  return kFlagChecksums | (features.reversed_faces ? kFlagReversedFaces : 0);
+}
 
 // How an attribute's values are coded (0.6 on): as integers, one per coded component.
 enum class AttributeTransform : uint8_t {
@@ -51,7 +55,7 @@ struct StreamHeader {
   uint8_t predictor = 0;           // 0: midpoint, 1: butterfly (wavelet/lifting.h's Predictor)
   bool lifting = false;            // with the update step of eq. 19-20
   bool weighted_update = false;    // 0.7 on, with lifting: its weights from the faces (K(tau) of eq. 9)
-  uint8_t flags = 0;               // 0.5 on: kFlagChecksums; 0 before
+  uint8_t flags = 0;               // 0.5 on: kFlagChecksums, 0.9 on also kFlagReversedFaces; 0 before
   // Draco's quantization of the positions: origin (minimum per axis) and range.
   std::array<float, 3> origin = {0, 0, 0};
   float range = 0;
@@ -62,6 +66,7 @@ struct StreamHeader {
   FormatFeatures features;
 
   bool checksums() const { return (flags & kFlagChecksums) != 0; }
+  bool reversed_faces() const { return (flags & kFlagReversedFaces) != 0; }
 };
 
 // The data types whose values a stream can carry (8 to 32-bit integers, bool, 32-bit float).

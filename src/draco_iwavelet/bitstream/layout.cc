@@ -60,22 +60,26 @@ draco::Status ReadLayout(const uint8_t *data, size_t size, StreamLayout *layout,
   const auto base_end_after = [&](size_t chunk_end) {
     return chunk_end == 0 ? 0 : (chunk_end > SIZE_MAX - checksum_bytes ? SIZE_MAX : chunk_end + checksum_bytes);
   };
-  const bool more = low || !h.attributes.empty();  // chunks after the Draco stream
-  layout->next_part_end = more ? 0 : base_end_after(ChunkEnd(data, in));
-  if (in.MalformedVarint()) return Malformed("base mesh", error);
-  if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
-  base.mesh = SpanOf(data, chunk, chunk_size);
-  if (low) {
-    layout->next_part_end = h.attributes.empty() ? base_end_after(ChunkEnd(data, in)) : 0;
-    if (in.MalformedVarint()) return Malformed("base low bits", error);
+  // The base's chunks: the Draco stream, then those the header says are there; the last one's size field
+  // tells where the base ends.
+  const bool base_reversed = h.reversed_faces() && h.num_levels == 0;
+  struct BasePart {
+    bool present;
+    ChunkSpan *span;
+    const char *name;
+  };
+  const BasePart parts[] = {{true, &base.mesh, "base mesh"},
+                            {low, &base.low_bits, "base low bits"},
+                            {!h.attributes.empty(), &base.attributes, "base attributes"},
+                            {base_reversed, &base.reversed_faces, "base reversed faces"}};
+  int last_part = 0;
+  for (int i = 0; i < 4; ++i) last_part = parts[i].present ? i : last_part;
+  for (int i = 0; i <= last_part; ++i) {
+    if (!parts[i].present) continue;
+    layout->next_part_end = i == last_part ? base_end_after(ChunkEnd(data, in)) : 0;
+    if (in.MalformedVarint()) return Malformed(parts[i].name, error);
     if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
-    base.low_bits = SpanOf(data, chunk, chunk_size);
-  }
-  if (!h.attributes.empty()) {
-    layout->next_part_end = base_end_after(ChunkEnd(data, in));
-    if (in.MalformedVarint()) return Malformed("base attributes", error);
-    if (!in.GetChunk(&chunk, &chunk_size)) return draco::OkStatus();
-    base.attributes = SpanOf(data, chunk, chunk_size);
+    *parts[i].span = SpanOf(data, chunk, chunk_size);
   }
   if (checksums) {
     layout->next_part_end = static_cast<size_t>(in.position() - data) + 4;
@@ -89,7 +93,8 @@ draco::Status ReadLayout(const uint8_t *data, size_t size, StreamLayout *layout,
   const size_t num_chunks = kLevelChunks + h.attributes.size();
   for (uint64_t j = 0; j < h.num_levels; ++j) {
     LevelLayout level;
-    level.chunks.resize(num_chunks);
+    // The finest level's frame holds the reversed faces' chunk last (0.9 on, flag bit 1).
+    level.chunks.resize(num_chunks + (h.reversed_faces() && j + 1 == h.num_levels ? 1 : 0));
     level.begin = static_cast<size_t>(in.position() - data);
     ByteReader body = in;
     if (h.features.level_frames) {

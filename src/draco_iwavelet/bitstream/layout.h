@@ -26,14 +26,17 @@ struct BaseLayout {
   ChunkSpan mesh;        // the embedded Draco stream
   ChunkSpan low_bits;    // only when qp > 16 (size 0 otherwise)
   ChunkSpan attributes;  // 0.6 on, only when the header declares attributes (size 0 otherwise)
-  size_t end = 0;        // after the base (and its checksum)
+  // 0.9 on, only with the header's reversed-faces flag and no level after the base (size 0 otherwise).
+  ChunkSpan reversed_faces;
+  size_t end = 0;  // after the base (and its checksum)
   bool has_checksum = false;
   uint32_t checksum = 0;  // CRC-32 of bytes [0, checksum's offset): header and base
 };
 
 struct LevelLayout {
   size_t begin = 0, end = 0;  // the level's bytes, framing and checksum included
-  // One chunk per stage: the connectivity, the geometry, then one per attribute of the header.
+  // One chunk per stage: the connectivity, the geometry, then one per attribute of the header; the
+  // finest level of a stream with the reversed-faces flag (0.9 on) has one more, the faces turned round.
   std::vector<ChunkSpan> chunks;
   bool has_checksum = false;
   uint32_t checksum = 0;  // CRC-32 of bytes [begin, end - 4)

@@ -622,6 +622,26 @@ TEST(AttributeGoldenTest, AngleContextsStreamWithAttributes) {
 namespace draco_iwavelet {
 namespace {
 
+// Faces turned round in the input (every third, and every other): the encoder orients them and the
+// decoder turns them back with their corners' values, so every corner (positions and every attribute) is
+// Draco's decode of the input's; seams, creases and islands included.
+TEST(AttributeOrientationTest, FacesTurnedRoundKeepEveryCornersValues) {
+  for (const std::string name : {"sphere_uv_seam", "sphere_flat_normals", "torus_skinned", "cube_uv_islands"}) {
+    for (const uint32_t every : {3u, 2u}) {
+      SCOPED_TRACE(name + ", every " + std::to_string(every) + " faces");
+      std::unique_ptr<draco::Mesh> mesh = Make(name);
+      for (uint32_t f = 0; f < mesh->num_faces(); f += every) {
+        const draco::Mesh::Face t = mesh->face(draco::FaceIndex(f));
+        mesh->SetFace(draco::FaceIndex(f), {t[0], t[2], t[1]});
+      }
+      ExpectMatchesDraco(*mesh, AttributeBits());
+      Encoded encoded;
+      ASSERT_TRUE(EncodeWith(*mesh, AttributeBits(), Progression::kAuto, &encoded));
+      EXPECT_GT(encoded.stats.reversed_faces, 0u);
+    }
+  }
+}
+
 // From 24 bits on Draco's float quantizer gives 2^bits for the largest value; such streams decode, equal
 // to Draco's round trip.
 TEST(AttributeHighBitsTest, QuantizationUpTo30BitsMatchesDraco) {

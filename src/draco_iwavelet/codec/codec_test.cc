@@ -66,7 +66,16 @@ void ExpectLosslessAgainstDraco(const draco::Mesh &mesh, int qp, bool lifting = 
   ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
   const IndexedMesh reference = DracoRoundTrip(mesh, qp);
   EXPECT_EQ(decoded.value().mesh.faces.size(), reference.faces.size());
-  EXPECT_EQ(decoded.value().mesh.positions.size(), reference.positions.size());
+  // Draco splits a vertex wherever two faces about it disagree in orientation; where the encoder turned
+  // faces round (and the decoder back) fewer are split.
+  StreamLayout layout;
+  StreamError error;
+  ASSERT_TRUE(ReadLayout(bytes.data(), bytes.size(), &layout, &error).ok());
+  if (layout.header.reversed_faces()) {
+    EXPECT_LT(decoded.value().mesh.positions.size(), reference.positions.size());
+  } else {
+    EXPECT_EQ(decoded.value().mesh.positions.size(), reference.positions.size());
+  }
   EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(reference))
       << "decoded triangles differ from Draco's decode at the same quantization";
 }
@@ -397,6 +406,130 @@ TEST(LiftingTest, WeightedUpdateNeedsFormat07AndItsHeaderModeOnly) {
   ASSERT_FALSE(decoded.ok());
   EXPECT_EQ(error, StreamError::kCorrupt);
   EXPECT_NE(decoded.status().error_msg_string().find("lifting mode"), std::string::npos);
+}
+
+// The mesh with `count` of its faces, chosen at random (seeded), turned round.
+IndexedMesh WithFacesTurned(IndexedMesh m, size_t count, uint32_t seed) {
+  std::vector<uint8_t> turn(m.faces.size(), 0);
+  std::fill(turn.begin(), turn.begin() + static_cast<std::ptrdiff_t>(std::min(count, turn.size())), 1);
+  std::shuffle(turn.begin(), turn.end(), std::mt19937(seed));
+  for (size_t f = 0; f < m.faces.size(); ++f) {
+    if (turn[f]) std::swap(m.faces[f][1], m.faces[f][2]);
+  }
+  return m;
+}
+
+// Faces oriented at random (0.9 on): the encoder turns them to agree (mesh/face_orientation.h), codes the
+// same hierarchy as for the oriented mesh plus about a bit a face, and the decoder turns them back: the
+// triangles, orientation included, are Draco's decode of the input, without Draco's split vertices; every
+// coarser level is the oriented mesh's. 0.8 keeps Draco's splits.
+TEST(CodecTest, FacesTurnedRoundAreTurnedBack) {
+  const IndexedMesh genus = testdata::GenusSurface(3, 24);
+  const size_t nf = genus.faces.size();
+  const std::vector<uint8_t> plain = EncodeOrDie(*Generated(genus), 12);
+  auto plain_decoded = Decode(plain.data(), plain.size(), DecoderOptions());
+  ASSERT_TRUE(plain_decoded.ok());
+  for (const size_t k : {size_t{3}, nf / 3}) {
+    SCOPED_TRACE(std::to_string(k) + " of " + std::to_string(nf) + " faces turned");
+    const auto mesh = Generated(WithFacesTurned(genus, k, 7));
+    ExpectLosslessAgainstDraco(*mesh, 11);
+    ExpectLosslessAgainstDraco(*mesh, 14);
+    EncoderStats stats;
+    EncoderOptions options;
+    options.quantization_bits = 12;
+    auto bytes_or = Encode(*mesh, options, &stats);
+    ASSERT_TRUE(bytes_or.ok()) << bytes_or.status().error_msg_string();
+    const std::vector<uint8_t> &bytes = bytes_or.value();
+    EXPECT_EQ(stats.cleanup.reversed_faces, k);
+    EXPECT_EQ(stats.cleanup.split_vertices, 0u);
+    // The oriented mesh is the generated one (fewer than half were turned): the same levels, and the
+    // reversed faces' chunk, about a bit a face at most.
+    EXPECT_GT(bytes.size(), plain.size());
+    EXPECT_LE(bytes.size(), plain.size() + (k < 10 ? 24 : nf / 8 + 24));
+    auto decoded = Decode(bytes.data(), bytes.size(), DecoderOptions());
+    ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+    EXPECT_EQ(decoded.value().mesh.positions.size(), genus.positions.size());
+    ASSERT_EQ(decoded.value().num_levels, plain_decoded.value().num_levels);
+    for (int level = 0; level < decoded.value().num_levels; ++level) {
+      DecoderOptions at;
+      at.max_level = level;
+      auto coarse = Decode(bytes.data(), bytes.size(), at), plain_coarse = Decode(plain.data(), plain.size(), at);
+      ASSERT_TRUE(coarse.ok() && plain_coarse.ok());
+      EXPECT_EQ(coarse.value().mesh.faces, plain_coarse.value().mesh.faces) << "level " << level;
+      EXPECT_EQ(coarse.value().mesh.positions, plain_coarse.value().mesh.positions) << "level " << level;
+    }
+  }
+  // Format 0.8 has no reversed faces: Draco's split vertices are coded.
+  const auto mesh = Generated(WithFacesTurned(genus, nf / 3, 7));
+  EncoderOptions v8;
+  v8.quantization_bits = 12;
+  v8.format_minor = 8;
+  EncoderStats stats;
+  auto old = Encode(*mesh, v8, &stats);
+  ASSERT_TRUE(old.ok());
+  EXPECT_EQ(stats.cleanup.reversed_faces, 0u);
+  EXPECT_GT(stats.cleanup.split_vertices, 0u);
+  auto old_decoded = Decode(old.value().data(), old.value().size(), DecoderOptions());
+  ASSERT_TRUE(old_decoded.ok());
+  EXPECT_EQ(old_decoded.value().mesh.positions.size(), DracoRoundTrip(*mesh, 12).positions.size());
+}
+
+// A mesh coded as its base alone keeps the reversed faces' chunk in the base; the stream with the chunk
+// fails cleanly when cut at any byte or with any byte changed, and the chunk's bits must end where it does.
+TEST(CodecTest, ReversedFacesInTheBaseAndMustFailStreams) {
+  for (const bool base_only : {true, false}) {
+    SCOPED_TRACE(base_only ? "base only" : "levels");
+    const IndexedMesh m =
+        base_only ? testdata::Icosahedron() : testdata::SubdivideUniformly(testdata::Icosahedron(), 2, true);
+    const auto mesh = Generated(WithFacesTurned(m, m.faces.size() / 3, 3));
+    ExpectLosslessAgainstDraco(*mesh, 11);
+    const std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 11);
+    StreamLayout layout;
+    StreamError error;
+    ASSERT_TRUE(ReadLayout(bytes.data(), bytes.size(), &layout, &error).ok());
+    ASSERT_TRUE(layout.header.reversed_faces());
+    EXPECT_EQ(layout.header.num_levels == 0, base_only);
+    const ChunkSpan chunk = base_only ? layout.base.reversed_faces : layout.levels.back().chunks.back();
+    EXPECT_GT(chunk.size, 0u);
+    for (size_t n = 0; n < bytes.size(); ++n) {
+      EXPECT_FALSE(Decode(bytes.data(), n, DecoderOptions()).ok()) << "prefix of " << n << " bytes";
+    }
+    for (size_t at = 0; at < bytes.size(); ++at) {
+      std::vector<uint8_t> b = bytes;
+      b[at] ^= 0x5A;
+      EXPECT_FALSE(Decode(b.data(), b.size(), DecoderOptions()).ok()) << "byte " << at << " flipped";
+    }
+    // Without checksums: the chunk's bytes changed decode or fail, never crash; the chunk cut by a byte
+    // (and the frame's sizes made to agree) is corrupt.
+    EncoderOptions unchecked;
+    unchecked.quantization_bits = 11;
+    unchecked.checksums = false;
+    const std::vector<uint8_t> plain = EncodeOrDie(*mesh, unchecked);
+    StreamLayout plain_layout;
+    ASSERT_TRUE(ReadLayout(plain.data(), plain.size(), &plain_layout, &error).ok());
+    const ChunkSpan plain_chunk =
+        base_only ? plain_layout.base.reversed_faces : plain_layout.levels.back().chunks.back();
+    for (size_t at = plain_chunk.offset; at < plain_chunk.offset + plain_chunk.size; ++at) {
+      std::vector<uint8_t> b = plain;
+      b[at] ^= 0x5A;
+      (void)Decode(b.data(), b.size(), DecoderOptions());
+    }
+    // The chunk is the last of its part; it is followed by nothing but, for a level, nothing at all (no
+    // checksum): a header flag without the chunk leaves the part's chunks short.
+    StreamHeader header = plain_layout.header;
+    header.flags &= static_cast<uint8_t>(~kFlagReversedFaces);
+    ByteWriter without_flag;
+    WriteHeader(header, &without_flag);
+    without_flag.PutBytes(plain.data() + plain_layout.header_bytes, plain.size() - plain_layout.header_bytes);
+    EXPECT_FALSE(Decode(without_flag.data().data(), without_flag.data().size(), DecoderOptions()).ok());
+  }
+  // Before 0.9 the flag is unknown.
+  const auto mesh = Generated(WithFacesTurned(testdata::Icosahedron(), 5, 3));
+  std::vector<uint8_t> bytes = EncodeOrDie(*mesh, 11);
+  bytes[5] = 8;
+  StreamError error;
+  EXPECT_FALSE(Decode(bytes.data(), bytes.size(), DecoderOptions(), &error).ok());
+  EXPECT_EQ(error, StreamError::kUnsupportedVersion);
 }
 
 TEST(CodecTest, DroppingCostlyCoarseLevelsIsLosslessAndNeverLarger) {

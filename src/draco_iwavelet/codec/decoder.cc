@@ -11,6 +11,7 @@
 #include "draco_iwavelet/bitstream/layout.h"
 #include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/codec/level_stages.h"
+#include "draco_iwavelet/codec/reversed_faces.h"
 #include "draco_iwavelet/wavelet/lifting.h"
 #include "draco_iwavelet/wavelet/quantization.h"
 
@@ -301,6 +302,16 @@ draco::StatusOr<DecodedMesh> Decode(const uint8_t *data, size_t size, const Deco
   if (!positions.ok()) return fail(StreamError::kCorrupt, positions.status());
   out.mesh.positions = std::move(positions).value();
   out.mesh.faces = state.mesh.Faces();
+  if (last == out.num_levels && header.reversed_faces()) {
+    // The faces the encoder turned round to orient the input, turned back (codec/reversed_faces.h).
+    const ChunkSpan &chunk = out.num_levels == 0 ? layout.base.reversed_faces : layout.levels.back().chunks.back();
+    std::vector<uint8_t> reversed;
+    status = DecodeReversedFaces(state.mesh, data + chunk.offset, chunk.size, &reversed);
+    if (!status.ok()) return fail(StreamError::kCorrupt, status);
+    std::vector<std::vector<uint32_t> *> corner_lists;
+    for (AttributeState &a : state.attributes) corner_lists.push_back(&a.corner_value);
+    TurnFacesRound(reversed, &out.mesh.faces, corner_lists);
+  }
   out.attribute_descriptors = header.attributes;
   out.attributes = std::move(state.attributes);
   return out;

@@ -16,7 +16,9 @@
 #include "draco_iwavelet/codec/codec_shared.h"
 #include "draco_iwavelet/codec/level_stages.h"
 #include "draco_iwavelet/codec/rebuild_progress.h"
+#include "draco_iwavelet/codec/reversed_faces.h"
 #include "draco_iwavelet/codec/run_alongside.h"
+#include "draco_iwavelet/mesh/corner_matching.h"
 #include "draco_iwavelet/mesh/draco_cleanup.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "draco_iwavelet/wavelet/lifting.h"
@@ -83,7 +85,8 @@ std::vector<uint8_t> AssembleStream(const Hierarchy &h, const CornerTable &table
                                     const std::vector<AttributeDescriptor> &attributes,
                                     const std::vector<uint8_t> &base_attribute_bytes,
                                     const std::vector<size_t> &attribute_bytes, const CodedLevels &coded,
-                                    int base_compression_level, uint32_t base_vertices, EncoderStats *stats) {
+                                    const std::vector<uint8_t> *reversed_bytes, int base_compression_level,
+                                    uint32_t base_vertices, EncoderStats *stats) {
   // Vertices without faces are not coded (Draco drops them too).
   uint32_t referenced = 0;
   for (uint32_t v = 0; v < table.num_vertices(); ++v) referenced += !table.IsIsolated(VertexIndex(v));
@@ -94,6 +97,8 @@ std::vector<uint8_t> AssembleStream(const Hierarchy &h, const CornerTable &table
   header.lifting = options.lifting;
   header.weighted_update = options.lifting && options.weighted_update;
   header.flags = features.level_frames && options.checksums ? kFlagChecksums : 0;
+  // The reversed faces' chunk: the finest level's last (in coded.chunks already), or the base's.
+  if (reversed_bytes != nullptr) header.flags |= kFlagReversedFaces;
   header.origin = params.origin;
   header.range = params.range;
   header.num_vertices = referenced;
@@ -106,6 +111,7 @@ std::vector<uint8_t> AssembleStream(const Hierarchy &h, const CornerTable &table
   out.PutChunk(base_bytes);
   if (BaseLowBits(params.bits) > 0) out.PutChunk(base_low_bytes);
   if (!attributes.empty()) out.PutChunk(base_attribute_bytes);
+  if (reversed_bytes != nullptr && h.levels.empty()) out.PutChunk(*reversed_bytes);
   if (header.checksums()) out.PutU32(Crc32(out.data().data(), out.data().size()));
   std::vector<size_t> prefix_bytes = {out.data().size()};
   for (const auto &level : coded.chunks) {
@@ -145,12 +151,10 @@ std::vector<uint8_t> AssembleStream(const Hierarchy &h, const CornerTable &table
 
 // The stream of a built hierarchy: header, base, levels. stats, when given, gets everything but the
 // clean-up.
-draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const CornerTable &table,
-                                                      const QuantizationParams &params,
-                                                      const std::vector<IntPosition> &values,
-                                                      const EncoderAttributes &attributes,
-                                                      const FormatFeatures &features, const EncoderOptions &options,
-                                                      EncoderStats *stats) {
+draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(
+    const Hierarchy &h, const CornerTable &table, const QuantizationParams &params,
+    const std::vector<IntPosition> &values, const EncoderAttributes &attributes, const std::vector<uint8_t> &reversed,
+    const FormatFeatures &features, const EncoderOptions &options, EncoderStats *stats) {
   std::vector<uint8_t> base_bytes, base_low_bytes;
   RebuiltLevel base;
   int base_compression_level = 0;
@@ -186,7 +190,7 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     for (uint32_t v = 0; v < n; ++v) level_values[v] = values[level.input_vertex[v].value()];
     if (l == num_levels) {
       finest = std::move(level.mesh);
-      if (!attributes.descriptors.empty()) finest_input_vertex = std::move(level.input_vertex);
+      if (!attributes.descriptors.empty() || !reversed.empty()) finest_input_vertex = std::move(level.input_vertex);
     } else {
       // A copy: the rebuild subdivides this level next, while the codings of the record below read it.
       records[l].coarse = level.mesh;
@@ -357,9 +361,24 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(const Hierarchy &h, const 
     for (auto &chunk : chunks.levels[j]) coded.chunks[j].push_back(std::move(chunk));
   }
 
+  // The faces the clean-up turned round, in the finest level's order (codec/reversed_faces.h).
+  std::vector<uint8_t> reversed_bytes;
+  if (!reversed.empty()) {
+    std::vector<Face> finest_faces = finest.Faces();
+    for (Face &t : finest_faces) {
+      for (VertexIndex &v : t) v = finest_input_vertex[v.value()];
+    }
+    auto match = MatchCorners(finest_faces, table.Faces());
+    if (!match.ok()) return Error("the finest level does not match the input: " + match.status().error_msg_string());
+    std::vector<uint8_t> finest_reversed(finest.num_faces());
+    for (uint32_t f = 0; f < finest.num_faces(); ++f) finest_reversed[f] = reversed[match.value()[3 * f] / 3];
+    reversed_bytes = EncodeReversedFaces(finest, finest_reversed);
+    if (num_levels > 0) coded.chunks.back().push_back(reversed_bytes);
+  }
+
   return AssembleStream(h, table, params, features, options, predictor, base_bytes, base_low_bytes,
-                        attributes.descriptors, chunks.base, chunks.bytes, coded, base_compression_level, base_vertices,
-                        stats);
+                        attributes.descriptors, chunks.base, chunks.bytes, coded,
+                        reversed.empty() ? nullptr : &reversed_bytes, base_compression_level, base_vertices, stats);
 }
 
 // 0.7 on: tangents after every other attribute, each predicted with the mesh's first texture coordinates
@@ -430,9 +449,13 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
     }
   }
   CleanupStats cleanup;
-  std::vector<uint32_t> input_corners;
-  DRACO_ASSIGN_OR_RETURN(const IndexedMesh mesh,
-                         CleanUpAsDraco(input, &cleanup, quantized.empty() ? nullptr : &input_corners));
+  CleanupOptions cleanup_options;
+  cleanup_options.orient_faces = features.reversed_faces;
+  cleanup_options.input_corners = !quantized.empty();
+  DRACO_ASSIGN_OR_RETURN(CleanedMesh cleaned, CleanUpAsDraco(input, cleanup_options, &cleanup));
+  const IndexedMesh &mesh = cleaned.mesh;
+  const std::vector<uint32_t> &input_corners = cleaned.input_corners;
+  const std::vector<uint8_t> &reversed = cleaned.reversed;
   EncoderAttributes attributes;
   for (QuantizedAttribute &q : quantized) {
     std::vector<uint32_t> corner_values(input_corners.size());
@@ -462,7 +485,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
   // where try_dropping (kept only when the stream gets smaller).
   auto encode_hierarchy = [&](const Hierarchy &h, EncoderStats *out) -> draco::StatusOr<std::vector<uint8_t>> {
     DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> bytes,
-                           EncodeHierarchy(h, table, params, values, attributes, features, options, out));
+                           EncodeHierarchy(h, table, params, values, attributes, reversed, features, options, out));
     if (!try_dropping) return bytes;
     DRACO_ASSIGN_OR_RETURN(const size_t drop,
                            CoarseLevelsToDrop(h, table, values, options.compression_level, BaseLowBits(params.bits),
@@ -471,7 +494,7 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
     EncoderStats shorter_stats;
     DRACO_ASSIGN_OR_RETURN(std::vector<uint8_t> shorter,
                            EncodeHierarchy(WithoutCoarsestLevels(h, drop, table), table, params, values, attributes,
-                                           features, options, &shorter_stats));
+                                           reversed, features, options, &shorter_stats));
     if (shorter.size() >= bytes.size()) return bytes;
     *out = std::move(shorter_stats);
     return shorter;

@@ -41,14 +41,25 @@ draco::StatusOr<std::vector<uint32_t>> StandInSources(const draco::Mesh &decoded
   return sources;
 }
 
-draco::StatusOr<IndexedMesh> CleanUpAsDraco(const draco::Mesh &mesh, CleanupStats *stats,
-                                            std::vector<uint32_t> *input_corners) {
-  DRACO_ASSIGN_OR_RETURN(const IndexedMesh input, FromDracoMesh(mesh));
+draco::StatusOr<CleanedMesh> CleanUpAsDraco(const draco::Mesh &mesh, const CleanupOptions &options,
+                                            CleanupStats *stats) {
+  DRACO_ASSIGN_OR_RETURN(IndexedMesh input, FromDracoMesh(mesh));
   const uint32_t num_values = static_cast<uint32_t>(input.positions.size());
   if (uint64_t{num_values} > (uint64_t{1} << 31)) return Error("the mesh has too many positions (over 2^31)");
+  // The faces as Draco is to see them: the input's, some turned round.
+  std::vector<uint8_t> turned;
+  const uint32_t num_turned = options.orient_faces ? OrientFaces(num_values, input.faces, &turned) : 0;
+  std::vector<Face> oriented;
+  if (num_turned > 0) {
+    oriented = input.faces;
+    for (size_t g = 0; g < oriented.size(); ++g) {
+      if (turned[g]) oriented[g] = Reversed(oriented[g]);
+    }
+  }
+  const std::vector<Face> &faces = num_turned > 0 ? oriented : input.faces;
 
-  // The stand-in: the input's faces over its value indices, each value replaced by its index.
-  const std::unique_ptr<draco::Mesh> stand_in = IndexStandIn(num_values, input.faces);
+  // The stand-in: those faces over the input's value indices, each value replaced by its index.
+  const std::unique_ptr<draco::Mesh> stand_in = IndexStandIn(num_values, faces);
   // Speed 10 (compression level 0): the connectivity is the same at every speed.
   auto encoded = EncodeWithDraco(*stand_in, 0, draco::MESH_EDGEBREAKER_ENCODING);
   if (!encoded.ok()) return Error("Draco's edgebreaker refuses the mesh: " + encoded.status().error_msg_string());
@@ -59,29 +70,42 @@ draco::StatusOr<IndexedMesh> CleanUpAsDraco(const draco::Mesh &mesh, CleanupStat
   if (decoded.num_faces() == 0) return Error("no triangle is left once faces with a repeated vertex are dropped");
   DRACO_ASSIGN_OR_RETURN(const std::vector<uint32_t> sources, StandInSources(decoded, num_values));
 
-  IndexedMesh out;
-  out.positions.resize(decoded.num_points());
+  CleanedMesh out;
+  IndexedMesh &m = out.mesh;
+  m.positions.resize(decoded.num_points());
   std::vector<uint8_t> used(num_values, 0);
   uint32_t distinct = 0;
   for (uint32_t p = 0; p < decoded.num_points(); ++p) {
-    out.positions[p] = input.positions[sources[p]];
+    m.positions[p] = input.positions[sources[p]];
     distinct += used[sources[p]] == 0;
     used[sources[p]] = 1;
   }
-  out.faces.resize(decoded.num_faces());
+  m.faces.resize(decoded.num_faces());
   for (uint32_t f = 0; f < decoded.num_faces(); ++f) {
     const draco::Mesh::Face &face = decoded.face(draco::FaceIndex(f));
-    for (int k = 0; k < 3; ++k) out.faces[f][k] = VertexIndex(face[k].value());
+    for (int k = 0; k < 3; ++k) m.faces[f][k] = VertexIndex(face[k].value());
   }
-  if (input_corners != nullptr) {
-    // Draco keeps each face's orientation, so every kept face is an input face over the same values.
-    std::vector<Face> over_values(out.faces.size());
-    for (size_t f = 0; f < out.faces.size(); ++f) {
-      for (int k = 0; k < 3; ++k) over_values[f][k] = VertexIndex(sources[out.faces[f][k].value()]);
+  uint32_t num_reversed = 0;
+  if (options.input_corners || num_turned > 0) {
+    // Draco keeps each face's orientation, so every kept face is one of `faces` over the same values.
+    std::vector<Face> over_values(m.faces.size());
+    for (size_t f = 0; f < m.faces.size(); ++f) {
+      for (int k = 0; k < 3; ++k) over_values[f][k] = VertexIndex(sources[m.faces[f][k].value()]);
     }
-    auto corners = MatchCorners(over_values, input.faces);
-    if (!corners.ok()) return Error("Draco's clean-up made a face the input does not have");
-    *input_corners = std::move(corners).value();
+    auto corners_or = MatchCorners(over_values, faces);
+    if (!corners_or.ok()) return Error("Draco's clean-up made a face the input does not have");
+    std::vector<uint32_t> corners = std::move(corners_or).value();
+    if (num_turned > 0) {
+      out.reversed.resize(m.faces.size());
+      for (size_t f = 0; f < m.faces.size(); ++f) {
+        out.reversed[f] = turned[corners[3 * f] / 3];
+        num_reversed += out.reversed[f];
+      }
+      if (num_reversed == 0) out.reversed.clear();
+      // Corner i of a face turned round is corner (3 - i) % 3 of the input's face.
+      for (uint32_t &c : corners) c = turned[c / 3] ? c - c % 3 + (3 - c % 3) % 3 : c;
+    }
+    if (options.input_corners) out.input_corners = std::move(corners);
   }
   if (stats != nullptr) {
     stats->input_faces = static_cast<uint32_t>(input.faces.size());
@@ -91,6 +115,7 @@ draco::StatusOr<IndexedMesh> CleanUpAsDraco(const draco::Mesh &mesh, CleanupStat
     stats->dropped_faces = stats->input_faces - stats->faces;
     stats->unreferenced_values = num_values - distinct;
     stats->split_vertices = stats->vertices - distinct;
+    stats->reversed_faces = num_reversed;
   }
   return out;
 }

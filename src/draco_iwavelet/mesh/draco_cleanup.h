@@ -19,6 +19,7 @@
 #include "draco/core/status_or.h"
 #include "draco/mesh/mesh.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
+#include "draco_iwavelet/mesh/face_orientation.h"
 
 namespace draco_iwavelet {
 
@@ -28,16 +29,34 @@ struct CleanupStats {
   uint32_t dropped_faces = 0;                  // faces with a repeated vertex
   uint32_t unreferenced_values = 0;            // position values no face uses
   uint32_t split_vertices = 0;                 // extra vertices from splitting values at non-manifold places
+  uint32_t reversed_faces = 0;                 // kept faces turned round (CleanupOptions::orient_faces)
 };
 
-// The mesh as Draco's edgebreaker round trip gives it: `positions` are copies of the input's position values
-// (a value split into several vertices is copied once per vertex), `faces` Draco's triangles with their
-// orientation. Each vertex of the result is manifold, and no face repeats a vertex. Fails with a message
-// when the mesh has no position attribute, no faces, or no face Draco keeps. input_corners, when given,
-// gets for every corner 3 f + k of the result the corner 3 g + i of the input mesh it comes from (the
-// input's face g, its point face(g)[i]): where the attributes of the corner are.
-draco::StatusOr<IndexedMesh> CleanUpAsDraco(const draco::Mesh &mesh, CleanupStats *stats,
-                                            std::vector<uint32_t> *input_corners = nullptr);
+struct CleanupOptions {
+  // Turn faces round first where they disagree with their neighbours (mesh/face_orientation.h; format
+  // 0.9 on), so that Draco splits the surface only where it is not orientable or not manifold.
+  bool orient_faces = false;
+  // Also say, for every corner of the result, the input corner it comes from (CleanedMesh::input_corners).
+  bool input_corners = false;
+};
+
+struct CleanedMesh {
+  // `positions` are copies of the input's position values (a value split into several vertices is copied
+  // once per vertex), `faces` Draco's triangles, each vertex manifold, no face repeating a vertex.
+  IndexedMesh mesh;
+  // With CleanupOptions::input_corners: for every corner 3 f + k of `mesh`, the corner 3 g + i of the
+  // input mesh it comes from (the input's face g, its point face(g)[i]): where the attributes of the
+  // corner are. A face turned round has its corners 1 and 2 from the input's corners 2 and 1.
+  std::vector<uint32_t> input_corners;
+  // Per face of `mesh`: 1 where it is the input's face turned round; empty where none is.
+  std::vector<uint8_t> reversed;
+};
+
+// The mesh as Draco's edgebreaker round trip gives it, after the turning round of faces the options ask
+// for (Draco itself keeps each face's orientation). Fails with a message when the mesh has no position
+// attribute, no faces, or no face Draco keeps.
+draco::StatusOr<CleanedMesh> CleanUpAsDraco(const draco::Mesh &mesh, const CleanupOptions &options,
+                                            CleanupStats *stats);
 
 // The stand-in itself, for any faces over vertices 0..num_vertices-1 (at most 2^31): a Draco mesh whose INT32
 // position of vertex i encodes i. Draco's edgebreaker orders and splits vertices by connectivity alone, so
