@@ -599,8 +599,15 @@ int main(int argc, char **argv) {
   const IndexedMesh open = testdata::SubdivideRandomly(testdata::IcosphereWithHole(0), 2, 0.7, 0.5, 11);
   const IndexedMesh grid = testdata::SubdivideRandomly(testdata::Grid(3), 2, 0.7, 0.7, 5);
   const IndexedMesh torus = testdata::SubdivideRandomly(testdata::Torus(4, 4, 1.0f, 0.4f), 2, 0.6, 0.0, 3);
+  // Every third face turned round (0.9 on: the reversed-faces chunk, in the last level and in the base).
+  const auto turned = [](IndexedMesh m) {
+    for (size_t f = 0; f < m.faces.size(); f += 3) std::swap(m.faces[f][1], m.faces[f][2]);
+    return m;
+  };
   const std::vector<StreamSeed> seeds = {
       {"sphere1_qp8", sphere1, 8, plain, v06},
+      {"torus_turned_qp12_all_levels", turned(torus), 12, all_levels, v06},
+      {"icosahedron_turned_qp10", turned(testdata::Icosahedron()), 10, plain, v06},
       {"irregular_qp4", irregular, 4, plain, v06},
       {"irregular_qp11", irregular, 11, plain, v06},
       {"irregular_qp11_all_levels", irregular, 11, all_levels, v06},
@@ -623,6 +630,7 @@ int main(int argc, char **argv) {
     if (bytes.empty()) return 1;
     ok &= Write(decode_dir + "/" + seed.name + ".iwv", bytes);
     if (std::string(seed.name) == "irregular_qp11_all_levels" ||
+        std::string(seed.name) == "torus_turned_qp12_all_levels" ||
         std::string(seed.name) == "open_qp12_v04_butterfly_lifting") {
       ok &= WriteCuts(decode_dir, seed.name, bytes);
     }

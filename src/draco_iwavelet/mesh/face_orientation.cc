@@ -8,8 +8,8 @@ uint32_t OrientFaces(uint32_t num_vertices, const std::vector<Face> &faces, std:
   const uint32_t nf = static_cast<uint32_t>(faces.size());
   reversed->assign(nf, 0);
   const auto usable = [&](const Face &t) {
-    return t[0].value() < num_vertices && t[1].value() < num_vertices && t[2].value() < num_vertices &&
-           t[0] != t[1] && t[1] != t[2] && t[2] != t[0];
+    return t[0].value() < num_vertices && t[1].value() < num_vertices && t[2].value() < num_vertices && t[0] != t[1] &&
+           t[1] != t[2] && t[2] != t[0];
   };
   // Half-edge 3 f + k runs from corner k of face f to corner k + 1. Bucketed by its lower end (a counting
   // sort), each bucket sorted by the higher end, so that the half-edges of an edge lie side by side.

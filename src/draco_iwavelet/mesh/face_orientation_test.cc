@@ -78,7 +78,7 @@ TEST(FaceOrientationTest, EachPatchKeepsItsMajorityAndNonManifoldEdgesPairNothin
       faces.push_back(turn ? Reversed(t) : t);
     }
   };
-  fan(0, 1, 5, {2});        // faces 0-4: one of five turned
+  fan(0, 1, 5, {2});          // faces 0-4: one of five turned
   fan(10, 11, 4, {1, 2, 3});  // faces 5-8: three of four turned, so its first face is the odd one
   // Two more faces on the first fan's edge 0-1: three faces there, each a patch of its own.
   faces.push_back({VertexIndex(1), VertexIndex(0), VertexIndex(20)});
