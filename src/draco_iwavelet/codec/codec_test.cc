@@ -25,6 +25,7 @@
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "draco_iwavelet/wavelet/lifting.h"
 #include "draco_iwavelet/wavelet/lifting_reference.h"
+#include "draco_iwavelet/wavelet/quantization.h"
 #include "gtest/gtest.h"
 #include "testdata/corpus.h"
 #include "testdata/draco_reference.h"
@@ -318,6 +319,35 @@ TEST(CodecTest, GeneratedMeshesAreLosslessAgainstDraco) {
     for (const int qp : {8, 11, 14, 16}) ExpectLosslessAgainstDraco(*mesh, qp);
     ExpectLosslessAgainstDraco(*mesh, 14, true, false);  // with the uniform update step
     ExpectLosslessAgainstDraco(*mesh, 14, true);         // with the update weighted by the faces (0.7)
+  }
+}
+
+// The update step (eq. 19-20) is exactly invertible at every quantization from 1 to 30 bits, uniform and
+// weighted by the faces (eq. 9's K(tau)): the lifted stream of an irregular surface with a boundary
+// decodes to the input's positions quantized as Draco quantizes them (wavelet/quantization.h, checked
+// against Draco's decode in the tests above; Draco's own coder is too slow at 30 bits to ask it 30 times).
+TEST(LiftingTest, UpdateStepIsExactlyInvertibleAtEveryQuantization) {
+  const IndexedMesh m = testdata::SubdivideRandomly(testdata::IcosphereWithHole(1), 3, 0.7, 0.5, 9);
+  const auto mesh = Generated(m);
+  for (int qp = 1; qp <= 30; ++qp) {
+    const QuantizationParams params = ComputeQuantization(*mesh, qp).value();
+    const std::vector<Position> expected = Dequantize(params, Quantize(params, m.positions).value()).value();
+    const IndexedMesh reference{expected, m.faces};
+    for (const bool weighted : {false, true}) {
+      SCOPED_TRACE("qp " + std::to_string(qp) + (weighted ? ", weighted by the faces" : ", uniform"));
+      EncoderOptions options;
+      options.quantization_bits = qp;
+      options.lifting = true;
+      options.weighted_update = weighted;
+      options.drop_costly_coarse_levels = EncoderOptions::DropCoarseLevels::kNever;
+      EncoderStats stats;
+      auto bytes = Encode(*mesh, options, &stats);
+      ASSERT_TRUE(bytes.ok()) << bytes.status().error_msg_string();
+      ASSERT_GE(stats.levels, 3u);
+      auto decoded = Decode(bytes.value().data(), bytes.value().size(), DecoderOptions());
+      ASSERT_TRUE(decoded.ok()) << decoded.status().error_msg_string();
+      EXPECT_TRUE(Triangles(decoded.value().mesh) == Triangles(reference));
+    }
   }
 }
 
