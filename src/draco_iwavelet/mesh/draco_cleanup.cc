@@ -48,25 +48,39 @@ draco::StatusOr<CleanedMesh> CleanUpAsDraco(const draco::Mesh &mesh, const Clean
   if (uint64_t{num_values} > (uint64_t{1} << 31)) return Error("the mesh has too many positions (over 2^31)");
   // The faces as Draco is to see them: the input's, some turned round.
   std::vector<uint8_t> turned;
-  const uint32_t num_turned = options.orient_faces ? OrientFaces(num_values, input.faces, &turned) : 0;
+  uint32_t num_turned = options.orient_faces ? OrientFaces(num_values, input.faces, &turned) : 0;
+  // Draco's round trip of the stand-in of `faces`: those faces over the input's value indices, each value
+  // replaced by its index. Speed 10 (compression level 0): the connectivity is the same at every speed.
+  const auto round_trip =
+      [num_values](const std::vector<Face> &faces) -> draco::StatusOr<std::unique_ptr<draco::Mesh>> {
+    const std::unique_ptr<draco::Mesh> stand_in = IndexStandIn(num_values, faces);
+    auto encoded = EncodeWithDraco(*stand_in, 0, draco::MESH_EDGEBREAKER_ENCODING);
+    if (!encoded.ok()) return Error("Draco's edgebreaker refuses the mesh: " + encoded.status().error_msg_string());
+    auto decoded = DecodeWithDraco(encoded.value());
+    if (!decoded.ok()) return Error("Draco's edgebreaker round trip failed: " + decoded.status().error_msg_string());
+    return std::move(decoded).value();
+  };
   std::vector<Face> oriented;
+  std::unique_ptr<draco::Mesh> decoded_mesh;
   if (num_turned > 0) {
     oriented = input.faces;
     for (size_t g = 0; g < oriented.size(); ++g) {
       if (turned[g]) oriented[g] = Reversed(oriented[g]);
     }
+    DRACO_ASSIGN_OR_RETURN(decoded_mesh, round_trip(oriented));
+    // Turning faces can also make Draco split more (where its pairing at a non-manifold or non-orientable
+    // place changes): kept only where it splits fewer vertices than the input's own orientation.
+    DRACO_ASSIGN_OR_RETURN(std::unique_ptr<draco::Mesh> as_given, round_trip(input.faces));
+    if (as_given->num_points() <= decoded_mesh->num_points()) {
+      decoded_mesh = std::move(as_given);
+      oriented.clear();
+      num_turned = 0;
+    }
+  } else {
+    DRACO_ASSIGN_OR_RETURN(decoded_mesh, round_trip(input.faces));
   }
   const std::vector<Face> &faces = num_turned > 0 ? oriented : input.faces;
-
-  // The stand-in: those faces over the input's value indices, each value replaced by its index.
-  const std::unique_ptr<draco::Mesh> stand_in = IndexStandIn(num_values, faces);
-  // Speed 10 (compression level 0): the connectivity is the same at every speed.
-  auto encoded = EncodeWithDraco(*stand_in, 0, draco::MESH_EDGEBREAKER_ENCODING);
-  if (!encoded.ok()) return Error("Draco's edgebreaker refuses the mesh: " + encoded.status().error_msg_string());
-  auto decoded_or = DecodeWithDraco(encoded.value());
-  if (!decoded_or.ok())
-    return Error("Draco's edgebreaker round trip failed: " + decoded_or.status().error_msg_string());
-  const draco::Mesh &decoded = *decoded_or.value();
+  const draco::Mesh &decoded = *decoded_mesh;
   if (decoded.num_faces() == 0) return Error("no triangle is left once faces with a repeated vertex are dropped");
   DRACO_ASSIGN_OR_RETURN(const std::vector<uint32_t> sources, StandInSources(decoded, num_values));
 

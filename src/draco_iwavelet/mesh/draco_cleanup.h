@@ -34,7 +34,9 @@ struct CleanupStats {
 
 struct CleanupOptions {
   // Turn faces round first where they disagree with their neighbours (mesh/face_orientation.h; format
-  // 0.9 on), so that Draco splits the surface only where it is not orientable or not manifold.
+  // 0.9 on), so that Draco splits the surface only where it is not orientable or not manifold. Kept only
+  // where Draco's round trip then has fewer vertices than with the input's own orientation (at a
+  // non-manifold or non-orientable place turning can make it split more: then nothing is turned).
   bool orient_faces = false;
   // Also say, for every corner of the result, the input corner it comes from (CleanedMesh::input_corners).
   bool input_corners = false;
