@@ -357,6 +357,25 @@ draco::StatusOr<MeshComparison> Compare(const draco::Mesh &input, const std::str
   // of the original positions, each coded by Draco cl 10 at the qp (lod_anchor.h; none for small meshes).
   // Each job decodes for itself, so that only the meshes being measured are in memory (the LODs, small,
   // are simplified, coded and decoded here).
+  // A job measuring this codec's stream cut at pp->bytes, as a loader that fetched that many decodes it:
+  // every level they hold whole, and the one they cut short where they hold its connectivity (its details
+  // as far as they go, DecodeOptions::partial_level).
+  const auto cut_job = [&original, &options, &bytes](RdPoint *pp) -> std::function<draco::Status()> {
+    return [&original, &options, &bytes, pp]() -> draco::Status {
+      Decoder decoder;
+      DecodeOptions decode_options;
+      decode_options.partial_level = true;
+      decoder.SetOptions(decode_options);
+      DRACO_ASSIGN_OR_RETURN(const std::unique_ptr<draco::Mesh> decoded, decoder.DecodePrefix(bytes.data(), pp->bytes));
+      DRACO_ASSIGN_OR_RETURN(const IndexedMesh cut_mesh, FromDracoMesh(*decoded));
+      pp->setting = decoder.last_info().level;
+      pp->partial = decoder.last_info().partial;
+      pp->vertices = static_cast<uint32_t>(cut_mesh.positions.size());
+      pp->faces = static_cast<uint32_t>(cut_mesh.faces.size());
+      DRACO_ASSIGN_OR_RETURN(pp->error, MeasureError(original, cut_mesh, options.distance));
+      return draco::OkStatus();
+    };
+  };
   if (options.rate_distortion) {
     const int draco_points = std::max(0, options.draco_rd_max_qp - options.draco_rd_min_qp + 1);
     const LodAnchorOptions lod_options;
@@ -423,36 +442,49 @@ draco::StatusOr<MeshComparison> Compare(const draco::Mesh &input, const std::str
       RdPoint &cut = out.rate_distortion[next_cut++];
       cut.codec = kCutCodec;
       cut.bytes = std::min(bytes.size(), p.bytes);
-      jobs.push_back([&original, &options, &bytes, pp = &cut]() -> draco::Status {
-        Decoder decoder;
-        DecodeOptions decode_options;
-        decode_options.partial_level = true;
-        decoder.SetOptions(decode_options);
-        DRACO_ASSIGN_OR_RETURN(const std::unique_ptr<draco::Mesh> decoded,
-                               decoder.DecodePrefix(bytes.data(), pp->bytes));
-        DRACO_ASSIGN_OR_RETURN(const IndexedMesh cut_mesh, FromDracoMesh(*decoded));
-        pp->setting = decoder.last_info().level;
-        pp->partial = decoder.last_info().partial;
-        pp->vertices = static_cast<uint32_t>(cut_mesh.positions.size());
-        pp->faces = static_cast<uint32_t>(cut_mesh.faces.size());
-        DRACO_ASSIGN_OR_RETURN(pp->error, MeasureError(original, cut_mesh, options.distance));
-        return draco::OkStatus();
-      });
+      jobs.push_back(cut_job(&cut));
     }
   }
 
   // Run the jobs; the first failure (in job order) is the result.
-  std::vector<draco::Status> results(jobs.size());
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (size_t j; (j = next.fetch_add(1)) < jobs.size();) results[j] = jobs[j]();
+  const auto run = [&](const std::vector<std::function<draco::Status()>> &batch) -> draco::Status {
+    std::vector<draco::Status> results(batch.size());
+    std::atomic<size_t> next{0};
+    auto worker = [&] {
+      for (size_t j; (j = next.fetch_add(1)) < batch.size();) results[j] = batch[j]();
+    };
+    std::vector<std::thread> threads;
+    for (int t = 1; t < std::max(1, options.threads); ++t) threads.emplace_back(worker);
+    worker();
+    for (std::thread &t : threads) t.join();
+    for (const draco::Status &status : results) {
+      if (!status.ok()) return Error("'" + path + "': " + status.error_msg_string());
+    }
+    return draco::OkStatus();
   };
-  std::vector<std::thread> threads;
-  for (int t = 1; t < std::max(1, options.threads); ++t) threads.emplace_back(worker);
-  worker();
-  for (std::thread &t : threads) t.join();
-  for (const draco::Status &status : results) {
-    if (!status.ok()) return Error("'" + path + "': " + status.error_msg_string());
+  DRACO_RETURN_IF_ERROR(run(jobs));
+  if (options.rate_distortion) {
+    // The stream cut at each of Draco's qp ladder's bytes too (known only now), where they hold the base
+    // and are not the end of a level already measured: the ladder's budgets (lod_anchor.h,
+    // ComparePointsWithPrefixes).
+    std::vector<size_t> budgets;
+    for (const RdPoint &p : out.rate_distortion) {
+      if (p.codec != "draco_cl10" || p.bytes < stats.level_end_bytes.at(0) || p.bytes >= bytes.size()) continue;
+      if (std::find(stats.level_end_bytes.begin(), stats.level_end_bytes.end(), p.bytes) ==
+          stats.level_end_bytes.end()) {
+        budgets.push_back(p.bytes);
+      }
+    }
+    const size_t first = out.rate_distortion.size();
+    out.rate_distortion.resize(first + budgets.size());
+    std::vector<std::function<draco::Status()>> cuts;
+    for (size_t k = 0; k < budgets.size(); ++k) {
+      RdPoint &cut = out.rate_distortion[first + k];
+      cut.codec = kCutCodec;
+      cut.bytes = budgets[k];
+      cuts.push_back(cut_job(&cut));
+    }
+    DRACO_RETURN_IF_ERROR(run(cuts));
   }
   return out;
 }

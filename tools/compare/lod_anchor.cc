@@ -110,10 +110,15 @@ draco::StatusOr<CodedLod> CodeLod(const IndexedMesh &mesh, int divisor, int quan
 }
 
 std::vector<LodPrefixComparison> CompareLodsWithPrefixes(const std::vector<RdPoint> &points) {
+  return ComparePointsWithPrefixes(points, kLodCodec);
+}
+
+std::vector<LodPrefixComparison> ComparePointsWithPrefixes(const std::vector<RdPoint> &points,
+                                                           const std::string &codec) {
   std::vector<LodPrefixComparison> out;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const RdPoint &lod : points) {
-    if (lod.codec != kLodCodec) continue;
+    if (lod.codec != codec) continue;
     LodPrefixComparison c;
     c.lod = lod;
     for (const RdPoint &p : points) {

@@ -74,6 +74,12 @@ struct LodPrefixComparison {
 
 // One entry per kLodCodec point of `points`, in their order.
 std::vector<LodPrefixComparison> CompareLodsWithPrefixes(const std::vector<RdPoint> &points);
+// The same against the points of another codec (e.g. "draco_cl10", Draco's qp ladder): per point, this
+// codec's best prefix within its bytes. Issue 19's second test: at every byte budget the prefix errs less
+// than the best Draco stream that fits (Draco's error is constant between two of its points while the
+// prefix's only falls, so the ladder's points are the budgets to check).
+std::vector<LodPrefixComparison> ComparePointsWithPrefixes(const std::vector<RdPoint> &points,
+                                                           const std::string &codec);
 
 }  // namespace draco_iwavelet
 

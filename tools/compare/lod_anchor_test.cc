@@ -130,6 +130,25 @@ TEST(LodAnchorTest, ComparisonPicksTheFinestPrefixThatFits) {
   EXPECT_TRUE(std::isnan(c[3].hausdorff_ratio));
 }
 
+// Against Draco's qp ladder the same rule: per Draco point, the best prefix within its bytes (a cut at
+// exactly its bytes included); the LODs are not compared there.
+TEST(LodAnchorTest, LadderComparisonPicksTheBestPrefixWithinEachDracoStream) {
+  const std::vector<RdPoint> points = {
+      Point("iwavelet", 0, 100, 0.8, 8.0),   Point("iwavelet", 1, 200, 0.4, 4.0), Point("draco_cl10", 4, 90, 9.0, 9.0),
+      Point("draco_cl10", 5, 250, 0.5, 1.0), Point(kCutCodec, 1, 250, 0.3, 3.0),  Point(kLodCodec, 16, 300, 0.1, 1.0),
+      Point("draco_cl10", 6, 320, 0.2, 0.5),
+  };
+  const std::vector<LodPrefixComparison> c = ComparePointsWithPrefixes(points, "draco_cl10");
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_FALSE(c[0].prefix_fits);  // below the base
+  ASSERT_TRUE(c[1].prefix_fits);
+  EXPECT_EQ(c[1].prefix.codec, kCutCodec);  // the cut at 250 bytes errs less than level 1
+  EXPECT_DOUBLE_EQ(c[1].rms_ratio, 0.6);
+  ASSERT_TRUE(c[2].prefix_fits);
+  EXPECT_DOUBLE_EQ(c[2].rms_ratio, 1.5);  // still the cut: 0.3 against 0.2
+  EXPECT_EQ(CompareLodsWithPrefixes(points).size(), 1u);
+}
+
 // The stream cut at a LOD's bytes (kCutCodec) is this codec's prefix where it errs less than the finest
 // whole level that fits, and only then; a cut larger than the LOD does not count.
 TEST(LodAnchorTest, ComparisonTakesTheCutStreamWhereItErrsLess) {

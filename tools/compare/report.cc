@@ -375,6 +375,60 @@ Table LodTable(const std::vector<MeshComparison> &meshes) {
   return t;
 }
 
+// Issue 19's second test, per mesh: at every budget from this codec's base to its whole stream, its best
+// prefix against the best Draco stream (cl 10, one per qp) that fits. The budgets that decide are the
+// base's bytes (against the largest Draco stream not above them) and the bytes of every Draco stream
+// between the base and the whole stream; the last row per mesh counts where the prefix errs less.
+Table LadderTable(const std::vector<MeshComparison> &meshes) {
+  Table t{{"mesh", "budget", "Draco qp", "Draco bytes", "Draco RMS %", "prefix level", "prefix bytes", "prefix RMS %",
+           "RMS ratio"},
+          "llrrrrrrr",
+          {}};
+  for (const MeshComparison &m : meshes) {
+    const RdPoint *base = nullptr, *whole = nullptr;
+    for (const RdPoint &p : m.rate_distortion) {
+      if (p.codec != "iwavelet") continue;
+      if (p.setting == 0) base = &p;
+      if (whole == nullptr || p.setting > whole->setting) whole = &p;
+    }
+    if (base == nullptr) continue;
+    std::vector<LodPrefixComparison> points = ComparePointsWithPrefixes(m.rate_distortion, "draco_cl10");
+    // The largest Draco stream below the base decides at the base's own budget.
+    const LodPrefixComparison *below = nullptr;
+    for (const LodPrefixComparison &c : points) {
+      if (c.lod.bytes < base->bytes && (below == nullptr || c.lod.bytes > below->lod.bytes)) below = &c;
+    }
+    int better = 0, budgets = 0;
+    const auto add = [&](const std::string &budget, const RdPoint &draco, const RdPoint &prefix) {
+      ++budgets;
+      better += prefix.error.rms < draco.error.rms ? 1 : 0;
+      t.rows.push_back({m.name, budget, std::to_string(draco.setting), std::to_string(draco.bytes),
+                        Percent(m, draco.error.rms), std::to_string(prefix.setting) + (prefix.partial ? " (cut)" : ""),
+                        std::to_string(prefix.bytes), Percent(m, prefix.error.rms),
+                        RatioText(draco.error.rms > 0 ? prefix.error.rms / draco.error.rms : 0)});
+    };
+    if (below != nullptr) add(std::to_string(base->bytes) + " (the base)", below->lod, *base);
+    for (const LodPrefixComparison &c : points) {
+      if (c.lod.bytes < base->bytes || c.lod.bytes > whole->bytes || !c.prefix_fits) continue;
+      add(std::to_string(c.lod.bytes), c.lod, c.prefix);
+    }
+    if (budgets > 0) {
+      t.rows.push_back({m.name, "prefix better at", std::to_string(better) + " of " + std::to_string(budgets), "", "",
+                        "", "", "", ""});
+    }
+  }
+  return t;
+}
+
+std::string LadderNote() {
+  return "Against Draco's qp ladder (cl 10, positions only), at every budget from this codec's base to its whole "
+         "stream: this codec's best mesh within the budget (a whole level's prefix or the stream cut there, as for "
+         "the LODs) against the best Draco stream that fits, and the ratio of their RMS errors (below 1: the prefix "
+         "is better). Draco's best error is the same from one of its streams' bytes to the next while the prefix's "
+         "only falls, so the budgets that decide are the base's bytes and each Draco stream's bytes up to the whole "
+         "stream's.\n";
+}
+
 std::string LodNote(const CompareOptions &options) {
   const LodAnchorOptions lod;
   std::string sizes;
@@ -423,6 +477,9 @@ std::string SummaryMarkdown(const std::vector<MeshComparison> &meshes, const Com
         " meshes above 1.5 x Draco cl 10.\n";
   if (const Table lods = LodTable(meshes); !lods.rows.empty()) {
     md += "\n" + LodNote(options) + "\n" + Markdown(lods);
+  }
+  if (const Table ladder = LadderTable(meshes); !ladder.rows.empty()) {
+    md += "\n" + LadderNote() + "\n" + Markdown(ladder);
   }
   if (HasAttributes(meshes)) {
     md += "\n" + AttributeNote(options) + "\n" + Markdown(AttributeTable(meshes)) + "\n" +
@@ -586,6 +643,9 @@ draco::Status WriteReport(const std::string &dir, const std::vector<MeshComparis
   }
   if (const Table lods = LodTable(meshes); !lods.rows.empty()) {
     html += "<h2>Against separately simplified LODs</h2>\n<p>" + XmlEscape(LodNote(options)) + "</p>\n" + Html(lods);
+  }
+  if (const Table ladder = LadderTable(meshes); !ladder.rows.empty()) {
+    html += "<h2>Against Draco's qp ladder</h2>\n<p>" + XmlEscape(LadderNote()) + "</p>\n" + Html(ladder);
   }
   html += "<h2>Rate-distortion</h2>\n";
   for (const MeshComparison &m : meshes) {
