@@ -59,6 +59,7 @@ int PrintInfo(const std::string &input, const std::vector<uint8_t> &bytes) {
   out["lifting"] = info.lifting;
   out["checksums"] = info.checksums;
   out["reversed_faces"] = info.reversed_faces;
+  out["reversed_faces_bytes"] = info.reversed_faces_bytes;
   out["vertices"] = info.num_vertices;
   out["faces"] = info.num_faces;
   out["levels"] = info.num_levels;

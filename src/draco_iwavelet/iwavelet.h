@@ -240,6 +240,7 @@ struct StreamInfo {
   // Faces of the finest level the encoder turned round to orient the input, turned back by the decoder
   // (0.9 on; the clean-up, docs/input.md): the finest level then has fewer vertices than Draco's decode.
   bool reversed_faces = false;
+  size_t reversed_faces_bytes = 0;  // the chunk saying which (in the finest level, or the base), once read
   uint64_t num_vertices = 0, num_faces = 0, num_levels = 0;  // of the finest level
   std::vector<StreamAttribute> attributes;
   size_t header_bytes = 0;

@@ -222,11 +222,15 @@ draco::StatusOr<StreamInfo> Inspect(const uint8_t *data, size_t size, StreamErro
   info.header_bytes = layout.header_bytes;
   info.base_complete = layout.base_complete;
   info.base_end = layout.base.end;
+  const size_t stage_chunks = kLevelChunks + h.attributes.size();
   for (const LevelLayout &level : layout.levels) {
     size_t attribute_bytes = 0;
-    for (size_t i = kLevelChunks; i < level.chunks.size(); ++i) attribute_bytes += level.chunks[i].size;
+    for (size_t i = kLevelChunks; i < stage_chunks; ++i) attribute_bytes += level.chunks[i].size;
     info.levels.push_back({level.begin, level.end, level.chunks[0].size, level.chunks[1].size, attribute_bytes});
+    // The finest level's frame ends with the reversed faces' chunk (0.9 on, flag bit 1).
+    if (level.chunks.size() > stage_chunks) info.reversed_faces_bytes = level.chunks.back().size;
   }
+  if (h.num_levels == 0) info.reversed_faces_bytes = layout.base.reversed_faces.size;
   for (const AttributeDescriptor &a : h.attributes) {
     StreamAttribute out;
     out.type = a.type;

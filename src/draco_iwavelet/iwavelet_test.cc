@@ -121,6 +121,28 @@ TEST(FacadeTest, InspectGivesEveryLevelsByteRange) {
   EXPECT_EQ(error, StreamError::kTruncated);
 }
 
+// Faces turned round (0.9 on): Inspect says so and how long their chunk is, apart from the levels' parts.
+TEST(FacadeTest, InspectSaysWhereFacesWereTurned) {
+  IndexedMesh m = testdata::GenusSurface(3, 24);
+  for (size_t f = 0; f < m.faces.size(); f += 3) std::swap(m.faces[f][1], m.faces[f][2]);
+  for (const bool turned : {false, true}) {
+    SCOPED_TRACE(turned ? "every third face turned" : "as generated");
+    const auto mesh = Generated(turned ? m : testdata::GenusSurface(3, 24));
+    Encoder encoder;
+    draco::EncoderBuffer buffer;
+    ASSERT_TRUE(encoder.EncodeMeshToBuffer(*mesh, &buffer).ok());
+    EXPECT_EQ(encoder.last_stats().reversed_faces, turned ? (m.faces.size() + 2) / 3 : 0u);
+    auto info = Inspect(reinterpret_cast<const uint8_t *>(buffer.data()), buffer.size());
+    ASSERT_TRUE(info.ok());
+    EXPECT_EQ(info.value().reversed_faces, turned);
+    EXPECT_EQ(info.value().reversed_faces_bytes > 0, turned);
+    ASSERT_FALSE(info.value().levels.empty());
+    const LevelRange &last = info.value().levels.back();
+    EXPECT_EQ(last.attribute_bytes, 0u);  // the chunk is not an attribute's
+    EXPECT_GT(last.end - last.begin, last.connectivity_bytes + last.geometry_bytes + info.value().reversed_faces_bytes);
+  }
+}
+
 TEST(FacadeTest, CallsOnDifferentMeshesRunConcurrently) {
   const auto a = Generated(testdata::GenusSurface(2, 30));
   const auto b = Generated(testdata::Torus(40, 20, 1.0f, 0.3f));
