@@ -1347,7 +1347,8 @@ TEST(CodecTest, NearMidpointHierarchyIsTriedWhereManySplitsLieFar) {
       // The smaller stream, unless only the other is progressive and costs at most
       // kProgressiveCostPercent more.
       const auto progressive = [&](const EncoderStats &s) {
-        return s.levels >= EncoderOptions::kProgressiveLevels && uint64_t{s.base_faces} * 20 <= mesh->num_faces();
+        return s.levels >= EncoderOptions::kProgressiveLevels &&
+               uint64_t{s.base_faces} * EncoderOptions::kProgressiveBaseDivisor <= mesh->num_faces();
       };
       bool near = always.size() < never.size();
       if (progressive(always_stats) != progressive(never_stats)) {
@@ -1509,7 +1510,7 @@ TEST(CorpusCodecTest, FemurKeepsItsPrefixesByDefault) {
   auto bytes = Encode(*mesh.value(), options, &stats);
   ASSERT_TRUE(bytes.ok()) << bytes.status().error_msg_string();
   EXPECT_GE(stats.levels, EncoderOptions::kProgressiveLevels);
-  EXPECT_LE(uint64_t{stats.base_faces} * 20, mesh.value()->num_faces());
+  EXPECT_LE(uint64_t{stats.base_faces} * EncoderOptions::kProgressiveBaseDivisor, mesh.value()->num_faces());
   EXPECT_FALSE(stats.near_midpoints);
   options.drop_costly_coarse_levels = EncoderOptions::DropCoarseLevels::kAlways;
   auto smallest = Encode(*mesh.value(), options, &smallest_stats);

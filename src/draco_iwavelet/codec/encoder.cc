@@ -525,7 +525,8 @@ draco::StatusOr<std::vector<uint8_t>> Encode(const draco::Mesh &input, const Enc
     coding_seconds += SecondsSince(start);
     bool take_near = near_bytes.size() < bytes.size();
     const auto progressive = [&](const EncoderStats &s) {
-      return s.levels >= EncoderOptions::kProgressiveLevels && uint64_t{s.base_faces} * 20 <= table.num_faces();
+      return s.levels >= EncoderOptions::kProgressiveLevels &&
+             uint64_t{s.base_faces} * EncoderOptions::kProgressiveBaseDivisor <= table.num_faces();
     };
     if (options.drop_costly_coarse_levels != Drop::kAlways && progressive(near_stats) != progressive(out_stats)) {
       const bool near_progressive = progressive(near_stats);

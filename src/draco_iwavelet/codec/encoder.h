@@ -75,6 +75,8 @@ struct EncoderOptions {
   static constexpr uint32_t kNearMidpointLimit = 16;
   static constexpr uint32_t kFarSplitPercent = 8;
   static constexpr uint32_t kProgressiveLevels = 4;
+  // A progressive stream's base has at most 1 / kProgressiveBaseDivisor of the faces (issue 17: 5 %).
+  static constexpr uint32_t kProgressiveBaseDivisor = 20;
   static constexpr uint32_t kProgressiveCostPercent = 6;
   NearMidpoints near_midpoints = NearMidpoints::kAuto;
   // 1: everything on the calling thread. 2 or more: the parts of large levels are coarsened on that many
