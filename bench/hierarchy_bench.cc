@@ -20,6 +20,7 @@
 #include "draco_iwavelet/hierarchy/level_parts.h"
 #include "draco_iwavelet/iwavelet.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
+#include "draco_iwavelet/mesh/face_orientation.h"
 #include "draco_iwavelet/metrics/surface_distance.h"
 #include "draco_iwavelet/wavelet/lifting.h"
 #include "testdata/attribute_meshes.h"
@@ -63,6 +64,19 @@ void BM_CornerTableCreate(benchmark::State &state) {
   state.SetItemsProcessed(state.iterations() * m.faces.size());
 }
 BENCHMARK(BM_CornerTableCreate)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+// The clean-up's first step (mesh/face_orientation.h): every third face turned, then turned back.
+void BM_OrientFaces(benchmark::State &state) {
+  IndexedMesh m = Mesh(static_cast<int>(state.range(0)));
+  for (size_t f = 0; f < m.faces.size(); f += 3) std::swap(m.faces[f][1], m.faces[f][2]);
+  std::vector<uint8_t> reversed;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(OrientFaces(static_cast<uint32_t>(m.positions.size()), m.faces, &reversed));
+  }
+  state.SetLabel(kNames[state.range(0)]);
+  state.SetItemsProcessed(state.iterations() * m.faces.size());
+}
+BENCHMARK(BM_OrientFaces)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 void BM_InverseSubdivideOneLevel(benchmark::State &state) {
   const CornerTable input = Table(Mesh(static_cast<int>(state.range(0))));

@@ -43,7 +43,7 @@ draco::StatusOr<std::vector<uint32_t>> StandInSources(const draco::Mesh &decoded
 
 draco::StatusOr<CleanedMesh> CleanUpAsDraco(const draco::Mesh &mesh, const CleanupOptions &options,
                                             CleanupStats *stats) {
-  DRACO_ASSIGN_OR_RETURN(IndexedMesh input, FromDracoMesh(mesh));
+  DRACO_ASSIGN_OR_RETURN(const IndexedMesh input, FromDracoMesh(mesh));
   const uint32_t num_values = static_cast<uint32_t>(input.positions.size());
   if (uint64_t{num_values} > (uint64_t{1} << 31)) return Error("the mesh has too many positions (over 2^31)");
   // The faces as Draco is to see them: the input's, some turned round.
