@@ -1521,6 +1521,34 @@ TEST(CorpusCodecTest, FemurKeepsItsPrefixesByDefault) {
   ExpectLosslessAgainstDraco(*mesh.value(), 12);
 }
 
+// blobby_shuffled: the corpus's blobby with about half of its faces turned at random. Turned to agree
+// (0.9 on), it is coded as blobby is, progressive, plus about a bit a face; Draco (and 0.8) cut it into
+// patches and code one base.
+TEST(CorpusCodecTest, FacesOrientedAtRandomKeepTheHierarchy) {
+  const std::string shuffled_path = CorpusDir() + "/blobby_shuffled.ply", plain_path = CorpusDir() + "/blobby.ply";
+  if (!std::ifstream(shuffled_path).good() || !std::ifstream(plain_path).good()) GTEST_SKIP() << "no blobby";
+  auto shuffled = draco::ReadMeshFromFile(shuffled_path), plain = draco::ReadMeshFromFile(plain_path);
+  ASSERT_TRUE(shuffled.ok() && plain.ok());
+  EncoderOptions options;
+  options.quantization_bits = 12;
+  EncoderStats stats, plain_stats;
+  auto bytes = Encode(*shuffled.value(), options, &stats);
+  auto plain_bytes = Encode(*plain.value(), options, &plain_stats);
+  ASSERT_TRUE(bytes.ok() && plain_bytes.ok());
+  EXPECT_GT(stats.cleanup.reversed_faces, shuffled.value()->num_faces() / 3);
+  EXPECT_EQ(stats.cleanup.split_vertices, 0u);
+  EXPECT_EQ(stats.levels, plain_stats.levels);
+  EXPECT_EQ(stats.base_faces, plain_stats.base_faces);
+  EXPECT_GT(bytes.value().size(), plain_bytes.value().size());
+  EXPECT_LE(bytes.value().size(), plain_bytes.value().size() + shuffled.value()->num_faces() / 8 + 16);
+  ExpectLosslessAgainstDraco(*shuffled.value(), 12);
+  options.format_minor = 8;
+  EncoderStats old_stats;
+  ASSERT_TRUE(Encode(*shuffled.value(), options, &old_stats).ok());
+  EXPECT_EQ(old_stats.levels, 0u);
+  EXPECT_GT(old_stats.cleanup.split_vertices, 4000u);
+}
+
 // Every mesh of the corpus manifest (boundaries, many components, non-manifold edges and vertices, flipped
 // faces, repeated-vertex faces, unreferenced vertices, glTF) is coded losslessly against Draco's round trip.
 TEST(CorpusCodecTest, EveryManifestMeshIsLosslessAgainstDraco) {
