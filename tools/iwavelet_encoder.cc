@@ -213,11 +213,9 @@ int main(int argc, char **argv) {
     out["predictor"] = stats.predictor;
     out["base_vertices"] = stats.base_vertices;
     out["base_faces"] = stats.base_faces;
-    out["bytes"] = {{"total", stats.total_bytes},
-                    {"header", stats.header_bytes},
-                    {"base", stats.base_bytes},
-                    {"connectivity", stats.connectivity_bytes},
-                    {"geometry", stats.geometry_bytes}};
+    out["bytes"] = {{"total", stats.total_bytes},       {"header", stats.header_bytes},
+                    {"base", stats.base_bytes},         {"connectivity", stats.connectivity_bytes},
+                    {"geometry", stats.geometry_bytes}, {"reversed_faces", stats.reversed_faces_bytes}};
     out["bits_per_vertex"] = 8.0 * stats.total_bytes / stats.vertices;
     out["cleanup"] = {
         {"input_faces", stats.input_faces},       {"input_positions", stats.input_positions},

@@ -90,6 +90,7 @@ struct EncodeStats {
   uint32_t levels = 0, base_vertices = 0, base_faces = 0;
   int base_compression_level = 0;  // Draco's level for the base
   size_t header_bytes = 0, base_bytes = 0, connectivity_bytes = 0, geometry_bytes = 0, total_bytes = 0;
+  size_t reversed_faces_bytes = 0;  // the chunk saying which faces the decoder turns back (0.9 on; 0: none)
   // level_end_bytes[k]: the stream's length up to the end of level k (0: header and base): all that a
   // decoder needs to reconstruct level k.
   std::vector<size_t> level_end_bytes;

@@ -129,6 +129,7 @@ draco::Status Encoder::EncodeMeshToBuffer(const draco::Mesh &mesh, draco::Encode
   stats.base_bytes = codec_stats.base_bytes;
   stats.connectivity_bytes = codec_stats.connectivity_bytes;
   stats.geometry_bytes = codec_stats.geometry_bytes;
+  stats.reversed_faces_bytes = codec_stats.reversed_faces_bytes;
   stats.total_bytes = codec_stats.total_bytes;
   stats.level_end_bytes = codec_stats.prefix_bytes;
   stats.predictor = codec_stats.predictor == Predictor::kMidpoint ? "midpoint" : "butterfly";

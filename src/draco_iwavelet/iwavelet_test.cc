@@ -136,6 +136,7 @@ TEST(FacadeTest, InspectSaysWhereFacesWereTurned) {
     ASSERT_TRUE(info.ok());
     EXPECT_EQ(info.value().reversed_faces, turned);
     EXPECT_EQ(info.value().reversed_faces_bytes > 0, turned);
+    EXPECT_EQ(info.value().reversed_faces_bytes, encoder.last_stats().reversed_faces_bytes);
     ASSERT_FALSE(info.value().levels.empty());
     const LevelRange &last = info.value().levels.back();
     EXPECT_EQ(last.attribute_bytes, 0u);  // the chunk is not an attribute's

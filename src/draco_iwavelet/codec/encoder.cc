@@ -139,6 +139,7 @@ std::vector<uint8_t> AssembleStream(const Hierarchy &h, const CornerTable &table
     stats->base_bytes = base_bytes.size() + base_low_bytes.size();
     stats->connectivity_bytes = connectivity_bytes;
     stats->geometry_bytes = geometry_bytes;
+    stats->reversed_faces_bytes = reversed_bytes != nullptr ? reversed_bytes->size() : 0;
     stats->total_bytes = out.data().size();
     stats->prefix_bytes = std::move(prefix_bytes);
     stats->attributes = attributes;

@@ -106,6 +106,7 @@ struct EncoderStats {
   uint32_t far_split_percent = 0;               // FarSplitPercent of the first hierarchy
   bool near_midpoints = false;                  // whether the stream's hierarchy is the bounded one
   size_t header_bytes = 0, base_bytes = 0, connectivity_bytes = 0, geometry_bytes = 0, total_bytes = 0;
+  size_t reversed_faces_bytes = 0;  // the reversed faces' chunk (0.9 on; 0 without one)
   // prefix_bytes[k]: the bytes up to the end of level k (0: header and base), all a decoder reads to
   // reconstruct level k.
   std::vector<size_t> prefix_bytes;
