@@ -700,6 +700,10 @@ int main(int argc, char **argv) {
       {"attr_double_cone_bits12", {9, 0x61, 16, 0x37, 200, 4, 12, 37, 0}},
       {"attr_icosphere_hole_edits_no_seams", Concat({8, 0x52, 16, 0x03, 0, 0, 5, 0}, Noise(4 * 16, 9))},
       {"attr_torus_edits_everything_bits30", Concat({13, 0xc0, 18, 5, 0xff, 90, 7, 30, 5, 100}, Noise(4 * 24, 10))},
+      // Older formats (the qp byte's b / 20): 0.8, 0.6 with attributes, 0.4.
+      {"v08_random_subdivision_sphere", {20 + 11, 0x71, 16, 0, 4, 0x96, 7}},
+      {"v06_attr_torus_flat_normals_all_levels", {60 + 10, 0x41, 16, 0x02, 128, 5, 7, 9}},
+      {"v04_soup_int8", Concat({100 + 10, 0x00, 16, 0, 11, 15, 0}, Noise(3 * 12 + 3 * 16, 1))},
   };
   for (const auto &input : inputs) ok &= Write(round_trip_dir + "/" + input.first, input.second);
   return ok ? 0 : 1;

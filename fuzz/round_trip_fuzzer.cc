@@ -4,7 +4,8 @@
 // fuzz_replay_round_trip.
 //
 // The bytes, read in order (missing bytes read as 0):
-//   qp byte         qp = 1 + b % 20
+//   qp byte         qp = 1 + b % 20; the format written: the current one for b / 20 = 0 or 6 and up, else
+//                   0.(9 - b / 20): 0.8 to 0.4 (0.4 and 0.5, which carry no attribute, only for positions)
 //   options byte    bits 0-1 progression (auto, all levels, smallest; 3: auto), bit 2 no checksums,
 //                   bit 3 a fixed compression level (then a byte, % 11), bits 4-6 the shape, bit 7 a
 //                   byte of coordinate offset follows the scale
@@ -48,6 +49,7 @@
 
 #include "draco/core/encoder_buffer.h"
 #include "draco_iwavelet/iwavelet.h"
+#include "draco_iwavelet/iwavelet_tuning.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "fuzz/fuzz_common.h"
 #include "testdata/draco_reference.h"
@@ -452,7 +454,9 @@ IndexedMesh ToIndexed(const PlainMesh &p) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   Choices in(data, size);
   draco_iwavelet::EncodeOptions options;
-  options.position_quantization_bits = 1 + in.U8() % 20;
+  const uint8_t qp_byte = in.U8();
+  options.position_quantization_bits = 1 + qp_byte % 20;
+  const int older = qp_byte / 20;  // 1..5: formats 0.8 down to 0.4
   const uint8_t flags = in.U8();
   const int progression = flags & 3;
   options.progression = progression == 1   ? draco_iwavelet::Progression::kAllLevels
@@ -488,12 +492,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                                                  : draco_iwavelet::ToDracoMesh(mesh.positions, mesh.faces);
   const int qp = options.position_quantization_bits;
   const int input_attributes = input->num_attributes() - 1;
+  draco_iwavelet::Encoder::Tuning tuning;
+  if (older >= 1 && older <= 5 && (older <= 3 || !with_attributes))
+    tuning.format_minor = draco_iwavelet::kFormatVersionMinor - older;
 
   // (a) Deterministic: two encoders, the same bytes or the same refusal.
   draco::EncoderBuffer stream, again;
   draco_iwavelet::Encoder encoder, second;
   encoder.SetOptions(options);
   second.SetOptions(options);
+  encoder.SetTuning(tuning);
+  second.SetTuning(tuning);
   const draco::Status status = encoder.EncodeMeshToBuffer(*input, &stream);
   const draco::Status status_again = second.EncodeMeshToBuffer(*input, &again);
   FUZZ_CHECK(status.ok() == status_again.ok());
@@ -596,8 +605,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   FUZZ_CHECK(inspected.ok());
   const draco_iwavelet::StreamInfo &info = inspected.value();
   FUZZ_CHECK(info.base_complete && info.num_levels == stats.levels && info.levels.size() == info.num_levels);
-  FUZZ_CHECK(info.trailing_bytes == 0 && info.checksums == options.checksums);
-  FUZZ_CHECK(info.quantization_bits == qp);
+  // (0.4 has no checksums.)
+  FUZZ_CHECK(info.trailing_bytes == 0 && info.checksums == (options.checksums && tuning.format_minor >= 5));
+  FUZZ_CHECK(info.version_minor == tuning.format_minor && info.quantization_bits == qp);
   FUZZ_CHECK(stats.level_end_bytes.size() == info.levels.size() + 1);
   for (size_t k = 0; k <= info.levels.size(); ++k) {
     const size_t end = k == 0 ? info.base_end : info.levels[k - 1].end;
