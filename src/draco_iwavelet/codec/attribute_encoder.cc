@@ -36,8 +36,18 @@ void CoarseCornerValues(const CornerTable &coarse, const CornerTable &fine, cons
   }
 }
 
+draco::StatusOr<std::vector<uint32_t>> FinestInputCorners(const CornerTable &finest,
+                                                          const std::vector<VertexIndex> &input_vertex,
+                                                          const CornerTable &input) {
+  std::vector<Face> finest_faces = finest.Faces();
+  for (Face &t : finest_faces) {
+    for (VertexIndex &v : t) v = input_vertex[v.value()];
+  }
+  return MatchCorners(finest_faces, input.Faces());
+}
+
 draco::StatusOr<AttributeChunks> EncodeAttributes(const EncoderAttributes &attributes, const FormatFeatures &features,
-                                                  const AttributeLevels &levels, const CornerTable &input) {
+                                                  const AttributeLevels &levels) {
   const size_t num_attributes = attributes.descriptors.size();
   const size_t num_levels = levels.meshes.size() - 1;  // after the base
   AttributeChunks out;
@@ -46,12 +56,8 @@ draco::StatusOr<AttributeChunks> EncodeAttributes(const EncoderAttributes &attri
   if (num_attributes == 0) return out;
   // The finest level's corners as the input's, then every level's values from the finest down:
   // corner_values[a][j], attribute a's value per corner of level j.
-  const CornerTable &finest = *levels.meshes[num_levels];
-  std::vector<Face> finest_faces = finest.Faces();
-  for (Face &t : finest_faces) {
-    for (VertexIndex &v : t) v = (*levels.finest_input_vertex)[v.value()];
-  }
-  DRACO_ASSIGN_OR_RETURN(const std::vector<uint32_t> match, MatchCorners(finest_faces, input.Faces()));
+  if (levels.finest_input_corners == nullptr) return Error("the finest level's input corners are missing");
+  const std::vector<uint32_t> &match = *levels.finest_input_corners;
   std::vector<std::vector<uint32_t>> face_parents(num_levels);
   for (size_t j = 0; j < num_levels; ++j) FaceParents(*levels.codes[j], &face_parents[j]);
   std::vector<std::vector<std::vector<uint32_t>>> corner_values(num_attributes);

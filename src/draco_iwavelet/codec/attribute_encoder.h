@@ -26,14 +26,22 @@ struct EncoderAttributes {
 // The rebuilt hierarchy as the attribute stages read it, levels 0 (the base) to J (the input), in the
 // decoder's numbering: each level's mesh and positions (as the decoder has them once the level's
 // positions are decoded), and for j < J the codes S^j on level j's faces and the parents of level j + 1's
-// new vertices; the input vertex of each vertex of level J.
+// new vertices; for every corner of level J, the corner of the clean-up's table it is (FinestInputCorners).
 struct AttributeLevels {
   std::vector<const CornerTable *> meshes;
   std::vector<const std::vector<IntPosition> *> positions;
   std::vector<const std::vector<uint8_t> *> codes;
   std::vector<const std::vector<std::array<VertexIndex, 2>> *> parents;
-  const std::vector<VertexIndex> *finest_input_vertex = nullptr;
+  const std::vector<uint32_t> *finest_input_corners = nullptr;
 };
+
+// For every corner 3 f + k of `finest` (the rebuilt level J), the corner of `input` (the clean-up's
+// table) it is, through the input vertex of each of its vertices; fails when the rebuilt finest level is
+// not the input's faces. Both the attribute chunks and the reversed faces' chunk read the input's
+// per-face and per-corner data through it.
+draco::StatusOr<std::vector<uint32_t>> FinestInputCorners(const CornerTable &finest,
+                                                          const std::vector<VertexIndex> &input_vertex,
+                                                          const CornerTable &input);
 
 struct AttributeChunks {
   std::vector<uint8_t> base;                              // the base's attribute chunk (one chunk each)
@@ -48,10 +56,10 @@ struct AttributeChunks {
 void CoarseCornerValues(const CornerTable &coarse, const CornerTable &fine, const std::vector<uint32_t> &face_parent,
                         const std::vector<uint32_t> &fine_value, std::vector<uint32_t> *coarse_value);
 
-// The chunks of every attribute; `input` is the clean-up's table, whose corners attributes.corner_values
-// follow. Fails when the rebuilt finest level is not the input's faces.
+// The chunks of every attribute; attributes.corner_values follow the corners of the clean-up's table,
+// levels.finest_input_corners maps level J's onto them.
 draco::StatusOr<AttributeChunks> EncodeAttributes(const EncoderAttributes &attributes, const FormatFeatures &features,
-                                                  const AttributeLevels &levels, const CornerTable &input);
+                                                  const AttributeLevels &levels);
 
 }  // namespace draco_iwavelet
 

@@ -529,8 +529,7 @@ TEST(CodecTest, ReversedFacesInTheBaseAndMustFailStreams) {
       b[at] ^= 0x5A;
       EXPECT_FALSE(Decode(b.data(), b.size(), DecoderOptions()).ok()) << "byte " << at << " flipped";
     }
-    // Without checksums: the chunk's bytes changed decode or fail, never crash; the chunk cut by a byte
-    // (and the frame's sizes made to agree) is corrupt.
+    // Without checksums: the chunk's bytes changed decode or fail, never crash.
     EncoderOptions unchecked;
     unchecked.quantization_bits = 11;
     unchecked.checksums = false;
@@ -544,8 +543,8 @@ TEST(CodecTest, ReversedFacesInTheBaseAndMustFailStreams) {
       b[at] ^= 0x5A;
       (void)Decode(b.data(), b.size(), DecoderOptions());
     }
-    // The chunk is the last of its part; it is followed by nothing but, for a level, nothing at all (no
-    // checksum): a header flag without the chunk leaves the part's chunks short.
+    // The header's flag cleared: the part's chunks no longer fill it (a level's frame) or a chunk is left
+    // over after the base: refused.
     StreamHeader header = plain_layout.header;
     header.flags &= static_cast<uint8_t>(~kFlagReversedFaces);
     ByteWriter without_flag;

@@ -18,7 +18,6 @@
 #include "draco_iwavelet/codec/rebuild_progress.h"
 #include "draco_iwavelet/codec/reversed_faces.h"
 #include "draco_iwavelet/codec/run_alongside.h"
-#include "draco_iwavelet/mesh/corner_matching.h"
 #include "draco_iwavelet/mesh/draco_cleanup.h"
 #include "draco_iwavelet/mesh/draco_conversion.h"
 #include "draco_iwavelet/wavelet/lifting.h"
@@ -352,8 +351,16 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(
       levels.parents.push_back(&records[j].parents);
     }
   }
-  levels.finest_input_vertex = &finest_input_vertex;
-  auto attribute_chunks = EncodeAttributes(attributes, features, levels, table);
+  // For every corner of the finest level, the clean-up's corner it is: where its attribute values and
+  // (for the reversed faces) its face's turn are.
+  std::vector<uint32_t> finest_input_corners;
+  if (!attributes.descriptors.empty() || !reversed.empty()) {
+    auto match = FinestInputCorners(finest, finest_input_vertex, table);
+    if (!match.ok()) return Error("the finest level does not match the input: " + match.status().error_msg_string());
+    finest_input_corners = std::move(match).value();
+  }
+  levels.finest_input_corners = &finest_input_corners;
+  auto attribute_chunks = EncodeAttributes(attributes, features, levels);
   if (!attribute_chunks.ok()) {
     return Error("the attributes cannot be coded: " + attribute_chunks.status().error_msg_string());
   }
@@ -365,14 +372,8 @@ draco::StatusOr<std::vector<uint8_t>> EncodeHierarchy(
   // The faces the clean-up turned round, in the finest level's order (codec/reversed_faces.h).
   std::vector<uint8_t> reversed_bytes;
   if (!reversed.empty()) {
-    std::vector<Face> finest_faces = finest.Faces();
-    for (Face &t : finest_faces) {
-      for (VertexIndex &v : t) v = finest_input_vertex[v.value()];
-    }
-    auto match = MatchCorners(finest_faces, table.Faces());
-    if (!match.ok()) return Error("the finest level does not match the input: " + match.status().error_msg_string());
     std::vector<uint8_t> finest_reversed(finest.num_faces());
-    for (uint32_t f = 0; f < finest.num_faces(); ++f) finest_reversed[f] = reversed[match.value()[3 * f] / 3];
+    for (uint32_t f = 0; f < finest.num_faces(); ++f) finest_reversed[f] = reversed[finest_input_corners[3 * f] / 3];
     reversed_bytes = EncodeReversedFaces(finest, finest_reversed);
     if (num_levels > 0) coded.chunks.back().push_back(reversed_bytes);
   }

@@ -6,7 +6,6 @@ namespace draco_iwavelet {
 
 uint32_t OrientFaces(uint32_t num_vertices, const std::vector<Face> &faces, std::vector<uint8_t> *reversed) {
   const uint32_t nf = static_cast<uint32_t>(faces.size());
-  reversed->assign(nf, 0);
   const auto usable = [&](const Face &t) {
     return t[0].value() < num_vertices && t[1].value() < num_vertices && t[2].value() < num_vertices && t[0] != t[1] &&
            t[1] != t[2] && t[2] != t[0];
@@ -53,7 +52,7 @@ uint32_t OrientFaces(uint32_t num_vertices, const std::vector<Face> &faces, std:
   // takes the opposite choice. Each patch then keeps the orientation most of its faces have.
   constexpr uint8_t kUnvisited = 2;
   std::vector<uint8_t> &r = *reversed;
-  std::fill(r.begin(), r.end(), kUnvisited);
+  r.assign(nf, kUnvisited);
   std::vector<uint32_t> patch;  // the faces of the current patch in visiting order, also the queue
   patch.reserve(nf);
   uint32_t total = 0;
